@@ -2,6 +2,8 @@
 add_library(ntrailer_core SHARED
   src/cascade_controller.cpp
   src/feasible_reference.cpp
+  src/gain_design.cpp
+  src/linearization.cpp
   src/parameters.cpp
   src/plant.cpp
   src/reference.cpp

@@ -4,6 +4,7 @@
 //   ntrailer plugins [--plugin-path DIR]...
 //   ntrailer compare CONFIG... [--variant "LABEL: KEY=VALUE; ..."]... [--out DIR] [--jobs J]
 //   ntrailer sweep SWEEP.yaml [--out DIR] [--jobs J] [--shard I/N];  ntrailer merge OUT DIR...
+//   ntrailer stability CONFIG [--set ...] [--frozen M];  ntrailer design CONFIG [--q Q] [--r R]
 // Exit status: 0 when the command did its work (a run that ended early included), 2 for invalid
 // input, 1 for an internal failure.
 #include <boost/program_options.hpp>
@@ -14,6 +15,7 @@
 #include "config.hpp"
 #include "ntrailer/error.hpp"
 #include "run_output.hpp"
+#include "analysis.hpp"
 
 namespace po = boost::program_options;
 using namespace ntrailer;
@@ -29,7 +31,9 @@ constexpr const char* kUsage =
     "  plugins           list every plugin found: kind, name, version, file, parameters\n"
     "  compare CONFIG... run configs x variants in parallel, write a table and a plot of |e|\n"
     "  sweep SWEEP.yaml  run a grid/random sweep over a base config (resumable, shardable)\n"
-    "  merge OUT DIR...  combine the outputs of sweep shards\n\n"
+    "  merge OUT DIR...  combine the outputs of sweep shards\n"
+    "  stability CONFIG  local stability of the closed loop about its steady motion (eigenvalues)\n"
+    "  design CONFIG     SCM gains and outer-loop coefficients realising an LQR design (straight line)\n\n"
     "'ntrailer COMMAND --help' shows the options of a command.\n";
 
 struct Common {
@@ -126,6 +130,8 @@ int main(int argc, char** argv) {
     if (command == "compare") return cmd_compare(args);
     if (command == "sweep") return cmd_sweep(args);
     if (command == "merge") return cmd_merge(args);
+    if (command == "stability") return cmd_stability(args);
+    if (command == "design") return cmd_design(args);
     std::cerr << "error: unknown command '" << command << "'\n\n" << kUsage;
     return 2;
   } catch (const InputError& e) {
