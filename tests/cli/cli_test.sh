@@ -43,6 +43,11 @@ check rerun 0 '"status": "ok"' -- "$bin" run "$tmp/sim2/config.yaml" --out "$tmp
 if cmp -s "$tmp/sim2/timeseries.csv" "$tmp/rerun/timeseries.csv"; then passes=$((passes+1)); else echo "FAIL rerun differs"; fails=$((fails+1)); fi
 check plugin-error 0 '"status": "plugin error: fixture tracker gave up' -- "$bin" run configs/paper/sim2.yaml --plugin-path "$fixtures" --set 'controller.tracker={plugin: throwing}' --out "$tmp/thr"
 check default-out 0 "results in results/sim2-cli-test/" -- "$bin" run configs/paper/sim2.yaml --set horizon=0.1 --set name=sim2-cli-test
+check stability-sim2 0 "worst rate -0\.949[0-9]* 1/s at tau = 0: locally exponentially stable" -- "$bin" stability configs/paper/sim2.yaml
+check stability-frozen 0 "UNSTABLE" -- "$bin" stability configs/scale/n10.yaml --set 'reference.omega={offset: 0.15, amplitude: 0.15, frequency: 0.3}' --frozen 4
+check stability-refuses 2 "sim1-L105.yaml: linearize: the controller's lengths differ from the plant's" -- "$bin" stability configs/paper/sim1-L105.yaml
+check design 0 "check: sampled loop on a line \(h = 0\.001 s\): rate -0\.23" -- "$bin" design configs/scale/n10.yaml --q 100
+check design-bad-q 2 "--q and --r: must be > 0" -- "$bin" design configs/scale/n10.yaml --q -1
 rm -rf results/sim2-cli-test
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]
