@@ -1,10 +1,11 @@
 # Gain search for the 10-trailer cascade (docs/scale.md): geometric gains k_i = k_N r^(N-i),
-# k_N in {0.5, 1, 2}, r in {1.5, 2, 2.5, 3} (k_1 <= 300), two outer-loop speeds, two references.
+# k_N in {0.5, 1, 2}, r in {1.5, 2, 2.5, 3} (k_1 <= 300), two outer-loop speeds, two references, VFO.
+# Every run jack-knifes; the working gains came from `ntrailer design` instead (docs/scale.md).
 #   ./build/bin/ntrailer sweep configs/scale/gains-n10.yaml --out results/gains-n10
 base: n10.yaml
 name: gains-n10
 seed: 2026
-set: [horizon=40, "controller.estimators={plugin: zero}"]
+set: [horizon=40, "controller.estimators={plugin: zero}", "controller.tracker={plugin: vfo}"]
 grid:
   reference.omega: [0.05, {offset: 0.15, amplitude: 0.15, frequency: 0.3}]
   controller.tracker.params: [{k_a: 2, k_p: 1}, {k_a: 0.5, k_p: 0.3}]
