@@ -79,7 +79,10 @@ PluginChoice read_plugin(const YamlView& v, PluginKind kind, PluginRegistry& reg
         if (specs.empty()) msg += " (none)";
         located.fail(msg);
       }
-      const ParameterValue value = infer(located);
+      ParameterValue value = infer(located);
+      if (spec->type == ParameterType::Real && std::holds_alternative<std::string>(value) && located.node().Tag() != "!" &&
+          std::get<std::string>(value).find("pi") != std::string::npos)
+        value = located.real();  // a·pi/b expressions, as for every other real of the file
       const std::string why = spec->violation(value);
       if (!why.empty()) located.fail(why + " (" + spec->describe() + ")");
       given[key] = value;

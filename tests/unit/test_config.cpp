@@ -114,6 +114,7 @@ TEST(Config, PluginProblemsAreReportedAtTheirKey) {
   EXPECT_CONTAINS(error_of(replace(kGood, "k_p: 1", "k_q: 1")),
                   "controller.tracker.params.k_q: unknown parameter of tracker 'vfo'; declared: k_a k_p");
   EXPECT_CONTAINS(error_of(replace(kGood, "k_p: 1", "k_p: fast")), "controller.tracker.params.k_p: must be a real number");
+  EXPECT_CONTAINS(error_of(replace(kGood, "k_p: 1", "k_p: 2*pie")), "controller.tracker.params.k_p: expected a finite number, got '2*pie'");
 }
 
 TEST(Config, SetOverridesAnyScalarOrListAndIsValidatedToo) {
@@ -124,6 +125,8 @@ TEST(Config, SetOverridesAnyScalarOrListAndIsValidatedToo) {
   EXPECT_EQ(c.simulation.horizon, 7);
   EXPECT_EQ(c.estimators[1].plugin->descriptor->name, "filtered");
   EXPECT_EQ(c.estimators[0].params.real("T_F"), 0.02);
+  const Config p = load_config(f, {"controller.tracker.params.k_a=pi/4"}, {});  // pi expressions in params too
+  EXPECT_DOUBLE_EQ(p.tracker.params.real("k_a"), M_PI / 4);
   EXPECT_CONTAINS(error_of(kGood, {"controller.gainz=[1,2]"}), "--set controller.gainz: controller.gainz: unknown key 'gainz'");
   EXPECT_CONTAINS(error_of(kGood, {"horizon=-1"}), "--set horizon: horizon: must be > 0");
   EXPECT_CONTAINS(error_of(kGood, {"horizon"}), "--set horizon: expected KEY.PATH=VALUE");
