@@ -61,37 +61,43 @@ CascadeController::State CascadeController::make_state() const {
 
 // The desired flow of the last trailer: θ̇_N = ω_dN, ẋ_N = v_dN cos θ_N, ẏ_N = v_dN sin θ_N (and
 // ẋ_c for tracker states), expanded in s = τ − t by the Taylor method: with q̄ known to order m,
-// the tracker on jets of order m gives q̄'s coefficient m+1. Returns (ω_dN, v_dN) to lie_order_.
+// the tracker on jets of order m gives q̄'s coefficient m+1. Order 0 is the sample's own tracker
+// output `phi0`. The reference jets enter untruncated: a coefficient k of any result depends only on
+// coefficients ≤ k, and the state's jets of order m bound every output to order m.
+// Returns (ω_dN, v_dN) to lie_order_.
 CascadeController::TrackerFlow CascadeController::tracker_flow(State& s, double t, std::span<const double> q,
-                                                               const ReferenceSample<Jet>& rj) const {
+                                                               const ReferenceSample<Jet>& rj,
+                                                               const TrackerOutput<double>& phi0) const {
   const int N = trailers(), K = lie_order_, nx = tracker_->state_size();
   Jet th(q[N], K), x(q[N + 1], K), y(q[N + 2], K);
   for (int i = 0; i < nx; ++i) s.jet_x[i] = Jet(s.tracker_x[i], K);
+  auto advance = [&](int m, double omega_m, const Jet& dx, const Jet& dy) {  // coefficients m + 1
+    th[m + 1] = omega_m / (m + 1);
+    x[m + 1] = dx[m] / (m + 1);
+    y[m + 1] = dy[m] / (m + 1);
+    for (int i = 0; i < nx; ++i) s.jet_x[i][m + 1] = s.jet_xdot[i][m] / (m + 1);
+  };
+  {
+    const double c = std::cos(q[N]), sn = std::sin(q[N]);
+    for (int i = 0; i < nx; ++i) s.jet_xdot[i] = Jet(s.tracker_xdot[i], 0);
+    advance(0, phi0.omega, Jet(phi0.v * c, 0), Jet(phi0.v * sn, 0));
+  }
   TrackerFlow out;
-  for (int m = 0; m <= K; ++m) {
-    auto cut = [m](const Jet& a) { return a.truncated(m); };
-    TrackerInput<Jet> in{{{cut(rj.q.theta), cut(rj.q.x), cut(rj.q.y)},
-                          {cut(rj.dq.theta), cut(rj.dq.x), cut(rj.dq.y)},
-                          {cut(rj.ddq.theta), cut(rj.ddq.x), cut(rj.ddq.y)},
-                          cut(rj.v), cut(rj.omega)},
-                         {th.truncated(m), x.truncated(m), y.truncated(m)},
-                         Jet::variable(t, m),
-                         model_.sigma};
+  TrackerInput<Jet> in{rj, {}, {}, model_.sigma};
+  for (int m = 1; m <= K; ++m) {
+    in.q = {th.truncated(m), x.truncated(m), y.truncated(m)};
+    in.t = Jet::variable(t, m);
     for (int i = 0; i < nx; ++i) s.jet_xm[i] = s.jet_x[i].truncated(m);
     TrackerContext<Jet> ctx(s.jet_xm, s.jet_xdot, s.tracker_memory, false);
     const TrackerOutput<Jet> phi = tracker_->evaluate(in, ctx);
     if (m == K) {
-      out.omega = phi.omega;
-      out.v = phi.v;
+      out.omega = phi.omega.truncated(K);
+      out.v = phi.v.truncated(K);
       break;
     }
     Jet sn, cs;
     sincos(th.truncated(m), sn, cs);
-    const Jet dx = phi.v * cs, dy = phi.v * sn;
-    th[m + 1] = phi.omega[m] / (m + 1);
-    x[m + 1] = dx[m] / (m + 1);
-    y[m + 1] = dy[m] / (m + 1);
-    for (int i = 0; i < nx; ++i) s.jet_x[i][m + 1] = s.jet_xdot[i][m] / (m + 1);
+    advance(m, phi.omega[m], phi.v * cs, phi.v * sn);
   }
   return out;
 }
@@ -119,7 +125,7 @@ void CascadeController::step(State& s, double t, std::span<const double> q, cons
     if (!ref_jets || ref_jets->q.x.order() < lie_order_)
       throw std::invalid_argument("controller: the exact beta_dot needs reference jets of order " +
                                   std::to_string(lie_order_));
-    flow = tracker_flow(s, t, q, *ref_jets);
+    flow = tracker_flow(s, t, q, *ref_jets, phi);
   }
   Jet& omega_j = flow.omega;
   Jet& v_j = flow.v;

@@ -64,7 +64,7 @@ class Dfl final : public TrackerPlugin<Dfl> {
     const bool held = sigma * value(xi_state) < xi_min_;
     const T xi = held ? constant_like(xi_state, sigma * xi_min_) : xi_state;
     const auto& r = in.ref;
-    const T c = cos(in.q.theta), s = sin(in.q.theta);
+    const auto [s, c] = sin_cos(in.q.theta);
     const T u1 = r.ddq.x + kp1_ * (r.q.x - in.q.x) + kd1_ * (r.dq.x - xi * c);
     const T u2 = r.ddq.y + kp2_ * (r.q.y - in.q.y) + kd2_ * (r.dq.y - xi * s);
     T a = u1 * c + u2 * s;

@@ -25,11 +25,9 @@ class Vfo final : public TrackerPlugin<Vfo> {
 
   template <class T>
   TrackerOutput<T> law(const TrackerInput<T>& in, TrackerContext<T>& ctx) const {
-    using std::cos;
-    using std::sin;
     const auto& r = in.ref;
     const T& th = in.q.theta;
-    const T c = cos(th), s = sin(th);
+    const auto [s, c] = sin_cos(th);
     const T hx = kp_ * (r.q.x - in.q.x) + r.dq.x;  // (25)
     const T hy = kp_ * (r.q.y - in.q.y) + r.dq.y;
     const T v = hx * c + hy * s;                   // (24) pushing control

@@ -50,9 +50,7 @@ inline double atan2c(double y, double x, Atan2cMemory& m, double first_anchor) {
 inline Jet atan2c(const Jet& y, const Jet& x, const Atan2cMemory& m, double first_anchor) {
   const double anchor = m.initialized ? m.last : first_anchor;
   if (y[0] == 0.0 && x[0] == 0.0) return Jet(anchor, y.order() < x.order() ? y.order() : x.order());
-  Jet r = atan2(y, x);
-  r[0] = atan2_nearest(y[0], x[0], anchor);
-  return r;
+  return atan2_with_value(y, x, atan2_nearest(y[0], x[0], anchor));
 }
 
 }  // namespace ntrailer

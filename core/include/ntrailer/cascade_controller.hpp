@@ -65,7 +65,8 @@ class CascadeController {
   struct TrackerFlow {
     Jet omega, v;  // ω_dN, v_dN along the desired flow
   };
-  TrackerFlow tracker_flow(State& s, double t, std::span<const double> q, const ReferenceSample<Jet>& rj) const;
+  TrackerFlow tracker_flow(State& s, double t, std::span<const double> q, const ReferenceSample<Jet>& rj,
+                           const TrackerOutput<double>& phi0) const;
 };
 
 }  // namespace ntrailer

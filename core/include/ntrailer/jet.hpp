@@ -24,12 +24,17 @@ class Jet {
     for (int k = 1; k <= n_; ++k) c_[k] = 0.0;
   }
   // Only the coefficients 0..order are ever read or copied: a jet costs what its order needs.
-  Jet(const Jet& o) : n_(o.n_) { std::copy(o.c_.begin(), o.c_.begin() + n_ + 1, c_.begin()); }
+  Jet(const Jet& o) : n_(o.n_) {
+    for (int k = 0; k <= n_; ++k) c_[k] = o.c_[k];
+  }
   Jet& operator=(const Jet& o) {
     n_ = o.n_;
-    std::copy(o.c_.begin(), o.c_.begin() + n_ + 1, c_.begin());
+    for (int k = 0; k <= n_; ++k) c_[k] = o.c_[k];
     return *this;
   }
+  /// Order n, coefficients left for the caller to write (every one of 0..n).
+  struct Uninitialized {};
+  Jet(Uninitialized, int order) : n_(order) {}
   /// τ0 + s: the independent variable itself.
   static Jet variable(double value, int order) {
     Jet j(value, order);
@@ -49,7 +54,8 @@ class Jet {
   }
   /// The jet of dx/ds (one order less).
   Jet differentiated() const {
-    Jet d(0.0, n_ > 0 ? n_ - 1 : 0);
+    if (n_ == 0) return Jet(0.0, 0);
+    Jet d(Uninitialized{}, n_ - 1);
     for (int k = 0; k + 1 <= n_; ++k) d.c_[k] = (k + 1) * c_[k + 1];
     return d;
   }
@@ -61,8 +67,10 @@ class Jet {
   }
   /// The same series truncated (or zero-extended) to another order.
   Jet truncated(int order) const {
-    Jet r(0.0, checked(order));
-    for (int k = 0; k <= order; ++k) r.c_[k] = k <= n_ ? c_[k] : 0.0;
+    Jet r(Uninitialized{}, checked(order));
+    const int m = order < n_ ? order : n_;
+    for (int k = 0; k <= m; ++k) r.c_[k] = c_[k];
+    for (int k = m + 1; k <= order; ++k) r.c_[k] = 0.0;
     return r;
   }
 
@@ -77,17 +85,17 @@ class Jet {
 
   friend Jet operator-(Jet a) { for (int k = 0; k <= a.n_; ++k) a.c_[k] = -a.c_[k]; return a; }
   friend Jet operator+(const Jet& a, const Jet& b) {
-    Jet r(0.0, a.n_ < b.n_ ? a.n_ : b.n_);
+    Jet r(Uninitialized{}, a.n_ < b.n_ ? a.n_ : b.n_);
     for (int k = 0; k <= r.n_; ++k) r.c_[k] = a.c_[k] + b.c_[k];
     return r;
   }
   friend Jet operator-(const Jet& a, const Jet& b) {
-    Jet r(0.0, a.n_ < b.n_ ? a.n_ : b.n_);
+    Jet r(Uninitialized{}, a.n_ < b.n_ ? a.n_ : b.n_);
     for (int k = 0; k <= r.n_; ++k) r.c_[k] = a.c_[k] - b.c_[k];
     return r;
   }
   friend Jet operator*(const Jet& a, const Jet& b) {  // Cauchy product
-    Jet r(0.0, a.n_ < b.n_ ? a.n_ : b.n_);
+    Jet r(Uninitialized{}, a.n_ < b.n_ ? a.n_ : b.n_);
     for (int k = 0; k <= r.n_; ++k) {
       double s = 0.0;
       for (int j = 0; j <= k; ++j) s += a.c_[j] * b.c_[k - j];
@@ -96,7 +104,7 @@ class Jet {
     return r;
   }
   friend Jet operator/(const Jet& a, const Jet& b) {  // c_k = (a_k − Σ_{j≥1} b_j c_{k−j}) / b_0
-    Jet r(0.0, a.n_ < b.n_ ? a.n_ : b.n_);
+    Jet r(Uninitialized{}, a.n_ < b.n_ ? a.n_ : b.n_);
     for (int k = 0; k <= r.n_; ++k) {
       double s = a.c_[k];
       for (int j = 1; j <= k; ++j) s -= b.c_[j] * r.c_[k - j];
@@ -139,6 +147,9 @@ inline void sincos(const Jet& a, Jet& s, Jet& c) {
   const int n = a.order();
   s = Jet(std::sin(a[0]), n);
   c = Jet(std::cos(a[0]), n);
+  int top = n;  // a constant (e.g. β_i in the chain's jets) has constant sin and cos
+  while (top > 0 && a[top] == 0.0) --top;
+  if (top == 0) return;
   for (int k = 1; k <= n; ++k) {
     double ss = 0.0, cc = 0.0;
     for (int j = 1; j <= k; ++j) {
@@ -188,17 +199,27 @@ inline Jet sinc(const Jet& a) {
   return sum;
 }
 
-/// atan2 through its derivative: θ' = (x y' − y x') / (x² + y²).
-inline Jet atan2(const Jet& y, const Jet& x) {
+/// The series of atan2(y, x) with the given constant term (a branch of it, see Atan2c), through the
+/// derivative θ' = (x y' − y x') / (x² + y²), coefficient by coefficient.
+inline Jet atan2_with_value(const Jet& y, const Jet& x, double value) {
   const int n = y.order() < x.order() ? y.order() : x.order();
-  Jet r(std::atan2(y[0], x[0]), n);
+  Jet r(Jet::Uninitialized{}, n);
+  r[0] = value;
   if (n == 0) return r;
-  const Jet yt = y.truncated(n), xt = x.truncated(n);
-  const Jet num = xt.truncated(n - 1) * yt.differentiated() - yt.truncated(n - 1) * xt.differentiated();
-  const Jet den = xt.truncated(n - 1) * xt.truncated(n - 1) + yt.truncated(n - 1) * yt.truncated(n - 1);
-  const Jet d = num / den;
-  for (int k = 1; k <= n; ++k) r[k] = d[k - 1] / k;
+  std::array<double, Jet::kMaxOrder> den, d;  // x² + y² and θ' up to order n − 1
+  for (int k = 0; k < n; ++k) {
+    double num = 0.0, dk = 0.0;
+    for (int j = 0; j <= k; ++j) {
+      num += (k - j + 1) * (x[j] * y[k - j + 1] - y[j] * x[k - j + 1]);
+      dk += x[j] * x[k - j] + y[j] * y[k - j];
+    }
+    den[k] = dk;
+    for (int j = 1; j <= k; ++j) num -= den[j] * d[k - j];
+    d[k] = num / den[0];
+    r[k + 1] = d[k] / (k + 1);
+  }
   return r;
 }
+inline Jet atan2(const Jet& y, const Jet& x) { return atan2_with_value(y, x, std::atan2(y[0], x[0])); }
 
 }  // namespace ntrailer

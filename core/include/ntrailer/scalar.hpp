@@ -21,6 +21,18 @@ inline double sgn(double x) { return x < 0.0 ? -1.0 : 1.0; }
 inline double constant_like(double, double c) { return c; }
 inline Jet constant_like(const Jet& like, double c) { return Jet(c, like.order()); }
 
+/// sin and cos together on either scalar (one series recurrence for a Jet): `auto [s, c] = sin_cos(x);`.
+template <class T>
+struct SinCos {
+  T sin, cos;
+};
+inline SinCos<double> sin_cos(double x) { return {std::sin(x), std::cos(x)}; }
+inline SinCos<Jet> sin_cos(const Jet& x) {
+  SinCos<Jet> r;
+  sincos(x, r.sin, r.cos);
+  return r;
+}
+
 /// sin x / x, smooth at 0 (Samson's tracker and similar laws).
 inline double sinc(double x) { return std::abs(x) < 1e-4 ? 1.0 - x * x / 6.0 + x * x * x * x / 120.0 : std::sin(x) / x; }
 // sinc(const Jet&) is in jet.hpp.

@@ -31,9 +31,8 @@ template <class T>
 T scm_v_prev(const ScmParameters& p, double sigma, bool folding_avoidance, const T& omega_d, const T& v_d,
              const T& beta) {
   using std::abs;
-  using std::cos;
-  using std::sin;
-  T v_prev = p.L * omega_d * sin(beta) + v_d * cos(beta);  // (7)
+  const auto [s, c] = sin_cos(beta);
+  T v_prev = p.L * omega_d * s + v_d * c;  // (7)
   if (folding_avoidance) v_prev = sigma * abs(v_prev);    // (23)
   return v_prev;
 }

@@ -26,9 +26,7 @@ T wrapped_angle(const T& a) {
 /// The posture error in the frame of the last trailer; e_θ wrapped when `wrap` (continuous otherwise).
 template <class T>
 FrameError<T> frame_error(const TrackerInput<T>& in, bool wrap) {
-  using std::cos;
-  using std::sin;
-  const T c = cos(in.q.theta), s = sin(in.q.theta);
+  const auto [s, c] = sin_cos(in.q.theta);
   const T dx = in.ref.q.x - in.q.x, dy = in.ref.q.y - in.q.y;
   const T eth = in.ref.q.theta - in.q.theta;
   return {c * dx + s * dy, c * dy - s * dx, wrap ? wrapped_angle(eth) : eth};
