@@ -12,14 +12,13 @@
 #include <cstdio>
 #include <iostream>
 #include <numbers>
-#include <optional>
-#include <sstream>
 
 #include "config.hpp"
 #include "ntrailer/error.hpp"
 #include "ntrailer/gain_design.hpp"
 #include "ntrailer/linearization.hpp"
 #include "analysis.hpp"
+#include "command_line.hpp"
 
 namespace po = boost::program_options;
 
@@ -39,35 +38,6 @@ std::vector<double> frozen_instants(const Profile& omega, const Profile& v, int 
   return t;
 }
 
-/// CONFIG [--set ...] [--plugin-path ...] plus a command's own options; nullopt after --help.
-struct ConfigCommand {
-  std::vector<std::string> sets, plugin_paths;
-  std::string config;
-};
-std::optional<ConfigCommand> parse(const std::string& name, const std::string& about, po::options_description d,
-                                   const std::vector<std::string>& args) {
-  ConfigCommand c;
-  bool help = false;
-  d.add_options()("help,h", po::bool_switch(&help), "show this help");
-  d.add_options()("set,s", po::value(&c.sets)->composing(), "override a config value: KEY.PATH=VALUE");
-  d.add_options()("plugin-path,p", po::value(&c.plugin_paths)->composing(), "folder searched for plugins first");
-  po::options_description hidden;
-  hidden.add_options()("config", po::value(&c.config));
-  po::options_description all;
-  all.add(d).add(hidden);
-  po::positional_options_description pos;
-  pos.add("config", 1);
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
-  po::notify(vm);
-  if (help) {
-    std::cout << "usage: ntrailer " << name << " CONFIG [options]\n\n" << about << "\n\n" << d;
-    return std::nullopt;
-  }
-  if (c.config.empty()) throw InputError("ntrailer " + name + ": missing CONFIG (see --help)");
-  return c;
-}
-
 }  // namespace
 
 int cmd_stability(const std::vector<std::string>& args) {
@@ -75,7 +45,7 @@ int cmd_stability(const std::vector<std::string>& args) {
   po::options_description d("options");
   d.add_options()("frozen", po::value(&frozen), "frozen instants over one period of a time-varying reference (24)");
   d.add_options()("eigenvalues", po::value(&n_eig), "dominant eigenvalues printed per instant (4)");
-  const auto c = parse("stability",
+  const auto c = parse_config_command("stability",
                        "Local exponential stability of the sampled closed loop about its steady motion on the\n"
                        "reference (frozen-time for a time-varying reference): spectral radius rho of the one-sample\n"
                        "map (stable when rho < 1) and the rate ln(rho)/h in 1/s, with the dominant eigenvalues as\n"
@@ -120,7 +90,7 @@ int cmd_design(const std::vector<std::string>& args) {
   po::options_description d("options");
   d.add_options()("q", po::value(&q), "state weight: Q = q I on [beta_1..beta_N, theta, y] (1)");
   d.add_options()("r", po::value(&r), "input weight on omega_0 (1)");
-  const auto c = parse("design",
+  const auto c = parse_config_command("design",
                        "LQR on the straight-line linearisation of the config's vehicle (the controller's lengths,\n"
                        "its v_t), realised in the SCM cascade with beta_dot_d := 0: SCM gains k_1..k_N and the\n"
                        "outer law omega_dN = -c_theta theta - c_y y, with the tracker parameters that realise it.\n"

@@ -16,6 +16,7 @@
 #include "ntrailer/error.hpp"
 #include "run_output.hpp"
 #include "analysis.hpp"
+#include "command_line.hpp"
 
 namespace po = boost::program_options;
 using namespace ntrailer;
@@ -36,29 +37,18 @@ constexpr const char* kUsage =
     "  design CONFIG     SCM gains and outer-loop coefficients realising an LQR design (straight line)\n\n"
     "'ntrailer COMMAND --help' shows the options of a command.\n";
 
-struct Common {
-  std::vector<std::string> sets;
-  std::vector<std::string> plugin_paths;
-  std::string config, out;
-  bool help = false;
-};
-
-po::options_description common_options(Common& c, bool with_config) {
-  po::options_description d("options");
-  d.add_options()("help,h", po::bool_switch(&c.help), "show this help");
-  d.add_options()("plugin-path,p", po::value(&c.plugin_paths)->composing(),
-                  "folder searched for plugins first (repeatable)");
-  if (with_config)
-    d.add_options()("set,s", po::value(&c.sets)->composing(),
-                    "override a config value: KEY.PATH=VALUE, VALUE in YAML (e.g. controller.gains=[50,20,5])");
-  return d;
-}
 
 std::vector<std::filesystem::path> paths(const std::vector<std::string>& v) { return {v.begin(), v.end()}; }
 
 int cmd_plugins(const std::vector<std::string>& args) {
-  Common c;
-  auto d = common_options(c, false);
+  struct {
+    std::vector<std::string> plugin_paths;
+    bool help = false;
+  } c;
+  po::options_description d("options");
+  d.add_options()("help,h", po::bool_switch(&c.help), "show this help");
+  d.add_options()("plugin-path,p", po::value(&c.plugin_paths)->composing(),
+                  "folder searched for plugins first (repeatable)");
   po::variables_map vm;
   po::store(po::command_line_parser(args).options(d).run(), vm);
   po::notify(vm);
@@ -81,33 +71,20 @@ int cmd_plugins(const std::vector<std::string>& args) {
 }
 
 int cmd_config(const std::string& command, const std::vector<std::string>& args) {
-  Common c;
-  auto d = common_options(c, true);
-  if (command == "run")
-    d.add_options()("out,o", po::value(&c.out), "output folder (default results/<config name>)");
-  po::options_description hidden;
-  hidden.add_options()("config", po::value(&c.config));
-  po::options_description all;
-  all.add(d).add(hidden);
-  po::positional_options_description pos;
-  pos.add("config", 1);
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
-  po::notify(vm);
-  if (c.help) {
-    std::cout << "usage: ntrailer " << command << " CONFIG [options]\n\n" << d;
-    return 0;
-  }
-  if (c.config.empty()) throw InputError("ntrailer " + command + ": missing CONFIG (see --help)");
-  const Config cfg = load_config(c.config, c.sets, paths(c.plugin_paths));
+  std::string out_dir;
+  po::options_description d("options");
+  if (command == "run") d.add_options()("out,o", po::value(&out_dir), "output folder (default results/<config name>)");
+  const auto c = parse_config_command(command, "", d, args);
+  if (!c) return 0;
+  const Config cfg = load_config(c->config, c->sets, paths(c->plugin_paths));
   const RunSetup setup = instantiate(cfg);  // plugins constructed: combined checks happen here too
   if (command == "validate") {
     std::cout << to_yaml(cfg);
-    std::cerr << c.config << ": valid (" << cfg.trailers() << " trailers, tracker " << cfg.tracker.plugin->descriptor->name
+    std::cerr << c->config << ": valid (" << cfg.trailers() << " trailers, tracker " << cfg.tracker.plugin->descriptor->name
               << ")\n";
     return 0;
   }
-  const std::filesystem::path out = c.out.empty() ? std::filesystem::path("results") / cfg.name : std::filesystem::path(c.out);
+  const std::filesystem::path out = out_dir.empty() ? std::filesystem::path("results") / cfg.name : std::filesystem::path(out_dir);
   const RunSummary s = run_to_folder(cfg, setup, out);
   std::cout << summary_json(s, cfg.name);
   std::cerr << "results in " << out.string() << "/\n";
