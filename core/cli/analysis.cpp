@@ -60,6 +60,7 @@ int cmd_stability(const std::vector<std::string>& args) {
               cfg.name.c_str(), cfg.trailers(), h);
   std::printf("%10s %10s %10s %16s %12s  dominant s = ln(lambda)/h [1/s]\n", "tau", "omega_t", "v_t", "rho", "rate");
   double worst = -INFINITY, worst_tau = 0.0;
+  bool smooth = true;
   for (double tau : frozen_instants(cfg.omega_t, cfg.v_t, frozen, cfg.simulation.horizon)) {
     SampledLinearization L;
     try {
@@ -74,7 +75,17 @@ int cmd_stability(const std::vector<std::string>& args) {
       std::printf(" %.4g%+.4gi", s.real(), s.imag());
     }
     std::printf("\n");
+    if (!L.differentiable()) {
+      std::printf("# not differentiable at the steady motion (differences at two step sizes disagree by %.2g): "
+                  "the eigenvalues decide nothing here\n", L.inconsistency);
+      smooth = false;
+    }
     if (L.rate > worst) worst = L.rate, worst_tau = tau;
+  }
+  if (!smooth) {
+    std::printf("# no verdict: the loop is not differentiable at its steady motion (e.g. a non-Lipschitz "
+                "differentiator such as levant); simulate instead\n");
+    return 0;
   }
   std::printf("# worst rate %.6g 1/s at tau = %g: %s\n", worst, worst_tau,
               worst < 0 ? "locally exponentially stable" : "UNSTABLE (a deviation grows)");

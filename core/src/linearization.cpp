@@ -115,16 +115,20 @@ SampledLinearization linearize_sampled(const Plant& plant, const CascadeControll
   SampledLinearization L;
   L.omega_t = omega_t;
   L.v_t = v_t;
-  L.A.resize(n, n);
-  constexpr double kDelta = 1e-6;
-  for (int j = 0; j < n; ++j) {  // central differences of the real one-sample map
-    Snapshot plus = base, minus = base;
-    map.perturb(plus, t, j, kDelta);
-    map.perturb(minus, t, j, -kDelta);
-    map.advance(plus, t);
-    map.advance(minus, t);
-    L.A.col(j) = (map.deviation(plus, t + h) - map.deviation(minus, t + h)) / (2 * kDelta);
-  }
+  auto jacobian = [&](double delta) {  // central differences of the real one-sample map
+    Eigen::MatrixXd A(n, n);
+    for (int j = 0; j < n; ++j) {
+      Snapshot plus = base, minus = base;
+      map.perturb(plus, t, j, delta);
+      map.perturb(minus, t, j, -delta);
+      map.advance(plus, t);
+      map.advance(minus, t);
+      A.col(j) = (map.deviation(plus, t + h) - map.deviation(minus, t + h)) / (2 * delta);
+    }
+    return A;
+  };
+  L.A = jacobian(1e-6);
+  L.inconsistency = (L.A - jacobian(1e-7)).cwiseAbs().maxCoeff() / std::max(1.0, L.A.cwiseAbs().maxCoeff());
   for (int i = 1; i <= N; ++i) L.coordinates.push_back("beta_" + std::to_string(i));
   for (const char* s : {"theta", "x_r", "y_r"}) L.coordinates.push_back(s);
   for (std::size_t i = 0; i < base.cs.tracker_x.size(); ++i) L.coordinates.push_back("tracker_x_" + std::to_string(i));

@@ -46,6 +46,7 @@ check default-out 0 "results in results/sim2-cli-test/" -- "$bin" run configs/pa
 check stability-sim2 0 "worst rate -0\.949[0-9]* 1/s at tau = 0: locally exponentially stable" -- "$bin" stability configs/paper/sim2.yaml
 check stability-frozen 0 "UNSTABLE" -- "$bin" stability configs/scale/n10.yaml --set 'reference.omega={offset: 0.15, amplitude: 0.15, frequency: 0.3}' --frozen 4
 check stability-refuses 2 "sim1-L105.yaml: linearize: the controller's lengths differ from the plant's" -- "$bin" stability configs/paper/sim1-L105.yaml
+check stability-levant 0 "no verdict: the loop is not differentiable" -- "$bin" stability configs/paper/sim2.yaml --set 'controller.estimators={plugin: levant}'
 check design 0 "check: sampled loop on a line \(h = 0\.001 s\): rate -0\.23" -- "$bin" design configs/scale/n10.yaml --q 100
 check design-bad-q 2 "--q and --r: must be > 0" -- "$bin" design configs/scale/n10.yaml --q -1
 rm -rf results/sim2-cli-test

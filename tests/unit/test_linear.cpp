@@ -66,6 +66,16 @@ TEST(Linearization, StraightLineMatchesTheClosedFormModel) {
   }
 }
 
+TEST(Linearization, DetectsANonDifferentiableLoop) {
+  // Levant's differentiator has |z − β_d|^(1/2) terms: no Jacobian at the steady motion.
+  const SampledLinearization levant = linearize(config("paper/sim2.yaml", {"controller.estimators={plugin: levant}"}), 0.15);
+  EXPECT_FALSE(levant.differentiable());
+  EXPECT_FALSE(levant.stable());
+  const SampledLinearization filtered = linearize(config("paper/sim1.yaml"), 0.3);
+  EXPECT_TRUE(filtered.differentiable()) << filtered.inconsistency;
+  EXPECT_TRUE(filtered.stable());
+}
+
 TEST(Linearization, RefusesLoopsWithoutTheFlatnessSteadyMotion) {
   EXPECT_THROW(linearize(config("paper/sim1-L105.yaml"), 0.15), std::invalid_argument);
   EXPECT_THROW(linearize(config("paper/fig7.yaml"), 0.15), std::invalid_argument);

@@ -4,6 +4,7 @@
 // the deviations is time-invariant; its Jacobian A (central differences of the real controller and
 // plant code) decides local exponential stability: spectral radius ρ(A) < 1. For a time-varying
 // reference (Sim1) the same test at frozen (ω_t(τ), v_t(τ)) is the usual frozen-time indicator.
+// A map that is not differentiable there (non-Lipschitz differentiators) is detected and has no verdict.
 #pragma once
 
 #include <Eigen/Dense>
@@ -23,7 +24,11 @@ struct SampledLinearization {
   Eigen::VectorXcd eigenvalues;       // of A, by decreasing modulus
   double spectral_radius = 0.0;       // ρ(A)
   double rate = 0.0;                  // ln ρ / h [1/s]: the slowest decay (< 0) or fastest growth
-  bool stable() const { return spectral_radius < 1.0; }
+  /// max |A(δ) − A(δ/10)| / max(1, max |A|): differences at two step sizes disagree when the map is
+  /// not differentiable at the steady motion (Levant's differentiator: |e|^(1/2) terms).
+  double inconsistency = 0.0;
+  bool differentiable() const { return inconsistency < 1e-2; }
+  bool stable() const { return differentiable() && spectral_radius < 1.0; }
 };
 
 /// Linearises the loop of `controller` on `plant` (nominal: the controller's lengths must be the
