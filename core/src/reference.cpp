@@ -13,6 +13,8 @@ constexpr double kNodes[8] = {-0.9602898564975363, -0.7966664774136267, -0.52553
 constexpr double kWeights[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
                                 0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
                                 0.2223810344533745, 0.1012285362903763};
+constexpr double kNodes2[2] = {-0.5773502691896257, 0.5773502691896257};
+constexpr double kWeights2[2] = {1.0, 1.0};
 constexpr double kNodes4[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
 constexpr double kWeights4[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
 }  // namespace
@@ -42,16 +44,16 @@ void UnicycleReference::integrate(double t0, double t1, double& dx, double& dy) 
   dx = dy = 0.0;
   const int pieces = std::max(1, static_cast<int>(std::ceil((t1 - t0) / step_ - 1e-12)));
   const double w = (t1 - t0) / pieces;
+  const bool v_const = v_.a == 0.0 || v_.b == 0.0;
+  const double v_c = v_(0.0);
+  // As few nodes as keep the error below round-off: n-point GL errs by about (rate·w)^(2n) times
+  // 2e-4 (n = 2), 6e-10 (n = 4), so 2 nodes for a sample period, 4 for a short piece, else 8.
+  const double rate = std::max({std::abs(omega_.max()), std::abs(omega_.min()), std::abs(omega_.b), std::abs(v_.b)});
+  const int n = rate * w <= 2e-3 ? 2 : rate * w <= 0.05 ? 4 : 8;
+  const double* nodes = n == 2 ? kNodes2 : n == 4 ? kNodes4 : kNodes;
+  const double* weights = n == 2 ? kWeights2 : n == 4 ? kWeights4 : kWeights;
   for (int p = 0; p < pieces; ++p) {
     const double a = t0 + p * w, half = 0.5 * w, mid = a + half;
-    const bool v_const = v_.a == 0.0 || v_.b == 0.0;
-    const double v_c = v_(0.0);
-    // Few nodes when the heading changes little over the piece (4-point GL: error ~ (Δφ/2)^8 / 10^5).
-    const double rate = std::max({std::abs(omega_.max()), std::abs(omega_.min()), std::abs(omega_.b), std::abs(v_.b)});
-    const bool short_piece = rate * w <= 0.05;
-    const double* nodes = short_piece ? kNodes4 : kNodes;
-    const double* weights = short_piece ? kWeights4 : kWeights;
-    const int n = short_piece ? 4 : 8;
     for (int i = 0; i < n; ++i) {
       const double t = mid + half * nodes[i];
       const double vt = v_const ? v_c : v_(t), th = theta(t);
@@ -62,12 +64,30 @@ void UnicycleReference::integrate(double t0, double t1, double& dx, double& dy) 
   }
 }
 
-Posture<double> UnicycleReference::posture(double t) const {
+std::size_t UnicycleReference::interval(double t) const {
   if (t < 0.0) throw std::out_of_range("reference queried at negative time");
-  const std::size_t k = std::min(static_cast<std::size_t>(t / step_), cx_.size() - 1);
+  return std::min(static_cast<std::size_t>(t / step_), cx_.size() - 1);
+}
+
+Posture<double> UnicycleReference::posture(double t) const {
+  const std::size_t k = interval(t);
   double dx = 0.0, dy = 0.0;
   if (t > k * step_) integrate(k * step_, t, dx, dy);
   return {theta(t), cx_[k] + dx, cy_[k] + dy};
+}
+
+void UnicycleReference::advance(double t, ReferenceCursor& cursor) const {
+  const std::size_t k = interval(t);
+  const bool from_cursor = cursor.t >= 0.0 && cursor.k == k && cursor.t <= t;
+  const double t0 = from_cursor ? cursor.t : k * step_;
+  double dx = 0.0, dy = 0.0;
+  if (t > t0) integrate(t0, t, dx, dy);
+  cursor = {t, (from_cursor ? cursor.x : cx_[k]) + dx, (from_cursor ? cursor.y : cy_[k]) + dy, k};
+}
+
+Posture<double> UnicycleReference::posture(double t, ReferenceCursor& cursor) const {
+  advance(t, cursor);
+  return {theta(t), cursor.x, cursor.y};
 }
 
 ReferenceJets UnicycleReference::jets(double t, int order) const {
@@ -88,8 +108,17 @@ ReferenceJets UnicycleReference::jets(double t, int order) const {
 }
 
 ReferenceSample<double> UnicycleReference::sample(double t) const {
-  // Closed form (no jets): ω, ω̇, v, v̇ from the profiles, ẋ = v cos θ, ẍ = v̇ cos θ − v ω sin θ, ...
   const Posture<double> p = posture(t);
+  return sample_at(t, p.x, p.y);
+}
+
+ReferenceSample<double> UnicycleReference::sample(double t, ReferenceCursor& cursor) const {
+  advance(t, cursor);
+  return sample_at(t, cursor.x, cursor.y);
+}
+
+ReferenceSample<double> UnicycleReference::sample_at(double t, double x, double y) const {
+  // Closed form (no jets): ω, ω̇, v, v̇ from the profiles, ẋ = v cos θ, ẍ = v̇ cos θ − v ω sin θ, ...
   const double aw = omega_.b * t + omega_.phi, av = v_.b * t + v_.phi;
   const double sw = std::sin(aw), cw = std::cos(aw);
   const double w = omega_.c + omega_.a * sw, dw = omega_.a * omega_.b * cw;
@@ -99,9 +128,10 @@ ReferenceSample<double> UnicycleReference::sample(double t) const {
     v += v_.a * sv;
     dv = v_.a * v_.b * cv;
   }
-  const double c = std::cos(p.theta), s = std::sin(p.theta);
+  const double theta = start_.theta + omega_.integral(t, cw);
+  const double c = std::cos(theta), s = std::sin(theta);
   ReferenceSample<double> r;
-  r.q = p;
+  r.q = {theta, x, y};
   r.dq = {w, v * c, v * s};
   r.ddq = {dw, dv * c - v * w * s, dv * s + v * w * c};
   r.v = v;

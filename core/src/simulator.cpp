@@ -61,10 +61,11 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
 
   const int lie_order = loop.controller.lie_order();
   ReferenceSample<Jet> ref_jets;
+  ReferenceCursor cursor;  // samples go forward: each integrates the reference from the previous one
   double t = 0.0, e_norm = 0.0;
   for (long k = 0;; ++k) {
     t = k * h;
-    const ReferenceSample<double> ref = loop.reference.sample(t);
+    const ReferenceSample<double> ref = loop.reference.sample(t, cursor);
     const Posture<double> e{ref.q.theta - q[N], ref.q.x - q[N + 1], ref.q.y - q[N + 2]};  // (5)
     e_norm = std::sqrt(e.theta * e.theta + e.x * e.x + e.y * e.y);
 

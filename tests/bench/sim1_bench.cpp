@@ -575,18 +575,22 @@ const UnicycleReference& sim1_reference() {
   return *setup->reference;
 }
 
-void BM_ReferenceSample(benchmark::State& state) {  // once per controller sample
+// Once per controller sample: at an arbitrary time (from the checkpoint), and forward in time with a
+// cursor as the simulator samples (from the previous sample).
+void BM_ReferenceSample(benchmark::State& state) {
   const UnicycleReference& ref = sim1_reference();
+  const bool forward = state.range(0) != 0;
+  ReferenceCursor cursor;
   double t = 0.0;
   for (auto _ : state) {
-    ReferenceSample<double> s = ref.sample(t);
+    ReferenceSample<double> s = forward ? ref.sample(t, cursor) : ref.sample(t);
     benchmark::DoNotOptimize(s);
     t += 1e-3;
-    if (t > 60.0) t = 0.0;
+    if (t > 60.0) t = 0.0, cursor = {};
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_ReferenceSample)->Name("Component/ReferenceSample");
+BENCHMARK(BM_ReferenceSample)->Name("Component/ReferenceSample")->ArgName("forward")->Arg(0)->Arg(1);
 
 void BM_FeasibleConfiguration(benchmark::State& state) {  // once per logged row
   const UnicycleReference& ref = sim1_reference();

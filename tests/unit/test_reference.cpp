@@ -2,6 +2,7 @@
 // flatness, including the steady-state joint angles on a circle (end of Section 4).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "ntrailer/feasible_reference.hpp"
@@ -26,6 +27,23 @@ TEST(Reference, CircleHasItsClosedForm) {
     EXPECT_NEAR(p.y, kStart.y - R * (std::cos(th) - std::cos(kStart.theta)), 1e-12) << t;
   }
   EXPECT_EQ(r.sigma(), -1.0);
+}
+
+TEST(Reference, ForwardSamplingWithACursorAgreesToRoundOff) {
+  UnicycleReference r(kSim1Omega, kV, kStart, 60);
+  ReferenceCursor cursor;
+  double worst = 0.0;
+  for (long k = 0; k <= 60000; ++k) {  // the simulator's samples, 1 ms apart
+    const double t = k * 1e-3;
+    const ReferenceSample<double> a = r.sample(t, cursor), b = r.sample(t);
+    worst = std::max({worst, std::abs(a.q.x - b.q.x), std::abs(a.q.y - b.q.y)});
+    ASSERT_EQ(a.q.theta, b.q.theta);
+    ASSERT_EQ(a.dq.x, b.dq.x);
+  }
+  EXPECT_LT(worst, 1e-14);  // |x|, |y| up to a few metres: a few ulp, not a quadrature error
+  ReferenceCursor back;     // going back in time falls back to the checkpoint
+  r.sample(10.0, back);
+  EXPECT_EQ(r.sample(5.0, back).q.x, r.sample(5.0).q.x);
 }
 
 TEST(Reference, JetsAreTheDerivativesOfThePosture) {

@@ -18,9 +18,11 @@ struct Profile {
   double operator()(double t) const { return c + a * std::sin(b * t + phi); }
 
   /// ∫_0^t of the profile.
-  double integral(double t) const {
+  double integral(double t) const { return integral(t, b == 0.0 ? 0.0 : std::cos(b * t + phi)); }
+  /// The same, given cos(bt + φ) (which a caller evaluating the profile has at hand).
+  double integral(double t, double cos_phase) const {
     if (b == 0.0) return (c + a * std::sin(phi)) * t;
-    return c * t + a / b * (std::cos(phi) - std::cos(b * t + phi));
+    return c * t + a / b * (std::cos(phi) - cos_phase);
   }
 
   /// Taylor series at t of the given order: d^k/dt^k sin(bt+φ) = b^k sin(bt + φ + kπ/2).

@@ -5,6 +5,7 @@
 // Immutable after construction, so one reference can be shared by threads.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "ntrailer/jet.hpp"
@@ -28,13 +29,27 @@ struct ReferenceJets {
   Jet theta, x, y, v, omega;
 };
 
+/// Where a sequence of samples left the reference: the next sample integrates from here instead
+/// of from the checkpoint (a short interval, two nodes). Kept by the caller — one per simulation —
+/// so the reference itself stays immutable.
+struct ReferenceCursor {
+  double t = -1.0;          // time of the last sample (< 0: none)
+  double x = 0.0, y = 0.0;  // its position
+  std::size_t k = 0;        // its checkpoint interval
+};
+
 class UnicycleReference {
  public:
   UnicycleReference(Profile omega, Profile v, Posture<double> start, double horizon);
 
   Posture<double> posture(double t) const;
+  /// The same position, integrated from the cursor when t lies after it in the same checkpoint
+  /// interval (agrees with posture(t) to round-off); updates the cursor.
+  Posture<double> posture(double t, ReferenceCursor& cursor) const;
   ReferenceJets jets(double t, int order) const;
   ReferenceSample<double> sample(double t) const;
+  /// The same for a caller sampling forward in time (the simulator): positions from the cursor.
+  ReferenceSample<double> sample(double t, ReferenceCursor& cursor) const;
   /// A sample whose entries are Taylor series (order ≥ 0) in s = τ − t.
   ReferenceSample<Jet> sample_jet(double t, int order) const;
 
@@ -45,6 +60,9 @@ class UnicycleReference {
 
  private:
   double theta(double t) const { return start_.theta + omega_.integral(t); }
+  std::size_t interval(double t) const;                         // checkpoint interval of t
+  void advance(double t, ReferenceCursor& cursor) const;          // the cursor to the position at t
+  ReferenceSample<double> sample_at(double t, double x, double y) const;  // the sample, given the position
   /// ∫_{t0}^{t1} (v cos θ, v sin θ) dτ by composite 8-point Gauss–Legendre.
   void integrate(double t0, double t1, double& dx, double& dy) const;
 
