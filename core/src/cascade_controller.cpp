@@ -142,8 +142,7 @@ void CascadeController::step(State& s, double t, std::span<const double> q, cons
     EstimatorInput ein{d.beta_d, t, h};
     if (jets) {
       // β_di does not depend on β_i (the common factor of (8) cancels), so β_i enters as a constant.
-      beta_d_j = scm_desired(p, model_.sigma, model_.folding_avoidance, omega_j, v_j, Jet(beta, omega_j.order()),
-                             s.chain_memory[i - 1]).beta_d;
+      beta_d_j = scm_desired(p, model_.sigma, model_.folding_avoidance, omega_j, v_j, beta, s.chain_memory[i - 1]).beta_d;
       ein.lie_derivative = beta_d_j[1];
     }
     if (first) est.reset(es, d.beta_d, t);

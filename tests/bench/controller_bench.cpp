@@ -7,7 +7,8 @@
 // and the trigonometry see realistic, changing arguments; time advances by h = 1 ms per step so
 // the filtered estimator really filters (h > 0).
 //
-// BM_ControllerStepExact: the same step with the exact β̇ (analytic plugin) in every module.
+// BM_ControllerStepExact: the same step with the exact β̇ (analytic plugin) in every module;
+// BM_ControllerStepRatio: the two alternated, their ratio.
 //
 // Items/s = controller steps (or plant derivatives) per second. Step cost vs N: see
 // tests/bench/analyse.py (least-squares fit t(N) = a + b·N over the medians).
@@ -15,6 +16,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -163,6 +165,59 @@ void BM_ControllerStepExact(benchmark::State& state) {
   state.counters["jet_order"] = ctl->lie_order();
 }
 BENCHMARK(BM_ControllerStepExact)->ArgName("N")->Arg(1)->Arg(3)->Arg(10);
+
+// Exact over filtered at the same N, the ratio to quote: 1000 filtered steps and 1000 exact steps
+// alternated in each iteration, each timed by the thread's CPU clock (the machine's speed drifts
+// between separate benchmarks). Counters: filtered_ns, exact_ns per step and exact_over_filtered.
+double thread_cpu_seconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+void BM_ControllerStepRatio(benchmark::State& state) {
+  const int N = static_cast<int>(state.range(0));
+  std::unique_ptr<CascadeController> filtered, exact;
+  try {
+    filtered = make_controller(N);
+    exact = make_controller(N, "analytic");
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  const std::vector<Sample> samples = ring(N);
+  std::vector<ReferenceSample<Jet>> jets;
+  for (const Sample& s : samples) jets.push_back(sim1_reference().sample_jet(s.t, exact->lie_order()));
+  CascadeController::State fs = filtered->make_state(), es = exact->make_state();
+  filtered->step(fs, samples[0].t, samples[0].q, samples[0].ref);
+  exact->step(es, samples[0].t, samples[0].q, samples[0].ref, &jets[0]);
+  double tf = 0.0, te = 0.0;
+  long k = 1;
+  for (auto _ : state) {
+    const double t0 = thread_cpu_seconds();
+    for (int j = 0; j < kRing; ++j) {
+      const long i = (k + j) % kRing;
+      filtered->step(fs, kT0 + (k + j) * kH, samples[i].q, samples[i].ref);
+      benchmark::DoNotOptimize(std::as_const(fs.omega_d[0]));
+    }
+    const double t1 = thread_cpu_seconds();
+    for (int j = 0; j < kRing; ++j) {
+      const long i = (k + j) % kRing;
+      exact->step(es, kT0 + (k + j) * kH, samples[i].q, samples[i].ref, &jets[i]);
+      benchmark::DoNotOptimize(std::as_const(es.omega_d[0]));
+    }
+    const double t2 = thread_cpu_seconds();
+    tf += t1 - t0;
+    te += t2 - t1;
+    k += kRing;
+  }
+  if (!std::isfinite(es.omega_d[0]) || !std::isfinite(fs.omega_d[0])) state.SkipWithError("non-finite controller output");
+  const double steps = static_cast<double>(state.iterations()) * kRing;
+  state.counters["filtered_ns"] = 1e9 * tf / steps;
+  state.counters["exact_ns"] = 1e9 * te / steps;
+  state.counters["exact_over_filtered"] = te / tf;
+}
+BENCHMARK(BM_ControllerStepRatio)->ArgName("N")->Arg(1)->Arg(3)->Arg(10);
 
 void BM_ReferenceSampleJet(benchmark::State& state) {  // per sample when an estimator needs jets
   const int order = static_cast<int>(state.range(0));

@@ -26,10 +26,11 @@ struct ScmDesired {
   T beta_d;  // β_di
 };
 
-/// Eq. (7), or (23) with folding avoidance: v_d,i−1.
-template <class T>
+/// Eq. (7), or (23) with folding avoidance: v_d,i−1. β may be a double where the velocities are jets
+/// (β_i is a constant along the desired flow of SCM_i).
+template <class T, class B>
 T scm_v_prev(const ScmParameters& p, double sigma, bool folding_avoidance, const T& omega_d, const T& v_d,
-             const T& beta) {
+             const B& beta) {
   using std::abs;
   const auto [s, c] = sin_cos(beta);
   T v_prev = p.L * omega_d * s + v_d * c;  // (7)
@@ -39,9 +40,9 @@ T scm_v_prev(const ScmParameters& p, double sigma, bool folding_avoidance, const
 
 /// Eqs. (7)/(23) and (8). `memory` is this module's Atan2c; on the first call β_di takes the branch
 /// nearest β_i.
-template <class T, class Memory>
+template <class T, class B, class Memory>
 ScmDesired<T> scm_desired(const ScmParameters& p, double sigma, bool folding_avoidance, const T& omega_d,
-                          const T& v_d, const T& beta, Memory& memory) {
+                          const T& v_d, const B& beta, Memory& memory) {
   const T v_prev = scm_v_prev(p, sigma, folding_avoidance, omega_d, v_d, beta);
   T beta_d = atan2c(p.L * omega_d * v_prev, v_d * v_prev, memory, value(beta));  // (8)
   return {v_prev, beta_d};
