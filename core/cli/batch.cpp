@@ -14,6 +14,7 @@
 #include <fcntl.h>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -23,8 +24,8 @@
 
 namespace ntrailer {
 
-std::string json_text(const std::string& raw) {
-  if (raw.size() < 2 || raw.front() != '"') return raw;
+std::string json_text(std::string_view raw) {
+  if (raw.size() < 2 || raw.front() != '"') return std::string(raw);
   std::string o;
   for (std::size_t i = 1; i + 1 < raw.size(); ++i) {
     if (raw[i] == '\\' && i + 2 < raw.size()) {
@@ -37,24 +38,47 @@ std::string json_text(const std::string& raw) {
   return o;
 }
 
+namespace {
+std::string contents(std::ifstream& in) {
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// Whether a result file's text holds a field (else the run has not finished).
+bool has_fields(std::string_view text) {
+  bool any = false;
+  for_each_field(text, [&](std::string_view, std::string_view) { any = true; });
+  return any;
+}
+}  // namespace
+
+std::string result_text(const std::filesystem::path& dir) {
+  for (const char* name : {"summary.json", "failure.json"})
+    if (std::ifstream in(dir / name, std::ios::binary); in) return contents(in);
+  return {};
+}
+
+void for_each_field(std::string_view text, const std::function<void(std::string_view, std::string_view)>& f) {
+  // The files are written by ntrailer itself: one "key": value per line.
+  while (!text.empty()) {
+    const std::size_t end = std::min(text.find('\n'), text.size());
+    const std::string_view line = text.substr(0, end);
+    text.remove_prefix(std::min(end + 1, text.size()));
+    const auto q1 = line.find('"');
+    const auto q2 = q1 == line.npos ? q1 : line.find('"', q1 + 1);
+    const auto colon = q2 == line.npos ? q2 : line.find(':', q2);
+    if (colon == line.npos) continue;
+    std::string_view value = line.substr(colon + 1);
+    while (!value.empty() && (value.back() == ',' || value.back() == ' ' || value.back() == '\r')) value.remove_suffix(1);
+    while (!value.empty() && value.front() == ' ') value.remove_prefix(1);
+    f(line.substr(q1 + 1, q2 - q1 - 1), value);
+  }
+}
+
 SummaryFields read_result(const std::filesystem::path& dir) {
   SummaryFields f;
-  for (const char* name : {"summary.json", "failure.json"}) {
-    std::ifstream in(dir / name);
-    if (!in) continue;
-    // The files are written by ntrailer itself: one "key": value per line.
-    for (std::string line; std::getline(in, line);) {
-      const auto q1 = line.find('"');
-      const auto q2 = q1 == std::string::npos ? q1 : line.find('"', q1 + 1);
-      const auto colon = q2 == std::string::npos ? q2 : line.find(':', q2);
-      if (colon == std::string::npos) continue;
-      std::string value = line.substr(colon + 1);
-      while (!value.empty() && (value.back() == ',' || value.back() == ' ' || value.back() == '\r')) value.pop_back();
-      while (!value.empty() && value.front() == ' ') value.erase(value.begin());
-      f[line.substr(q1 + 1, q2 - q1 - 1)] = value;
-    }
-    return f;
-  }
+  for_each_field(result_text(dir), [&](std::string_view key, std::string_view value) { f[std::string(key)] = value; });
   return f;
 }
 
@@ -92,6 +116,16 @@ void write_failure(const BatchRun& r, const std::string& status) {
     esc += c == '\n' ? ' ' : c;
   }
   write_atomically(r.out / "failure.json", "{\n  \"status\": \"" + esc + "\"\n}\n");
+}
+
+bool write_all(int fd, std::string_view s) {
+  while (!s.empty()) {
+    const ssize_t n = ::write(fd, s.data(), s.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    s.remove_prefix(static_cast<std::size_t>(n));
+  }
+  return true;
 }
 
 class Progress {
@@ -139,15 +173,14 @@ std::string request_of(const BatchRun& r, const BatchOptions& o) {
   return s;
 }
 std::string slurp(const std::filesystem::path& f) {
-  std::ifstream in(f);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  std::ifstream in(f, std::ios::binary);
+  return contents(in);
 }
 
 /// One run inside a worker process: stderr goes to the run's stderr.log; the result is the run's
 /// summary.json, or failure.json with the reason when the input is refused or the run throws.
-void run_in_worker(const BatchRun& r, const BatchOptions& o, PluginRegistry& registry) {
+/// Returns the text of that result file.
+std::string run_in_worker(const BatchRun& r, const BatchOptions& o, PluginRegistry& registry) {
   std::filesystem::create_directories(r.out);
   write_atomically(r.out / "request.txt", request_of(r, o));
   const int fd = ::open((r.out / "stderr.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -166,19 +199,46 @@ void run_in_worker(const BatchRun& r, const BatchOptions& o, PluginRegistry& reg
     std::fprintf(stderr, "internal error: %s\n", e.what());
     write_failure(r, std::string("error: ") + e.what());
   }
-  if (read_result(r.out).empty()) write_failure(r, "error: the run wrote no result: " + reason_line(r.out / "stderr.log"));
+  std::string result = result_text(r.out);
+  if (!has_fields(result)) {
+    write_failure(r, "error: the run wrote no result: " + reason_line(r.out / "stderr.log"));
+    result = result_text(r.out);
+  }
   std::fflush(stderr);
+  return result;
 }
 
-/// A forked worker: reads run indices from `in`, runs them, answers each with its index on `out`.
-/// It dies with the batch process (PR_SET_PDEATHSIG), so a killed batch leaves no stray runs.
+/// A forked worker: reads run indices from `in`, runs them, answers each on `out` with
+/// "INDEX LENGTH\n" and the LENGTH bytes of the run's result file, so the batch process need not
+/// read the file again. It dies with the batch process (PR_SET_PDEATHSIG), so a killed batch
+/// leaves no stray runs.
 struct Worker {
   pid_t pid = -1;
   int to = -1, from = -1;   // parent's ends of the two pipes
-  long current = -1;        // index of the run it is on, −1 when idle
+  long current = -1;        // index (in runs) of the run it is on, −1 when idle
+  std::string received;     // the answer read so far
 };
 
-Worker start_worker(const std::vector<const BatchRun*>& todo, const BatchOptions& o, std::vector<Worker>& others) {
+/// Takes the result text of a complete answer to run `index` off the front of `received`.
+std::optional<std::string> take_answer(std::string& received, long index) {
+  const std::size_t nl = received.find('\n');
+  if (nl == std::string::npos) return std::nullopt;
+  const char* const end = received.data() + nl;
+  long got = -1;
+  std::size_t length = 0;
+  const auto a = std::from_chars(received.data(), end, got);
+  if (a.ec != std::errc() || got != index || a.ptr == end || *a.ptr != ' ' ||
+      std::from_chars(a.ptr + 1, end, length).ec != std::errc())
+    throw std::runtime_error("batch: unexpected answer from a worker");
+  if (received.size() < nl + 1 + length) return std::nullopt;
+  received.erase(0, nl + 1);
+  std::string text;
+  if (received.size() == length) text.swap(received);  // the usual case: nothing more was sent
+  else text = received.substr(0, length), received.erase(0, length);
+  return text;
+}
+
+Worker start_worker(const std::vector<BatchRun>& runs, const BatchOptions& o, std::vector<Worker>& others) {
   int down[2], up[2];
   if (::pipe(down) != 0 || ::pipe(up) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
   std::fflush(nullptr);
@@ -201,33 +261,41 @@ Worker start_worker(const std::vector<const BatchRun*>& todo, const BatchOptions
     PluginRegistry registry({o.plugin_paths.begin(), o.plugin_paths.end()});  // plugins stay loaded across runs
     long index;
     while (std::fscanf(in, "%ld", &index) == 1) {
-      run_in_worker(*todo[index], o, registry);
-      const std::string line = std::to_string(index) + "\n";
-      if (::write(up[1], line.data(), line.size()) < 0) break;
+      const std::string result = run_in_worker(runs[index], o, registry);
+      if (!write_all(up[1], std::to_string(index) + " " + std::to_string(result.size()) + "\n" + result)) break;
     }
     ::_exit(0);
   }
   ::close(down[0]);
   ::close(up[1]);
-  return {pid, down[1], up[0], -1};
+  return {pid, down[1], up[0], -1, {}};
 }
 
 }  // namespace
 
 
-std::size_t run_batch(const std::vector<BatchRun>& runs, const BatchOptions& o) {
+std::size_t run_batch(const std::vector<BatchRun>& runs, const BatchOptions& o, std::vector<std::string>* results) {
   ::signal(SIGPIPE, SIG_IGN);  // a worker that died is noticed on its pipe, not by a signal
-  std::vector<const BatchRun*> todo;
-  for (const auto& r : runs) {
-    const std::string req = request_of(r, o);
-    if (!read_result(r.out).empty()) {
-      if (slurp(r.out / "request.txt") == req) continue;  // finished, same request: resume skips it
+  std::vector<std::string> texts(runs.size());  // of the runs' result files
+  std::vector<std::size_t> todo;  // indices into runs
+  std::filesystem::path folder;   // the parent folder of the last run checked, and whether it exists:
+  bool folder_exists = false;     // a fresh batch needs no look into each run's folder
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const BatchRun& r = runs[i];
+    if (const auto p = r.out.has_parent_path() ? r.out.parent_path() : "."; p != folder) {
+      std::error_code ec;
+      folder_exists = std::filesystem::exists(folder = p, ec) || ec;  // on doubt, look
+    }
+    if (folder_exists) texts[i] = result_text(r.out);
+    if (has_fields(texts[i])) {
+      if (slurp(r.out / "request.txt") == request_of(r, o)) continue;  // finished, same request: resume skips it
       if (!o.rerun_changed)
         throw InputError(r.out.string() + " holds a finished run of a different request (config, --set or plugin "
                          "paths changed); use another --out or remove the folder");
       for (const char* f : {"summary.json", "failure.json"}) std::filesystem::remove(r.out / f);
     }
-    todo.push_back(&r);
+    texts[i].clear();  // to be run
+    todo.push_back(i);
   }
   const std::size_t finished_before = runs.size() - todo.size();
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
@@ -240,18 +308,17 @@ std::size_t run_batch(const std::vector<BatchRun>& runs, const BatchOptions& o) 
   progress.update(done);
   auto assign = [&](Worker& w) {
     if (next >= todo.size()) return;
-    w.current = static_cast<long>(next++);
-    const std::string line = std::to_string(w.current) + "\n";
-    if (::write(w.to, line.data(), line.size()) < 0) w.current = -1;  // noticed as a dead worker below
+    w.current = static_cast<long>(todo[next++]);
+    if (!write_all(w.to, std::to_string(w.current) + "\n")) w.current = -1;  // noticed as a dead worker below
   };
-  auto retire = [&](std::size_t k) {  // close a worker and reap it; true if it died during a run
+  auto retire = [&](std::size_t k) {  // close a worker and reap it; a run it died on gets a failure
     Worker& w = workers[k];
     ::close(w.to);
     ::close(w.from);
     int status = 0;
     ::waitpid(w.pid, &status, 0);
     if (w.current >= 0) {
-      const BatchRun& r = *todo[w.current];
+      const BatchRun& r = runs[w.current];
       if (WIFSIGNALED(status)) {
         const int sig = WTERMSIG(status);
         write_failure(r, std::string("crashed: signal ") + std::to_string(sig) + " (" + sigabbrev_np(sig) + ")");
@@ -259,17 +326,19 @@ std::size_t run_batch(const std::vector<BatchRun>& runs, const BatchOptions& o) 
         write_failure(r, "error: the run's process ended (exit " + std::to_string(WEXITSTATUS(status)) + "): " +
                              reason_line(r.out / "stderr.log"));
       }
+      texts[w.current] = result_text(r.out);  // summary.json if the run got that far
       progress.update(++done);
     }
     workers.erase(workers.begin() + static_cast<long>(k));
   };
   const std::size_t n_workers = std::min<std::size_t>(jobs, todo.size());
   while (workers.size() < n_workers) {
-    workers.push_back(start_worker(todo, o, workers));
+    workers.push_back(start_worker(runs, o, workers));
     assign(workers.back());
   }
+  std::vector<pollfd> fds;
   while (!workers.empty()) {
-    std::vector<pollfd> fds;
+    fds.clear();
     for (const Worker& w : workers) fds.push_back({w.from, POLLIN, 0});
     if (::poll(fds.data(), fds.size(), -1) < 0) {
       if (errno == EINTR) continue;
@@ -277,24 +346,30 @@ std::size_t run_batch(const std::vector<BatchRun>& runs, const BatchOptions& o) 
     }
     for (std::size_t k = workers.size(); k-- > 0;) {
       if (!fds[k].revents) continue;
-      char buf[64];
-      const ssize_t n = ::read(workers[k].from, buf, sizeof buf);
+      Worker& w = workers[k];
+      char buf[8192];
+      const ssize_t n = ::read(w.from, buf, sizeof buf);
       if (n <= 0) {  // the worker is gone: crashed on its run (a plugin's segfault, abort, ...)
         retire(k);
         if (next < todo.size()) {
-          workers.push_back(start_worker(todo, o, workers));
+          workers.push_back(start_worker(runs, o, workers));
           assign(workers.back());
         }
         continue;
       }
+      w.received.append(buf, static_cast<std::size_t>(n));
+      auto result = take_answer(w.received, w.current);
+      if (!result) continue;
       // One answer per assignment: the worker is idle again.
-      workers[k].current = -1;
+      texts[w.current] = std::move(*result);
+      w.current = -1;
       progress.update(++done);
-      assign(workers[k]);
-      if (workers[k].current < 0) retire(k);  // nothing left for it
+      assign(w);
+      if (w.current < 0) retire(k);  // nothing left for it
     }
   }
   progress.update(done, true);
+  if (results) *results = std::move(texts);
   return todo.size();
 }
 

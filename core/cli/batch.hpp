@@ -10,6 +10,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ntrailer/shortest.hpp"
@@ -26,10 +27,14 @@ struct BatchRun {
 /// The flat fields of a run's summary.json (or failure.json), values as JSON text.
 using SummaryFields = std::map<std::string, std::string>;
 
+/// The text of DIR/summary.json, else of DIR/failure.json; empty if the run has not finished.
+std::string result_text(const std::filesystem::path& dir);
+/// Calls f(key, value) for each field of a result file's text, in order (values as JSON text).
+void for_each_field(std::string_view text, const std::function<void(std::string_view, std::string_view)>& f);
 /// Reads DIR/summary.json or DIR/failure.json; empty if the run has not finished.
 SummaryFields read_result(const std::filesystem::path& dir);
 /// A JSON string value without its quotes and escapes.
-std::string json_text(const std::string& raw);
+std::string json_text(std::string_view raw);
 
 struct BatchOptions {
   int jobs = 0;                                   // 0: all cores
@@ -39,8 +44,11 @@ struct BatchOptions {
   bool rerun_changed = false;                     // rerun a finished run whose request changed (else refuse)
 };
 
-/// Runs every unfinished run; returns the number run now (finished ones are skipped).
-std::size_t run_batch(const std::vector<BatchRun>& runs, const BatchOptions& options);
+/// Runs every unfinished run; returns the number run now (finished ones are skipped). `results`,
+/// if given, receives the text of every run's result file (as result_text reads it), in order:
+/// the workers send it back, so the caller need not read a thousand files again.
+std::size_t run_batch(const std::vector<BatchRun>& runs, const BatchOptions& options,
+                      std::vector<std::string>* results = nullptr);
 
 
 /// Status class for aggregation: "ok", "jack-knife", "diverged", "non-finite", "plugin error",

@@ -12,8 +12,9 @@
 //   seed_key: noise.seed                  # where each run's seed is written (default noise.seed)
 // Output: DIR/runs/<id>/ (each run), DIR/runs.csv (one row per run: id, seed, parameters, summary
 // fields), DIR/aggregate.md and aggregate.json (counts per status, quantiles of e_norm_tail_max).
-// runs.csv is rebuilt from the runs' own atomically written files, so rerunning an interrupted
-// sweep (even after kill -9) resumes it without losing or duplicating a row.
+// runs.csv is rebuilt from the runs' own atomically written result files (their text sent back by
+// the workers, read for runs finished earlier), so rerunning an interrupted sweep (even after
+// kill -9) resumes it without losing or duplicating a row.
 #include <boost/program_options.hpp>
 #include <cmath>
 #include <fstream>
@@ -115,9 +116,13 @@ SweepSpec read_sweep(const std::string& file) {
 }
 
 struct PlannedRun {
-  BatchRun batch;
   std::uint64_t seed;
   std::vector<std::string> values;  // one per parameter column
+};
+/// The runs of a sweep: what each runs, and its row's seed and parameters (same order).
+struct Plan {
+  std::vector<BatchRun> batch;
+  std::vector<PlannedRun> rows;
 };
 
 std::vector<std::string> parameter_columns(const SweepSpec& s) {
@@ -127,67 +132,98 @@ std::vector<std::string> parameter_columns(const SweepSpec& s) {
   return c;
 }
 
-std::vector<PlannedRun> plan(const SweepSpec& s, const std::filesystem::path& out) {
+Plan plan(const SweepSpec& s, const std::filesystem::path& out) {
   std::size_t grid_size = 1;
   for (const auto& d : s.grid) grid_size *= d.values.size();
   const std::size_t total = grid_size * static_cast<std::size_t>(s.samples);
   const int width = std::max<int>(5, static_cast<int>(std::to_string(total).size()));
-  std::vector<PlannedRun> runs;
+  const std::filesystem::path runs_dir = out / "runs";
+  Plan p;
+  p.batch.reserve(total);
+  p.rows.reserve(total);
   for (std::size_t k = 0; k < total; ++k) {
-    PlannedRun r;
+    PlannedRun& r = p.rows.emplace_back();
+    BatchRun& b = p.batch.emplace_back();
     r.seed = splitmix64(s.seed ^ splitmix64(k)) >> 1;  // fits a YAML integer
     std::mt19937_64 g(r.seed);
     std::string id = std::to_string(k);
-    r.batch.id = std::string(width - id.size(), '0') + id;
-    r.batch.config = s.base;
-    r.batch.out = out / "runs" / r.batch.id;
-    r.batch.sets = s.sets;
+    b.id = std::string(width - id.size(), '0') + id;
+    b.config = s.base;
+    b.out = runs_dir / b.id;
+    b.sets.reserve(s.sets.size() + s.grid.size() + s.random.size() + 1);
+    b.sets = s.sets;
     std::size_t g_index = k / s.samples;
+    r.values.reserve(s.grid.size() + s.random.size());
     r.values.resize(s.grid.size());
     for (std::size_t i = s.grid.size(); i-- > 0;) {  // last dimension fastest
       r.values[i] = s.grid[i].values[g_index % s.grid[i].values.size()];
       g_index /= s.grid[i].values.size();
     }
-    for (std::size_t i = 0; i < s.grid.size(); ++i) r.batch.sets.push_back(s.grid[i].key + "=" + r.values[i]);
+    for (std::size_t i = 0; i < s.grid.size(); ++i) b.sets.push_back(s.grid[i].key + "=" + r.values[i]);
     for (const auto& d : s.random) {
       double x;
       x = d.kind == "uniform" ? d.a + (d.b - d.a) * uniform01(g) : d.a + d.b * standard_normal(g);
       r.values.push_back(shortest(x));
-      r.batch.sets.push_back(d.key + "=" + shortest(x));
+      b.sets.push_back(d.key + "=" + r.values.back());
     }
-    r.batch.sets.push_back(s.seed_key + "=" + std::to_string(r.seed));
-    runs.push_back(std::move(r));
+    b.sets.push_back(s.seed_key + "=" + std::to_string(r.seed));
   }
-  return runs;
+  return p;
 }
 
 const char* kSummaryColumns[] = {"status", "t_end", "e_norm_final", "e_norm_tail_max", "e_beta_norm_final",
                                  "max_abs_beta", "settle_time_1e-2", "e_norm_integral", "max_abs_omega0",
                                  "max_abs_v0", "steps", "wall_s"};
 
-std::string csv_field(const std::string& v) {
-  if (v.find_first_of(",\"\n") == std::string::npos) return v;
-  std::string o = "\"";
-  for (char c : v) o += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return o + "\"";
+/// Appends ",FIELD" to a CSV line (quoted when needed).
+void append_field(std::string& csv, std::string_view v) {
+  csv += ',';
+  if (v.find_first_of(",\"\n") == v.npos) {
+    csv += v;
+    return;
+  }
+  csv += '"';
+  for (char c : v) {
+    if (c == '"') csv += '"';  // doubled
+    csv += c;
+  }
+  csv += '"';
 }
 
-/// Rows from the runs' own result files (unfinished runs have none).
-std::string rows_csv(const std::vector<std::string>& params, const std::vector<PlannedRun>& runs) {
+/// A result's fields as views into its text.
+using FieldViews = std::vector<std::pair<std::string_view, std::string_view>>;
+
+/// The runs.csv text of a result field: JSON strings unquoted, null and absent fields empty.
+std::string cell(const FieldViews& f, std::string_view key) {
+  // The last one counts, as in read_result.
+  const auto it = std::find_if(f.rbegin(), f.rend(), [&](const auto& kv) { return kv.first == key; });
+  return it == f.rend() || it->second == "null" ? std::string() : json_text(it->second);
+}
+
+/// A run's status and e_norm_tail_max, as runs.csv holds them.
+struct Outcome {
+  std::string status, e_norm_tail_max;
+};
+
+/// Rows from the texts of the runs' result files (unfinished runs have none); `outcomes` gets
+/// each row's outcome.
+std::string rows_csv(const std::vector<std::string>& params, const Plan& runs, const std::vector<std::string>& results,
+                     std::vector<Outcome>& outcomes) {
   std::string csv = "id,seed";
-  for (const auto& p : params) (csv += ',') += csv_field(p);
+  for (const auto& p : params) append_field(csv, p);
   for (const char* c : kSummaryColumns) (csv += ',') += c;
   csv += "\n";
-  for (const auto& r : runs) {
-    const SummaryFields f = read_result(r.batch.out);
+  FieldViews f;
+  for (std::size_t i = 0; i < runs.rows.size(); ++i) {
+    f.clear();
+    for_each_field(results[i], [&](std::string_view key, std::string_view value) { f.emplace_back(key, value); });
     if (f.empty()) continue;
-    ((csv += r.batch.id) += ',') += std::to_string(r.seed);
-    for (const auto& v : r.values) (csv += ',') += csv_field(v);
-    for (const char* c : kSummaryColumns) {
-      auto it = f.find(c);
-      (csv += ',') += csv_field(it == f.end() || it->second == "null" ? "" : json_text(it->second));
-    }
+    const PlannedRun& r = runs.rows[i];
+    ((csv += runs.batch[i].id) += ',') += std::to_string(r.seed);
+    for (const auto& v : r.values) append_field(csv, v);
+    for (const char* c : kSummaryColumns) append_field(csv, cell(f, c));
     csv += "\n";
+    outcomes.push_back({cell(f, "status"), cell(f, "e_norm_tail_max")});
   }
   return csv;
 }
@@ -218,24 +254,33 @@ std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
   return rows;
 }
 
-void write_aggregate(const std::filesystem::path& out, const std::string& csv) {
+/// The outcomes of the rows of a runs.csv text.
+std::vector<Outcome> outcomes(const std::string& csv) {
   const auto rows = parse_csv(csv);
-  if (rows.empty()) return;
+  if (rows.empty()) return {};
   const auto& h = rows[0];
   const auto col = [&](const std::string& name) {
     return static_cast<std::size_t>(std::find(h.begin(), h.end(), name) - h.begin());
   };
   const std::size_t cs = col("status"), ce = col("e_norm_tail_max");
+  std::vector<Outcome> o;
+  for (std::size_t i = 1; i < rows.size(); ++i) o.push_back({rows[i][cs], rows[i][ce]});
+  return o;
+}
+
+/// Writes aggregate.md and aggregate.json (counts per status, quantiles of e_norm_tail_max over
+/// the ok runs); returns the markdown.
+std::string write_aggregate(const std::filesystem::path& out, const std::vector<Outcome>& runs) {
   std::map<std::string, std::size_t> counts;
   std::vector<double> e;
-  for (std::size_t i = 1; i < rows.size(); ++i) {
-    ++counts[status_class(rows[i][cs])];
-    if (rows[i][cs] == "ok" && !rows[i][ce].empty()) e.push_back(std::stod(rows[i][ce]));
+  for (const Outcome& r : runs) {
+    ++counts[status_class(r.status)];
+    if (r.status == "ok" && !r.e_norm_tail_max.empty()) e.push_back(std::stod(r.e_norm_tail_max));
   }
   std::sort(e.begin(), e.end());
   std::ostringstream md, js;
   md << "| status | runs |\n|---|---|\n";
-  js << "{\n  \"runs\": " << rows.size() - 1 << ",\n  \"status\": {";
+  js << "{\n  \"runs\": " << runs.size() << ",\n  \"status\": {";
   bool first = true;
   for (const auto& [k, n] : counts) {
     md << "| " << k << " | " << n << " |\n";
@@ -255,6 +300,7 @@ void write_aggregate(const std::filesystem::path& out, const std::string& csv) {
   js << "}\n}\n";
   write_atomically(out / "aggregate.md", md.str());
   write_atomically(out / "aggregate.json", js.str());
+  return md.str();
 }
 
 }  // namespace
@@ -299,29 +345,29 @@ int cmd_sweep(const std::vector<std::string>& args) {
     }
     if (shard_n == 0 || shard_i >= shard_n) throw InputError("--shard " + shard + ": expected I/N with 0 <= I < N");
   }
-  std::vector<PlannedRun> runs = plan(spec, out);
-  const std::size_t total = runs.size();
+  Plan runs = plan(spec, out);
+  const std::size_t total = runs.rows.size();
   if (shard_n > 1) {
-    std::vector<PlannedRun> mine;
-    for (std::size_t k = 0; k < runs.size(); ++k)
-      if (k % shard_n == shard_i) mine.push_back(std::move(runs[k]));
+    Plan mine;
+    for (std::size_t k = shard_i; k < total; k += shard_n) {
+      mine.batch.push_back(std::move(runs.batch[k]));
+      mine.rows.push_back(std::move(runs.rows[k]));
+    }
     runs = std::move(mine);
   }
   std::filesystem::create_directories(out);
-  std::vector<BatchRun> batch;
-  for (const auto& r : runs) batch.push_back(r.batch);
   BatchOptions o;
   o.jobs = jobs;
   o.plugin_paths = plugin_paths;
   o.progress = !quiet;
   o.label = spec.name + (shard_n > 1 ? " shard " + shard : "");
-  const std::size_t ran = run_batch(batch, o);
-  const std::string csv = rows_csv(parameter_columns(spec), runs);
+  std::vector<std::string> results;
+  const std::size_t ran = run_batch(runs.batch, o, &results);
+  std::vector<Outcome> finished;
+  const std::string csv = rows_csv(parameter_columns(spec), runs, results, finished);
   write_atomically(std::filesystem::path(out) / "runs.csv", csv);
-  write_aggregate(out, csv);
-  std::ifstream agg(std::filesystem::path(out) / "aggregate.md");
-  std::cout << agg.rdbuf();
-  std::cerr << runs.size() << " runs (" << ran << " run now) of " << total << "; rows in " << out << "/runs.csv\n";
+  std::cout << write_aggregate(out, finished);
+  std::cerr << runs.rows.size() << " runs (" << ran << " run now) of " << total << "; rows in " << out << "/runs.csv\n";
   return 0;
 }
 
@@ -352,7 +398,7 @@ int cmd_merge(const std::vector<std::string>& args) {
   for (const auto& [id, line] : rows) csv += line + "\n";
   std::filesystem::create_directories(out);
   write_atomically(out / "runs.csv", csv);
-  write_aggregate(out, csv);
+  write_aggregate(out, outcomes(csv));
   std::cerr << rows.size() << " rows merged into " << (out / "runs.csv").string() << "\n";
   return 0;
 }
