@@ -17,15 +17,7 @@ std::optional<ConfigCommand> parse_config_command(const std::string& name, const
                   "override a config value: KEY.PATH=VALUE, VALUE in YAML (e.g. controller.gains=[50,20,5])");
   d.add_options()("plugin-path,p", po::value(&c.plugin_paths)->composing(),
                   "folder searched for plugins first (repeatable)");
-  po::options_description hidden;
-  hidden.add_options()("config", po::value(&c.config));
-  po::options_description all;
-  all.add(d).add(hidden);
-  po::positional_options_description pos;
-  pos.add("config", 1);
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
-  po::notify(vm);
+  parse_with_positional(args, d, "config", c.config);
   if (help) {
     std::cout << "usage: ntrailer " << name << " CONFIG [options]\n\n";
     if (!about.empty()) std::cout << about << "\n\n";

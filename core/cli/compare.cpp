@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "batch.hpp"
+#include "command_line.hpp"
 #include "compare.hpp"
 #include "ntrailer/error.hpp"
 #include "run_output.hpp"
@@ -133,15 +134,7 @@ int cmd_compare(const std::vector<std::string>& args) {
       "jobs,j", po::value(&jobs), "parallel runs (default: all cores)")(
       "plugin-path,p", po::value(&plugin_paths)->composing(), "plugin folder (repeatable)")(
       "no-plot", po::bool_switch(&no_plot), "do not draw e_norm.png");
-  po::options_description hidden;
-  hidden.add_options()("config", po::value(&configs)->composing());
-  po::options_description all;
-  all.add(d).add(hidden);
-  po::positional_options_description pos;
-  pos.add("config", -1);
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
-  po::notify(vm);
+  parse_with_positional(args, d, "config", configs);
   if (help) {
     std::cout << "usage: ntrailer compare CONFIG... [options]\n\n"
               << "Runs configs x variants in parallel; writes table.md, table.csv and e_norm.png.\n\n"

@@ -23,6 +23,7 @@
 #include <set>
 
 #include "batch.hpp"
+#include "command_line.hpp"
 #include "compare.hpp"
 #include "ntrailer/error.hpp"
 #include "ntrailer/random.hpp"
@@ -317,15 +318,7 @@ int cmd_sweep(const std::vector<std::string>& args) {
       "shard", po::value(&shard), "I/N: run only the I-th (0-based) of N disjoint parts (job arrays)")(
       "plugin-path,p", po::value(&plugin_paths)->composing(), "plugin folder (repeatable)")(
       "quiet,q", po::bool_switch(&quiet), "no progress output");
-  po::options_description hidden;
-  hidden.add_options()("sweep", po::value(&file));
-  po::options_description all;
-  all.add(d).add(hidden);
-  po::positional_options_description pos;
-  pos.add("sweep", 1);
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
-  po::notify(vm);
+  parse_with_positional(args, d, "sweep", file);
   if (help) {
     std::cout << "usage: ntrailer sweep SWEEP.yaml [options]\n\n" << d;
     return 0;
