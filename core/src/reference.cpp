@@ -85,10 +85,6 @@ void UnicycleReference::advance(double t, ReferenceCursor& cursor) const {
   cursor = {t, (from_cursor ? cursor.x : cx_[k]) + dx, (from_cursor ? cursor.y : cy_[k]) + dy, k};
 }
 
-Posture<double> UnicycleReference::posture(double t, ReferenceCursor& cursor) const {
-  advance(t, cursor);
-  return {theta(t), cursor.x, cursor.y};
-}
 
 ReferenceJets UnicycleReference::jets(double t, int order) const {
   const Posture<double> p = posture(t);

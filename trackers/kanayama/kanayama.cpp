@@ -53,12 +53,11 @@ class Kanayama final : public TrackerPlugin<Kanayama> {
   template <class T>
   TrackerOutput<T> law(const TrackerInput<T>& in, TrackerContext<T>&) const {
     using std::abs;
-    using std::cos;
-    using std::sin;
     const auto& r = in.ref;
     const FrameError<T> e = frame_error(in, false);
-    const T v = r.v * cos(e.theta) + kx_ * e.x;
-    const T omega = r.omega + ky_ * r.v * e.y + kth_ * abs(r.v) * sin(e.theta);
+    const auto [s_th, c_th] = sin_cos(e.theta);
+    const T v = r.v * c_th + kx_ * e.x;
+    const T omega = r.omega + ky_ * r.v * e.y + kth_ * abs(r.v) * s_th;
     return {omega, v};
   }
 

@@ -60,17 +60,15 @@ class MorinSamson final : public TrackerPlugin<MorinSamson> {
   template <class T>
   TrackerOutput<T> law(const TrackerInput<T>& in, TrackerContext<T>&) const {
     using std::abs;
-    using std::cos;
-    using std::sin;
     const auto& r = in.ref;
-    const T cr = cos(r.q.theta), sr = sin(r.q.theta);
+    const auto [sr, cr] = sin_cos(r.q.theta);
     const T dx = in.q.x - r.q.x, dy = in.q.y - r.q.y;
     const T z1 = cr * dx + sr * dy;
     const T z2 = -sr * dx + cr * dy;
     const T th = wrapped_angle(in.q.theta - r.q.theta);
-    T ct = cos(th);
+    auto [st, ct] = sin_cos(th);
     if (std::abs(value(ct)) < cos_min_) ct = constant_like(ct, value(ct) < 0.0 ? -cos_min_ : cos_min_);
-    const T z3 = sin(th) / ct;
+    const T z3 = st / ct;
     const T speed = abs(r.v);
     const T u1 = -k1_ * speed * (z1 + z2 * z3);
     const T u2 = -k2_ * r.v * z2 - k3_ * speed * z3;

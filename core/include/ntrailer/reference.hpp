@@ -43,12 +43,11 @@ class UnicycleReference {
   UnicycleReference(Profile omega, Profile v, Posture<double> start, double horizon);
 
   Posture<double> posture(double t) const;
-  /// The same position, integrated from the cursor when t lies after it in the same checkpoint
-  /// interval (agrees with posture(t) to round-off); updates the cursor.
-  Posture<double> posture(double t, ReferenceCursor& cursor) const;
   ReferenceJets jets(double t, int order) const;
   ReferenceSample<double> sample(double t) const;
-  /// The same for a caller sampling forward in time (the simulator): positions from the cursor.
+  /// The same for a caller sampling forward in time (the simulator): the position integrated from
+  /// the cursor when t lies after it in the same checkpoint interval (agrees with sample(t) to
+  /// round-off); updates the cursor.
   ReferenceSample<double> sample(double t, ReferenceCursor& cursor) const;
   /// A sample whose entries are Taylor series (order ≥ 0) in s = τ − t.
   ReferenceSample<Jet> sample_jet(double t, int order) const;
