@@ -33,7 +33,7 @@ include(plugins/cmake/NtrailerPlugin.cmake)
 set(NTRAILER_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/lib/ntrailer/plugins)
 add_subdirectory(trackers)
 add_subdirectory(differentiators)
-add_subdirectory(core/cli)
+add_subdirectory(app)
 
 if(NTRAILER_BUILD_TESTS)
   enable_testing()

@@ -6,3 +6,9 @@ add_subdirectory(conformance)
 if(NTRAILER_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+# Bit-identical results across refactors: every run config, variants through other code paths, a
+# small sweep and the analysis commands, compared as IEEE-754 bits with tests/golden/golden.json.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME golden COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.py check
+         $<TARGET_FILE:ntrailer> ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.json)
+set_tests_properties(golden PROPERTIES LABELS cli TIMEOUT 300)

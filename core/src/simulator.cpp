@@ -71,7 +71,12 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
 
     bool finite = std::isfinite(e_norm);
     for (double x : q) finite = finite && std::isfinite(x);
-    if (!finite) { r.status = "non-finite state" + at_time(t); break; }
+    if (!finite) {
+      r.status = "non-finite state" + at_time(t);
+      r.termination = Termination::NonFinite;
+      r.detail.time = t;
+      break;
+    }
     for (int i = 0; i < N; ++i) r.max_abs_beta = std::max(r.max_abs_beta, std::abs(q[i]));
     if (t >= tail_from - 1e-12) r.e_norm_tail_max = std::max(r.e_norm_tail_max.value_or(0.0), e_norm);
     if (e_norm >= 1e-2) last_above = t;
@@ -84,6 +89,8 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
         os << "jack-knife: |beta_" << i + 1 << "| = " << std::abs(q[i]) << " rad > limit " << o.jackknife_limit
            << at_time(t);
         r.status = os.str();
+        r.termination = Termination::JackKnife;
+        r.detail = {t, i + 1, std::nullopt, std::abs(q[i])};
         stop = true;
         break;
       }
@@ -91,6 +98,8 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
       std::ostringstream os;
       os << "diverged: |e| = " << e_norm << " > limit " << o.divergence_limit << at_time(t);
       r.status = os.str();
+      r.termination = Termination::Divergence;
+      r.detail = {t, std::nullopt, std::nullopt, e_norm};
       stop = true;
     }
     if (stop) break;
@@ -112,11 +121,18 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
       }
     } catch (const std::exception& ex) {
       r.status = std::string("plugin error: ") + ex.what() + at_time(t);
+      r.termination = Termination::PluginError;
+      r.detail.time = t;
       break;
     }
     u_omega = cs.omega_d[0];
     u_v = cs.v_d[0];
-    if (!std::isfinite(u_omega) || !std::isfinite(u_v)) { r.status = "non-finite control input" + at_time(t); break; }
+    if (!std::isfinite(u_omega) || !std::isfinite(u_v)) {
+      r.status = "non-finite control input" + at_time(t);
+      r.termination = Termination::NonFinite;
+      r.detail.time = t;
+      break;
+    }
     r.max_abs_omega0 = std::max(r.max_abs_omega0, std::abs(u_omega));
     r.max_abs_v0 = std::max(r.max_abs_v0, std::abs(u_v));
     if (k % log_every == 0 || k == steps) emit(t, ref, e);

@@ -13,6 +13,7 @@
 #include "ntrailer/cascade_controller.hpp"
 #include "ntrailer/plant.hpp"
 #include "ntrailer/reference.hpp"
+#include "ntrailer/termination.hpp"
 
 namespace ntrailer {
 
@@ -48,7 +49,9 @@ struct LogRecord {
 };
 
 struct RunSummary {
-  std::string status = "ok";  // "ok" or the reason the run ended early
+  std::string status = "ok";  // "ok" or the reason the run ended early (human-readable)
+  Termination termination = Termination::Ok;
+  TerminationDetail detail;
   double t_end = 0.0;
   double e_norm_final = 0.0;
   std::optional<double> e_norm_tail_max;  // over [3/4 horizon, t_end]; none if the run ended before
@@ -60,7 +63,7 @@ struct RunSummary {
   double max_abs_omega0 = 0.0, max_abs_v0 = 0.0;
   long steps = 0;
   double wall_s = 0.0;
-  bool ok() const { return status == "ok"; }
+  bool ok() const { return termination == Termination::Ok; }
 };
 
 struct ClosedLoop {

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string>
 
+#include "config.hpp"
 #include "ntrailer/simulator.hpp"
 
 namespace ntrailer {
@@ -35,5 +36,9 @@ class RunOutput {
   int N_;
   std::FILE* csv_ = nullptr;
 };
+
+/// `ntrailer run`: simulates a resolved config and writes config.yaml, timeseries.csv and
+/// summary.json into `out`.
+RunSummary run_to_folder(const Config& c, const RunSetup& setup, const std::filesystem::path& out);
 
 }  // namespace ntrailer

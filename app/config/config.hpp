@@ -71,8 +71,4 @@ struct RunSetup {
 };
 RunSetup instantiate(const Config& c);
 
-/// `ntrailer run`: simulates a resolved config and writes config.yaml, timeseries.csv and
-/// summary.json into `out` (see run_output.hpp).
-RunSummary run_to_folder(const Config& c, const RunSetup& setup, const std::filesystem::path& out);
-
 }  // namespace ntrailer

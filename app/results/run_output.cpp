@@ -102,4 +102,11 @@ void RunOutput::finish(const RunSummary& s, const std::string& name) {
   write_atomically(dir_ / "summary.json", summary_json(s, name));
 }
 
+RunSummary run_to_folder(const Config& c, const RunSetup& setup, const std::filesystem::path& out) {
+  RunOutput writer(out, c.trailers(), to_yaml(c));
+  const RunSummary s = simulate(setup.loop(), [&](const LogRecord& r) { writer.record(r); });
+  writer.finish(s, c.name);
+  return s;
+}
+
 }  // namespace ntrailer

@@ -7,7 +7,6 @@
 #include "ntrailer/error.hpp"
 #include "ntrailer/feasible_reference.hpp"
 #include "ntrailer/shortest.hpp"
-#include "run_output.hpp"
 #include "yaml_view.hpp"
 
 namespace ntrailer {
@@ -337,13 +336,6 @@ std::string to_yaml(const Config& c) {
   for (const auto& p : c.plugin_path) e << p.string();
   e << YAML::EndSeq << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
-}
-
-RunSummary run_to_folder(const Config& c, const RunSetup& setup, const std::filesystem::path& out) {
-  RunOutput writer(out, c.trailers(), to_yaml(c));
-  const RunSummary s = simulate(setup.loop(), [&](const LogRecord& r) { writer.record(r); });
-  writer.finish(s, c.name);
-  return s;
 }
 
 ClosedLoop RunSetup::loop() const { return ClosedLoop{*plant, *reference, *controller, q0, options, noise}; }
