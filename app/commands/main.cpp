@@ -11,12 +11,10 @@
 #include <cstdio>
 #include <iostream>
 
-#include "compare.hpp"
-#include "config.hpp"
-#include "ntrailer/error.hpp"
-#include "run_output.hpp"
 #include "analysis.hpp"
-#include "command_line.hpp"
+#include "commands.hpp"
+#include "compare.hpp"
+#include "ntrailer/error.hpp"
 
 namespace po = boost::program_options;
 using namespace ntrailer;
@@ -37,59 +35,6 @@ constexpr const char* kUsage =
     "  design CONFIG     SCM gains and outer-loop coefficients realising an LQR design (straight line)\n\n"
     "'ntrailer COMMAND --help' shows the options of a command.\n";
 
-
-std::vector<std::filesystem::path> paths(const std::vector<std::string>& v) { return {v.begin(), v.end()}; }
-
-int cmd_plugins(const std::vector<std::string>& args) {
-  struct {
-    std::vector<std::string> plugin_paths;
-    bool help = false;
-  } c;
-  po::options_description d("options");
-  d.add_options()("help,h", po::bool_switch(&c.help), "show this help");
-  d.add_options()("plugin-path,p", po::value(&c.plugin_paths)->composing(),
-                  "folder searched for plugins first (repeatable)");
-  po::variables_map vm;
-  po::store(po::command_line_parser(args).options(d).run(), vm);
-  po::notify(vm);
-  if (c.help) {
-    std::cout << "usage: ntrailer plugins [options]\n\n" << d;
-    return 0;
-  }
-  PluginRegistry reg(paths(c.plugin_paths));
-  std::cout << "search path:\n";
-  for (const auto& p : reg.search_path()) std::cout << "  " << p.string() << "\n";
-  for (const auto& p : reg.discover()) {
-    const PluginDescriptor& d = *p->descriptor;
-    std::cout << "\n" << to_string(d.kind) << " " << d.name << " " << d.version << "\n  " << d.description
-              << "\n  file: " << p->file.string() << "\n  source: " << d.citation << "\n  parameters:";
-    if (d.parameters.empty()) std::cout << " none";
-    std::cout << "\n";
-    for (const auto& s : d.parameters) std::cout << "    " << s.describe() << "\n";
-  }
-  return 0;
-}
-
-int cmd_config(const std::string& command, const std::vector<std::string>& args) {
-  std::string out_dir;
-  po::options_description d("options");
-  if (command == "run") d.add_options()("out,o", po::value(&out_dir), "output folder (default results/<config name>)");
-  const auto c = parse_config_command(command, "", d, args);
-  if (!c) return 0;
-  const Config cfg = load_config(c->config, c->sets, paths(c->plugin_paths));
-  const RunSetup setup = instantiate(cfg);  // plugins constructed: combined checks happen here too
-  if (command == "validate") {
-    std::cout << to_yaml(cfg);
-    std::cerr << c->config << ": valid (" << cfg.trailers() << " trailers, tracker " << cfg.tracker.plugin->descriptor->name
-              << ")\n";
-    return 0;
-  }
-  const std::filesystem::path out = out_dir.empty() ? std::filesystem::path("results") / cfg.name : std::filesystem::path(out_dir);
-  const RunSummary s = run_to_folder(cfg, setup, out);
-  std::cout << summary_json(s, cfg.name);
-  std::cerr << "results in " << out.string() << "/\n";
-  return 0;
-}
 
 }  // namespace
 
