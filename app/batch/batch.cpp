@@ -1,376 +1,215 @@
 #include "batch.hpp"
 
-#include <signal.h>
 #include <poll.h>
-#include <sys/prctl.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <fcntl.h>
-#include <fstream>
-#include <iostream>
-#include <optional>
-#include <sstream>
 #include <thread>
 
-#include "ntrailer/error.hpp"
-#include "config.hpp"
-#include "run_output.hpp"
+#include "ntrailer/shortest.hpp"
+#include "progress.hpp"
+#include "summary_schema.hpp"
+#include "worker.hpp"
 
 namespace ntrailer {
 
-std::string json_text(std::string_view raw) {
-  if (raw.size() < 2 || raw.front() != '"') return std::string(raw);
-  std::string o;
-  for (std::size_t i = 1; i + 1 < raw.size(); ++i) {
-    if (raw[i] == '\\' && i + 2 < raw.size()) {
-      ++i;
-      o += raw[i] == 'n' ? '\n' : raw[i];
-    } else {
-      o += raw[i];
-    }
-  }
+std::vector<Column> batch_columns(std::vector<Column> own) {
+  for (Column& c : schema_columns()) own.push_back(std::move(c));
+  own.push_back({kResumeKey, "TEXT"});
+  return own;
+}
+
+nlohmann::ordered_json failure_object(const std::string& status, const char* termination) {
+  nlohmann::ordered_json o;
+  o["status"] = status;
+  o["termination"] = termination;
   return o;
 }
 
 namespace {
-std::string contents(std::ifstream& in) {
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-/// Whether a result file's text holds a field (else the run has not finished).
-bool has_fields(std::string_view text) {
-  bool any = false;
-  for_each_field(text, [&](std::string_view, std::string_view) { any = true; });
-  return any;
-}
-}  // namespace
-
-std::string result_text(const std::filesystem::path& dir) {
-  for (const char* name : {"summary.json", "failure.json"})
-    if (std::ifstream in(dir / name, std::ios::binary); in) return contents(in);
-  return {};
-}
-
-void for_each_field(std::string_view text, const std::function<void(std::string_view, std::string_view)>& f) {
-  // The files are written by ntrailer itself: one "key": value per line.
-  while (!text.empty()) {
-    const std::size_t end = std::min(text.find('\n'), text.size());
-    const std::string_view line = text.substr(0, end);
-    text.remove_prefix(std::min(end + 1, text.size()));
-    const auto q1 = line.find('"');
-    const auto q2 = q1 == line.npos ? q1 : line.find('"', q1 + 1);
-    const auto colon = q2 == line.npos ? q2 : line.find(':', q2);
-    if (colon == line.npos) continue;
-    std::string_view value = line.substr(colon + 1);
-    while (!value.empty() && (value.back() == ',' || value.back() == ' ' || value.back() == '\r')) value.remove_suffix(1);
-    while (!value.empty() && value.front() == ' ') value.remove_prefix(1);
-    f(line.substr(q1 + 1, q2 - q1 - 1), value);
-  }
-}
-
-SummaryFields read_result(const std::filesystem::path& dir) {
-  SummaryFields f;
-  for_each_field(result_text(dir), [&](std::string_view key, std::string_view value) { f[std::string(key)] = value; });
-  return f;
-}
-
-std::string status_class(const std::string& s) {
-  for (const char* c : {"ok", "jack-knife", "diverged", "non-finite", "plugin error", "crashed", "invalid input"})
-    if (s.rfind(c, 0) == 0) return c;
-  return "error";
-}
-
-double quantile(const std::vector<double>& v, double q) {
-  if (v.empty()) return std::nan("");
-  const double pos = q * (v.size() - 1);
-  const std::size_t i = static_cast<std::size_t>(pos);
-  if (i + 1 >= v.size()) return v.back();
-  return v[i] + (pos - i) * (v[i + 1] - v[i]);
-}
-
-namespace {
-
-/// The first "error: ..." line of a run's stderr (the reason), else its last line.
-std::string reason_line(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::string line, last;
-  while (std::getline(in, line)) {
-    if (line.rfind("error: ", 0) == 0 || line.rfind("internal error: ", 0) == 0) return line;
-    if (!line.empty()) last = line;
-  }
-  return last;
-}
-
-void write_failure(const BatchRun& r, const std::string& status) {
-  std::string esc;
-  for (char c : status) {
-    if (c == '"' || c == '\\') esc += '\\';
-    esc += c == '\n' ? ' ' : c;
-  }
-  write_atomically(r.out / "failure.json", "{\n  \"status\": \"" + esc + "\"\n}\n");
-}
-
-bool write_all(int fd, std::string_view s) {
-  while (!s.empty()) {
-    const ssize_t n = ::write(fd, s.data(), s.size());
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    s.remove_prefix(static_cast<std::size_t>(n));
-  }
-  return true;
-}
-
-class Progress {
+/// The parent side of run_batch: hands runs to workers, records their answers in the database.
+class Pool {
  public:
-  Progress(std::size_t total, bool enabled, std::string label)
-      : total_(total), enabled_(enabled), tty_(isatty(STDERR_FILENO)), label_(std::move(label)),
-        t0_(std::chrono::steady_clock::now()), last_(t0_) {}
-  void update(std::size_t done, bool final = false) {
-    if (!enabled_ || total_ == 0) return;
-    const auto now = std::chrono::steady_clock::now();
-    const double el = std::chrono::duration<double>(now - t0_).count();
-    const double eta = done ? el / done * (total_ - done) : 0.0;
-    if (tty_) {
-      const int width = 30, fill = static_cast<int>(width * done / total_);
-      std::fprintf(stderr, "\r%s [%s%s] %zu/%zu %5.1f%% elapsed %s ETA %s ", label_.c_str(),
-                   std::string(fill, '#').c_str(), std::string(width - fill, '.').c_str(), done, total_,
-                   100.0 * done / total_, clock(el).c_str(), clock(eta).c_str());
-      if (final) std::fputc('\n', stderr);
-    } else if (final || std::chrono::duration<double>(now - last_).count() >= 10.0) {
-      std::fprintf(stderr, "%s: %zu/%zu done (%.1f%%), elapsed %s, ETA %s\n", label_.c_str(), done, total_,
-                   100.0 * done / total_, clock(el).c_str(), clock(eta).c_str());
-      last_ = now;
-    }
-    std::fflush(stderr);
+  Pool(const std::vector<BatchRun>& runs, const BatchOptions& o, ResultsDb& db)
+      : runs_(runs), o_(o), db_(db), progress_(runs.size(), o.progress, o.label) {
+    const auto stored = db.text_column(kResumeKey);
+    stored_.resize(runs.size());
+    for (std::size_t i = 0; i < runs.size(); ++i)
+      if (const auto it = stored.find(runs[i].id); it != stored.end()) stored_[i] = it->second;
   }
+  BatchCount run();
 
  private:
-  static std::string clock(double s) {
-    const long t = std::lround(s);
-    char b[32];
-    std::snprintf(b, sizeof b, "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
-    return b;
-  }
-  std::size_t total_;
-  bool enabled_, tty_;
-  std::string label_;
-  std::chrono::steady_clock::time_point t0_, last_;
+  void assign(Worker& w);
+  void record(long index, const nlohmann::json& result, const std::string& key);
+  void on_message(Worker& w, const WorkerMessage& m);
+  void retire(std::size_t k);
+  void read_from(std::size_t k);
+  int poll_timeout_ms();
+  void kill_overdue();
+  void export_now_and_then(bool final);
+
+  const std::vector<BatchRun>& runs_;
+  const BatchOptions& o_;
+  ResultsDb& db_;
+  std::vector<std::string> stored_;  // resume key per run ("" when none)
+  std::vector<Worker> workers_;
+  std::size_t next_ = 0, done_ = 0;
+  BatchCount count_;
+  Progress progress_;
+  double last_export_ = now_s(), export_cost_ = 0;
+  bool unexported_ = false;
 };
 
-/// What a run was asked to do; a finished run is reused only for the same request.
-std::string request_of(const BatchRun& r, const BatchOptions& o) {
-  std::string s = "config " + std::filesystem::absolute(r.config).lexically_normal().string() + "\n";
-  for (const auto& x : r.sets) s += "set " + x + "\n";
-  for (const auto& p : o.plugin_paths) s += "plugin-path " + p + "\n";
-  return s;
-}
-std::string slurp(const std::filesystem::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  return contents(in);
+void Pool::assign(Worker& w) {
+  w.current = -1;
+  w.key.clear();
+  if (next_ >= runs_.size()) return;
+  w.current = static_cast<long>(next_++);
+  w.started = now_s();
+  const std::string& stored = stored_[w.current];
+  if (!write_all(w.to, std::to_string(w.current) + " " + (stored.empty() ? "-" : stored) + "\n"))
+    w.current = -1, --next_;  // noticed as a dead worker; the run goes to the next one
 }
 
-/// One run inside a worker process: stderr goes to the run's stderr.log; the result is the run's
-/// summary.json, or failure.json with the reason when the input is refused or the run throws.
-/// Returns the text of that result file.
-std::string run_in_worker(const BatchRun& r, const BatchOptions& o, PluginRegistry& registry) {
-  std::filesystem::create_directories(r.out);
-  write_atomically(r.out / "request.txt", request_of(r, o));
-  const int fd = ::open((r.out / "stderr.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd >= 0) {
-    ::dup2(fd, STDERR_FILENO);
-    ::close(fd);
+void Pool::record(long index, const nlohmann::json& result, const std::string& key) {
+  const BatchRun& r = runs_[index];
+  std::vector<Cell> row = r.columns;
+  for (const SummaryField& f : summary_fields())
+    if (f.column) row.push_back(cell_from_json(field_value(result, f)));
+  row.push_back(key.empty() ? Cell{} : Cell{key});
+  db_.put(r.id, row);
+  ++(stored_[index].empty() ? count_.fresh : count_.changed);
+  unexported_ = true;
+}
+
+void Pool::on_message(Worker& w, const WorkerMessage& m) {
+  if (w.timed_out) return;  // killed: whatever it still sent, its run is recorded as timed out
+  if (m.index != w.current) throw std::runtime_error("batch: a worker answered for another run");
+  if (m.type == 'K') {
+    w.key = m.payload;
+    return;
   }
-  try {
-    const Config c = load_config(r.config, r.sets, {o.plugin_paths.begin(), o.plugin_paths.end()}, &registry);
-    const RunSetup setup = instantiate(c);
-    run_to_folder(c, setup, r.out);
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    write_failure(r, std::string("invalid input: error: ") + e.what());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "internal error: %s\n", e.what());
-    write_failure(r, std::string("error: ") + e.what());
-  }
-  std::string result = result_text(r.out);
-  if (!has_fields(result)) {
-    write_failure(r, "error: the run wrote no result: " + reason_line(r.out / "stderr.log"));
-    result = result_text(r.out);
-  }
-  std::fflush(stderr);
-  return result;
+  if (m.type == 'R') record(m.index, nlohmann::json::parse(m.payload), w.key);
+  else ++count_.kept;
+  progress_.update(++done_);
+  assign(w);
 }
 
-/// A forked worker: reads run indices from `in`, runs them, answers each on `out` with
-/// "INDEX LENGTH\n" and the LENGTH bytes of the run's result file, so the batch process need not
-/// read the file again. It dies with the batch process (PR_SET_PDEATHSIG), so a killed batch
-/// leaves no stray runs.
-struct Worker {
-  pid_t pid = -1;
-  int to = -1, from = -1;   // parent's ends of the two pipes
-  long current = -1;        // index (in runs) of the run it is on, −1 when idle
-  std::string received;     // the answer read so far
-};
-
-/// Takes the result text of a complete answer to run `index` off the front of `received`.
-std::optional<std::string> take_answer(std::string& received, long index) {
-  const std::size_t nl = received.find('\n');
-  if (nl == std::string::npos) return std::nullopt;
-  const char* const end = received.data() + nl;
-  long got = -1;
-  std::size_t length = 0;
-  const auto a = std::from_chars(received.data(), end, got);
-  if (a.ec != std::errc() || got != index || a.ptr == end || *a.ptr != ' ' ||
-      std::from_chars(a.ptr + 1, end, length).ec != std::errc())
-    throw std::runtime_error("batch: unexpected answer from a worker");
-  if (received.size() < nl + 1 + length) return std::nullopt;
-  received.erase(0, nl + 1);
-  std::string text;
-  if (received.size() == length) text.swap(received);  // the usual case: nothing more was sent
-  else text = received.substr(0, length), received.erase(0, length);
-  return text;
-}
-
-Worker start_worker(const std::vector<BatchRun>& runs, const BatchOptions& o, std::vector<Worker>& others) {
-  int down[2], up[2];
-  if (::pipe(down) != 0 || ::pipe(up) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
-  std::fflush(nullptr);
-  const pid_t parent = ::getpid();
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
-  if (pid == 0) {
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (::getppid() != parent) ::_exit(1);
-    for (const Worker& w : others) {  // not the other workers' pipes
-      ::close(w.to);
-      ::close(w.from);
+void Pool::retire(std::size_t k) {  // close a worker and reap it; a run it died on gets a failure row
+  Worker& w = workers_[k];
+  ::close(w.to);
+  ::close(w.from);
+  int status = 0;
+  ::waitpid(w.pid, &status, 0);
+  if (w.current >= 0) {
+    std::string why;
+    const char* termination = kCrashed;
+    if (w.timed_out) {
+      termination = to_string(Termination::TimeLimit);
+      why = "time limit: the run took longer than --run-timeout " + shortest(o_.run_timeout) + " s and was stopped";
+    } else if (WIFSIGNALED(status)) {
+      why = std::string("crashed: signal ") + std::to_string(WTERMSIG(status)) + " (" + sigabbrev_np(WTERMSIG(status)) + ")";
+    } else {
+      const auto log = o_.keep_runs ? runs_[w.current].out / "stderr.log" : worker_log(o_, w.pid);
+      why = "crashed: the run's process ended (exit " + std::to_string(WEXITSTATUS(status)) + "): " + reason_line(log);
     }
-    ::close(down[1]);
-    ::close(up[0]);
-    const int devnull = ::open("/dev/null", O_RDWR);
-    ::dup2(devnull, STDIN_FILENO);
-    ::dup2(devnull, STDOUT_FILENO);
-    FILE* in = ::fdopen(down[0], "r");
-    PluginRegistry registry({o.plugin_paths.begin(), o.plugin_paths.end()});  // plugins stay loaded across runs
-    long index;
-    while (std::fscanf(in, "%ld", &index) == 1) {
-      const std::string result = run_in_worker(runs[index], o, registry);
-      if (!write_all(up[1], std::to_string(index) + " " + std::to_string(result.size()) + "\n" + result)) break;
-    }
-    ::_exit(0);
+    record(w.current, failure_object(why, termination), w.key);
+    progress_.update(++done_);
   }
-  ::close(down[0]);
-  ::close(up[1]);
-  return {pid, down[1], up[0], -1, {}};
+  std::filesystem::remove(worker_log(o_, w.pid));
+  workers_.erase(workers_.begin() + static_cast<long>(k));
+}
+
+void Pool::read_from(std::size_t k) {
+  Worker& w = workers_[k];
+  char buf[8192];
+  const ssize_t n = ::read(w.from, buf, sizeof buf);
+  if (n <= 0) return retire(k);  // the worker is gone: crashed on its run (a segfault, abort, ...) or killed
+
+  w.received.append(buf, static_cast<std::size_t>(n));
+  while (auto m = take_message(w.received)) on_message(w, *m);
+  if (w.current < 0) retire(k);  // nothing left for it
+}
+
+int Pool::poll_timeout_ms() {
+  double wait = 0.25;  // wake at least every 0.25 s: timeouts, commits, the periodic runs.csv export
+  if (o_.run_timeout > 0)
+    for (const Worker& w : workers_)
+      if (w.current >= 0 && !w.timed_out) wait = std::min(wait, w.started + o_.run_timeout - now_s());
+  return static_cast<int>(std::ceil(std::max(0.0, wait) * 1000));
+}
+
+void Pool::kill_overdue() {
+  if (o_.run_timeout <= 0) return;
+  for (Worker& w : workers_)
+    if (w.current >= 0 && !w.timed_out && now_s() - w.started >= o_.run_timeout) {
+      ::kill(w.pid, SIGKILL);  // its pipe closes: retired by read_from
+      w.timed_out = true;
+    }
+}
+
+void Pool::export_now_and_then(bool final) {
+  if (o_.csv.empty() || !unexported_) return;
+  // Every 2 s, or less often when the export itself takes long (at most 1/50 of the time).
+  if (!final && now_s() - last_export_ < std::max(2.0, 50 * export_cost_)) return;
+  const double t0 = now_s();
+  db_.export_csv(o_.csv);
+  last_export_ = now_s();
+  export_cost_ = last_export_ - t0;
+  unexported_ = false;
+}
+
+BatchCount Pool::run() {
+  const std::size_t before = std::count_if(stored_.begin(), stored_.end(), [](const auto& s) { return !s.empty(); });
+  if (before && o_.progress)
+    std::fprintf(stderr, "%s: %zu of %zu runs already finished, resuming (each is checked against its current "
+                 "config and plugins)\n", o_.label.c_str(), before, runs_.size());
+  std::filesystem::create_directories(o_.scratch);
+  const int jobs = o_.jobs > 0 ? o_.jobs : std::max(1u, std::thread::hardware_concurrency());
+  progress_.update(0);
+  std::vector<pollfd> fds;
+  for (;;) {
+    while (workers_.size() < static_cast<std::size_t>(jobs) && next_ < runs_.size()) {  // (re)start workers
+      workers_.push_back(start_worker(runs_, o_, workers_));
+      assign(workers_.back());
+    }
+    if (workers_.empty()) break;
+    fds.clear();
+    for (const Worker& w : workers_) fds.push_back({w.from, POLLIN, 0});
+    if (::poll(fds.data(), fds.size(), poll_timeout_ms()) < 0 && errno != EINTR)
+      throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
+    for (std::size_t k = workers_.size(); k-- > 0;)
+      if (k < fds.size() && fds[k].revents) read_from(k);
+    kill_overdue();
+    db_.commit_if_due();
+    export_now_and_then(false);
+  }
+  db_.commit();
+  export_now_and_then(true);
+  progress_.update(done_, true);
+  std::filesystem::remove_all(o_.scratch);
+  return count_;
 }
 
 }  // namespace
 
-
-std::size_t run_batch(const std::vector<BatchRun>& runs, const BatchOptions& o, std::vector<std::string>* results) {
+BatchCount run_batch(const std::vector<BatchRun>& runs, const BatchOptions& o, ResultsDb& db) {
   ::signal(SIGPIPE, SIG_IGN);  // a worker that died is noticed on its pipe, not by a signal
-  std::vector<std::string> texts(runs.size());  // of the runs' result files
-  std::vector<std::size_t> todo;  // indices into runs
-  std::filesystem::path folder;   // the parent folder of the last run checked, and whether it exists:
-  bool folder_exists = false;     // a fresh batch needs no look into each run's folder
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    const BatchRun& r = runs[i];
-    if (const auto p = r.out.has_parent_path() ? r.out.parent_path() : "."; p != folder) {
-      std::error_code ec;
-      folder_exists = std::filesystem::exists(folder = p, ec) || ec;  // on doubt, look
-    }
-    if (folder_exists) texts[i] = result_text(r.out);
-    if (has_fields(texts[i])) {
-      if (slurp(r.out / "request.txt") == request_of(r, o)) continue;  // finished, same request: resume skips it
-      if (!o.rerun_changed)
-        throw InputError(r.out.string() + " holds a finished run of a different request (config, --set or plugin "
-                         "paths changed); use another --out or remove the folder");
-      for (const char* f : {"summary.json", "failure.json"}) std::filesystem::remove(r.out / f);
-    }
-    texts[i].clear();  // to be run
-    todo.push_back(i);
-  }
-  const std::size_t finished_before = runs.size() - todo.size();
-  const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
-  Progress progress(runs.size(), o.progress, o.label);
-  if (finished_before && o.progress)
-    std::fprintf(stderr, "%s: %zu of %zu runs already finished, resuming\n", o.label.c_str(), finished_before,
-                 runs.size());
-  std::vector<Worker> workers;
-  std::size_t next = 0, done = finished_before;
-  progress.update(done);
-  auto assign = [&](Worker& w) {
-    if (next >= todo.size()) return;
-    w.current = static_cast<long>(todo[next++]);
-    if (!write_all(w.to, std::to_string(w.current) + "\n")) w.current = -1;  // noticed as a dead worker below
-  };
-  auto retire = [&](std::size_t k) {  // close a worker and reap it; a run it died on gets a failure
-    Worker& w = workers[k];
-    ::close(w.to);
-    ::close(w.from);
-    int status = 0;
-    ::waitpid(w.pid, &status, 0);
-    if (w.current >= 0) {
-      const BatchRun& r = runs[w.current];
-      if (WIFSIGNALED(status)) {
-        const int sig = WTERMSIG(status);
-        write_failure(r, std::string("crashed: signal ") + std::to_string(sig) + " (" + sigabbrev_np(sig) + ")");
-      } else {
-        write_failure(r, "error: the run's process ended (exit " + std::to_string(WEXITSTATUS(status)) + "): " +
-                             reason_line(r.out / "stderr.log"));
-      }
-      texts[w.current] = result_text(r.out);  // summary.json if the run got that far
-      progress.update(++done);
-    }
-    workers.erase(workers.begin() + static_cast<long>(k));
-  };
-  const std::size_t n_workers = std::min<std::size_t>(jobs, todo.size());
-  while (workers.size() < n_workers) {
-    workers.push_back(start_worker(runs, o, workers));
-    assign(workers.back());
-  }
-  std::vector<pollfd> fds;
-  while (!workers.empty()) {
-    fds.clear();
-    for (const Worker& w : workers) fds.push_back({w.from, POLLIN, 0});
-    if (::poll(fds.data(), fds.size(), -1) < 0) {
-      if (errno == EINTR) continue;
-      throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
-    }
-    for (std::size_t k = workers.size(); k-- > 0;) {
-      if (!fds[k].revents) continue;
-      Worker& w = workers[k];
-      char buf[8192];
-      const ssize_t n = ::read(w.from, buf, sizeof buf);
-      if (n <= 0) {  // the worker is gone: crashed on its run (a plugin's segfault, abort, ...)
-        retire(k);
-        if (next < todo.size()) {
-          workers.push_back(start_worker(runs, o, workers));
-          assign(workers.back());
-        }
-        continue;
-      }
-      w.received.append(buf, static_cast<std::size_t>(n));
-      auto result = take_answer(w.received, w.current);
-      if (!result) continue;
-      // One answer per assignment: the worker is idle again.
-      texts[w.current] = std::move(*result);
-      w.current = -1;
-      progress.update(++done);
-      assign(w);
-      if (w.current < 0) retire(k);  // nothing left for it
-    }
-  }
-  progress.update(done, true);
-  if (results) *results = std::move(texts);
-  return todo.size();
+  std::set<std::string> ids;
+  for (const BatchRun& r : runs) ids.insert(r.id);
+  db.keep_only(ids);
+  return Pool(runs, o, db).run();
 }
 
 }  // namespace ntrailer

@@ -8,12 +8,18 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <sstream>
 
 #include "batch.hpp"
 #include "command_line.hpp"
 #include "compare.hpp"
 #include "ntrailer/error.hpp"
+#include "aggregate.hpp"
+#include "batch_command.hpp"
+#include "csv.hpp"
 #include "run_output.hpp"
+#include "summary_schema.hpp"
 #include "yaml_view.hpp"
 
 namespace po = boost::program_options;
@@ -119,10 +125,102 @@ std::string tools_dir() {
   return NTRAILER_SOURCE_TOOLS_DIR;
 }
 
+namespace {
+
+/// The text of a table cell: the schema field's format, "null" for a simulated run's absent value.
+std::string table_cell(const SummaryField& f, const Cell& c, bool was_simulated) {
+  if (std::holds_alternative<std::monostate>(c)) return was_simulated ? "null" : "";
+  if (f.type == FieldType::Text) return cell_text(c);
+  const double x = std::holds_alternative<double>(c) ? std::get<double>(c) : static_cast<double>(std::get<long long>(c));
+  char b[32];
+  std::snprintf(b, sizeof b, f.table, x);
+  return b;
+}
+
+/// table.csv and table.md: one row per run (in the order of `runs`), the schema's table fields.
+void write_tables(const std::filesystem::path& out, const std::vector<BatchRun>& runs, ResultsDb& db) {
+  std::map<std::string, std::vector<Cell>> by_id;
+  for (auto& [id, row] : db.rows()) by_id[id] = std::move(row);
+  std::vector<std::string> header{"scenario", "variant"};
+  std::vector<std::pair<const SummaryField*, std::size_t>> fields;  // field, its index in a row
+  const auto& columns = db.columns();
+  for (const SummaryField& f : summary_fields()) {
+    if (!f.table) continue;
+    const auto it = std::find_if(columns.begin(), columns.end(), [&](const Column& c) { return c.name == f.name; });
+    fields.emplace_back(&f, static_cast<std::size_t>(it - columns.begin()));
+    header.push_back(f.name);
+  }
+  const std::size_t termination = static_cast<std::size_t>(
+      std::find_if(columns.begin(), columns.end(), [](const Column& c) { return c.name == "termination"; }) - columns.begin());
+  CsvWriter csv;
+  csv.row(header);
+  std::ostringstream md;
+  const auto md_cell = [](std::string v) {
+    for (std::size_t i = 0; (i = v.find('|', i)) != std::string::npos; i += 2) v.replace(i, 1, "\\|");
+    for (char& c : v) c = c == '\n' || c == '\r' ? ' ' : c;
+    return v;
+  };
+  md << "|";
+  for (const auto& h : header) md << " " << h << " |";
+  md << "\n|";
+  for (std::size_t i = 0; i < header.size(); ++i) md << "---|";
+  md << "\n";
+  for (const BatchRun& r : runs) {
+    const std::vector<Cell>& row = by_id.at(r.id);
+    std::vector<std::string> cells{cell_text(r.columns[0]), cell_text(r.columns[1])};
+    for (const auto& [f, i] : fields) cells.push_back(table_cell(*f, row[i], simulated(cell_text(row[termination]))));
+    csv.row(cells);
+    md << "|";
+    for (const auto& c : cells) md << " " << md_cell(c) << " |";
+    md << "\n";
+  }
+  write_atomically(out / "table.csv", csv.str());
+  write_atomically(out / "table.md", md.str());
+  std::cout << md.str();
+}
+
+/// e_norm.png: ‖ē(τ)‖ of every run with a time series (tools/plot.py, needs matplotlib).
+void plot(const std::string& out, const std::vector<BatchRun>& runs) {
+  std::string cmd = "python3 '" + tools_dir() + "/plot.py' fig6";
+  std::string lab;
+  for (const BatchRun& r : runs) {
+    if (!std::filesystem::exists(r.out / "timeseries.csv")) continue;
+    cmd += " '" + r.out.string() + "'";
+    lab += " '" + cell_text(r.columns[0]) + " " + cell_text(r.columns[1]) + "'";
+  }
+  cmd += " --labels" + lab + " --out '" + out + "/e_norm' > /dev/null 2>&1";
+  if (!lab.empty() && std::system(cmd.c_str()) != 0)
+    std::cerr << "note: e_norm.png not drawn (python3 with matplotlib needed: " << tools_dir() << "/plot.py)\n";
+}
+
+/// The runs: every scenario × every variant, folders under out/runs.
+std::vector<BatchRun> compare_runs(const std::vector<Scenario>& scenarios, const std::vector<Variant>& variants,
+                                   const std::vector<std::string>& sets, const std::string& out) {
+  std::vector<BatchRun> runs;
+  for (const auto& c : scenarios)
+    for (const auto& v : variants) {
+      const std::string scenario = c.label.empty() ? std::filesystem::path(c.config).stem().string() : c.label;
+      BatchRun r;
+      r.id = safe(scenario) + "__" + safe(v.label);
+      r.config = c.config;
+      r.sets = sets;
+      r.sets.insert(r.sets.end(), c.sets.begin(), c.sets.end());
+      r.sets.insert(r.sets.end(), v.sets.begin(), v.sets.end());
+      for (int k = 2; std::any_of(runs.begin(), runs.end(), [&](const BatchRun& o) { return o.id == r.id; }); ++k)
+        r.id = safe(scenario) + "__" + safe(v.label) + "-" + std::to_string(k);
+      r.out = std::filesystem::path(out) / "runs" / r.id;
+      r.columns = {scenario, v.label};
+      runs.push_back(r);
+    }
+  return runs;
+}
+
+}  // namespace
+
 int cmd_compare(const std::vector<std::string>& args) {
-  std::vector<std::string> configs, variant_texts, sets, plugin_paths;
+  std::vector<std::string> configs, variant_texts, sets;
   std::string out = "results/compare", spec;
-  int jobs = 0;
+  BatchOptions o;
   bool help = false, no_plot = false;
   po::options_description d("options");
   d.add_options()("help,h", po::bool_switch(&help), "show this help")(
@@ -131,13 +229,14 @@ int cmd_compare(const std::vector<std::string>& args) {
       "spec", po::value(&spec), "a YAML file with scenarios:, variants: [{label, set: [...]}] and set:")(
       "set,s", po::value(&sets)->composing(), "override applied to every run")(
       "out,o", po::value(&out), "output folder (default results/compare)")(
-      "jobs,j", po::value(&jobs), "parallel runs (default: all cores)")(
-      "plugin-path,p", po::value(&plugin_paths)->composing(), "plugin folder (repeatable)")(
       "no-plot", po::bool_switch(&no_plot), "do not draw e_norm.png");
+  add_batch_options(d, o);
   parse_with_positional(args, d, "config", configs);
   if (help) {
     std::cout << "usage: ntrailer compare CONFIG... [options]\n\n"
-              << "Runs configs x variants in parallel; writes table.md, table.csv and e_norm.png.\n\n"
+              << "Runs configs x variants in parallel; writes results.db, table.md, table.csv and e_norm.png.\n"
+              << "Exit status: 0 when every run was simulated (whatever its termination), 3 when some run was not\n"
+              << "(invalid input, crash), 2 for invalid input of the command itself, 1 for an internal error.\n\n"
               << d;
     return 0;
   }
@@ -151,85 +250,16 @@ int cmd_compare(const std::vector<std::string>& args) {
   for (const auto& c : scenarios)
     if (!std::filesystem::exists(c.config)) throw InputError(c.config + ": cannot open the config file");
 
-  std::vector<BatchRun> runs;
-  std::vector<std::pair<std::string, std::string>> labels;  // scenario, variant
-  for (const auto& c : scenarios)
-    for (const auto& v : variants) {
-      const std::string scenario = c.label.empty() ? std::filesystem::path(c.config).stem().string() : c.label;
-      BatchRun r;
-      r.id = safe(scenario) + "__" + safe(v.label);
-      r.config = c.config;
-      r.sets = sets;
-      r.sets.insert(r.sets.end(), c.sets.begin(), c.sets.end());
-      r.sets.insert(r.sets.end(), v.sets.begin(), v.sets.end());
-      for (int k = 2; std::any_of(runs.begin(), runs.end(), [&](const BatchRun& o) { return o.id == r.id; }); ++k)
-        r.id = safe(scenario) + "__" + safe(v.label) + "-" + std::to_string(k);
-      r.out = std::filesystem::path(out) / "runs" / r.id;
-      runs.push_back(r);
-      labels.emplace_back(scenario, v.label);
-    }
-  BatchOptions o;
-  o.jobs = jobs;
-  o.plugin_paths = plugin_paths;
+  const std::vector<BatchRun> runs = compare_runs(scenarios, variants, sets, out);
+  FolderLock lock(out);
+  ResultsDb db(std::filesystem::path(out) / "results.db", batch_columns({{"scenario", "TEXT"}, {"variant", "TEXT"}}));
+  finish_batch_options(o, out);
   o.label = "compare";
-  o.rerun_changed = true;  // a comparison reflects the command given now
-  run_batch(runs, o);
-
-  const char* cols[] = {"status", "e_norm_tail_max", "settle_time_1e-2", "e_norm_integral", "max_abs_beta",
-                        "max_abs_omega0", "max_abs_v0", "wall_s"};
-  std::ostringstream csv, md;
-  csv << "scenario,variant";
-  md << "| scenario | variant |";
-  for (const char* c : cols) {
-    csv << "," << c;
-    md << " " << c << " |";
-  }
-  csv << "\n";
-  md << "\n|---|---|";
-  for (std::size_t i = 0; i < std::size(cols); ++i) md << "---|";
-  md << "\n";
-  std::size_t failed = 0;
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    const SummaryFields f = read_result(runs[i].out);
-    csv << labels[i].first << "," << labels[i].second;
-    md << "| " << labels[i].first << " | " << labels[i].second << " |";
-    for (const char* c : cols) {
-      auto it = f.find(c);
-      std::string v = it == f.end() ? "" : json_text(it->second);
-      if (std::string(c) == "status" && v != "ok") ++failed;
-      if (v != "null" && std::string(c) != "status" && !v.empty()) {
-        char b[32];
-        std::snprintf(b, sizeof b, std::string(c) == "wall_s" ? "%.3f" : "%.3g", std::atof(v.c_str()));
-        v = b;
-      }
-      std::string quoted = v;
-      if (v.find(',') != std::string::npos) quoted = "\"" + v + "\"";
-      csv << "," << quoted;
-      std::string cell;
-      for (char ch : v) cell += ch == '|' ? std::string("\\|") : std::string(1, ch);
-      md << " " << cell << " |";
-    }
-    csv << "\n";
-    md << "\n";
-  }
-  write_atomically(std::filesystem::path(out) / "table.csv", csv.str());
-  write_atomically(std::filesystem::path(out) / "table.md", md.str());
-  std::cout << md.str();
-  std::cerr << runs.size() << " runs, " << failed << " not ok; table in " << out << "/table.md\n";
-
-  if (!no_plot) {
-    std::string cmd = "python3 '" + tools_dir() + "/plot.py' fig6";
-    std::string lab;
-    for (std::size_t i = 0; i < runs.size(); ++i) {
-      if (!std::filesystem::exists(runs[i].out / "timeseries.csv")) continue;
-      cmd += " '" + runs[i].out.string() + "'";
-      lab += " '" + labels[i].first + " " + labels[i].second + "'";
-    }
-    cmd += " --labels" + lab + " --out '" + out + "/e_norm' > /dev/null 2>&1";
-    if (!lab.empty() && std::system(cmd.c_str()) != 0)
-      std::cerr << "note: e_norm.png not drawn (python3 with matplotlib needed: " << tools_dir() << "/plot.py)\n";
-  }
-  return 0;
+  o.keep_runs = true;  // the plot reads the time series
+  const BatchCount n = run_batch(runs, o, db);
+  write_tables(out, runs, db);
+  if (!no_plot) plot(out, runs);
+  return batch_exit(n, db, "table in " + out + "/table.md");
 }
 
 }  // namespace ntrailer

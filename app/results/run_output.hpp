@@ -1,28 +1,33 @@
 // The files of one run in its output folder:
+//   .lock            an advisory lock held while the run writes (a second run into DIR is refused)
 //   config.yaml      the fully resolved config (written first)
 //   timeseries.csv   one row per logged sample (written as timeseries.csv.partial, renamed at the end)
-//   summary.json     the run's summary (written last, atomically)
+//   summary.json     the run's summary (written last, atomically; fields: summary_schema.hpp)
 // An interrupted run therefore never leaves a timeseries.csv or summary.json that looks complete.
+// The first failed write (e.g. a full disk) throws "cannot write FILE: REASON" and ends the run.
 #pragma once
 
-#include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
+#include <vector>
 
+#include "atomic_file.hpp"
 #include "config.hpp"
+#include "csv.hpp"
 #include "ntrailer/simulator.hpp"
+#include "summary_schema.hpp"
 
 namespace ntrailer {
 
-/// Writes `text` to `file` atomically (temporary file, then rename).
-void write_atomically(const std::filesystem::path& file, const std::string& text);
-
-std::string summary_json(const RunSummary& s, const std::string& name);
+/// The columns of timeseries.csv for N trailers.
+std::vector<std::string> timeseries_columns(int trailers);
+/// One row of timeseries.csv.
+void write_timeseries_row(CsvWriter& csv, const LogRecord& r);
 
 class RunOutput {
  public:
   RunOutput(std::filesystem::path dir, int trailers, const std::string& resolved_config);
-  ~RunOutput();
   RunOutput(const RunOutput&) = delete;
   RunOutput& operator=(const RunOutput&) = delete;
 
@@ -33,8 +38,8 @@ class RunOutput {
 
  private:
   std::filesystem::path dir_;
-  int N_;
-  std::FILE* csv_ = nullptr;
+  FolderLock lock_;
+  std::unique_ptr<CsvWriter> csv_;
 };
 
 /// `ntrailer run`: simulates a resolved config and writes config.yaml, timeseries.csv and

@@ -1,0 +1,236 @@
+#include "results_db.hpp"
+
+#include <sqlite3.h>
+
+#include <charconv>
+#include <chrono>
+#include <stdexcept>
+
+#include "atomic_file.hpp"
+#include "csv.hpp"
+#include "ntrailer/error.hpp"
+#include "summary_schema.hpp"
+
+namespace ntrailer {
+
+namespace {
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+std::string quoted(const std::string& name) {
+  std::string o = "\"";
+  for (char c : name) o += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return o + "\"";
+}
+
+/// A prepared statement, finalized on scope exit.
+class Statement {
+ public:
+  Statement(sqlite3* db, const std::string& sql) : db_(db) {
+    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s_, nullptr) != SQLITE_OK)
+      throw std::runtime_error(std::string("results database: ") + sqlite3_errmsg(db) + " in: " + sql);
+  }
+  ~Statement() { sqlite3_finalize(s_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+  void bind(int i, const Cell& c) {
+    int rc = SQLITE_OK;
+    if (const auto* v = std::get_if<long long>(&c)) rc = sqlite3_bind_int64(s_, i, *v);
+    else if (const auto* d = std::get_if<double>(&c)) rc = sqlite3_bind_double(s_, i, *d);
+    else if (const auto* t = std::get_if<std::string>(&c)) rc = sqlite3_bind_text(s_, i, t->data(), static_cast<int>(t->size()), SQLITE_TRANSIENT);
+    else rc = sqlite3_bind_null(s_, i);
+    if (rc != SQLITE_OK) throw std::runtime_error(std::string("results database: ") + sqlite3_errmsg(db_));
+  }
+  /// Steps once: true while a row is available.
+  bool step() {
+    const int rc = sqlite3_step(s_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) return false;
+    throw std::runtime_error(std::string("results database: ") + sqlite3_errmsg(db_));
+  }
+  Cell cell(int i) const {
+    switch (sqlite3_column_type(s_, i)) {
+      case SQLITE_INTEGER: return static_cast<long long>(sqlite3_column_int64(s_, i));
+      case SQLITE_FLOAT: return sqlite3_column_double(s_, i);
+      case SQLITE_NULL: return std::monostate{};
+      default: return std::string(reinterpret_cast<const char*>(sqlite3_column_text(s_, i)),
+                                  static_cast<std::size_t>(sqlite3_column_bytes(s_, i)));
+    }
+  }
+
+ private:
+  sqlite3* db_;
+  sqlite3_stmt* s_ = nullptr;
+};
+}  // namespace
+
+std::string cell_text(const Cell& c) {
+  if (const auto* v = std::get_if<long long>(&c)) return std::to_string(*v);
+  if (const auto* d = std::get_if<double>(&c)) {
+    std::string s;
+    append_shortest(s, *d);
+    return s;
+  }
+  if (const auto* t = std::get_if<std::string>(&c)) return *t;
+  return {};
+}
+
+Cell cell_from_text(std::string_view text, std::string_view type) {
+  if (text.empty()) return std::monostate{};
+  const char* const end = text.data() + text.size();
+  if (type != "TEXT" && type != "REAL") {
+    long long i = 0;
+    if (const auto r = std::from_chars(text.data(), end, i); r.ec == std::errc() && r.ptr == end) return i;
+  }
+  if (type != "TEXT") {
+    double d = 0;
+    if (const auto r = std::from_chars(text.data(), end, d); r.ec == std::errc() && r.ptr == end) return d;
+  }
+  return std::string(text);
+}
+
+Cell cell_from_json(const nlohmann::json& v) {
+  if (v.is_null()) return std::monostate{};
+  if (v.is_number_integer()) return v.get<long long>();
+  if (v.is_number()) return v.get<double>();
+  if (v.is_string()) return v.get<std::string>();
+  return v.dump();
+}
+
+std::vector<Column> schema_columns() {
+  std::vector<Column> c;
+  for (const SummaryField& f : summary_fields())
+    if (f.column) c.push_back({f.name, sql_type(f.type)});
+  return c;
+}
+
+ResultsDb::ResultsDb(const std::filesystem::path& file, std::vector<Column> columns)
+    : file_(file), columns_(std::move(columns)) {
+  if (sqlite3_open(file.c_str(), &db_) != SQLITE_OK) {
+    const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    throw std::runtime_error("cannot open " + file.string() + ": " + why);
+  }
+  sqlite3_busy_timeout(db_, 10000);
+  exec("PRAGMA synchronous=NORMAL");
+  std::string create = "CREATE TABLE IF NOT EXISTS runs (id TEXT PRIMARY KEY";
+  for (const Column& c : columns_) create += ", " + quoted(c.name) + (c.type.empty() ? "" : " " + c.type);
+  exec(create + ")");
+  std::vector<std::string> have;
+  Statement info(db_, "PRAGMA table_info(runs)");
+  while (info.step()) have.push_back(cell_text(info.cell(1)));
+  std::vector<std::string> want{"id"};
+  for (const Column& c : columns_) want.push_back(c.name);
+  if (have != want)
+    throw InputError(file.string() + ": its table runs has other columns (a different sweep or command wrote "
+                     "this --out folder); use another --out or remove the folder");
+}
+
+ResultsDb::~ResultsDb() {
+  try {
+    commit();
+  } catch (...) {  // a destructor does not throw; the rows since the last commit are rerun on resume
+  }
+  sqlite3_close(db_);
+}
+
+void ResultsDb::exec(const std::string& sql) {
+  char* error = nullptr;
+  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
+    const std::string why = error ? error : "unknown error";
+    sqlite3_free(error);
+    throw std::runtime_error("cannot write " + file_.string() + ": " + why);
+  }
+}
+
+void ResultsDb::begin_if_needed() {
+  if (in_transaction_) return;
+  exec("BEGIN IMMEDIATE");
+  in_transaction_ = true;
+  transaction_start_ = now_s();
+}
+
+void ResultsDb::commit() {
+  if (!in_transaction_) return;
+  in_transaction_ = false;
+  exec("COMMIT");
+}
+
+namespace {
+std::string insert_sql(const char* verb, const std::vector<Column>& columns) {
+  std::string sql = std::string(verb) + " INTO runs VALUES (?";
+  for (std::size_t i = 0; i < columns.size(); ++i) sql += ", ?";
+  return sql + ")";
+}
+}  // namespace
+
+void ResultsDb::put(const std::string& id, const std::vector<Cell>& values) {
+  begin_if_needed();
+  Statement s(db_, insert_sql("INSERT OR REPLACE", columns_));
+  s.bind(1, id);
+  for (std::size_t i = 0; i < values.size(); ++i) s.bind(static_cast<int>(i) + 2, values[i]);
+  s.step();
+  commit_if_due();
+}
+
+void ResultsDb::commit_if_due() {
+  if (in_transaction_ && now_s() - transaction_start_ >= 0.25) commit();
+}
+
+bool ResultsDb::insert_new(const std::string& id, const std::vector<Cell>& values) {
+  begin_if_needed();
+  Statement s(db_, insert_sql("INSERT OR IGNORE", columns_));
+  s.bind(1, id);
+  for (std::size_t i = 0; i < values.size(); ++i) s.bind(static_cast<int>(i) + 2, values[i]);
+  s.step();
+  return sqlite3_changes(db_) == 1;
+}
+
+std::size_t ResultsDb::keep_only(const std::set<std::string>& ids) {
+  std::vector<std::string> gone;
+  for (const auto& [id, values] : rows())
+    if (!ids.count(id)) gone.push_back(id);
+  begin_if_needed();
+  for (const auto& id : gone) {
+    Statement s(db_, "DELETE FROM runs WHERE id = ?");
+    s.bind(1, id);
+    s.step();
+  }
+  commit();
+  return gone.size();
+}
+
+std::map<std::string, std::string> ResultsDb::text_column(const std::string& column) {
+  std::map<std::string, std::string> out;
+  Statement s(db_, "SELECT id, " + quoted(column) + " FROM runs WHERE " + quoted(column) + " IS NOT NULL");
+  while (s.step()) out[cell_text(s.cell(0))] = cell_text(s.cell(1));
+  return out;
+}
+
+std::vector<std::pair<std::string, std::vector<Cell>>> ResultsDb::rows() {
+  std::vector<std::pair<std::string, std::vector<Cell>>> out;
+  Statement s(db_, "SELECT * FROM runs ORDER BY id");
+  while (s.step()) {
+    auto& [id, values] = out.emplace_back(cell_text(s.cell(0)), std::vector<Cell>{});
+    for (std::size_t i = 0; i < columns_.size(); ++i) values.push_back(s.cell(static_cast<int>(i) + 1));
+  }
+  return out;
+}
+
+void ResultsDb::export_csv(const std::filesystem::path& file) {
+  commit();
+  CsvWriter csv;
+  csv.text("id");
+  for (const Column& c : columns_)
+    if (c.name != kResumeKey) csv.text(c.name);
+  csv.end_row();
+  for (const auto& [id, values] : rows()) {
+    csv.text(id);
+    for (std::size_t i = 0; i < columns_.size(); ++i)
+      if (columns_[i].name != kResumeKey) csv.text(cell_text(values[i]));
+    csv.end_row();
+  }
+  write_atomically(file, csv.str());
+}
+
+}  // namespace ntrailer

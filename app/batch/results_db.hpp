@@ -1,0 +1,83 @@
+// The batch results database (SQLite, file results.db in a sweep's or compare's --out folder):
+// one table `runs`, primary key `id`, whose columns are the batch's own (a sweep's seed and
+// parameters, compare's scenario and variant), the results schema's (summary_schema.hpp) and the
+// resume key. Rows are written in transactions as runs finish: a run is in the table completely or
+// not at all, and never twice. Query it with `sqlite3 results.db 'select * from runs'` or
+// pandas.read_sql('select * from runs', sqlite3.connect('results.db')).
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+struct sqlite3;
+
+namespace ntrailer {
+
+/// A value of the table: NULL, integer, real or text.
+using Cell = std::variant<std::monostate, long long, double, std::string>;
+
+/// The runs.csv text of a cell: empty for NULL, the shortest round trip for a real.
+std::string cell_text(const Cell& c);
+/// A cell from runs.csv text for a column of SQL type `type` (TEXT, REAL, INTEGER, or "" for a
+/// parameter: an integer if the whole text is one, else a real, else text). Empty text is NULL.
+Cell cell_from_text(std::string_view text, std::string_view type);
+/// A cell from a JSON value (null, number, string; anything else as its JSON text).
+Cell cell_from_json(const nlohmann::json& v);
+
+struct Column {
+  std::string name;
+  std::string type;  // TEXT, REAL, INTEGER, or "" (any)
+};
+
+/// The schema's columns (summary_schema.hpp, fields with `column`).
+std::vector<Column> schema_columns();
+/// The column of the resume key (not exported to runs.csv).
+inline constexpr const char* kResumeKey = "resume_key";
+
+class ResultsDb {
+ public:
+  /// Opens or creates `file` with table runs(id TEXT PRIMARY KEY, columns...). An existing table
+  /// with other columns is refused (InputError: a different kind of batch used this --out).
+  ResultsDb(const std::filesystem::path& file, std::vector<Column> columns);
+  ~ResultsDb();
+  ResultsDb(const ResultsDb&) = delete;
+  ResultsDb& operator=(const ResultsDb&) = delete;
+
+  const std::vector<Column>& columns() const { return columns_; }
+  const std::filesystem::path& file() const { return file_; }
+
+  /// Writes a row (values aligned with columns()), replacing one with the same id. Rows are
+  /// grouped into transactions: commit_if_due() commits one open for 0.25 s, commit() any.
+  void put(const std::string& id, const std::vector<Cell>& values);
+  void commit_if_due();
+  /// Adds a row; false (and nothing written) if the id is already there.
+  bool insert_new(const std::string& id, const std::vector<Cell>& values);
+  void commit();
+  /// Deletes every row whose id is not in `ids`; returns how many.
+  std::size_t keep_only(const std::set<std::string>& ids);
+
+  /// The text of one column per id (NULLs left out).
+  std::map<std::string, std::string> text_column(const std::string& column);
+  /// Every row ordered by id: the id, then the values aligned with columns().
+  std::vector<std::pair<std::string, std::vector<Cell>>> rows();
+  /// Writes runs.csv (ordered by id, without the resume key) atomically.
+  void export_csv(const std::filesystem::path& file);
+
+ private:
+  void exec(const std::string& sql);
+  void begin_if_needed();
+
+  std::filesystem::path file_;
+  std::vector<Column> columns_;
+  sqlite3* db_ = nullptr;
+  bool in_transaction_ = false;
+  double transaction_start_ = 0;  // steady clock, s
+};
+
+}  // namespace ntrailer

@@ -1,0 +1,132 @@
+#include "sweep_spec.hpp"
+
+#include <random>
+
+#include "ntrailer/error.hpp"
+#include "ntrailer/random.hpp"
+#include "ntrailer/shortest.hpp"
+#include "yaml_view.hpp"
+
+namespace ntrailer {
+
+namespace {
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+void read_grid(const YamlView& g, SweepSpec& s) {
+  if (!g.node().IsMap()) g.fail("expected a map KEY.PATH: [values]");
+  for (auto it = g.node().begin(); it != g.node().end(); ++it) {
+    const std::string key = it->first.Scalar();
+    const YamlView list = *g.maybe(key.c_str());
+    Dimension d{key, {}};
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      YAML::Emitter e;
+      e << YAML::Flow << list.item(i).node();
+      d.values.push_back(e.c_str());
+    }
+    if (d.values.empty()) list.fail("a grid dimension needs at least one value");
+    s.grid.push_back(d);
+  }
+}
+
+void read_random(const YamlView& r, SweepSpec& s) {
+  if (!r.node().IsMap()) r.fail("expected a map KEY.PATH: {uniform: [lo, hi]} or {normal: [mean, sd]}");
+  for (auto it = r.node().begin(); it != r.node().end(); ++it) {
+    const std::string key = it->first.Scalar();
+    const YamlView spec = *r.maybe(key.c_str());
+    spec.expect_map({"uniform", "normal"});
+    if (spec.node().size() != 1) spec.fail("give exactly one of uniform, normal");
+    const bool uni = spec.has("uniform");
+    const YamlView ab = spec.at(uni ? "uniform" : "normal");
+    const auto p = ab.reals(2);
+    if (uni && !(p[0] < p[1])) ab.fail("uniform: [lo, hi] needs lo < hi");
+    if (!uni && !(p[1] >= 0)) ab.fail("normal: [mean, sd] needs sd >= 0");
+    s.random.push_back({key, uni ? "uniform" : "normal", p[0], p[1]});
+  }
+}
+
+/// samples × ∏ grid sizes, refused (at `where`) when it overflows or exceeds kMaxSweepRuns.
+std::size_t run_count(const SweepSpec& s, const YamlView& where) {
+  std::size_t n = static_cast<std::size_t>(s.samples);
+  for (const Dimension& d : s.grid)
+    if (__builtin_mul_overflow(n, d.values.size(), &n)) n = kMaxSweepRuns + 1;
+  if (n > kMaxSweepRuns)
+    where.fail("the sweep has more than " + std::to_string(kMaxSweepRuns) +
+               " runs (samples x grid sizes); split it into several sweep files");
+  return n;
+}
+
+}  // namespace
+
+SweepSpec read_sweep(const std::string& file) {
+  auto src = std::make_shared<YamlSource>();
+  YAML::Node root = load_yaml(file, {}, *src);
+  const YamlView v(root, "", src);
+  v.expect_map({"base", "name", "seed", "samples", "grid", "random", "set", "seed_key"});
+  SweepSpec s;
+  const auto dir = std::filesystem::path(file).parent_path();
+  s.base = (dir / v.at("base").text()).lexically_normal();
+  if (!std::filesystem::exists(s.base)) v.at("base").fail("no such config: " + s.base.string());
+  s.name = v.has("name") ? v.at("name").text() : std::filesystem::path(file).stem().string();
+  if (auto x = v.maybe("seed")) {
+    const long seed = x->integer();
+    if (seed < 0) x->fail("must be >= 0");
+    s.seed = static_cast<std::uint64_t>(seed);
+  }
+  if (auto x = v.maybe("samples")) {
+    s.samples = x->integer();
+    if (s.samples < 1) x->fail("must be >= 1");
+  }
+  if (auto g = v.maybe("grid")) read_grid(*g, s);
+  if (auto r = v.maybe("random")) read_random(*r, s);
+  if (auto x = v.maybe("set")) s.sets = x->texts();
+  if (auto x = v.maybe("seed_key")) s.seed_key = x->text();
+  s.runs = run_count(s, v.maybe("samples") ? *v.maybe("samples") : v);
+  return s;
+}
+
+std::vector<Column> sweep_columns(const SweepSpec& s) {
+  std::vector<Column> c{{"seed", "INTEGER"}};
+  for (const auto& d : s.grid) c.push_back({d.key, ""});
+  for (const auto& r : s.random) c.push_back({r.key, ""});
+  return c;
+}
+
+std::vector<BatchRun> plan(const SweepSpec& s, const std::filesystem::path& out, std::size_t shard_i,
+                           std::size_t shard_n) {
+  const std::size_t total = s.runs;
+  const int width = std::max<int>(5, static_cast<int>(std::to_string(total).size()));
+  std::vector<BatchRun> p;
+  p.reserve(total / shard_n + 1);
+  for (std::size_t k = shard_i; k < total; k += shard_n) {
+    BatchRun& b = p.emplace_back();
+    const std::uint64_t seed = splitmix64(s.seed ^ splitmix64(k)) >> 1;  // fits a YAML integer
+    std::mt19937_64 g(seed);
+    const std::string id = std::to_string(k);
+    b.id = std::string(width - id.size(), '0') + id;
+    b.config = s.base;
+    b.out = out / "runs" / b.id;
+    b.sets = s.sets;
+    b.columns.push_back(static_cast<long long>(seed));
+    std::vector<std::string> values(s.grid.size());
+    std::size_t g_index = k / static_cast<std::size_t>(s.samples);
+    for (std::size_t i = s.grid.size(); i-- > 0;) {  // last dimension fastest
+      values[i] = s.grid[i].values[g_index % s.grid[i].values.size()];
+      g_index /= s.grid[i].values.size();
+    }
+    for (std::size_t i = 0; i < s.grid.size(); ++i) b.sets.push_back(s.grid[i].key + "=" + values[i]);
+    for (const auto& d : s.random)
+      values.push_back(shortest(d.kind == "uniform" ? d.a + (d.b - d.a) * uniform01(g) : d.a + d.b * standard_normal(g)));
+    for (std::size_t i = s.grid.size(); i < values.size(); ++i) b.sets.push_back(s.random[i - s.grid.size()].key + "=" + values[i]);
+    for (const auto& v : values) b.columns.push_back(cell_from_text(v, ""));
+    b.sets.push_back(s.seed_key + "=" + std::to_string(seed));
+  }
+  return p;
+}
+
+}  // namespace ntrailer

@@ -1,0 +1,169 @@
+#include "worker.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+#include <fstream>
+
+#include "ntrailer/error.hpp"
+#include "resume_key.hpp"
+#include "run_output.hpp"
+#include "summary_schema.hpp"
+
+namespace ntrailer {
+
+bool write_all(int fd, std::string_view s) {
+  while (!s.empty()) {
+    const ssize_t n = ::write(fd, s.data(), s.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    s.remove_prefix(static_cast<std::size_t>(n));
+  }
+  return true;
+}
+
+std::string reason_line(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (line.rfind("error: ", 0) == 0 || line.rfind("internal error: ", 0) == 0) return line;
+    if (!line.empty()) last = line;
+  }
+  return last;
+}
+
+std::filesystem::path worker_log(const BatchOptions& o, pid_t pid) {
+  return o.scratch / ("worker-" + std::to_string(pid) + ".log");
+}
+
+std::optional<WorkerMessage> take_message(std::string& received) {
+  const std::size_t nl = received.find('\n');
+  if (nl == std::string::npos) return std::nullopt;
+  const char* const end = received.data() + nl;
+  WorkerMessage m{received[0], -1, {}};
+  std::size_t length = 0;
+  const auto a = std::from_chars(received.data() + std::min<std::size_t>(2, nl), end, m.index);
+  if (nl < 2 || received[1] != ' ' || a.ec != std::errc() || a.ptr == end || *a.ptr != ' ' ||
+      std::from_chars(a.ptr + 1, end, length).ec != std::errc())
+    throw std::runtime_error("batch: unexpected answer from a worker");
+  if (received.size() < nl + 1 + length) return std::nullopt;
+  m.payload = received.substr(nl + 1, length);
+  received.erase(0, nl + 1 + length);
+  return m;
+}
+
+namespace {
+
+void send(int fd, char type, long index, const std::string& payload) {
+  if (!write_all(fd, std::string(1, type) + " " + std::to_string(index) + " " + std::to_string(payload.size()) + "\n" +
+                         payload))
+    ::_exit(0);  // the batch process is gone
+}
+
+/// Points stderr at `file` (truncated): the run's own stderr.
+void redirect_stderr(const std::filesystem::path& file) {
+  std::fflush(stderr);
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) return;
+  ::dup2(fd, STDERR_FILENO);
+  ::close(fd);
+}
+
+nlohmann::ordered_json refused(const InputError& e) {
+  std::fprintf(stderr, "error: %s\n", e.what());
+  return failure_object(std::string("invalid input: error: ") + e.what(), kInvalidInput);
+}
+nlohmann::ordered_json failed(const std::exception& e) {
+  std::fprintf(stderr, "internal error: %s\n", e.what());
+  return failure_object(std::string("error: ") + e.what(), kError);
+}
+
+/// Simulates a loaded config: summary.json's object, or a failure object.
+nlohmann::ordered_json simulate_run(const Config& c, const BatchRun& r, const BatchOptions& o) {
+  try {
+    const RunSetup setup = instantiate(c);
+    const RunSummary s = o.keep_runs ? run_to_folder(c, setup, r.out) : simulate(setup.loop());
+    return summary_object(s, c.name);
+  } catch (const InputError& e) {
+    return refused(e);
+  } catch (const std::exception& e) {
+    return failed(e);
+  }
+}
+
+/// One run inside the worker, answered on `up`.
+void run_one(long index, const BatchRun& r, const BatchOptions& o, PluginRegistry& registry, const std::string& stored,
+             int up) {
+  if (o.keep_runs) std::filesystem::create_directories(r.out);
+  redirect_stderr(o.keep_runs ? r.out / "stderr.log" : worker_log(o, ::getpid()));
+  std::optional<Config> c;
+  nlohmann::ordered_json result;
+  std::string key;
+  try {
+    c.emplace(load_config(r.config, r.sets, {o.plugin_paths.begin(), o.plugin_paths.end()}, &registry));
+    key = resume_key(*c);
+  } catch (const InputError& e) {
+    result = refused(e);
+  } catch (const std::exception& e) {
+    result = failed(e);
+  }
+  if (!c) key = refused_key(r, o);
+  if (key == stored) return send(up, 'S', index, "");
+  send(up, 'K', index, key);
+  if (c) result = simulate_run(*c, r, o);
+  const std::string text = result.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  if (o.keep_runs && !simulated(result.value("termination", std::string(kError)))) {
+    try {
+      write_atomically(r.out / "failure.json", result.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "internal error: %s\n", e.what());
+    }
+  }
+  std::fflush(stderr);
+  send(up, 'R', index, text);
+}
+
+}  // namespace
+
+Worker start_worker(const std::vector<BatchRun>& runs, const BatchOptions& o, const std::vector<Worker>& others) {
+  int down[2], up[2];
+  if (::pipe(down) != 0 || ::pipe(up) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+  std::fflush(nullptr);
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+  if (pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(1);
+    for (const Worker& w : others) {  // not the other workers' pipes
+      ::close(w.to);
+      ::close(w.from);
+    }
+    ::close(down[1]);
+    ::close(up[0]);
+    const int devnull = ::open("/dev/null", O_RDWR);
+    ::dup2(devnull, STDIN_FILENO);
+    ::dup2(devnull, STDOUT_FILENO);
+    FILE* in = ::fdopen(down[0], "r");
+    PluginRegistry registry({o.plugin_paths.begin(), o.plugin_paths.end()});  // plugins stay loaded across runs
+    long index;
+    char stored[80];
+    while (std::fscanf(in, "%ld %79s", &index, stored) == 2)
+      run_one(index, runs[index], o, registry, stored[0] == '-' ? std::string() : std::string(stored), up[1]);
+    ::_exit(0);
+  }
+  ::close(down[0]);
+  ::close(up[1]);
+  Worker w;
+  w.pid = pid;
+  w.to = down[1];
+  w.from = up[0];
+  return w;
+}
+
+}  // namespace ntrailer

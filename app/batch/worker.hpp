@@ -1,0 +1,50 @@
+// The worker side of run_batch: a forked process that reads "INDEX STORED_KEY\n" requests, runs
+// them and answers with messages "TYPE INDEX LENGTH\n" + LENGTH bytes:
+//   K  the run's resume key (sent before it simulates, so a crash or a timeout is recorded with it)
+//   S  the stored key is still right: the run is kept (nothing else is sent for it)
+//   R  the run's result: summary.json's object, or a failure object {status, termination}
+// It dies with the batch process (PR_SET_PDEATHSIG), so a killed batch leaves no stray runs.
+#pragma once
+
+#include <sys/types.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "batch.hpp"
+
+namespace ntrailer {
+
+struct Worker {
+  pid_t pid = -1;
+  int to = -1, from = -1;   // parent's ends of the two pipes
+  long current = -1;        // index (in runs) of the run it is on, −1 when idle
+  std::string key;          // the current run's resume key, once sent
+  double started = 0;       // when the current run was assigned (steady clock, s)
+  bool timed_out = false;   // killed for exceeding the run timeout
+  std::string received;     // bytes read but not yet taken
+};
+
+struct WorkerMessage {
+  char type;
+  long index;
+  std::string payload;
+};
+
+/// Takes a complete message off the front of `received`, if there is one.
+std::optional<WorkerMessage> take_message(std::string& received);
+
+/// Forks a worker for `runs`; `others` are the pipes it must not keep open.
+Worker start_worker(const std::vector<BatchRun>& runs, const BatchOptions& o, const std::vector<Worker>& others);
+
+/// The stderr file of a worker (BatchOptions::scratch/worker-PID.log).
+std::filesystem::path worker_log(const BatchOptions& o, pid_t pid);
+
+/// The first "error: ..." line of a stderr file (the reason), else its last line.
+std::string reason_line(const std::filesystem::path& file);
+
+/// Writes all of `s` to `fd`; false on failure.
+bool write_all(int fd, std::string_view s);
+
+}  // namespace ntrailer

@@ -1,0 +1,136 @@
+#include "summary_schema.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace ntrailer {
+
+namespace {
+using nlohmann::json;
+json real(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+template <class T>
+json maybe(const std::optional<T>& x) {
+  if (!x) return nullptr;
+  if constexpr (std::is_floating_point_v<T>) return real(*x);
+  else return json(*x);
+}
+}  // namespace
+
+const char* to_string(FieldType t) {
+  switch (t) {
+    case FieldType::Text: return "text";
+    case FieldType::Real: return "real";
+    case FieldType::Integer: return "integer";
+    case FieldType::RealList: return "list of reals";
+  }
+  return "text";
+}
+
+const char* sql_type(FieldType t) {
+  switch (t) {
+    case FieldType::Text: return "TEXT";
+    case FieldType::Real: return "REAL";
+    case FieldType::Integer: return "INTEGER";
+    case FieldType::RealList: return "TEXT";
+  }
+  return "TEXT";
+}
+
+// The definitions of the metrics are in docs/mathematics.md §10 (simulator.cpp computes them).
+const std::vector<SummaryField>& summary_fields() {
+  using T = FieldType;
+  using S = const RunSummary&;
+  using N = const std::string&;
+  static const std::vector<SummaryField> fields = {
+      {"name", T::Text, "", "the config's `name`", false, nullptr, false, [](S, N n) { return json(n); }},
+      {"status", T::Text, "", "`ok`, or why the run ended early, in words (`jack-knife: …`, `diverged: …`, "
+       "`plugin error: …`, each with `at t = … s`)", true, "%s", false, [](S s, N) { return json(s.status); }},
+      {"termination", T::Text, "", "how the run ended: `ok`, `jack_knife`, `divergence`, `non_finite`, "
+       "`plugin_error`, `time_limit`; in a batch also `invalid_input`, `crashed`, `error` (never simulated)",
+       true, "%s", false, [](S s, N) { return json(to_string(s.termination)); }},
+      {"detail.time", T::Real, "s", "when the run ended early", true, nullptr, false,
+       [](S s, N) { return maybe(s.detail.time); }},
+      {"detail.joint", T::Integer, "", "which joint i (1-based) hit the jack-knife limit", true, nullptr, false,
+       [](S s, N) { return maybe(s.detail.joint); }},
+      {"detail.plugin", T::Text, "", "which plugin failed", true, nullptr, false,
+       [](S s, N) { return maybe(s.detail.plugin); }},
+      {"detail.value", T::Real, "", "the value that ended the run (|β_i| in rad, ‖ē‖)", true, nullptr, false,
+       [](S s, N) { return maybe(s.detail.value); }},
+      {"t_end", T::Real, "s", "time of the last sample", true, nullptr, false, [](S s, N) { return real(s.t_end); }},
+      {"e_norm_final", T::Real, "", "‖ē(t_end)‖", true, nullptr, false, [](S s, N) { return real(s.e_norm_final); }},
+      {"e_norm_tail_max", T::Real, "", "max ‖ē‖ over the control samples in [¾·horizon, t_end]; null if the "
+       "run ended before ¾·horizon", true, "%.3g", true, [](S s, N) { return maybe(s.e_norm_tail_max); }},
+      {"e_beta_norm_final", T::Real, "rad", "‖β_t − β‖ at t_end", true, nullptr, false,
+       [](S s, N) { return real(s.e_beta_norm_final); }},
+      {"beta_final", T::RealList, "rad", "β_1 … β_N at t_end", false, nullptr, false, [](S s, N) {
+         json a = json::array();
+         for (double x : s.beta_final) a.push_back(real(x));
+         return a;
+       }},
+      {"max_abs_beta", T::Real, "rad", "max |β_i| over all samples", true, "%.3g", false,
+       [](S s, N) { return real(s.max_abs_beta); }},
+      {"settle_time_1e-2", T::Real, "s", "for an ok run ending with ‖ē‖ < 1e-2: the first sample after the "
+       "last one with ‖ē‖ ≥ 1e-2; else null", true, "%.3g", false, [](S s, N) { return maybe(s.settle_time_1e2); }},
+      {"e_norm_integral", T::Real, "s", "∫‖ē‖dτ (right Riemann sum over the samples)", true, "%.3g", false,
+       [](S s, N) { return real(s.e_norm_integral); }},
+      {"max_abs_omega0", T::Real, "rad/s", "max |ω_0| applied", true, "%.3g", false,
+       [](S s, N) { return real(s.max_abs_omega0); }},
+      {"max_abs_v0", T::Real, "m/s", "max |v_0| applied", true, "%.3g", false, [](S s, N) { return real(s.max_abs_v0); }},
+      {"steps", T::Integer, "", "integrated sample intervals", true, nullptr, false, [](S s, N) { return json(s.steps); }},
+      {"wall_s", T::Real, "s", "wall-clock time of the simulation (not a result: differs between identical runs)",
+       true, "%.3f", false, [](S s, N) { return real(s.wall_s); }},
+  };
+  return fields;
+}
+
+bool simulated(const std::string& t) { return t != kInvalidInput && t != kCrashed && t != kError; }
+
+nlohmann::ordered_json summary_object(const RunSummary& s, const std::string& name) {
+  nlohmann::ordered_json o = nlohmann::ordered_json::object();
+  for (const SummaryField& f : summary_fields()) {
+    const std::string key = f.name;
+    const auto dot = key.find('.');
+    const json v = f.value(s, name);
+    if (dot == std::string::npos) {
+      o[key] = v;
+    } else {
+      auto& parent = o[key.substr(0, dot)];
+      if (parent.is_null()) parent = nlohmann::ordered_json::object();
+      if (!v.is_null()) parent[key.substr(dot + 1)] = v;  // detail holds what is known
+    }
+  }
+  return o;
+}
+
+std::string summary_json(const RunSummary& s, const std::string& name) {
+  // Invalid UTF-8 (a name is bytes) is replaced rather than thrown on.
+  return summary_object(s, name).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
+json field_value(const json& summary, const SummaryField& f) {
+  const std::string key = f.name;
+  const auto dot = key.find('.');
+  const json* v = &summary;
+  for (const std::string& part : dot == std::string::npos ? std::vector<std::string>{key}
+                                                          : std::vector<std::string>{key.substr(0, dot), key.substr(dot + 1)}) {
+    if (!v->is_object()) return nullptr;
+    const auto it = v->find(part);
+    if (it == v->end()) return nullptr;
+    v = &*it;
+  }
+  return *v;
+}
+
+std::string schema_markdown() {
+  std::ostringstream o;
+  o << "| field | type | unit | in runs.csv | in compare's table | meaning |\n|---|---|---|---|---|---|\n";
+  for (const SummaryField& f : summary_fields()) {
+    std::string doc = f.doc;
+    for (std::size_t i = 0; (i = doc.find('|', i)) != std::string::npos; i += 2) doc.replace(i, 1, "\\|");
+    o << "| `" << f.name << "` | " << to_string(f.type) << " | " << (*f.unit ? f.unit : "—") << " | "
+      << (f.column ? "yes" : "no") << " | " << (f.table ? "yes" : "no") << " | " << doc << " |\n";
+  }
+  return o.str();
+}
+
+}  // namespace ntrailer

@@ -1,0 +1,20 @@
+# The results layer: schema, CSV, JSON, the batch database and the reliability of batch commands.
+set(fixture_dir ${PROJECT_BINARY_DIR}/test-fixtures)
+add_library(ntrailer_tracker_hanging MODULE hanging_tracker.cpp)
+target_link_libraries(ntrailer_tracker_hanging PRIVATE ntrailer::sdk)
+set_target_properties(ntrailer_tracker_hanging PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${fixture_dir} CXX_VISIBILITY_PRESET hidden)
+
+add_executable(ntrailer_results_tests test_csv.cpp test_summary_schema.cpp test_results_db.cpp)
+target_link_libraries(ntrailer_results_tests PRIVATE ntrailer_batch GTest::gtest_main)
+gtest_discover_tests(ntrailer_results_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+
+# docs/results.md's field reference is what the schema prints.
+add_test(NAME results.schema_doc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/schema_doc_test.sh
+         $<TARGET_FILE:ntrailer_results_schema> ${PROJECT_SOURCE_DIR}/docs/results.md)
+set_tests_properties(results.schema_doc PROPERTIES LABELS unit)
+
+# Batch commands under failure: disk full, timeouts, locks, stale resume, bad merges, exit codes.
+add_test(NAME results.reliability COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reliability_test.sh $<TARGET_FILE:ntrailer>
+         ${PROJECT_SOURCE_DIR} ${fixture_dir})
+set_tests_properties(results.reliability PROPERTIES LABELS cli TIMEOUT 300)
+add_dependencies(ntrailer_results_tests ntrailer_tracker_hanging ntrailer_results_schema)
