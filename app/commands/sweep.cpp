@@ -145,10 +145,10 @@ int cmd_merge(const std::vector<std::string>& args) {
   const std::filesystem::path out = args[0];
   const std::vector<std::string> shards(args.begin() + 1, args.end());
   check_merge_target(out, shards);
+  FolderLock lock(out);
   std::vector<std::string> header;
   std::vector<std::vector<std::vector<std::string>>> parts;
   for (const auto& s : shards) parts.push_back(read_shard(s, header));
-  FolderLock lock(out);
   const auto partial = out / ("results.db.partial-" + std::to_string(::getpid()));
   std::filesystem::remove(partial);
   std::size_t rows = 0;
