@@ -1,0 +1,82 @@
+#!/usr/bin/env python3
+"""The numbers the docs quote, rerun (ctest docs.numbers).
+
+Each claim names a doc, a config (with --set overrides) and a template; the template is filled
+with the fresh run's summary.json fields and must occur verbatim in the doc. A change of the code
+that moves a quoted number fails here until the doc says the new number (or why it moved).
+  check_numbers.py NTRAILER
+"""
+import json
+import os
+import re
+import string
+import subprocess
+import sys
+import tempfile
+
+SRC = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+class Short(string.Formatter):
+    """'e' formats without exponent padding (2.5e-5, as the docs write), 'beta:5' rounds a list."""
+
+    def format_field(self, value, spec):
+        if spec.endswith("e"):
+            text = format(value, spec)
+            return re.sub(r"e([+-])0*(\d)", lambda m: "e" + ("-" if m.group(1) == "-" else "") + m.group(2), text)
+        if spec.startswith("list"):
+            digits = int(spec[4:])
+            return "[" + ", ".join(f"{x:.{digits}f}".replace("-", "−") for x in value) + "]"
+        return format(value, spec)
+
+
+README_ROWS = [
+    ("paper/sim2", "| sim2 | ok | {e_norm_tail_max:.1e} | {max_abs_beta:.2f} | β(60) = closed form of Section 4 to 1e-9: {beta_final:list5} |"),
+    ("paper/sim1", "| sim1 | ok | {e_norm_tail_max:.1e} | {max_abs_beta:.2f} | practical convergence |"),
+    ("paper/sim1-simplified", "| sim1-simplified | ok | {e_norm_tail_max:.1e} | {max_abs_beta:.2f} |"),
+    ("paper/fig7", "| fig7 | ok | {e_norm_tail_max:.1e} | {max_abs_beta:.2f} |"),
+]
+CLAIMS = [("README.md", cfg, [], t) for cfg, t in README_ROWS] + [
+    ("README.md", None, None, "| sim1-L105 / L095 | ok | {a.e_norm_tail_max:.1e} / {b.e_norm_tail_max:.1e} | "
+                              "{a.max_abs_beta:.2f} / {b.max_abs_beta:.2f} |"),
+    ("docs/scale.md", "scale/n10", [], "max |β| = {max_abs_beta:.3f} rad"),
+]
+
+
+class Obj:
+    def __init__(self, d):
+        self.__dict__.update(d)
+
+
+def summary(binary, cfg, sets, tmp):
+    out = os.path.join(tmp, cfg.replace("/", "_"))
+    if not os.path.exists(os.path.join(out, "summary.json")):
+        args = [binary, "run", os.path.join(SRC, "configs", cfg + ".yaml"), "--out", out]
+        for s in sets:
+            args += ["--set", s]
+        subprocess.run(args, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    with open(os.path.join(out, "summary.json")) as fh:
+        return json.load(fh)
+
+
+def main():
+    binary = sys.argv[1]
+    fmt = Short()
+    bad = 0
+    with tempfile.TemporaryDirectory() as tmp:
+        for doc, cfg, sets, template in CLAIMS:
+            if cfg is None:  # the L105/L095 pair
+                fields = {"a": Obj(summary(binary, "paper/sim1-L105", [], tmp)),
+                          "b": Obj(summary(binary, "paper/sim1-L095", [], tmp))}
+            else:
+                fields = summary(binary, cfg, sets, tmp)
+            text = fmt.format(template, **fields)
+            with open(os.path.join(SRC, doc)) as fh:
+                found = text in fh.read()
+            print(("ok   " if found else "FAIL ") + f"{doc}: {text}")
+            bad += not found
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
