@@ -1,5 +1,5 @@
 # The `ntrailer` executable: one file per command (run/validate/plugins in main.cpp).
-add_library(ntrailer_commands STATIC analysis.cpp command_line.cpp compare.cpp plugins_command.cpp run_command.cpp sweep.cpp)
+add_library(ntrailer_commands STATIC analysis.cpp command_line.cpp compare.cpp plugins_command.cpp run_command.cpp schema_command.cpp sweep.cpp)
 target_include_directories(ntrailer_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ntrailer_commands PUBLIC ntrailer_batch Boost::program_options)
 target_compile_definitions(ntrailer_commands PRIVATE NTRAILER_SOURCE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")

@@ -1,12 +1,11 @@
 // ntrailer — command-line front end.
 //   ntrailer run CONFIG [--set KEY.PATH=VALUE]... [--out DIR] [--plugin-path DIR]...
 //   ntrailer validate CONFIG [--set ...] [--plugin-path DIR]...
-//   ntrailer plugins [--plugin-path DIR]...
+//   ntrailer plugins [--plugin-path DIR]...;  ntrailer schema [--json | --markdown]
 //   ntrailer compare CONFIG... [--variant "LABEL: KEY=VALUE; ..."]... [--out DIR] [--jobs J]
 //   ntrailer sweep SWEEP.yaml [--out DIR] [--jobs J] [--shard I/N];  ntrailer merge OUT DIR...
 //   ntrailer stability CONFIG [--set ...] [--frozen M];  ntrailer design CONFIG [--q Q] [--r R]
-// Exit status: 0 when the command did its work (a run that ended early included), 2 for invalid
-// input, 1 for an internal failure.
+// Exit status (the usage text below, docs/configuration.md): 0 done, 2 invalid input, 1 internal error.
 #include <boost/program_options.hpp>
 #include <cstdio>
 #include <iostream>
@@ -28,12 +27,19 @@ constexpr const char* kUsage =
     "  run CONFIG        simulate the closed loop described by CONFIG, write results to --out\n"
     "  validate CONFIG   check CONFIG (keys, types, ranges, plugins and their parameters) without running\n"
     "  plugins           list every plugin found: kind, name, version, file, parameters\n"
+    "  schema            every config key: type, bounds, default, unit, meaning (--json, --markdown)\n"
     "  compare CONFIG... run configs x variants in parallel, write a table and a plot of |e|\n"
     "  sweep SWEEP.yaml  run a grid/random sweep over a base config (resumable, shardable)\n"
     "  merge OUT DIR...  combine the outputs of sweep shards\n"
     "  stability CONFIG  local stability of the closed loop about its steady motion (eigenvalues)\n"
     "  design CONFIG     SCM gains and outer-loop coefficients realising an LQR design (straight line)\n\n"
-    "'ntrailer COMMAND --help' shows the options of a command.\n";
+    "'ntrailer COMMAND --help' shows the options of a command.\n\n"
+    "exit status:\n"
+    "  0  the command did its work (a run that ended early included: its summary says why)\n"
+    "  2  invalid input: the config, --set, the command line, a plugin missing or incompatible;\n"
+    "     the message says FILE:LINE:COL: key.path: what is wrong\n"
+    "  1  internal error (e.g. an output file that cannot be written)\n";
+    // (the batch commands' status for "some runs not simulated" is listed here too)
 
 
 }  // namespace
@@ -48,6 +54,7 @@ int main(int argc, char** argv) {
   args.erase(args.begin());
   try {
     if (command == "plugins") return cmd_plugins(args);
+    if (command == "schema") return cmd_schema(args);
     if (command == "run" || command == "validate") return cmd_config(command, args);
     if (command == "compare") return cmd_compare(args);
     if (command == "sweep") return cmd_sweep(args);

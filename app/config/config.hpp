@@ -4,7 +4,9 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ntrailer/cascade_controller.hpp"
@@ -31,6 +33,7 @@ struct Config {
   std::vector<double> lengths;           // L_i of the vehicle
   std::vector<double> hitch_offsets;     // b_i (off_axle)
   std::vector<double> q0;                // [β_1..β_N, θ_N, x_N, y_N]
+  std::optional<Posture<double>> near_reference;  // plant.initial.near_reference: q̄(0) − q̄_t(0), β(0) = β_t(0)
 
   // reference (last trailer)
   Profile omega_t, v_t;
@@ -50,6 +53,11 @@ struct Config {
 
   int trailers() const { return static_cast<int>(lengths.size()); }
 };
+
+/// Empty if `name` is a plain file name (1–128 of A–Z a–z 0–9 . _ - +, not starting with `.` or `-`),
+/// else the reason. A run's `name` and a sweep's `name` name a folder below results/: `--out`
+/// is the way to choose another folder.
+std::string validate_run_name(std::string_view name);
 
 /// Reads, validates and resolves a config. Throws InputError (with file:line: key.path) on bad input.
 Config load_config(const std::filesystem::path& file, const std::vector<std::string>& overrides,

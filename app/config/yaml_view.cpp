@@ -1,12 +1,16 @@
 #include "yaml_view.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
-#include <numbers>
-#include <regex>
+#include <functional>
 #include <sstream>
 
 #include "ntrailer/error.hpp"
+#include "ntrailer/parameters.hpp"
 
 namespace ntrailer {
 namespace {
@@ -15,20 +19,66 @@ std::string position(const YAML::Mark& m) {
   return std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
 }
 
-void reject_duplicates(const YAML::Node& n, const std::string& file, const std::string& path) {
+/// Refuses anchors and aliases while only reading the event stream (linear time), before
+/// YAML::Load builds nodes that later walks would expand (a 10-level alias bomb: ~35 min).
+class NoAliases : public YAML::EventHandler {
+ public:
+  explicit NoAliases(std::string where) : where_(std::move(where)) {}
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t a) override { check(m, a); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { refuse(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t a, const std::string&) override { check(m, a); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t a, YAML::EmitterStyle::value) override {
+    check(m, a);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t a, YAML::EmitterStyle::value) override {
+    check(m, a);
+  }
+  void OnMapEnd() override {}
+  void OnAnchor(const YAML::Mark& m, const std::string&) override { refuse(m); }
+
+ private:
+  void check(const YAML::Mark& m, YAML::anchor_t a) const {
+    if (a != YAML::NullAnchor) refuse(m);
+  }
+  [[noreturn]] void refuse(const YAML::Mark& m) const {
+    throw InputError(where_ + ":" + position(m) + ": YAML anchors (&) and aliases (*) are not accepted");
+  }
+  std::string where_;
+};
+
+/// `text` as YAML; errors name `where` (a file, or "--set KEY=VALUE").
+YAML::Node parse(const std::string& text, const std::string& where) {
+  try {
+    std::istringstream events(text);
+    YAML::Parser parser(events);
+    NoAliases handler(where);
+    parser.HandleNextDocument(handler);
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(where + ":" + position(e.mark) + ": YAML syntax error: " + e.msg);
+  }
+}
+
+/// Every map key a string (a non-null scalar), none twice, at any depth. `where` locates a mark.
+void check_keys(const YAML::Node& n, const std::function<std::string(const YAML::Mark&)>& where, const std::string& path) {
   if (n.IsMap()) {
     std::map<std::string, YAML::Mark> seen;
     for (auto it = n.begin(); it != n.end(); ++it) {
+      if (!it->first.IsScalar())
+        throw InputError(where(it->first.Mark()) + ": " + (path.empty() ? "(top level)" : path) + ": keys must be strings");
       const std::string key = it->first.Scalar();
       const std::string sub = path.empty() ? key : path + "." + key;
       if (auto s = seen.find(key); s != seen.end())
-        throw InputError(file + ":" + position(it->first.Mark()) + ": " + sub + ": duplicate key (first at line " +
+        throw InputError(where(it->first.Mark()) + ": " + sub + ": duplicate key (first at line " +
                          std::to_string(s->second.line + 1) + ")");
       seen.emplace(key, it->first.Mark());
-      reject_duplicates(it->second, file, sub);
+      check_keys(it->second, where, sub);
     }
   } else if (n.IsSequence()) {
-    for (std::size_t i = 0; i < n.size(); ++i) reject_duplicates(n[i], file, path + "." + std::to_string(i));
+    for (std::size_t i = 0; i < n.size(); ++i) check_keys(n[i], where, path + "." + std::to_string(i));
   }
 }
 
@@ -36,62 +86,66 @@ bool is_index(const std::string& s) {
   return !s.empty() && s.size() <= 9 && s.find_first_not_of("0123456789") == std::string::npos;
 }
 
+std::string read_text(const std::string& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) throw InputError(file + ": cannot open the config file: it is a directory");
+  std::ifstream in(file);
+  if (!in) throw InputError(file + ": cannot open the config file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(file + ": cannot read the config file");
+  return text.str();
+}
+
+/// Applies one KEY.PATH=VALUE to `root`; returns KEY.PATH.
+std::string apply_override(YAML::Node& root, const std::string& o) {
+  const auto eq = o.find('=');
+  if (eq == std::string::npos || eq == 0) throw InputError("--set " + o + ": expected KEY.PATH=VALUE");
+  const std::string key = o.substr(0, eq), text = o.substr(eq + 1);
+  std::vector<std::string> parts;
+  std::stringstream ss(key);
+  for (std::string p; std::getline(ss, p, '.');) {
+    if (p.empty()) throw InputError("--set " + o + ": empty key in path");
+    parts.push_back(p);
+  }
+  if (key.back() == '.') throw InputError("--set " + o + ": empty key in path");
+  const YAML::Node value = parse(text, "--set " + o);
+  check_keys(value, [&](const YAML::Mark&) { return "--set " + key; }, key);
+  YAML::Node cur = root;
+  std::string walked;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    walked += (i ? "." : "") + parts[i];
+    YAML::Node next;
+    if (cur.IsSequence()) {
+      if (!is_index(parts[i]) || std::stoul(parts[i]) >= cur.size())
+        throw InputError("--set " + o + ": " + walked + " is not an index of the list");
+      next.reset(cur[std::stoul(parts[i])]);
+    } else {
+      if (!cur[parts[i]]) cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      next.reset(cur[parts[i]]);
+    }
+    if (!next.IsMap() && !next.IsSequence())
+      throw InputError("--set " + o + ": " + walked + " is a scalar, it has no key '" + parts[i + 1] + "'");
+    cur.reset(next);
+  }
+  if (cur.IsSequence()) {
+    if (!is_index(parts.back()) || std::stoul(parts.back()) >= cur.size())
+      throw InputError("--set " + o + ": " + key + " is not an index of the list");
+    cur[std::stoul(parts.back())] = value;
+  } else {
+    cur[parts.back()] = value;
+  }
+  return key;
+}
+
 }  // namespace
 
 YAML::Node load_yaml(const std::string& file, const std::vector<std::string>& overrides, YamlSource& source) {
   source.file = file;
-  std::ifstream in(file);
-  if (!in) throw InputError(file + ": cannot open the config file");
-  YAML::Node root;
-  try {
-    root = YAML::Load(in);
-  } catch (const YAML::Exception& e) {
-    throw InputError(file + ":" + position(e.mark) + ": YAML syntax error: " + e.msg);
-  }
+  YAML::Node root = parse(read_text(file), file);
   if (!root.IsMap()) throw InputError(file + ": the config must be a YAML map");
-  reject_duplicates(root, file, "");
-  for (const std::string& o : overrides) {
-    const auto eq = o.find('=');
-    if (eq == std::string::npos || eq == 0) throw InputError("--set " + o + ": expected KEY.PATH=VALUE");
-    const std::string key = o.substr(0, eq), text = o.substr(eq + 1);
-    YAML::Node value;
-    try {
-      value = YAML::Load(text);
-    } catch (const YAML::Exception& e) {
-      throw InputError("--set " + o + ": the value is not valid YAML: " + e.msg);
-    }
-    std::vector<std::string> parts;
-    std::stringstream ss(key);
-    for (std::string p; std::getline(ss, p, '.');) {
-      if (p.empty()) throw InputError("--set " + o + ": empty key in path");
-      parts.push_back(p);
-    }
-    YAML::Node cur = root;
-    std::string walked;
-    for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-      walked += (i ? "." : "") + parts[i];
-      YAML::Node next;
-      if (cur.IsSequence()) {
-        if (!is_index(parts[i]) || std::stoul(parts[i]) >= cur.size())
-          throw InputError("--set " + o + ": " + walked + " is not an index of the list");
-        next.reset(cur[std::stoul(parts[i])]);
-      } else {
-        if (!cur[parts[i]]) cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
-        next.reset(cur[parts[i]]);
-        if (!next.IsMap() && !next.IsSequence())
-          throw InputError("--set " + o + ": " + walked + " is a scalar, it has no key '" + parts[i + 1] + "'");
-      }
-      cur.reset(next);
-    }
-    if (cur.IsSequence()) {
-      if (!is_index(parts.back()) || std::stoul(parts.back()) >= cur.size())
-        throw InputError("--set " + o + ": " + key + " is not an index of the list");
-      cur[std::stoul(parts.back())] = value;
-    } else {
-      cur[parts.back()] = value;
-    }
-    source.overridden.insert(key);
-  }
+  check_keys(root, [&](const YAML::Mark& m) { return file + ":" + position(m); }, "");
+  for (const std::string& o : overrides) source.overridden.insert(apply_override(root, o));
   return root;
 }
 
@@ -99,6 +153,9 @@ std::string YamlView::where() const {
   for (const std::string& o : src_->overridden)
     if (path_ == o || path_.rfind(o + ".", 0) == 0) return "--set " + o + ": " + path_;
   const YAML::Mark m = node_.Mark();
+  if (m.line < 0)  // a map that --set created on its way to a deeper key
+    for (const std::string& o : src_->overridden)
+      if (o.rfind(path_ + ".", 0) == 0) return "--set " + o + ": " + path_;
   if (m.line < 0) return src_->file + ": " + path_;
   return src_->file + ":" + position(m) + ": " + path_;
 }
@@ -106,17 +163,33 @@ std::string YamlView::where() const {
 void YamlView::fail(const std::string& message) const { throw InputError(where() + ": " + message); }
 
 void YamlView::expect_map(std::initializer_list<const char*> allowed) const {
-  if (!node_.IsMap()) fail("expected a map");
-  for (auto it = node_.begin(); it != node_.end(); ++it) {
-    const std::string key = it->first.Scalar();
-    bool ok = false;
-    for (const char* a : allowed) ok = ok || key == a;
-    if (!ok) {
-      std::string msg = "unknown key '" + key + "'; allowed:";
-      for (const char* a : allowed) msg += std::string(" ") + a;
-      YamlView(it->first, path_.empty() ? key : path_ + "." + key, src_).fail(msg);
-    }
+  expect_map(std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+void YamlView::expect_map(const std::vector<std::string>& allowed) const {
+  for (const auto& [key, value] : entries()) {
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    std::string msg = "unknown key '" + key + "'; allowed:";
+    for (const std::string& a : allowed) msg += " " + a;
+    YamlView(key_node(key), value.path(), src_).fail(msg);
   }
+}
+
+std::vector<std::pair<std::string, YamlView>> YamlView::entries() const {
+  if (!node_.IsMap()) fail("expected a map");
+  std::vector<std::pair<std::string, YamlView>> v;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    if (!it->first.IsScalar()) YamlView(it->first, path_, src_).fail("keys must be strings");
+    const std::string key = it->first.Scalar();
+    v.emplace_back(key, YamlView(it->second, path_.empty() ? key : path_ + "." + key, src_));
+  }
+  return v;
+}
+
+YAML::Node YamlView::key_node(const std::string& key) const {
+  for (auto it = node_.begin(); it != node_.end(); ++it)
+    if (it->first.IsScalar() && it->first.Scalar() == key) return it->first;
+  return YAML::Node();
 }
 
 YamlView YamlView::at(const char* key) const {
@@ -141,35 +214,9 @@ YamlView YamlView::item(std::size_t i) const { return YamlView(node_[i], path_ +
 
 double YamlView::real() const {
   if (!node_.IsScalar()) fail("expected a number");
-  const std::string s = node_.Scalar();
-  if (node_.Tag() != "!") {  // plain (unquoted) scalar
-    try {
-      std::size_t pos = 0;
-      const double v = std::stod(s, &pos);
-      if (pos == s.size() && std::isfinite(v)) return v;
-    } catch (const std::exception&) {
-    }
-    // a·pi/b expressions for angles
-    static const std::regex expr(R"(^\s*([+-]?)\s*(?:([0-9.eE+-]+)\s*\*\s*)?pi\s*(?:/\s*([0-9.eE+-]+))?\s*$)");
-    std::smatch m;
-    if (std::regex_match(s, m, expr)) {
-      try {
-        auto whole = [](const std::string& t) {
-          std::size_t pos = 0;
-          const double x = std::stod(t, &pos);
-          if (pos != t.size()) throw std::invalid_argument(t);
-          return x;
-        };
-        double v = std::numbers::pi;
-        if (m[2].matched) v *= whole(m[2].str());
-        if (m[3].matched) v /= whole(m[3].str());
-        if (m[1].str() == "-") v = -v;
-        if (std::isfinite(v)) return v;
-      } catch (const std::exception&) {
-      }
-    }
-  }
-  fail("expected a finite number, got '" + s + "'");
+  if (node_.Tag() != "!")  // plain (unquoted) scalar
+    if (const auto v = parse_real(node_.Scalar())) return *v;
+  fail("expected a finite number, got '" + node_.Scalar() + "'");
 }
 
 double YamlView::real_positive() const {
@@ -186,22 +233,13 @@ double YamlView::real_nonnegative() const {
 
 long YamlView::integer() const {
   if (!node_.IsScalar() || node_.Tag() == "!") fail("expected an integer");
-  const std::string s = node_.Scalar();
-  try {
-    std::size_t pos = 0;
-    const long v = std::stol(s, &pos);
-    if (pos == s.size()) return v;
-  } catch (const std::exception&) {
-  }
-  fail("expected an integer, got '" + s + "'");
+  if (const auto v = parse_integer(node_.Scalar())) return *v;
+  fail("expected an integer, got '" + node_.Scalar() + "'");
 }
 
 bool YamlView::boolean() const {
-  if (node_.IsScalar() && node_.Tag() != "!") {
-    const std::string s = node_.Scalar();
-    if (s == "true" || s == "True" || s == "TRUE") return true;
-    if (s == "false" || s == "False" || s == "FALSE") return false;
-  }
+  if (node_.IsScalar() && node_.Tag() != "!")
+    if (const auto v = parse_boolean(node_.Scalar())) return *v;
   fail("expected true or false");
 }
 

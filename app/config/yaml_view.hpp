@@ -1,6 +1,7 @@
 // Strict, located reading of YAML: every value is read through a YamlView that knows its key path
 // and its file position, so any error says "file:line:col: key.path: what is wrong". Maps reject
-// unknown keys (listing the allowed ones); duplicate keys are rejected at load.
+// unknown keys (listing the allowed ones); keys that are not strings, duplicate keys, anchors and
+// aliases are rejected at load.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -10,6 +11,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ntrailer {
@@ -34,6 +36,9 @@ class YamlView {
 
   /// This node must be a map whose keys are among `allowed`.
   void expect_map(std::initializer_list<const char*> allowed) const;
+  void expect_map(const std::vector<std::string>& allowed) const;
+  /// The entries of this map in file order (each key a string: checked).
+  std::vector<std::pair<std::string, YamlView>> entries() const;
   bool has(const char* key) const { return node_.IsMap() && node_[key]; }
   YamlView at(const char* key) const;                 // required key
   std::optional<YamlView> maybe(const char* key) const;
@@ -51,6 +56,7 @@ class YamlView {
   std::vector<std::string> texts() const;
 
  private:
+  YAML::Node key_node(const std::string& key) const;  // the key's own node (its position)
   YAML::Node node_;
   std::string path_;
   std::shared_ptr<const YamlSource> src_;

@@ -2,7 +2,10 @@
 
 #include <charconv>
 #include <cmath>
+#include <numbers>
+#include <regex>
 #include <sstream>
+#include <stdexcept>
 
 #include "ntrailer/error.hpp"
 #include "ntrailer/shortest.hpp"
@@ -119,6 +122,81 @@ std::string ParameterSpec::violation(const ParameterValue& v) const {
   if (min && (min_exclusive ? !(x > *min) : !(x >= *min))) os << "must be " << (min_exclusive ? "> " : ">= ") << *min;
   else if (max && (max_exclusive ? !(x < *max) : !(x <= *max))) os << "must be " << (max_exclusive ? "< " : "<= ") << *max;
   return os.str();
+}
+
+namespace {
+/// `t` read completely by std::stod, or nullopt.
+std::optional<double> whole_double(const std::string& t) {
+  try {
+    std::size_t pos = 0;
+    const double x = std::stod(t, &pos);
+    if (pos == t.size()) return x;
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+}  // namespace
+
+std::optional<double> parse_real(std::string_view text) {
+  const std::string s(text);
+  if (const auto v = whole_double(s); v && std::isfinite(*v)) return v;
+  // a·pi/b expressions for angles
+  static const std::regex expr(R"(^\s*([+-]?)\s*(?:([0-9.eE+-]+)\s*\*\s*)?pi\s*(?:/\s*([0-9.eE+-]+))?\s*$)");
+  std::smatch m;
+  if (!std::regex_match(s, m, expr)) return std::nullopt;
+  double v = std::numbers::pi;
+  if (m[2].matched) {
+    const auto a = whole_double(m[2].str());
+    if (!a) return std::nullopt;
+    v *= *a;
+  }
+  if (m[3].matched) {
+    const auto b = whole_double(m[3].str());
+    if (!b) return std::nullopt;
+    v /= *b;
+  }
+  if (m[1].str() == "-") v = -v;
+  if (!std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::optional<long> parse_integer(std::string_view text) {
+  long v = 0;
+  const char* end = text.data() + text.size();
+  const char* begin = text.data() + (!text.empty() && text[0] == '+' ? 1 : 0);
+  const auto [ptr, ec] = std::from_chars(begin, end, v);
+  if (ec != std::errc() || ptr != end || begin == end || (begin != text.data() && *begin == '-')) return std::nullopt;
+  return v;
+}
+
+std::optional<bool> parse_boolean(std::string_view s) {
+  if (s == "true" || s == "True" || s == "TRUE") return true;
+  if (s == "false" || s == "False" || s == "FALSE") return false;
+  return std::nullopt;
+}
+
+ParameterValue parse_parameter(const ParameterSpec& spec, std::string_view text, bool quoted) {
+  const auto fail = [&](const std::string& why) -> ParameterValue {
+    throw std::invalid_argument(why + " (" + spec.describe() + ")");
+  };
+  ParameterValue value = std::string(text);
+  if (spec.type != ParameterType::Text) {
+    const std::string got = quoted ? ", got the string '" + std::string(text) + "'" : ", got '" + std::string(text) + "'";
+    std::optional<ParameterValue> typed;
+    if (quoted) {
+    } else if (spec.type == ParameterType::Real) {
+      if (const auto x = parse_real(text)) typed = *x;
+    } else if (spec.type == ParameterType::Integer) {
+      if (const auto x = parse_integer(text)) typed = *x;
+    } else if (const auto x = parse_boolean(text)) {
+      typed = *x;
+    }
+    if (!typed) return fail(spec.violation(value) + got);
+    value = *typed;
+  }
+  const std::string why = spec.violation(value);
+  if (!why.empty()) return fail(why + ", got " + std::string(text));
+  return value;
 }
 
 const ParameterValue& ParameterValues::at(const std::string& name) const {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ntrailer/shortest.hpp"
+
 namespace ntrailer {
 namespace {
 // 8-point Gauss–Legendre nodes and weights on [−1, 1].
@@ -17,17 +19,40 @@ constexpr double kNodes2[2] = {-0.5773502691896257, 0.5773502691896257};
 constexpr double kWeights2[2] = {1.0, 1.0};
 constexpr double kNodes4[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
 constexpr double kWeights4[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
+
+/// The fastest rate of the integrand v cos θ, v sin θ [rad/s] (at least 1e-3).
+double fastest_rate(const Profile& omega, const Profile& v) {
+  return std::max({std::abs(omega.max()), std::abs(omega.min()), std::abs(omega.b), std::abs(v.b), 1e-3});
+}
+/// Quadrature pieces spaced small against the fastest oscillation of the integrand.
+double piece_width(const Profile& omega, const Profile& v) { return std::min(0.05, 0.25 / fastest_rate(omega, v)); }
+/// The pieces over [0, horizon] (+2 beyond it), as a double: may be far beyond any integer type.
+double pieces_over(const Profile& omega, const Profile& v, double horizon) {
+  return std::ceil(std::max(horizon, 0.0) / piece_width(omega, v)) + 2;
+}
 }  // namespace
+
+std::string UnicycleReference::infeasible(const Profile& omega, const Profile& v, double horizon) {
+  const double pieces = pieces_over(omega, v, horizon);
+  for (double x : {omega.c, omega.a, omega.b, omega.phi, v.c, v.a, v.b, v.phi, horizon, pieces,
+                   std::abs(omega.max()) * horizon, std::abs(v.max()) * horizon, std::abs(v.min()) * horizon})
+    if (!std::isfinite(x)) return "the reference (omega_t, v_t over the horizon) overflows double precision";
+  if (pieces <= kMaxPieces) return "";
+  return "the reference's rates (up to " + shortest(fastest_rate(omega, v)) + " rad/s) over the horizon (" +
+         shortest(horizon) + " s) need " + shortest(pieces) + " quadrature pieces; at most " +
+         shortest(kMaxPieces) + " can be computed (lower omega_t, the frequencies or the horizon)";
+}
 
 UnicycleReference::UnicycleReference(Profile omega, Profile v, Posture<double> start, double horizon)
     : omega_(omega), v_(v), start_(start) {
   if (v_.min() * v_.max() <= 0.0)
     throw std::invalid_argument("reference v_t changes sign or vanishes: assumption A1 requires v_t ≠ 0");
-  // Spacing small against the fastest oscillation of the integrand.
-  const double rate = std::max({std::abs(omega_.max()), std::abs(omega_.min()), std::abs(omega_.b),
-                                std::abs(v_.b), 1e-3});
-  step_ = std::min(0.05, 0.25 / rate);
-  const std::size_t n = static_cast<std::size_t>(std::ceil(std::max(horizon, 0.0) / step_)) + 2;
+  if (const std::string why = infeasible(omega_, v_, horizon); !why.empty()) throw std::invalid_argument(why);
+  piece_ = piece_width(omega_, v_);
+  const auto pieces = static_cast<std::size_t>(pieces_over(omega_, v_, horizon));
+  const std::size_t stride = (pieces + kMaxCheckpoints - 1) / kMaxCheckpoints;  // 1 below ~52000 s
+  step_ = static_cast<double>(stride) * piece_;
+  const std::size_t n = (pieces + stride - 1) / stride;
   cx_.resize(n + 1);
   cy_.resize(n + 1);
   cx_[0] = start_.x;
@@ -42,7 +67,9 @@ UnicycleReference::UnicycleReference(Profile omega, Profile v, Posture<double> s
 
 void UnicycleReference::integrate(double t0, double t1, double& dx, double& dy) const {
   dx = dy = 0.0;
-  const int pieces = std::max(1, static_cast<int>(std::ceil((t1 - t0) / step_ - 1e-12)));
+  const double count = std::ceil((t1 - t0) / piece_ - 1e-12);
+  if (!(count <= 1e9)) throw std::out_of_range("reference integrated over too long an interval (beyond its horizon)");
+  const int pieces = std::max(1, static_cast<int>(count));
   const double w = (t1 - t0) / pieces;
   const bool v_const = v_.a == 0.0 || v_.b == 0.0;
   const double v_c = v_(0.0);
@@ -66,7 +93,8 @@ void UnicycleReference::integrate(double t0, double t1, double& dx, double& dy) 
 
 std::size_t UnicycleReference::interval(double t) const {
   if (t < 0.0) throw std::out_of_range("reference queried at negative time");
-  return std::min(static_cast<std::size_t>(t / step_), cx_.size() - 1);
+  const double k = t / step_;
+  return k >= static_cast<double>(cx_.size() - 1) ? cx_.size() - 1 : static_cast<std::size_t>(k);
 }
 
 Posture<double> UnicycleReference::posture(double t) const {

@@ -10,3 +10,6 @@ set_tests_properties(sweep PROPERTIES LABELS cli TIMEOUT 300)
 # The figure tool (tools/plot.py) on a short run: every subcommand writes its PNG and SVG.
 add_test(NAME plot COMMAND bash ${PROJECT_SOURCE_DIR}/tools/test_plot.sh $<TARGET_FILE:ntrailer>)
 set_tests_properties(plot PROPERTIES LABELS cli TIMEOUT 300 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The key reference of docs/configuration.md is generated from the config schema (app/config/schema.cpp).
+add_test(NAME docs.schema COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/schema_doc_test.sh $<TARGET_FILE:ntrailer> ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.schema PROPERTIES LABELS "cli;docs")

@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -43,6 +44,23 @@ struct ParameterSpec {
   /// Empty if `v` satisfies type and bounds, else the reason (e.g. "must be > 0").
   std::string violation(const ParameterValue& v) const;
 };
+
+/// The number syntax of configs and command lines: a plain decimal that std::stod reads completely
+/// and that is finite (`1`, `-0.2`, `1e-7`), or an angle expression [±][a*]pi[/b] (`pi/2`,
+/// `-3*pi/4`). nullopt for anything else (`inf`, `nan`, `pi/2+0.05`).
+std::optional<double> parse_real(std::string_view text);
+/// A decimal integer read completely that fits a long; nullopt otherwise (`1.5`, `9.2e18`).
+std::optional<long> parse_integer(std::string_view text);
+/// true/True/TRUE or false/False/FALSE; nullopt otherwise (`yes`, `on`).
+std::optional<bool> parse_boolean(std::string_view text);
+
+/// The one parser and check of a plugin parameter given as text (a config file, --set, the
+/// conformance suites' --param): the value of `text` typed by `spec` (an integer is accepted where a
+/// real is declared; a real also as a `pi` expression), checked against its type, bounds and
+/// choices. `quoted`: the text was a quoted YAML scalar, which is always a string. Throws
+/// std::invalid_argument with the reason, e.g. "must be > 0, got -1 (T_F: real > 0, default 0.05 [s]
+/// — filter time constant T_F)".
+ParameterValue parse_parameter(const ParameterSpec& spec, std::string_view text, bool quoted = false);
 
 /// Validated values, one per declared parameter.
 class ParameterValues {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "ntrailer/jet.hpp"
@@ -40,6 +41,15 @@ struct ReferenceCursor {
 
 class UnicycleReference {
  public:
+  /// Quadrature pieces the construction may integrate (about a second of work) and checkpoints it
+  /// keeps (16 MB): beyond kMaxCheckpoints, checkpoints are spaced several pieces apart, so the
+  /// memory does not grow with the horizon.
+  static constexpr double kMaxPieces = 2e7;
+  static constexpr std::size_t kMaxCheckpoints = std::size_t{1} << 20;
+  /// Empty if the profiles can be integrated over [0, horizon] within kMaxPieces, else the reason.
+  static std::string infeasible(const Profile& omega, const Profile& v, double horizon);
+
+  /// Throws std::invalid_argument if v_t changes sign or the reference is infeasible().
   UnicycleReference(Profile omega, Profile v, Posture<double> start, double horizon);
 
   Posture<double> posture(double t) const;
@@ -67,7 +77,8 @@ class UnicycleReference {
 
   Profile omega_, v_;
   Posture<double> start_;
-  double step_;                                  // checkpoint spacing
+  double piece_;                                 // quadrature piece: small against the fastest oscillation
+  double step_;                                  // checkpoint spacing: a whole number of pieces
   std::vector<double> cx_, cy_;                  // positions at k·step_
 };
 

@@ -1,0 +1,83 @@
+#include "plugin_block.hpp"
+
+#include <stdexcept>
+
+#include "ntrailer/error.hpp"
+#include "ntrailer/shortest.hpp"
+
+namespace ntrailer {
+namespace {
+
+/// The given parameters of a plugin block, typed and checked by their declarations.
+std::map<std::string, ParameterValue> read_params(const YamlView& params, const std::vector<ParameterSpec>& specs,
+                                                  PluginKind kind, const std::string& plugin) {
+  if (!params.node().IsMap()) params.fail("expected a map of parameters");
+  std::map<std::string, ParameterValue> given;
+  for (const auto& [key, located] : params.entries()) {
+    const ParameterSpec* spec = nullptr;
+    for (const auto& s : specs)
+      if (s.name == key) spec = &s;
+    if (!spec) {
+      std::string msg = "unknown parameter of " + std::string(to_string(kind)) + " '" + plugin + "'; declared:";
+      for (const auto& s : specs) msg += " " + s.name;
+      if (specs.empty()) msg += " (none)";
+      located.fail(msg);
+    }
+    if (!located.node().IsScalar()) located.fail("a plugin parameter must be a scalar");
+    try {
+      given[key] = parse_parameter(*spec, located.node().Scalar(), located.node().Tag() == "!");
+    } catch (const std::invalid_argument& e) {
+      located.fail(e.what());
+    }
+  }
+  return given;
+}
+
+}  // namespace
+
+PluginChoice read_plugin(const YamlView& v, PluginKind kind, PluginRegistry& reg) {
+  v.expect_map({"plugin", "params", "version"});
+  const YamlView name = v.at("plugin");
+  PluginChoice c;
+  try {
+    c.plugin = reg.load(kind, name.text());
+  } catch (const PluginError& e) {
+    name.fail(e.what());
+  }
+  if (auto ver = v.maybe("version"))  // a resolved config pins the versions it ran with
+    if (ver->text() != c.plugin->descriptor->version)
+      ver->fail("this config was resolved with " + name.text() + " " + ver->text() + ", but " +
+                c.plugin->file.string() + " is version " + c.plugin->descriptor->version);
+  const auto& specs = c.plugin->descriptor->parameters;
+  std::map<std::string, ParameterValue> given;
+  if (auto params = v.maybe("params")) given = read_params(*params, specs, kind, name.text());
+  c.params = resolve_parameters(specs, given, v.where());
+  return c;
+}
+
+std::vector<PluginChoice> read_estimators(const YamlView& est, std::size_t N, PluginRegistry& reg) {
+  if (est.node().IsMap()) return std::vector<PluginChoice>(N, read_plugin(est, PluginKind::Estimator, reg));  // one for all
+  if (est.size() != N)
+    est.fail("expected " + std::to_string(N) + " estimators (one per SCM module, module 1 first), got " +
+             std::to_string(est.size()));
+  std::vector<PluginChoice> v;
+  for (std::size_t i = 0; i < N; ++i) v.push_back(read_plugin(est.item(i), PluginKind::Estimator, reg));
+  return v;
+}
+
+void emit_plugin(YAML::Emitter& e, const PluginChoice& p) {
+  e << YAML::BeginMap << YAML::Key << "plugin" << YAML::Value << p.plugin->descriptor->name;
+  e << YAML::Key << "params" << YAML::Value << YAML::BeginMap;
+  for (const auto& [k, v] : p.params.all()) {
+    e << YAML::Key << k << YAML::Value;
+    std::visit([&](const auto& x) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(x)>, double>) e << shortest(x);
+      else e << x;
+    }, v);
+  }
+  e << YAML::EndMap;
+  e << YAML::Key << "version" << YAML::Value << p.plugin->descriptor->version;
+  e << YAML::EndMap << YAML::Comment(p.plugin->file.string());
+}
+
+}  // namespace ntrailer
