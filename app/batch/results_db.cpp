@@ -156,20 +156,22 @@ void ResultsDb::commit() {
   exec("COMMIT");
 }
 
-namespace {
-std::string insert_sql(const char* verb, const std::vector<Column>& columns) {
-  std::string sql = std::string(verb) + " INTO runs VALUES (?";
-  for (std::size_t i = 0; i < columns.size(); ++i) sql += ", ?";
-  return sql + ")";
-}
-}  // namespace
-
-void ResultsDb::put(const std::string& id, const std::vector<Cell>& values) {
+bool ResultsDb::write_row(const char* verb, const std::string& id, const std::vector<Cell>& values) {
+  if (values.size() != columns_.size())
+    throw std::runtime_error(file_.string() + ": a row of " + std::to_string(values.size()) + " values for " +
+                             std::to_string(columns_.size()) + " columns");
   begin_if_needed();
-  Statement s(db_, insert_sql("INSERT OR REPLACE", columns_));
+  std::string sql = std::string(verb) + " INTO runs VALUES (?";
+  for (std::size_t i = 0; i < columns_.size(); ++i) sql += ", ?";
+  Statement s(db_, sql + ")");
   s.bind(1, id);
   for (std::size_t i = 0; i < values.size(); ++i) s.bind(static_cast<int>(i) + 2, values[i]);
   s.step();
+  return sqlite3_changes(db_) == 1;
+}
+
+void ResultsDb::put(const std::string& id, const std::vector<Cell>& values) {
+  write_row("INSERT OR REPLACE", id, values);
   commit_if_due();
 }
 
@@ -178,12 +180,7 @@ void ResultsDb::commit_if_due() {
 }
 
 bool ResultsDb::insert_new(const std::string& id, const std::vector<Cell>& values) {
-  begin_if_needed();
-  Statement s(db_, insert_sql("INSERT OR IGNORE", columns_));
-  s.bind(1, id);
-  for (std::size_t i = 0; i < values.size(); ++i) s.bind(static_cast<int>(i) + 2, values[i]);
-  s.step();
-  return sqlite3_changes(db_) == 1;
+  return write_row("INSERT OR IGNORE", id, values);
 }
 
 std::size_t ResultsDb::keep_only(const std::set<std::string>& ids) {

@@ -71,6 +71,7 @@ class ResultsDb {
 
  private:
   void exec(const std::string& sql);
+  bool write_row(const char* verb, const std::string& id, const std::vector<Cell>& values);
   void begin_if_needed();
 
   std::filesystem::path file_;

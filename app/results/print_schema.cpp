@@ -5,6 +5,6 @@
 #include "summary_schema.hpp"
 
 int main() {
-  std::cout << ntrailer::schema_markdown();
+  std::cout << ntrailer::results_schema_markdown();
   return 0;
 }

@@ -121,7 +121,7 @@ json field_value(const json& summary, const SummaryField& f) {
   return *v;
 }
 
-std::string schema_markdown() {
+std::string results_schema_markdown() {
   std::ostringstream o;
   o << "| field | type | unit | in runs.csv | in compare's table | meaning |\n|---|---|---|---|---|---|\n";
   for (const SummaryField& f : summary_fields()) {

@@ -49,6 +49,6 @@ std::string summary_json(const RunSummary& s, const std::string& name);
 nlohmann::json field_value(const nlohmann::json& summary, const SummaryField& f);
 
 /// The field reference as Markdown (docs/results.md holds it between markers).
-std::string schema_markdown();
+std::string results_schema_markdown();
 
 }  // namespace ntrailer

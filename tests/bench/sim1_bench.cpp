@@ -11,7 +11,7 @@
 //                          time): counter framework_over_plain, robust against changing load.
 //   Sim1/Setup             load_config + instantiate alone.
 //   Component/*            per-sample / per-row pieces of simulate() and of the logging sink
-//                          (reference sample, feasible β_t, CSV row with "%.17g" or std::to_chars).
+//                          (reference sample, feasible β_t, CSV row with std::to_chars or "%.17g").
 //
 // The plain loop: standard 3-trailer kinematics (2), RK4 with `substeps` steps per sample and
 // zero-order hold, VFO (24)–(26) with the Atan2c branch logic, SCM_3 … SCM_1 (23), (8), (11), and
@@ -45,6 +45,8 @@
 #include <vector>
 
 #include "config.hpp"
+#include "csv.hpp"
+#include "run_output.hpp"
 #include "ntrailer/feasible_reference.hpp"
 #include "ntrailer/simulator.hpp"
 
@@ -57,15 +59,11 @@ namespace {
 using namespace ntrailer;
 
 // --------------------------------------------------------------------------------------------
-// CSV rows: the columns and number format of RunOutput::record (core/cli/run_output.cpp), into a
-// string. Used by both sinks, so both pay the same formatting cost. Keep in step with
-// RunOutput::record (if it moves from "%.17g" to std::to_chars, change append_number too).
+// CSV rows: the columns and number format of RunOutput::record (app/results/run_output.cpp), into
+// a string. Used by both sinks, so both pay the same formatting cost: the shortest round trip of
+// the CSV writer (app/results/csv.hpp).
 
-void append_number(std::string& out, double x) {
-  char buf[32];
-  const int n = std::snprintf(buf, sizeof buf, "%.17g", x);
-  out.append(buf, static_cast<std::size_t>(n));
-}
+void append_number(std::string& out, double x) { append_shortest(out, x); }
 
 void append_row(std::string& out, double t, std::span<const double> q, const Posture<double>& ref,
                 std::span<const double> beta_t, const Posture<double>& e, double omega0, double v0,
@@ -81,13 +79,9 @@ void append_row(std::string& out, double t, std::span<const double> q, const Pos
 }
 
 std::string csv_header(int N) {
-  std::string h = "t";
-  for (int i = 1; i <= N; ++i) h += ",beta_" + std::to_string(i);
-  h += ",theta_N,x_N,y_N,theta_t,x_t,y_t";
-  for (int i = 1; i <= N; ++i) h += ",beta_t_" + std::to_string(i);
-  h += ",e_theta,e_x,e_y,e_norm,omega_0,v_0";
-  for (int i = 1; i <= N; ++i) h += ",beta_d_" + std::to_string(i);
-  return h + "\n";
+  CsvWriter header;  // the columns of timeseries.csv, from the one place that declares them
+  header.row(timeseries_columns(N));
+  return header.str();
 }
 
 constexpr std::size_t kCsvReserve = 4u << 20;  // ~6000 rows × ~500 characters
@@ -634,17 +628,17 @@ void BM_CsvRow(benchmark::State& state) {  // once per logged row
 }
 BENCHMARK(BM_CsvRow)->Name("Component/CsvRow");
 
-// The same row with std::to_chars (shortest round-trip representation) instead of "%.17g": what
-// RunOutput::record would cost with it.
-void BM_CsvRowToChars(benchmark::State& state) {
+// The same row with "%.17g" (the format of timeseries.csv before the CSV writer's shortest round
+// trip): what the switch to std::to_chars saved.
+void BM_CsvRowPrintf(benchmark::State& state) {
   std::string out;
   out.reserve(1 << 16);
   const double q[N + 3] = {0.1, -0.2, 0.3, 1.2345678901234567, -0.98765432109876543, 0.5};
   const double bt[N] = {-0.1, -0.11, -0.12}, bd[N] = {0.21, 0.22, 0.23};
   auto num = [&out](double x) {
     char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, x);
-    out.append(buf, static_cast<std::size_t>(r.ptr - buf));
+    const int n = std::snprintf(buf, sizeof buf, "%.17g", x);
+    out.append(buf, static_cast<std::size_t>(n));
   };
   double t = 0.0;
   for (auto _ : state) {
@@ -661,6 +655,6 @@ void BM_CsvRowToChars(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_CsvRowToChars)->Name("Component/CsvRowToChars");
+BENCHMARK(BM_CsvRowPrintf)->Name("Component/CsvRowPrintf");
 
 }  // namespace

@@ -54,7 +54,7 @@ TEST(SummarySchema, SimulatedTellsBatchFailuresApart) {
 }
 
 TEST(SummarySchema, MarkdownEscapesPipes) {
-  const std::string md = schema_markdown();
+  const std::string md = results_schema_markdown();
   EXPECT_NE(md.find("| `e_norm_tail_max` | real |"), std::string::npos);
   EXPECT_NE(md.find("max \\|β_i\\|"), std::string::npos);
 }
