@@ -5,8 +5,9 @@
 //   one period of its profiles. Exit 0 (stable or not: the answer is printed), 2 for invalid input.
 // ntrailer design CONFIG [--set ...] [--q Q] [--r R]
 //   LQR on the straight-line linearisation of the config's vehicle at its v_t, realised in the
-//   cascade (gain_design.hpp): prints the SCM gains, the outer law and the tracker parameters that
-//   realise it, and checks the result with the sampled linearisation.
+//   cascade (gain_design.hpp): prints the SCM gains, the outer law and, for every tracker plugin that
+//   declares the capability "ntrailer.tracker.outer_law/1", the parameters that realise it (or why
+//   it cannot), and checks the result with the sampled linearisation.
 #include <boost/program_options.hpp>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +18,8 @@
 #include "ntrailer/error.hpp"
 #include "ntrailer/gain_design.hpp"
 #include "ntrailer/linearization.hpp"
+#include "ntrailer/plugin_registry.hpp"
+#include "ntrailer/capabilities/outer_law.hpp"
 #include "analysis.hpp"
 #include "command_line.hpp"
 
@@ -95,20 +98,102 @@ int cmd_stability(const std::vector<std::string>& args) {
 }  // namespace ntrailer
 
 namespace ntrailer {
+namespace {
+
+std::string fmt(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", x);
+  return b;
+}
+
+/// A tracker plugin on the search path that declares the outer-law capability, and its answer.
+struct Realisation {
+  std::shared_ptr<const LoadedPlugin> plugin;
+  OuterLawRealisation r;
+  bool ok() const { return r.why_not.empty(); }
+  /// {plugin: NAME, params: {...}}: the design's values and the fixed ones, in declaration order.
+  std::string yaml() const {
+    std::string params;
+    for (const ParameterSpec& s : plugin->descriptor->parameters)
+      for (const auto* list : {&r.fixed, &r.values})
+        for (const auto& [name, value] : *list)
+          if (name == s.name) params += (params.empty() ? "" : ", ") + name + ": " + fmt(value);
+    return "{plugin: " + plugin->descriptor->name + ", params: {" + params + "}}";
+  }
+  std::string line() const {
+    if (!ok()) return "  " + plugin->descriptor->name + ": not realisable (" + r.why_not + ")";
+    std::string values;
+    for (const auto& [name, value] : r.values) values += (values.empty() ? "" : ", ") + name + " = " + fmt(value);
+    return "  " + plugin->descriptor->name + " (" + r.model + "): " + values;
+  }
+};
+
+/// Every tracker on the search path that can say how it realises `law` (capability
+/// "ntrailer.tracker.outer_law/1"), in search order.
+std::vector<Realisation> realisations(PluginRegistry& reg, const OuterLaw& law) {
+  std::vector<Realisation> out;
+  for (const auto& p : reg.discover().plugins) {
+    if (p->descriptor->interface != kind_of<Tracker>().interface) continue;
+    if (const auto* c = PluginRegistry::capability<OuterLawCapability>(*p)) out.push_back({p, c->realise(law)});
+  }
+  return out;
+}
+
+/// The realisation used for the check: --tracker NAME, else the first that realises the law.
+const Realisation* chosen(const std::vector<Realisation>& all, const std::string& name) {
+  for (const Realisation& r : all)
+    if (r.ok() && (name.empty() || r.plugin->descriptor->name == name)) return &r;
+  if (!name.empty())
+    throw InputError("--tracker " + name + ": no tracker plugin of that name on the search path realises this "
+                     "outer law (see the list above)");
+  return nullptr;
+}
+
+void require_finite_positive(const char* option, double x) {
+  if (!std::isfinite(x) || !(x > 0))
+    throw InputError(std::string(option) + " " + fmt(x) + ": must be a finite number > 0");
+}
+
+/// The sampled loop with the design's values (β̇_d := 0) on a straight line.
+void check_design(const ConfigCommand& c, const std::string& gains, const std::string& tracker, double v,
+                  const Eigen::VectorXcd& poles) {
+  std::vector<std::string> sets = c.sets;
+  for (std::string s : {"controller.gains=" + gains, "controller.tracker=" + tracker,
+                        std::string("controller.estimators={plugin: zero}")})
+    sets.push_back(s);
+  const Config check = load_config(c.config, sets, {c.plugin_paths.begin(), c.plugin_paths.end()});
+  const RunSetup setup = instantiate(check);
+  double slowest = -INFINITY;
+  for (int i = 0; i < poles.size(); ++i) slowest = std::max(slowest, poles[i].real());
+  try {
+    const SampledLinearization lin = linearize_sampled(*setup.plant, *setup.controller, 0.0, v, setup.options);
+    std::printf("# check: sampled loop on a line (h = %g s): rate %.6g 1/s (continuous design: %.6g)\n",
+                setup.options.sample_period, lin.rate, slowest);
+  } catch (const std::invalid_argument& e) {
+    std::printf("# check skipped: %s\n", e.what());
+  }
+}
+
+}  // namespace
 
 int cmd_design(const std::vector<std::string>& args) {
   double q = 1.0, r = 1.0;
+  std::string tracker_name;
   po::options_description d("options");
   d.add_options()("q", po::value(&q), "state weight: Q = q I on [beta_1..beta_N, theta, y] (1)");
   d.add_options()("r", po::value(&r), "input weight on omega_0 (1)");
+  d.add_options()("tracker", po::value(&tracker_name),
+                  "tracker plugin used for the check (default: the first listed that realises the design)");
   const auto c = parse_config_command("design",
                        "LQR on the straight-line linearisation of the config's vehicle (the controller's lengths,\n"
                        "its v_t), realised in the SCM cascade with beta_dot_d := 0: SCM gains k_1..k_N and the\n"
-                       "outer law omega_dN = -c_theta theta - c_y y, with the tracker parameters that realise it.\n"
+                       "outer law omega_dN = -c_theta theta - c_y y, with the parameters of every tracker plugin\n"
+                       "that declares how to realise it (capability ntrailer.tracker.outer_law/1).\n"
                        "The result is checked with the sampled linearisation (ntrailer stability) on a line.",
                        d, args);
   if (!c) return 0;
-  if (!(q > 0) || !(r > 0)) throw InputError("--q and --r: must be > 0");
+  require_finite_positive("--q", q);
+  require_finite_positive("--r", r);
   const Config cfg = load_config(c->config, c->sets, {c->plugin_paths.begin(), c->plugin_paths.end()});
   if (cfg.v_t.a != 0.0 && cfg.v_t.b != 0.0)
     throw InputError(cfg.file.string() + ": reference.v: design needs a constant v_t");
@@ -120,49 +205,29 @@ int cmd_design(const std::vector<std::string>& args) {
   const CascadeGains g = realize_in_cascade(K, L, v);
   const Eigen::VectorXcd poles = (m.A - m.B * K.transpose()).eigenvalues();
 
-  auto fmt = [](double x) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.6g", x);
-    return std::string(b);
-  };
   std::string gains = "[";
   for (int i = 0; i < N; ++i) gains += (i ? ", " : "") + fmt(g.k[i]);
   gains += "]";
-  const double k_theta = g.c_theta / std::abs(v), k_y = g.c_y / v;
-  const std::string tracker = "{plugin: kanayama, params: {k_x: 1, k_y: " + fmt(k_y) + ", k_theta: " + fmt(k_theta) + "}}";
   std::printf("# LQR on the straight-line linearisation: N = %d, v_t = %g m/s, Q = %g I, r = %g\n", N, v, q, r);
   std::printf("# continuous closed-loop eigenvalues:");
   for (int i = 0; i < poles.size(); ++i) std::printf(" %.4g%+.4gi", poles[i].real(), poles[i].imag());
   std::printf("\n# max |K| = %.3g (the state feedback the cascade realises)\n", K.cwiseAbs().maxCoeff());
   std::printf("controller.gains = %s\n", gains.c_str());
   std::printf("outer law: c_theta = %s 1/s, c_y = %s 1/(m s)\n", fmt(g.c_theta).c_str(), fmt(g.c_y).c_str());
-  std::printf("  kanayama (s^2 + k_theta|v| s + k_y v^2): k_theta = %s, k_y = %s\n", fmt(k_theta).c_str(),
-              fmt(k_y).c_str());
-  const double disc = g.c_theta * g.c_theta - 4 * g.c_y * v;  // VFO: k_a + k_p = c_θ, k_a k_p = c_y v
-  if (disc >= 0 && g.c_theta > 0 && g.c_y * v > 0)
-    std::printf("  vfo (poles -k_a, -k_p): k_a = %s, k_p = %s\n", fmt((g.c_theta + std::sqrt(disc)) / 2).c_str(),
-                fmt((g.c_theta - std::sqrt(disc)) / 2).c_str());
-  else
-    std::printf("  vfo: not realisable (it needs real outer poles; here k_a, k_p would be complex)\n");
+  std::vector<std::filesystem::path> extra(c->plugin_paths.begin(), c->plugin_paths.end());
+  extra.insert(extra.end(), cfg.plugin_path.begin(), cfg.plugin_path.end());
+  PluginRegistry reg(extra);
+  const std::vector<Realisation> all = realisations(reg, OuterLaw{g.c_theta, g.c_y, v});
+  for (const Realisation& x : all) std::printf("%s\n", x.line().c_str());
   for (int i = 0; i < N; ++i)
     if (!(g.k[i] > 0)) std::printf("# note: k_%d = %s <= 0 (outside the paper's k_i > 0)\n", i + 1, fmt(g.k[i]).c_str());
-
-  // Check: the sampled loop with these values (kanayama, beta_dot_d := 0) on a straight line.
-  std::vector<std::string> sets = c->sets;
-  for (std::string s : {"controller.gains=" + gains, "controller.tracker=" + tracker,
-                        std::string("controller.estimators={plugin: zero}")})
-    sets.push_back(s);
-  const Config check = load_config(c->config, sets, {c->plugin_paths.begin(), c->plugin_paths.end()});
-  const RunSetup setup = instantiate(check);
-  double slowest = -INFINITY;
-  for (int i = 0; i < poles.size(); ++i) slowest = std::max(slowest, poles[i].real());
-  try {
-    const SampledLinearization lin = linearize_sampled(*setup.plant, *setup.controller, 0.0, v, setup.options);
-    std::printf("# check: sampled loop on a line (h = %g s): rate %.6g 1/s (continuous design: %.6g)\n",
-                setup.options.sample_period, lin.rate, slowest);
-  } catch (const std::invalid_argument& e) {
-    std::printf("# check skipped: %s\n", e.what());
+  const Realisation* use = chosen(all, tracker_name);
+  if (!use) {
+    std::printf("# no tracker plugin on the search path realises this outer law: check skipped\n");
+    return 0;
   }
+  const std::string tracker = use->yaml();
+  check_design(*c, gains, tracker, v, poles);
   std::printf("# use: --set 'controller.gains=%s' --set 'controller.tracker=%s' --set 'controller.estimators={plugin: zero}'\n",
               gains.c_str(), tracker.c_str());
   return 0;

@@ -1,4 +1,5 @@
-// `ntrailer plugins`: every plugin found on the search path, with its parameters.
+// `ntrailer plugins`: every plugin found on the search path (kind, name, version, interface, file,
+// capabilities, parameters), then every file or folder that could not be loaded, with the reason.
 #include <boost/program_options.hpp>
 #include <iostream>
 
@@ -28,14 +29,23 @@ int cmd_plugins(const std::vector<std::string>& args) {
   PluginRegistry reg(paths(c.plugin_paths));
   std::cout << "search path:\n";
   for (const auto& p : reg.search_path()) std::cout << "  " << p.string() << "\n";
-  for (const auto& p : reg.discover()) {
+  const PluginDiscovery found = reg.discover();
+  for (const auto& p : found.plugins) {
     const PluginDescriptor& d = *p->descriptor;
-    std::cout << "\n" << to_string(d.kind) << " " << d.name << " " << d.version << "\n  " << d.description
-              << "\n  file: " << p->file.string() << "\n  source: " << d.citation << "\n  parameters:";
+    std::cout << "\n" << d.kind << " " << d.name << " " << d.version << "\n  " << d.description
+              << "\n  interface: " << d.interface << "\n  file: " << p->file.string() << "\n  source: " << d.citation;
+    if (!d.capabilities.empty()) {
+      std::cout << "\n  capabilities:";
+      for (const auto& cap : d.capabilities) std::cout << " " << cap.interface;
+    }
+    std::cout << "\n  parameters:";
     if (d.parameters.empty()) std::cout << " none";
     std::cout << "\n";
     for (const auto& s : d.parameters) std::cout << "    " << s.describe() << "\n";
   }
+  // One bad file does not hide the others: each is listed with the reason it was not loaded.
+  if (!found.problems.empty()) std::cout << "\nnot loaded:\n";
+  for (const auto& bad : found.problems) std::cout << "  " << bad.file.string() << ": " << bad.reason << "\n";
   return 0;
 }
 

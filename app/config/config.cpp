@@ -49,7 +49,7 @@ ParameterValue infer(const YamlView& v) {
   return s;
 }
 
-PluginChoice read_plugin(const YamlView& v, PluginKind kind, PluginRegistry& reg) {
+PluginChoice read_plugin(const YamlView& v, const PluginKindId& kind, PluginRegistry& reg) {
   v.expect_map({"plugin", "params", "version"});
   const YamlView name = v.at("plugin");
   PluginChoice c;
@@ -192,16 +192,16 @@ Config load_config(const std::filesystem::path& file, const std::vector<std::str
   for (std::size_t i = 0; i < N; ++i) gains.item(i).real_positive();
   if (auto f = ctl.maybe("folding_avoidance")) c.folding_avoidance = f->boolean();
   if (auto h = ctl.maybe("sample_period")) c.simulation.sample_period = h->real_positive();
-  c.tracker = read_plugin(ctl.at("tracker"), PluginKind::Tracker, reg);
+  c.tracker = read_plugin(ctl.at("tracker"), kind_of<Tracker>(), reg);
   const YamlView est = ctl.at("estimators");
   if (est.node().IsMap()) {  // one choice for every module
-    const PluginChoice one = read_plugin(est, PluginKind::Estimator, reg);
+    const PluginChoice one = read_plugin(est, kind_of<BetaDotEstimator>(), reg);
     c.estimators.assign(N, one);
   } else {
     if (est.size() != N)
       est.fail("expected " + std::to_string(N) + " estimators (one per SCM module, module 1 first), got " +
                std::to_string(est.size()));
-    for (std::size_t i = 0; i < N; ++i) c.estimators.push_back(read_plugin(est.item(i), PluginKind::Estimator, reg));
+    for (std::size_t i = 0; i < N; ++i) c.estimators.push_back(read_plugin(est.item(i), kind_of<BetaDotEstimator>(), reg));
   }
 
   // horizon and simulation
@@ -351,9 +351,9 @@ RunSetup instantiate(const Config& c) {
   m.sigma = r.reference->sigma();
   std::vector<std::shared_ptr<const BetaDotEstimator>> est;
   try {
-    for (const auto& e : c.estimators) est.push_back(PluginRegistry::make_estimator(e.plugin, e.params));
+    for (const auto& e : c.estimators) est.push_back(PluginRegistry::make<BetaDotEstimator>(e.plugin, e.params));
     r.controller = std::make_unique<CascadeController>(
-        m, PluginRegistry::make_tracker(c.tracker.plugin, c.tracker.params), std::move(est));
+        m, PluginRegistry::make<Tracker>(c.tracker.plugin, c.tracker.params), std::move(est));
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {  // a combination the declared bounds cannot express

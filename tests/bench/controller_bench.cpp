@@ -93,8 +93,8 @@ PluginRegistry& registry() {
 /// The vfo tracker and N estimators (default: filtered), loaded as plugins with their default
 /// parameters (k_a = 2, k_p = 1; T_F = 0.05 s, ramp-invariant), as in configs/paper/sim1.yaml.
 std::unique_ptr<CascadeController> make_controller(int N, const std::string& estimator = "filtered") {
-  static const auto vfo = registry().load(PluginKind::Tracker, "vfo");
-  const auto filtered = registry().load(PluginKind::Estimator, estimator);
+  static const auto vfo = registry().load<Tracker>("vfo");
+  const auto filtered = registry().load<BetaDotEstimator>(estimator);
   const ParameterValues vfo_params = resolve_parameters(vfo->descriptor->parameters, {}, "tracker");
   const ParameterValues filt_params = resolve_parameters(filtered->descriptor->parameters, {}, "estimator");
   ControllerModel m;
@@ -103,8 +103,8 @@ std::unique_ptr<CascadeController> make_controller(int N, const std::string& est
   m.folding_avoidance = true;
   m.sigma = sim1_reference().sigma();
   std::vector<std::shared_ptr<const BetaDotEstimator>> est;
-  for (int i = 0; i < N; ++i) est.push_back(PluginRegistry::make_estimator(filtered, filt_params));
-  return std::make_unique<CascadeController>(m, PluginRegistry::make_tracker(vfo, vfo_params), std::move(est));
+  for (int i = 0; i < N; ++i) est.push_back(PluginRegistry::make<BetaDotEstimator>(filtered, filt_params));
+  return std::make_unique<CascadeController>(m, PluginRegistry::make<Tracker>(vfo, vfo_params), std::move(est));
 }
 
 void BM_ControllerStep(benchmark::State& state) {

@@ -68,8 +68,8 @@ std::string label(const Config& c) {
 void bm_estimate(benchmark::State& state, const Config& c) {
   std::shared_ptr<BetaDotEstimator> e;
   try {
-    auto p = registry().load(PluginKind::Estimator, c.plugin);
-    e = PluginRegistry::make_estimator(p, resolve_parameters(p->descriptor->parameters, c.params, c.plugin));
+    auto p = registry().load<BetaDotEstimator>(c.plugin);
+    e = PluginRegistry::make<BetaDotEstimator>(p, resolve_parameters(p->descriptor->parameters, c.params, c.plugin));
   } catch (const std::exception& ex) {
     state.SkipWithError(ex.what());
     return;

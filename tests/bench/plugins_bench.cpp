@@ -18,14 +18,14 @@ const UnicycleReference& sim1_reference() {
 
 std::shared_ptr<const Tracker> tracker(const std::string& name) {
   static PluginRegistry reg;
-  auto p = reg.load(PluginKind::Tracker, name);
-  return PluginRegistry::make_tracker(p, resolve_parameters(p->descriptor->parameters, {}, name));
+  auto p = reg.load<Tracker>(name);
+  return PluginRegistry::make<Tracker>(p, resolve_parameters(p->descriptor->parameters, {}, name));
 }
 
 std::shared_ptr<const BetaDotEstimator> estimator(const std::string& name) {
   static PluginRegistry reg;
-  auto p = reg.load(PluginKind::Estimator, name);
-  return PluginRegistry::make_estimator(p, resolve_parameters(p->descriptor->parameters, {}, name));
+  auto p = reg.load<BetaDotEstimator>(name);
+  return PluginRegistry::make<BetaDotEstimator>(p, resolve_parameters(p->descriptor->parameters, {}, name));
 }
 
 template <class T>

@@ -1,11 +1,16 @@
-# conformance suites (one binary per plugin kind, run against every plugin library)
+# conformance suites (one binary per plugin kind, run against every plugin library). The
+# kind-independent checks (handshake, identity, parameter specs, construction) are in
+# common_checks.cpp, compiled into every kind's binary; a new kind's suite adds its own file.
+add_library(ntrailer_conformance_common OBJECT common_checks.cpp)
+target_link_libraries(ntrailer_conformance_common PUBLIC ntrailer_plugins GTest::gtest)
+target_include_directories(ntrailer_conformance_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # --- Tracker conformance ----------------------------------------------------------------------
 # One GoogleTest binary, tracker_conformance --plugin <lib>, run once per in-tree tracker plugin
 # (targets collected by ntrailer_add_tracker) as ctest conformance.tracker.<name>. Installed so
 # that out-of-tree tracker authors can run it on their own library.
 add_executable(tracker_conformance tracker_conformance.cpp)
-target_link_libraries(tracker_conformance PRIVATE ntrailer_plugins GTest::gtest Threads::Threads)
+target_link_libraries(tracker_conformance PRIVATE ntrailer_conformance_common ntrailer_plugins GTest::gtest Threads::Threads)
 get_property(_trk_conformance_targets GLOBAL PROPERTY NTRAILER_tracker_PLUGINS)
 foreach(_trk_target IN LISTS _trk_conformance_targets)
   string(REGEX REPLACE "^ntrailer_tracker_" "" _trk_name "${_trk_target}")
@@ -25,7 +30,7 @@ install(TARGETS tracker_conformance RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # conformance.estimator.<name>. Each entry takes a few seconds (TIMEOUT 60 as a safety net).
 # Installed so that out-of-tree estimator authors can run it on their own library.
 add_executable(estimator_conformance estimator_conformance.cpp)
-target_link_libraries(estimator_conformance PRIVATE ntrailer_plugins GTest::gtest Threads::Threads)
+target_link_libraries(estimator_conformance PRIVATE ntrailer_conformance_common ntrailer_plugins GTest::gtest Threads::Threads)
 # "config-name:arguments" (--h: base sample period of the signal tests; larger where the error
 # at 1 ms would sit at the rounding floor and hide the order in h)
 set(_est_configs_levant

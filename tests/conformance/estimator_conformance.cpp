@@ -2,22 +2,18 @@
 // library with one parameter set.
 //
 //   estimator_conformance --plugin /path/to/libntrailer_estimator_NAME.so
-//                         [--param NAME=VALUE]... [--h SECONDS] [gtest flags]
+//                         [--param NAME=VALUE]... [--h SECONDS] [--max-error E] [--order P] [gtest flags]
 //
 // --param values are converted to the type the plugin declares for NAME; --h is the base sample
 // period of the signal tests (default 1e-3 s). CMake registers several entries per in-tree plugin
 // (conformance.estimator.levant.n1_implicit, conformance.estimator.filtered.tustin, ...).
+// --max-error and --order declare the accuracy of an estimator the suite has no model for (an
+// out-of-tree one): Sine, Polynomial, Ramp and VariablePeriod then assert error ≤ E, OrderInH the
+// ratio err(h)/err(h/2) within [0.75, 1.33]·2^P. The measured errors are printed in any case.
 //
-// Checks for every estimator (test names):
-//   Handshake.*        loads through PluginRegistry::load_file (ABI handshake), is an estimator, has
-//                      name/version/description/citation, file name = plugin_file_name(kind, name).
-//   SelfDescription.*  every ParameterSpec has a name, a description and a default that satisfies
-//                      its own bounds/choices; the defaults and the given values construct.
-//   Parameters.*       for every declared bound the value just outside (the bound itself when
-//                      exclusive, the next double / integer beyond it otherwise) is rejected by
-//                      resolve_parameters and the value at (inclusive) or just inside (exclusive)
-//                      the bound is accepted, constructs, and gives finite outputs; texts outside
-//                      their choices, unknown names, wrong types and non-finite reals are rejected.
+// Checks for every estimator (test names): the kind-independent ones of common_checks.hpp
+// (Handshake.*, SelfDescription.*, Parameters.*; the exercise of an accepted value: finite
+// estimates on sin t), then
 //   Determinism.*      two passes over one signal are bit-identical after reset() (also on a state
 //                      buffer filled with NaN before reset, and on a second object); interleaved and
 //                      concurrent runs sharing one object equal solo runs (no mutable members).
@@ -32,7 +28,8 @@
 //   Signals.OrderInH    the error at h and h/2 (sine): ratio ≈ 2^p.
 //   Signals.VariablePeriod  sine with h_k uniform in [h/2, 3h/2].
 // The assertions use an accuracy model per plugin family (below, "Accuracy models"); a plugin
-// without one gets the finiteness checks and a skip that says so.
+// without one gets the finiteness checks, its measured errors printed, and the assertions it
+// declares with --max-error / --order (else a skip that says so).
 //
 // Accuracy models. M_k = max |f^{(k)}| over the window, F = max |f| + 1, ε_m = 2.2e-16.
 // levant (order n, L, discretisation), valid when M_{n+1} ≤ L (else the test is skipped):
@@ -98,84 +95,38 @@
 #include <thread>
 #include <vector>
 
+#include "common_checks.hpp"
 #include "ntrailer/error.hpp"
 #include "ntrailer/plugin_registry.hpp"
 
 namespace {
 
 using namespace ntrailer;
-using Given = std::map<std::string, ParameterValue>;
+using conformance::Given;
 constexpr double kEpsM = 2.220446049250313e-16;
 
 // ---------------------------------------------------------------------------------------------
-// The plugin under test and the command line (set in main).
-std::filesystem::path g_file;
-std::unique_ptr<PluginRegistry> g_registry;
-std::shared_ptr<const LoadedPlugin> g_plugin;
-std::string g_load_error;
-std::vector<std::pair<std::string, std::string>> g_raw_params;
-Given g_given;  // typed by the declared specs
-std::string g_param_error;
+// The plugin under test: loaded by common_checks.cpp (which also holds the kind-independent
+// checks); the estimator's own command-line options (set in main).
+using conformance::desc;
+using conformance::describe;
+using conformance::given;
+using conformance::report;
+using conformance::sci;
+using conformance::specs;
 double g_h = 1e-3;
+// An accuracy declared on the command line, for an estimator without an in-tree model (below).
+double g_max_error = std::numeric_limits<double>::quiet_NaN();  // --max-error E
+double g_order = std::numeric_limits<double>::quiet_NaN();      // --order P
 
-#define REQUIRE_ESTIMATOR()                                                       \
-  do {                                                                            \
-    if (!g_plugin) GTEST_FAIL() << "plugin not loaded: " << g_load_error;         \
-    if (g_plugin->descriptor->kind != PluginKind::Estimator)                      \
-      GTEST_FAIL() << g_file << " is not an estimator plugin";                     \
-    if (!g_param_error.empty()) GTEST_FAIL() << g_param_error;                    \
-  } while (0)
-
-const PluginDescriptor& desc() { return *g_plugin->descriptor; }
-const std::vector<ParameterSpec>& specs() { return desc().parameters; }
-
-std::shared_ptr<BetaDotEstimator> make(const Given& given) {
-  return PluginRegistry::make_estimator(g_plugin, resolve_parameters(specs(), given, "estimator"));
-}
-Given with(Given g, const std::string& name, ParameterValue v) {
-  g[name] = std::move(v);
-  return g;
-}
-std::string describe(const Given& g) {
-  std::string s;
-  for (const auto& [k, v] : g) s += (s.empty() ? "" : ", ") + k + "=" + to_string(v);
-  return s.empty() ? "(defaults)" : s;
-}
-
-/// Converts the --param texts to the declared types.
-void type_params() {
-  for (const auto& [name, text] : g_raw_params) {
-    const ParameterSpec* spec = nullptr;
-    for (const auto& s : specs())
-      if (s.name == name) spec = &s;
-    if (!spec) {
-      g_param_error = "--param " + name + ": the plugin declares no such parameter";
-      return;
-    }
-    try {
-      std::size_t used = 0;
-      switch (spec->type) {
-        case ParameterType::Real: g_given[name] = std::stod(text, &used); break;
-        case ParameterType::Integer: g_given[name] = std::stol(text, &used); break;
-        case ParameterType::Boolean:
-          if (text != "true" && text != "false") throw std::invalid_argument(text);
-          g_given[name] = text == "true";
-          used = text.size();
-          break;
-        case ParameterType::Text: g_given[name] = text; used = text.size(); break;
-      }
-      if (used != text.size()) throw std::invalid_argument(text);
-    } catch (const std::exception&) {
-      g_param_error = "--param " + name + "=" + text + ": not a " + to_string(spec->type);
-      return;
-    }
-  }
+std::shared_ptr<BetaDotEstimator> make(const Given& g) {
+  return PluginRegistry::make<BetaDotEstimator>(conformance::plugin(), resolve_parameters(specs(), g, "estimator"));
 }
 
 /// The resolved value of a declared parameter (given or default), `def` if the plugin has none.
 template <class T>
 T param_or(const std::string& name, T def) {
-  const ParameterValues v = resolve_parameters(specs(), g_given, "estimator");
+  const ParameterValues v = resolve_parameters(specs(), given(), "estimator");
   if (!v.all().count(name)) return def;
   if constexpr (std::is_same_v<T, double>) return v.real(name);
   else if constexpr (std::is_same_v<T, long>) return v.integer(name);
@@ -187,7 +138,7 @@ bool skip_signal_tests(std::string& why) {
     why = "'zero' estimates 0 by design: no signal tests";
     return true;
   }
-  if (make(g_given)->needs_lie_derivative()) {
+  if (make(given())->needs_lie_derivative()) {
     why = "the estimator uses the Lie derivative supplied by the controller, not the samples";
     return true;
   }
@@ -250,16 +201,6 @@ double max_error(const Samples& s, const std::vector<double>& y, double t0, doub
 bool all_finite(const std::vector<double>& y) {
   return std::all_of(y.begin(), y.end(), [](double v) { return std::isfinite(v); });
 }
-std::string sci(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4e", v);
-  return b;
-}
-void report(const std::string& what, const std::string& text) {
-  std::printf("[ measured ] %s: %s\n", what.c_str(), text.c_str());
-  ::testing::Test::RecordProperty(what, text);
-}
-
 // ---------------------------------------------------------------------------------------------
 // Test signals. deriv(k, t) = f^{(k)}(t); M(k, t0, t1) = max |f^{(k)}| over [t0, t1].
 struct Signal {
@@ -379,7 +320,7 @@ struct Model {
   double floor = 0.0;   // rounding allowance
   double order = 0.0;   // error ∝ h^order
   std::string formula;
-  Given params;         // the parameters to run with (g_given, or a variant documented in formula)
+  Given params;         // the parameters to run with (given(), or a variant documented in formula)
 };
 
 bool is_levant() { return desc().name == "levant"; }
@@ -387,7 +328,7 @@ bool is_filtered() { return desc().name == "filtered"; }
 
 Model levant_model(const Signal& sig, double h, bool raise_L) {
   Model m;
-  m.params = g_given;
+  m.params = given();
   const long n = param_or<long>("order", 1);
   double L = param_or<double>("L", 1.0);
   const std::string disc = param_or<std::string>("discretisation", "");
@@ -433,137 +374,6 @@ Model levant_model(const Signal& sig, double h, bool raise_L) {
 long filtered_order() { return param_or<long>("order", 1); }
 
 // ---------------------------------------------------------------------------------------------
-// Handshake
-TEST(Handshake, LoadsAsEstimatorWithIdentity) {
-  ASSERT_TRUE(g_plugin) << g_load_error;
-  EXPECT_EQ(desc().kind, PluginKind::Estimator) << "kind " << to_string(desc().kind);
-  EXPECT_FALSE(desc().name.empty());
-  EXPECT_FALSE(desc().version.empty());
-  EXPECT_FALSE(desc().description.empty());
-  EXPECT_FALSE(desc().citation.empty());
-  EXPECT_TRUE(static_cast<bool>(desc().make_estimator));
-  EXPECT_FALSE(static_cast<bool>(desc().make_tracker));
-}
-
-TEST(Handshake, FileNameIsTheOneTheRegistryLooksFor) {
-  REQUIRE_ESTIMATOR();
-  EXPECT_EQ(g_file.filename().string(), plugin_file_name(PluginKind::Estimator, desc().name));
-}
-
-// ---------------------------------------------------------------------------------------------
-// Self-description
-TEST(SelfDescription, EveryParameterHasNameDescriptionAndValidDefault) {
-  REQUIRE_ESTIMATOR();
-  for (const auto& s : specs()) {
-    SCOPED_TRACE(s.name);
-    EXPECT_FALSE(s.name.empty());
-    EXPECT_FALSE(s.description.empty()) << s.describe();
-    ASSERT_TRUE(s.default_value.has_value()) << "no default: " << s.describe();
-    EXPECT_EQ(s.violation(*s.default_value), "") << s.describe();
-    EXPECT_FALSE(s.describe().empty());
-  }
-}
-
-TEST(SelfDescription, DefaultsAndGivenValuesConstruct) {
-  REQUIRE_ESTIMATOR();
-  for (const Given& g : {Given{}, g_given}) {
-    SCOPED_TRACE(describe(g));
-    std::shared_ptr<BetaDotEstimator> e;
-    ASSERT_NO_THROW(e = make(g));
-    ASSERT_TRUE(e);
-    EXPECT_GE(e->state_size(), 0);
-  }
-}
-
-// ---------------------------------------------------------------------------------------------
-// Parameters
-bool rejected(const Given& g) {
-  try {
-    resolve_parameters(specs(), g, "estimator");
-  } catch (const InputError&) {
-    return true;
-  }
-  return false;
-}
-
-/// Accepted values must construct and give finite estimates on a short sine.
-void expect_works(const Given& g) {
-  std::shared_ptr<BetaDotEstimator> e;
-  ASSERT_NO_THROW(e = make(g)) << describe(g);
-  const Samples s = sample([](double t) { return std::sin(t); }, [](double t) { return std::cos(t); }, 0.5, 1e-3);
-  EXPECT_TRUE(all_finite(run(*e, s))) << describe(g);
-}
-
-TEST(Parameters, EachBoundRejectsJustOutsideAndAcceptsJustInside) {
-  REQUIRE_ESTIMATOR();
-  int bounds = 0;
-  for (const auto& s : specs()) {
-    if (s.type != ParameterType::Real && s.type != ParameterType::Integer) continue;
-    const bool integer = s.type == ParameterType::Integer;
-    auto value = [&](double x) -> ParameterValue {
-      if (integer) return static_cast<long>(std::llround(x));
-      return x;
-    };
-    struct Side {
-      std::optional<double> bound;
-      bool exclusive;
-      double dir;  // towards the outside
-    };
-    for (const Side side : {Side{s.min, s.min_exclusive, -1.0}, Side{s.max, s.max_exclusive, +1.0}}) {
-      if (!side.bound) continue;
-      ++bounds;
-      const double b = *side.bound;
-      const double outside = side.exclusive ? b : integer ? b + side.dir : std::nextafter(b, side.dir * INFINITY);
-      const double inside = !side.exclusive ? b : integer ? b - side.dir : std::nextafter(b, -side.dir * INFINITY);
-      SCOPED_TRACE(s.describe() + ": outside " + to_string(value(outside)) + ", inside " + to_string(value(inside)));
-      EXPECT_TRUE(rejected(with(g_given, s.name, value(outside))));
-      if (side.exclusive) {
-        EXPECT_TRUE(rejected(with(g_given, s.name, value(std::nextafter(b, side.dir * INFINITY)))));
-      }
-      EXPECT_FALSE(rejected(with(g_given, s.name, value(inside))));
-      expect_works(with(g_given, s.name, value(inside)));
-    }
-  }
-  report("bounds checked", std::to_string(bounds));
-}
-
-TEST(Parameters, TextOutsideItsChoicesIsRejectedEveryChoiceWorks) {
-  REQUIRE_ESTIMATOR();
-  for (const auto& s : specs()) {
-    if (s.type != ParameterType::Text) continue;
-    SCOPED_TRACE(s.describe());
-    EXPECT_TRUE(rejected(with(g_given, s.name, std::string("no-such-choice"))));
-    EXPECT_TRUE(rejected(with(g_given, s.name, std::string(""))));
-    for (const auto& c : s.choices) {
-      EXPECT_FALSE(rejected(with(g_given, s.name, c))) << c;
-      expect_works(with(g_given, s.name, c));
-    }
-  }
-}
-
-TEST(Parameters, UnknownNamesWrongTypesAndNonFiniteRealsAreRejected) {
-  REQUIRE_ESTIMATOR();
-  EXPECT_TRUE(rejected(with(g_given, "no_such_parameter", 1.0)));
-  for (const auto& s : specs()) {
-    SCOPED_TRACE(s.describe());
-    switch (s.type) {
-      case ParameterType::Real:
-        EXPECT_TRUE(rejected(with(g_given, s.name, std::string("1"))));
-        EXPECT_TRUE(rejected(with(g_given, s.name, std::numeric_limits<double>::quiet_NaN())));
-        EXPECT_TRUE(rejected(with(g_given, s.name, std::numeric_limits<double>::infinity())));
-        EXPECT_TRUE(rejected(with(g_given, s.name, true)));
-        break;
-      case ParameterType::Integer:
-        EXPECT_TRUE(rejected(with(g_given, s.name, 1.5)));
-        EXPECT_TRUE(rejected(with(g_given, s.name, std::string("1"))));
-        break;
-      case ParameterType::Boolean: EXPECT_TRUE(rejected(with(g_given, s.name, 1L))); break;
-      case ParameterType::Text: EXPECT_TRUE(rejected(with(g_given, s.name, 1L))); break;
-    }
-  }
-}
-
-// ---------------------------------------------------------------------------------------------
 // Determinism and reset
 Samples determinism_signal() {
   // a noisy sine with random periods: exercises every branch, reproducible
@@ -578,8 +388,8 @@ bool bit_identical(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 TEST(Determinism, TwoPassesAfterResetAreBitIdentical) {
-  REQUIRE_ESTIMATOR();
-  const auto e = make(g_given);
+  REQUIRE_PLUGIN();
+  const auto e = make(given());
   const Samples s = determinism_signal();
   std::vector<double> st(e->state_size(), 0.0);
   const auto a = run(*e, st, s);
@@ -587,13 +397,13 @@ TEST(Determinism, TwoPassesAfterResetAreBitIdentical) {
   EXPECT_TRUE(bit_identical(a, b)) << "second pass after reset differs";
   std::vector<double> nan_state(e->state_size(), std::numeric_limits<double>::quiet_NaN());
   EXPECT_TRUE(bit_identical(a, run(*e, nan_state, s))) << "reset() leaves part of the state uninitialised";
-  EXPECT_TRUE(bit_identical(a, run(*make(g_given), s))) << "a second object gives a different result";
+  EXPECT_TRUE(bit_identical(a, run(*make(given()), s))) << "a second object gives a different result";
   EXPECT_TRUE(all_finite(a));
 }
 
 TEST(Determinism, InterleavedAndConcurrentRunsOnOneObjectEqualSoloRuns) {
-  REQUIRE_ESTIMATOR();
-  const auto e = make(g_given);
+  REQUIRE_PLUGIN();
+  const auto e = make(given());
   const Samples s1 = determinism_signal();
   Samples s2 = sample([](double t) { return 0.5 * t - std::cos(t); }, [](double t) { return 0.5 + std::sin(t); }, 5.0,
                       2e-3);
@@ -625,8 +435,8 @@ TEST(Determinism, InterleavedAndConcurrentRunsOnOneObjectEqualSoloRuns) {
 // ---------------------------------------------------------------------------------------------
 // Robustness
 TEST(Robustness, FiniteOutputsForFiniteInputs) {
-  REQUIRE_ESTIMATOR();
-  const auto e = make(g_given);
+  REQUIRE_PLUGIN();
+  const auto e = make(given());
   std::vector<double> st(e->state_size());
   std::mt19937_64 rng(5);
   struct Case {
@@ -664,11 +474,26 @@ TEST(Robustness, FiniteOutputsForFiniteInputs) {
 // ---------------------------------------------------------------------------------------------
 // Signal tests
 #define SIGNAL_TEST_PROLOGUE()                        \
-  REQUIRE_ESTIMATOR();                                \
+  REQUIRE_PLUGIN();                                \
   do {                                                \
     std::string why_skip;                             \
     if (skip_signal_tests(why_skip)) GTEST_SKIP() << why_skip; \
   } while (0)
+
+/// The accuracy an out-of-tree estimator declared on the command line, as text.
+std::string declared() {
+  std::string d;
+  if (std::isfinite(g_max_error)) d += "declared --max-error " + sci(g_max_error);
+  if (std::isfinite(g_order)) d += std::string(d.empty() ? "" : ", ") + "declared --order " + sci(g_order);
+  return d.empty() ? "no accuracy model in the suite and none declared (--max-error, --order)" : d;
+}
+/// err ≤ --max-error if declared, else a skip saying the error was only printed.
+void expect_declared_error(double err) {
+  if (!std::isfinite(g_max_error))
+    GTEST_SKIP() << "no accuracy model for plugin '" << desc().name
+                 << "' and no --max-error: the error is printed above, finiteness checked";
+  EXPECT_LE(err, g_max_error) << "the declared --max-error";
+}
 
 /// Runs the signal, checks finiteness, and the accuracy model where there is one.
 void check_signal(const Signal& sig) {
@@ -677,7 +502,7 @@ void check_signal(const Signal& sig) {
     const double T = param_or<double>("T_F", 0.05);
     const long order = filtered_order();
     const std::string disc = param_or<std::string>("discretisation", "exact");
-    const auto e = make(g_given);
+    const auto e = make(given());
     const Samples s = sig.samples(h);
     const auto y = run(*e, s);
     ASSERT_TRUE(all_finite(y));
@@ -757,9 +582,13 @@ void check_signal(const Signal& sig) {
     }
     return;
   }
-  const auto y = run(*make(g_given), sig.samples(h));
+  // No in-tree model: the error is printed; asserted against --max-error when declared.
+  const Samples s = sig.samples(h);
+  const auto y = run(*make(given()), s);
   ASSERT_TRUE(all_finite(y));
-  GTEST_SKIP() << "no accuracy model for plugin '" << desc().name << "': finiteness checked only";
+  const double err = max_error(s, y, sig.t_window);
+  report(sig.name + " error", sci(err) + " with " + describe(given()) + ", h = " + sci(h) + "; " + declared());
+  expect_declared_error(err);
 }
 
 TEST(Signals, Sine) {
@@ -797,7 +626,7 @@ TEST(Signals, Noise) {
     const double T = param_or<double>("T_F", 0.05), h = g_h;
     const Iir H = filtered_tf(filtered_order(), param_or<std::string>("discretisation", "exact"), T, h);
     const double l1 = H.l1(T, h);
-    const auto e = make(g_given);
+    const auto e = make(given());
     const Samples s = sig.samples(h);
     const auto clean = run(*e, s);
     std::vector<double> induced;
@@ -823,14 +652,16 @@ TEST(Signals, Noise) {
     Samples s = sig.samples(g_h);
     std::mt19937_64 rng(17);
     for (double& u : s.u) u += 1e-3 * (2 * uniform01(rng) - 1);
-    ASSERT_TRUE(all_finite(run(*make(g_given), s)));
-    GTEST_SKIP() << "no accuracy model for plugin '" << desc().name << "': finiteness checked only";
+    const auto y = run(*make(given()), s);
+    ASSERT_TRUE(all_finite(y));
+    report("noise eps=1e-3", "error " + sci(max_error(s, y, sig.t_window)) + " (no noise model: printed only)");
+    GTEST_SKIP() << "no noise model for plugin '" << desc().name << "': finiteness checked, error printed";
   }
   const long n = param_or<long>("order", 1);
   const double L = param_or<double>("L", 1.0);
   const double expected = double(n) / double(n + 1);
   auto noise_scale = [&](double ep) { return std::pow(L, 1.0 / (n + 1)) * std::pow(ep, expected); };
-  const auto e = make(g_given);
+  const auto e = make(given());
   // One run: clean sine for 20 s (the differentiator converges), then `samples` noisy samples.
   auto noisy_error = [&](double ep, double h, std::size_t samples) {
     const double t_warm = 20.0;
@@ -901,7 +732,7 @@ TEST(Signals, OrderInH) {
     p = param_or<std::string>("discretisation", "exact") == "backward_euler" ? 1.0 : 2.0;
     for (double h : {g_h, g_h / 2}) {
       const Samples s = sig.samples(h);
-      const auto y = run(*make(g_given), s);
+      const auto y = run(*make(given()), s);
       double m = 0.0;
       for (std::size_t k = 0; k < y.size(); ++k)
         if (s.t[k] >= sig.t_window) m = std::max(m, std::abs(y[k] - std::imag(G * std::polar(1.0, s.t[k]))));
@@ -913,12 +744,20 @@ TEST(Signals, OrderInH) {
       const Model m = levant_model(sig, h, false);
       if (!m.known) GTEST_SKIP() << m.why;
       const Samples s = sig.samples(h);
-      err.push_back(max_error(s, run(*make(g_given), s), sig.t_window));
+      err.push_back(max_error(s, run(*make(given()), s), sig.t_window));
       p = m.order;
       floor = std::max(floor, m.floor);
     }
-  } else {
-    GTEST_SKIP() << "no accuracy model for plugin '" << desc().name << "'";
+  } else {  // no in-tree model: --order, when declared
+    for (double h : {g_h, g_h / 2}) {
+      const Samples s = sig.samples(h);
+      err.push_back(max_error(s, run(*make(given()), s), sig.t_window));
+    }
+    p = g_order;
+    floor = 2.0 * kEpsM * (1.0 + 1.0) / (g_h / 2);  // a first difference of sin t at h/2
+    report("order in h", "err(h=" + sci(g_h) + ") = " + sci(err[0]) + ", err(h/2) = " + sci(err[1]) + ", ratio " +
+                             sci(err[0] / err[1]) + "; " + declared());
+    if (!std::isfinite(g_order)) GTEST_SKIP() << "no accuracy model for plugin '" << desc().name << "' and no --order";
   }
   const double ratio = err[0] / err[1];
   report("order in h", "err(h=" + sci(g_h) + ") = " + sci(err[0]) + ", err(h/2) = " + sci(err[1]) +
@@ -935,7 +774,7 @@ TEST(Signals, VariablePeriod) {
   const Signal sig = sine();
   const double h = g_h, h_max = 1.5 * g_h, h_min = 0.5 * g_h;
   const Samples s = sig.samples(h, true);
-  const auto y = run(*make(g_given), s);
+  const auto y = run(*make(given()), s);
   ASSERT_TRUE(all_finite(y));
   const double err = max_error(s, y, sig.t_window);
   double bound = 0.0;
@@ -954,12 +793,34 @@ TEST(Signals, VariablePeriod) {
     if (!m.known) GTEST_SKIP() << m.why;
     bound = m.bound;
     formula = "model at h_max: " + m.formula;
-  } else {
-    GTEST_SKIP() << "no accuracy model for plugin '" << desc().name << "': finiteness checked only";
+  } else {  // no in-tree model: --max-error, when declared
+    report("variable period", "error " + sci(err) + " with h_k in [" + sci(h_min) + ", " + sci(h_max) + "]; " +
+                                  declared());
+    expect_declared_error(err);
+    return;
   }
   report("variable period", "error " + sci(err) + " with h_k in [" + sci(h_min) + ", " + sci(h_max) + "]; bound " +
                                 sci(bound) + " (" + formula + ")");
   EXPECT_LE(err, bound);
+}
+
+
+/// Accepted parameter values must construct and give finite estimates on a short sine (the
+/// exercise of the kind-independent checks).
+void exercise(const BetaDotEstimator& e) {
+  const Samples s = sample([](double t) { return std::sin(t); }, [](double t) { return std::cos(t); }, 0.5, 1e-3);
+  if (!all_finite(run(e, s))) throw std::runtime_error("non-finite estimate on sin t (0.5 s at 1 ms)");
+}
+
+/// A positive number for option `a`, or exit 2.
+double positive(const std::string& a, const std::string& text, double max) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end || !(v > 0.0) || !(v <= max)) {
+    std::fprintf(stderr, "%s %s: must be a number in (0, %g]\n", a.c_str(), text.c_str(), max);
+    std::exit(2);
+  }
+  return v;
 }
 
 }  // namespace
@@ -968,48 +829,22 @@ int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "%s needs a value\n", a.c_str());
-        std::exit(2);
-      }
+    const auto next = [&]() -> std::string {
+      if (i + 1 >= argc) std::exit((std::fprintf(stderr, "%s needs a value\n", a.c_str()), 2));
       return argv[++i];
     };
-    if (a == "--plugin") g_file = next();
-    else if (a == "--param") {
-      const std::string kv = next();
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos || eq == 0) {
-        std::fprintf(stderr, "--param expects NAME=VALUE, got '%s'\n", kv.c_str());
-        return 2;
-      }
-      g_raw_params.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
-    } else if (a == "--h") {
-      g_h = std::stod(next());
-      if (!(g_h > 0.0) || g_h > 0.1) {
-        std::fprintf(stderr, "--h must be in (0, 0.1]\n");
-        return 2;
-      }
-    } else {
-      std::fprintf(stderr, "unknown argument '%s'\nusage: %s --plugin LIB [--param NAME=VALUE]... [--h H]\n",
-                   a.c_str(), argv[0]);
+    if (ntrailer::conformance::parse_common_argument(a, next)) continue;
+    if (a == "--h") g_h = positive(a, next(), 0.1);
+    else if (a == "--max-error") g_max_error = positive(a, next(), 1e300);
+    else if (a == "--order") g_order = positive(a, next(), 10.0);
+    else {
+      std::fprintf(stderr, "unknown argument '%s'\nusage: %s --plugin LIB [--param NAME=VALUE]... [--h H] "
+                   "[--max-error E] [--order P]\n", a.c_str(), argv[0]);
       return 2;
     }
   }
-  if (g_file.empty()) {
-    std::fprintf(stderr, "usage: %s --plugin /path/to/libntrailer_estimator_NAME.so [--param NAME=VALUE]... [--h H]\n",
-                 argv[0]);
+  if (!ntrailer::conformance::load_subject(ntrailer::conformance::subject_of<ntrailer::BetaDotEstimator>(exercise), argv[0]))
     return 2;
-  }
-  g_registry = std::make_unique<PluginRegistry>();
-  try {
-    g_plugin = g_registry->load_file(g_file);
-    if (g_plugin->descriptor->kind == PluginKind::Estimator) type_params();
-  } catch (const std::exception& e) {
-    g_load_error = e.what();
-  }
-  if (g_plugin)
-    std::printf("[ plugin   ] %s %s (%s), %s, h = %g\n", g_plugin->descriptor->name.c_str(),
-                g_plugin->descriptor->version.c_str(), g_file.c_str(), describe(g_given).c_str(), g_h);
+  std::printf("[ options  ] h = %g\n", g_h);
   return RUN_ALL_TESTS();
 }

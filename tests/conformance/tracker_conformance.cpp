@@ -1,20 +1,12 @@
 // Tracker conformance suite: what every LTPT plugin must satisfy, run against one plugin library.
 //
-//   tracker_conformance --plugin /path/to/libntrailer_tracker_NAME.so [gtest flags]
+//   tracker_conformance --plugin /path/to/libntrailer_tracker_NAME.so [--param NAME=VALUE]... [gtest flags]
 //
 // In-tree trackers are registered in ctest once each (conformance.tracker.NAME); the binary is
 // installed so that out-of-tree authors can run it on their own library.
 //
-// Checks (test names):
-//   Handshake.*          the library loads through PluginRegistry::load_file (ABI handshake), is a
-//                        tracker, has a name/version/description/citation, and its file name is the
-//                        one PluginRegistry::load looks for.
-//   SelfDescription.*    every ParameterSpec has a name, a description and a default that satisfies
-//                        its own bounds; the defaults construct a tracker.
-//   Parameters.*         for every declared bound, the value just outside is rejected by
-//                        resolve_parameters (InputError) and the value at (inclusive bound) or just
-//                        inside (exclusive bound) is accepted and constructs; unknown names, wrong
-//                        types and non-finite reals are rejected.
+// Checks (test names): the kind-independent ones of common_checks.hpp (Handshake.*,
+// SelfDescription.*, Parameters.*), then
 //   Determinism.*        two closed-loop runs on one tracker object are bit-identical, also when run
 //                        concurrently on that shared object (all run state is in the context), and
 //                        every evaluation writes every declared state derivative.
@@ -55,6 +47,7 @@
 #include <thread>
 #include <vector>
 
+#include "common_checks.hpp"
 #include "ntrailer/error.hpp"
 #include "ntrailer/plugin_registry.hpp"
 #include "ntrailer/profile.hpp"
@@ -64,25 +57,12 @@ namespace {
 
 using namespace ntrailer;
 
-// ---------------------------------------------------------------------------------------------
-// The plugin under test (loaded once in main).
-std::filesystem::path g_file;
-std::unique_ptr<PluginRegistry> g_registry;
-std::shared_ptr<const LoadedPlugin> g_plugin;
-std::string g_load_error;
+// The plugin under test: loaded by common_checks.cpp (which also holds the kind-independent checks).
+using conformance::desc;
+using conformance::where;
 
-#define REQUIRE_PLUGIN()                                                        \
-  do {                                                                          \
-    if (!g_plugin) GTEST_FAIL() << "plugin not loaded: " << g_load_error;       \
-    if (g_plugin->descriptor->kind != PluginKind::Tracker)                      \
-      GTEST_FAIL() << g_file << " is not a tracker plugin";                      \
-  } while (0)
-
-const PluginDescriptor& desc() { return *g_plugin->descriptor; }
-std::string where() { return "tracker." + desc().name; }
-
-std::shared_ptr<Tracker> make(const std::map<std::string, ParameterValue>& given = {}) {
-  return PluginRegistry::make_tracker(g_plugin, resolve_parameters(desc().parameters, given, where()));
+std::shared_ptr<Tracker> make(const conformance::Given& given = conformance::given()) {
+  return PluginRegistry::make<Tracker>(conformance::plugin(), resolve_parameters(desc().parameters, given, where()));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -269,184 +249,6 @@ bool bit_equal(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; 
                                            << " vs " << b[k].v;
   }
   return ::testing::AssertionSuccess();
-}
-
-// =============================================================================================
-// Handshake
-TEST(Handshake, LoadsAsTrackerWithCurrentAbi) {
-  ASSERT_TRUE(g_plugin) << "PluginRegistry::load_file(" << g_file << ") failed: " << g_load_error;
-  EXPECT_EQ(desc().kind, PluginKind::Tracker) << "the plugin declares kind " << to_string(desc().kind);
-  EXPECT_TRUE(static_cast<bool>(desc().make_tracker)) << "no tracker factory";
-  EXPECT_FALSE(static_cast<bool>(desc().make_estimator)) << "a tracker plugin must not also be an estimator";
-  // load_file has compared the plugin's exported handshake; read it again to show it here.
-  const PluginAbi theirs = g_plugin->library.get_alias<PluginAbi()>("ntrailer_plugin_abi")();
-  const PluginAbi ours = current_abi();
-  EXPECT_EQ(theirs.api_version, ours.api_version);
-  EXPECT_EQ(theirs.descriptor_size, ours.descriptor_size);
-  EXPECT_EQ(theirs.descriptor_align, ours.descriptor_align);
-  EXPECT_EQ(theirs.jet_max_order, ours.jet_max_order);
-}
-
-TEST(Handshake, IdentityIsComplete) {
-  REQUIRE_PLUGIN();
-  EXPECT_FALSE(desc().name.empty()) << "kName";
-  EXPECT_FALSE(desc().version.empty()) << "kVersion";
-  EXPECT_FALSE(desc().description.empty()) << "kDescription";
-  EXPECT_FALSE(desc().citation.empty()) << "kCitation";
-  for (char c : desc().name)
-    EXPECT_TRUE(std::isalnum(static_cast<unsigned char>(c)) || c == '_') << "name '" << desc().name
-                                                                          << "' must be [A-Za-z0-9_]";
-  RecordProperty("plugin_name", desc().name);
-  RecordProperty("plugin_version", desc().version);
-}
-
-TEST(Handshake, FileNameIsTheOneTheRegistrySearches) {
-  REQUIRE_PLUGIN();
-  EXPECT_EQ(g_file.filename().string(), plugin_file_name(PluginKind::Tracker, desc().name))
-      << "PluginRegistry::load(tracker, \"" << desc().name << "\") would not find this file";
-}
-
-// =============================================================================================
-// Self-description
-TEST(SelfDescription, EveryParameterHasDescriptionAndValidDefault) {
-  REQUIRE_PLUGIN();
-  std::set<std::string> names;
-  for (const ParameterSpec& s : desc().parameters) {
-    SCOPED_TRACE("parameter '" + s.name + "'");
-    EXPECT_FALSE(s.name.empty());
-    EXPECT_TRUE(names.insert(s.name).second) << "declared twice";
-    EXPECT_FALSE(s.description.empty()) << "no description";
-    ASSERT_TRUE(s.default_value.has_value()) << "no default";
-    EXPECT_EQ(s.violation(*s.default_value), "") << "the default violates its own spec: " << s.describe();
-    if (s.min && s.max) {
-      EXPECT_LE(*s.min, *s.max) << "empty range";
-    }
-    if (s.type == ParameterType::Text && !s.choices.empty()) {
-      EXPECT_NE(std::find(s.choices.begin(), s.choices.end(), std::get<std::string>(*s.default_value)),
-                s.choices.end());
-    }
-    EXPECT_FALSE(s.describe().empty());
-  }
-}
-
-TEST(SelfDescription, DefaultsConstructATracker) {
-  REQUIRE_PLUGIN();
-  std::shared_ptr<Tracker> t;
-  ASSERT_NO_THROW(t = make()) << "the declared defaults must construct a tracker";
-  ASSERT_TRUE(t);
-  EXPECT_GE(t->state_size(), 0);
-  EXPECT_GE(t->memory_size(), 0);
-}
-
-// =============================================================================================
-// Parameters
-::testing::AssertionResult rejected(const std::string& name, const ParameterValue& v) {
-  try {
-    resolve_parameters(desc().parameters, {{name, v}}, where());
-  } catch (const InputError& e) {
-    return ::testing::AssertionSuccess() << e.what();
-  } catch (const std::exception& e) {
-    return ::testing::AssertionFailure() << name << " = " << to_string(v) << " threw a non-InputError: " << e.what();
-  }
-  return ::testing::AssertionFailure() << name << " = " << to_string(v) << " was accepted";
-}
-
-::testing::AssertionResult accepted(const std::string& name, const ParameterValue& v) {
-  try {
-    auto t = make({{name, v}});
-    if (!t) return ::testing::AssertionFailure() << name << " = " << to_string(v) << ": factory returned null";
-  } catch (const std::exception& e) {
-    return ::testing::AssertionFailure() << name << " = " << to_string(v) << " rejected: " << e.what();
-  }
-  return ::testing::AssertionSuccess();
-}
-
-TEST(Parameters, UnknownNameRejected) {
-  REQUIRE_PLUGIN();
-  EXPECT_THROW(resolve_parameters(desc().parameters, {{"no_such_parameter_xyz", 1.0}}, where()), InputError);
-}
-
-TEST(Parameters, EveryDeclaredBoundEnforced) {
-  REQUIRE_PLUGIN();
-  int bounds = 0;
-  for (const ParameterSpec& s : desc().parameters) {
-    SCOPED_TRACE(s.describe());
-    if (s.type == ParameterType::Real) {
-      constexpr double inf = std::numeric_limits<double>::infinity();
-      auto beyond = [](double b, double dir) { return b + dir * std::max(1e-9, 1e-9 * std::abs(b)); };
-      if (s.min) {
-        ++bounds;
-        const double m = *s.min;
-        EXPECT_TRUE(rejected(s.name, std::nextafter(m, -inf)));
-        EXPECT_TRUE(rejected(s.name, beyond(m, -1)));
-        if (s.min_exclusive) {
-          EXPECT_TRUE(rejected(s.name, m));
-          EXPECT_TRUE(accepted(s.name, std::nextafter(m, inf)));
-        } else {
-          EXPECT_TRUE(accepted(s.name, m));
-        }
-      }
-      if (s.max) {
-        ++bounds;
-        const double m = *s.max;
-        EXPECT_TRUE(rejected(s.name, std::nextafter(m, inf)));
-        EXPECT_TRUE(rejected(s.name, beyond(m, +1)));
-        if (s.max_exclusive) {
-          EXPECT_TRUE(rejected(s.name, m));
-          EXPECT_TRUE(accepted(s.name, std::nextafter(m, -inf)));
-        } else {
-          EXPECT_TRUE(accepted(s.name, m));
-        }
-      }
-    } else if (s.type == ParameterType::Integer) {
-      if (s.min) {
-        ++bounds;
-        const long m = static_cast<long>(std::ceil(*s.min));
-        const long first = (s.min_exclusive && m == *s.min) ? m + 1 : m;  // smallest allowed integer
-        EXPECT_TRUE(rejected(s.name, first - 1));
-        EXPECT_TRUE(accepted(s.name, first));
-      }
-      if (s.max) {
-        ++bounds;
-        const long m = static_cast<long>(std::floor(*s.max));
-        const long last = (s.max_exclusive && m == *s.max) ? m - 1 : m;
-        EXPECT_TRUE(rejected(s.name, last + 1));
-        EXPECT_TRUE(accepted(s.name, last));
-      }
-    } else if (s.type == ParameterType::Text && !s.choices.empty()) {
-      ++bounds;
-      for (const auto& c : s.choices) EXPECT_TRUE(accepted(s.name, c));
-      EXPECT_TRUE(rejected(s.name, std::string("not-a-declared-choice")));
-    }
-  }
-  RecordProperty("bounds_checked", bounds);
-}
-
-TEST(Parameters, WrongTypesAndNonFiniteRejected) {
-  REQUIRE_PLUGIN();
-  for (const ParameterSpec& s : desc().parameters) {
-    SCOPED_TRACE(s.describe());
-    switch (s.type) {
-      case ParameterType::Real:
-        EXPECT_TRUE(rejected(s.name, std::numeric_limits<double>::quiet_NaN()));
-        EXPECT_TRUE(rejected(s.name, std::numeric_limits<double>::infinity()));
-        EXPECT_TRUE(rejected(s.name, -std::numeric_limits<double>::infinity()));
-        EXPECT_TRUE(rejected(s.name, std::string("1.0")));
-        EXPECT_TRUE(rejected(s.name, true));
-        break;
-      case ParameterType::Integer:
-        EXPECT_TRUE(rejected(s.name, 1.5));
-        EXPECT_TRUE(rejected(s.name, std::string("1")));
-        break;
-      case ParameterType::Boolean:
-        EXPECT_TRUE(rejected(s.name, 1.0));
-        EXPECT_TRUE(rejected(s.name, std::string("true")));
-        break;
-      case ParameterType::Text:
-        EXPECT_TRUE(rejected(s.name, 1.0));
-        break;
-    }
-  }
 }
 
 // =============================================================================================
@@ -727,22 +529,15 @@ int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);  // removes the gtest flags
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--plugin" && i + 1 < argc) g_file = argv[++i];
-    else if (a.rfind("--plugin=", 0) == 0) g_file = a.substr(9);
-    else {
+    const auto next = [&]() -> std::string {
+      if (i + 1 >= argc) std::exit((std::fprintf(stderr, "%s needs a value\n", a.c_str()), 2));
+      return argv[++i];
+    };
+    if (!ntrailer::conformance::parse_common_argument(a, next)) {
       std::fprintf(stderr, "tracker_conformance: unknown argument '%s'\n", a.c_str());
       return 2;
     }
   }
-  if (g_file.empty()) {
-    std::fprintf(stderr, "usage: tracker_conformance --plugin /path/to/libntrailer_tracker_NAME.so [gtest flags]\n");
-    return 2;
-  }
-  try {
-    g_registry = std::make_unique<PluginRegistry>();
-    g_plugin = g_registry->load_file(g_file);
-  } catch (const std::exception& e) {
-    g_load_error = e.what();
-  }
+  if (!ntrailer::conformance::load_subject(ntrailer::conformance::subject_of<ntrailer::Tracker>(), argv[0])) return 2;
   return RUN_ALL_TESTS();
 }

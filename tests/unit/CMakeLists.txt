@@ -4,7 +4,8 @@ set(fixture_dir ${PROJECT_BINARY_DIR}/test-fixtures)
 add_library(ntrailer_tracker_throwing MODULE fixtures/throwing_tracker.cpp)
 add_library(fixture_bad_version MODULE fixtures/bad_version.cpp)
 add_library(fixture_not_a_plugin MODULE fixtures/not_a_plugin.cpp)
-foreach(t ntrailer_tracker_throwing fixture_bad_version fixture_not_a_plugin)
+add_library(ntrailer_tracker_negative_state MODULE fixtures/negative_state.cpp)
+foreach(t ntrailer_tracker_throwing fixture_bad_version fixture_not_a_plugin ntrailer_tracker_negative_state)
   target_link_libraries(${t} PRIVATE ntrailer::sdk)
   set_target_properties(${t} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${fixture_dir} CXX_VISIBILITY_PRESET hidden)
 endforeach()
@@ -13,10 +14,15 @@ add_executable(ntrailer_unit_tests
   test_atan2c.cpp test_config.cpp test_faults.cpp test_jet.cpp test_kinematics.cpp test_paper.cpp
   test_lie_derivative.cpp test_linear.cpp test_plugins.cpp test_reference.cpp)
 target_link_libraries(ntrailer_unit_tests PRIVATE ntrailer_results GTest::gtest_main Threads::Threads)
-add_dependencies(ntrailer_unit_tests ntrailer_tracker_throwing fixture_bad_version fixture_not_a_plugin)
+add_dependencies(ntrailer_unit_tests ntrailer_tracker_throwing fixture_bad_version fixture_not_a_plugin
+                 ntrailer_tracker_negative_state)
 target_compile_definitions(ntrailer_unit_tests PRIVATE
   NTRAILER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   NTRAILER_FIXTURE_DIR="${fixture_dir}"
   NTRAILER_FIXTURE_BAD_VERSION="$<TARGET_FILE:fixture_bad_version>"
-  NTRAILER_FIXTURE_NOT_A_PLUGIN="$<TARGET_FILE:fixture_not_a_plugin>")
+  NTRAILER_FIXTURE_NOT_A_PLUGIN="$<TARGET_FILE:fixture_not_a_plugin>"
+  NTRAILER_BUILTIN_VFO="$<TARGET_FILE:ntrailer_tracker_vfo>")
 gtest_discover_tests(ntrailer_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+
+# A toy third plugin kind, defined in the test tree only (tests/unit/toy_kind).
+add_subdirectory(toy_kind)

@@ -17,8 +17,8 @@ struct Fixture {
   UnicycleReference ref{Profile{0.15, 0.15, 0.3, 0.0}, Profile{-0.2, 0, 0, 0}, {M_PI / 2, -1.0, 0.0}, 30.0};
 
   std::shared_ptr<const BetaDotEstimator> analytic() {
-    auto p = reg.load(PluginKind::Estimator, "analytic");
-    return PluginRegistry::make_estimator(p, resolve_parameters(p->descriptor->parameters, {}, "analytic"));
+    auto p = reg.load<BetaDotEstimator>("analytic");
+    return PluginRegistry::make<BetaDotEstimator>(p, resolve_parameters(p->descriptor->parameters, {}, "analytic"));
   }
   std::unique_ptr<CascadeController> controller(const std::shared_ptr<const LoadedPlugin>& tracker, int N) {
     ControllerModel m;
@@ -26,7 +26,7 @@ struct Fixture {
     m.sigma = ref.sigma();
     std::vector<std::shared_ptr<const BetaDotEstimator>> est(N, analytic());
     return std::make_unique<CascadeController>(
-        m, PluginRegistry::make_tracker(tracker, resolve_parameters(tracker->descriptor->parameters, {}, "t")), est);
+        m, PluginRegistry::make<Tracker>(tracker, resolve_parameters(tracker->descriptor->parameters, {}, "t")), est);
   }
   /// A fresh controller sample (memories anchored at the measured β).
   CascadeController::State sample(const CascadeController& c, double t, const std::vector<double>& q) {
@@ -59,8 +59,8 @@ std::vector<double> flow(const Plant& p, std::vector<double> q, double w0, doubl
 TEST(Analytic, EqualsFiniteDifferenceAlongThePlantFlowOnTheManifold) {
   Fixture f;
   int trackers = 0;
-  for (const auto& plugin : f.reg.discover()) {
-    if (plugin->descriptor->kind != PluginKind::Tracker) continue;
+  for (const auto& plugin : f.reg.discover().plugins) {
+    if (plugin->descriptor->interface != kind_of<Tracker>().interface) continue;
     ++trackers;
     for (int N : {1, 2, 3, 5}) {
       const auto c = f.controller(plugin, N);
@@ -100,18 +100,18 @@ TEST(Analytic, EqualsFiniteDifferenceAlongThePlantFlowOnTheManifold) {
 
 TEST(Analytic, OrderFollowsTheLowestExactModule) {
   Fixture f;
-  auto vfo = f.reg.load(PluginKind::Tracker, "vfo");
-  auto zp = f.reg.load(PluginKind::Estimator, "zero");
-  auto zero = PluginRegistry::make_estimator(zp, {});
+  auto vfo = f.reg.load<Tracker>("vfo");
+  auto zp = f.reg.load<BetaDotEstimator>("zero");
+  auto zero = PluginRegistry::make<BetaDotEstimator>(zp, {});
   ControllerModel m;
   for (int i = 0; i < 10; ++i) m.modules.push_back({0.25, 5.0});
   m.sigma = -1;
   std::vector<std::shared_ptr<const BetaDotEstimator>> est(10, zero);
   est[6] = f.analytic();  // module 7 exact, the rest zero: order N − 7 + 1 = 4
-  CascadeController c(m, PluginRegistry::make_tracker(vfo, resolve_parameters(vfo->descriptor->parameters, {}, "t")), est);
+  CascadeController c(m, PluginRegistry::make<Tracker>(vfo, resolve_parameters(vfo->descriptor->parameters, {}, "t")), est);
   EXPECT_EQ(c.lie_order(), 4);
   est[0] = f.analytic();  // module 1 exact: order 10 (N up to 10 must work)
-  CascadeController c10(m, PluginRegistry::make_tracker(vfo, resolve_parameters(vfo->descriptor->parameters, {}, "t")), est);
+  CascadeController c10(m, PluginRegistry::make<Tracker>(vfo, resolve_parameters(vfo->descriptor->parameters, {}, "t")), est);
   EXPECT_EQ(c10.lie_order(), 10);
   std::vector<double> q(13, 0.0);
   q[10] = M_PI / 2;

@@ -48,6 +48,19 @@ class Kanayama final : public TrackerPlugin<Kanayama> {
                                 "1/m")
                 .positive()};
   }
+  // Design capability (ntrailer design): on a line the loop is s² + k_θ|v_r| s + k_y v_r² (header),
+  // the outer law ω = −c_θ θ − c_y y with k_θ = c_θ/|v|, k_y = c_y/v; k_x (longitudinal) stays 1.
+  static OuterLawRealisation realise_outer_law(const OuterLaw& law) {
+    OuterLawRealisation r;
+    r.model = "s^2 + k_theta|v| s + k_y v^2";
+    const double k_theta = law.c_theta / std::abs(law.v), k_y = law.c_y / law.v;
+    r.values = {{"k_theta", k_theta}, {"k_y", k_y}};
+    r.fixed = {{"k_x", 1.0}};
+    if (!(k_theta > 0) || !(k_y > 0)) r.why_not = "it needs k_theta > 0 and k_y > 0";
+    return r;
+  }
+  static std::vector<Capability> capabilities() { return {outer_law_capability<Kanayama>()}; }
+
   explicit Kanayama(const ParameterValues& p) : kx_(p.real("k_x")), ky_(p.real("k_y")), kth_(p.real("k_theta")) {}
 
   template <class T>

@@ -3,6 +3,7 @@
 //   h = k_p [e_x, e_y] + [ẋ_t, ẏ_t],   e_a = θ_a − θ_N                             (25)
 //   θ_a = Atan2c(σ h_y, σ h_x),   θ̇_a = (ḣ_y h_x − h_y ḣ_x)/(h_x² + h_y²)         (26)
 // ḣ = k_p ė + q̈_t with ė = q̇_t − q̇ and q̇ from the unicycle with v_N := Φ_v (no algebraic loop).
+#include <cmath>
 #include <ntrailer/sdk.hpp>
 
 namespace ntrailer {
@@ -19,6 +20,20 @@ class Vfo final : public TrackerPlugin<Vfo> {
     return {ParameterSpec::real("k_a", 2.0, "orienting gain k_a of (24)", "1/s").positive(),
             ParameterSpec::real("k_p", 1.0, "position gain k_p of (25)", "1/s").positive()};
   }
+  // Design capability (ntrailer design): linearised on a line the loop has the poles −k_a and −k_p,
+  // so ω = −c_θ θ − c_y y needs k_a + k_p = c_θ and k_a k_p = c_y v: real roots only.
+  static OuterLawRealisation realise_outer_law(const OuterLaw& law) {
+    OuterLawRealisation r;
+    r.model = "poles -k_a, -k_p";
+    const double disc = law.c_theta * law.c_theta - 4 * law.c_y * law.v;
+    if (disc >= 0 && law.c_theta > 0 && law.c_y * law.v > 0)
+      r.values = {{"k_a", (law.c_theta + std::sqrt(disc)) / 2}, {"k_p", (law.c_theta - std::sqrt(disc)) / 2}};
+    else
+      r.why_not = "it needs real outer poles; here k_a, k_p would be complex";
+    return r;
+  }
+  static std::vector<Capability> capabilities() { return {outer_law_capability<Vfo>()}; }
+
   explicit Vfo(const ParameterValues& p) : ka_(p.real("k_a")), kp_(p.real("k_p")) {}
 
   int memory_size() const override { return 1; }  // the Atan2c of θ_a

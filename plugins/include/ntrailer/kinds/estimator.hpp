@@ -1,0 +1,33 @@
+// Plugin kind "estimator" (the β̇ estimator, core/include/ntrailer/estimator.hpp), interface
+// "ntrailer.estimator/1". An estimator author writes one class deriving from
+// EstimatorPlugin<E> with kName/kVersion/kDescription/kCitation, parameters(), a constructor from
+// ParameterValues, state_size()/reset()/estimate(), and ends the file with NTRAILER_ESTIMATOR(E).
+#pragma once
+
+#include <string>
+
+#include "ntrailer/error.hpp"
+#include "ntrailer/estimator.hpp"
+#include "ntrailer/plugin_sdk.hpp"
+
+namespace ntrailer {
+
+template <>
+struct PluginKindTraits<BetaDotEstimator> {
+  static constexpr const char* kKind = "estimator";
+  /// Bump the number when BetaDotEstimator's virtual functions change.
+  static constexpr const char* kInterface = "ntrailer.estimator/1";
+  static InterfaceLayout layout() { return {sizeof(EstimatorInput)}; }
+  static void check(const BetaDotEstimator& e, const std::string& name) {
+    if (e.state_size() < 0)
+      throw PluginError("estimator '" + name + "' declares state_size " + std::to_string(e.state_size()) +
+                        ": sizes must be >= 0");
+  }
+};
+
+template <class Derived>
+class EstimatorPlugin : public BetaDotEstimator {};
+
+}  // namespace ntrailer
+
+#define NTRAILER_ESTIMATOR(Class) NTRAILER_PLUGIN(::ntrailer::BetaDotEstimator, Class)
