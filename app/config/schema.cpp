@@ -52,7 +52,7 @@ std::string SchemaKey::type_text() const {
       return "list of reals" + bound_text(*this) + u + (count.empty() ? "" : ", " + count + " entries");
     case KeyKind::Choice: {
       std::string s;
-      for (const auto& c : choices) s += (s.empty() ? "`" : " | `") + c + "`";
+      for (const auto& c : choices) s += (s.empty() ? "`" : " \\| `") + c + "`";
       return s;
     }
     case KeyKind::Profile: return "profile" + u;
@@ -315,7 +315,7 @@ std::vector<K> simulation_keys() {
                    "the run stops when ‖ē‖ exceeds this limit")
                   .positive());
   v.push_back(real("simulation.log_period", [](auto& c) -> auto& { return c.simulation.log_period; },
-                   "time-series period, a multiple of `controller.sample_period` (checked)",
+                   "time-series period, a multiple of `controller.sample_period` and at most `horizon` (checked)",
                    "≈ 0.01: the multiple of h nearest 10 ms")
                   .positive().unit("s"));
   return v;

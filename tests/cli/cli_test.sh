@@ -49,6 +49,33 @@ check stability-refuses 2 "sim1-L105.yaml: linearize: the controller's lengths d
 check stability-levant 0 "no verdict: the loop is not differentiable" -- "$bin" stability configs/paper/sim2.yaml --set 'controller.estimators={plugin: levant}'
 check design 0 "check: sampled loop on a line \(h = 0\.001 s\): rate -0\.23" -- "$bin" design configs/scale/n10.yaml --q 100
 check design-bad-q 2 "--q and --r: must be > 0" -- "$bin" design configs/scale/n10.yaml --q -1
+
+# The schema, and the hostile inputs of issue 10: exit 2, located (or now running).
+check help-exit-codes 0 "2  invalid input" -- "$bin" --help
+check schema 0 "substeps: integer in \[1, 1000\], default 4" -- "$bin" schema
+check schema-json 0 '"path": "simulation.log_period"' -- "$bin" schema --json
+check non-string-key 2 "^error: --set controller.tracker: controller.tracker.params: keys must be strings" -- "$bin" validate configs/paper/sim2.yaml \
+  --set 'controller.tracker={plugin: vfo, params: {, k_a: 2}}'
+check null-key 2 "controller.tracker.params: keys must be strings" -- "$bin" validate configs/paper/sim2.yaml --set 'controller.tracker.params={~: 1}'
+printf 'horizon: 5\nplant: {lengths: [0.25], initial: {beta: [0]}}\nreference: {v: -0.2}\ncontroller: {gains: [5], tracker: {plugin: vfo, params: {[a]: 1}}, estimators: {plugin: zero}}\n' > "$tmp/key.yaml"
+check list-key 2 "key.yaml:4:58: controller.tracker.params: keys must be strings" -- "$bin" validate "$tmp/key.yaml"
+check name-absolute 2 "name: '/tmp/x' is not a plain file name" -- "$bin" run configs/paper/sim2.yaml --set name=/tmp/x --set horizon=0.1
+check name-dotdot 2 "name: '../../x' is not a plain file name" -- "$bin" run configs/paper/sim2.yaml --set name=../../x --set horizon=0.1
+{ echo 'a: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol]'; p=a
+  for n in b c d e f g h i j; do printf '%s: &%s [*%s, *%s, *%s, *%s, *%s, *%s, *%s, *%s, *%s]\n' $n $n $p $p $p $p $p $p $p $p $p; p=$n; done; } > "$tmp/bomb.yaml"
+check alias-bomb 2 "bomb.yaml:1:4: YAML anchors \(&\) and aliases \(\*\) are not accepted" -- timeout 1 "$bin" validate "$tmp/bomb.yaml"
+L64="[$(printf '0.25,%.0s' $(seq 63))0.25]"; G64="[$(printf '5,%.0s' $(seq 63))5]"
+check n64-runs 0 '"status": "ok"' -- "$bin" run configs/paper/sim1.yaml --set plant.lengths="$L64" --set controller.gains="$G64" \
+  --set 'controller.estimators={plugin: zero}' --set horizon=0.2 --set 'plant.initial={near_reference: {x: 0.01}}' --out "$tmp/n64"
+check horizon-huge 2 "horizon: the horizon \(1e\+12 s\) has 1e\+15 control samples of 0.001 s; at most 1e\+09 can run" -- "$bin" validate configs/paper/sim2.yaml --set horizon=1e12
+check frequency-huge 2 "sim2.yaml:12:3: reference: the reference's rates \(up to 1e\+07 rad/s\)" -- "$bin" validate configs/paper/sim2.yaml \
+  --set 'reference.v={offset: -0.2, amplitude: 0.1, frequency: 1e7}'
+check omega-huge 2 "reference: the reference \(omega_t, v_t over the horizon\) overflows double precision" -- "$bin" validate configs/paper/sim2.yaml --set reference.omega=1e308
+check log-period-huge 2 "--set simulation.log_period: simulation.log_period: log_period \(1e\+300 s\) must not exceed the horizon" -- "$bin" validate configs/paper/sim2.yaml --set simulation.log_period=1e300
+check config-directory 2 "configs: cannot open the config file: it is a directory" -- "$bin" validate configs
+check set-into-scalar 2 "controller.gains.0 is a scalar, it has no key 'foo'" -- "$bin" validate configs/paper/sim2.yaml --set controller.gains.0.foo=1
+check set-duplicate 2 "--set controller.tracker: controller.tracker.params.k_a: duplicate key" -- "$bin" validate configs/paper/sim2.yaml --set 'controller.tracker={plugin: vfo, params: {k_a: 1, k_a: 2}}'
+check set-blame 2 "^error: --set foo.bar: foo: unknown key 'foo'" -- "$bin" validate configs/paper/sim2.yaml --set foo.bar=1
 rm -rf results/sim2-cli-test
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -113,8 +113,10 @@ TEST(Config, PluginProblemsAreReportedAtTheirKey) {
   EXPECT_CONTAINS(bad, ":14:40: controller.estimators.0.params.T_F: must be > 0");
   EXPECT_CONTAINS(error_of(replace(kGood, "k_p: 1", "k_q: 1")),
                   "controller.tracker.params.k_q: unknown parameter of tracker 'vfo'; declared: k_a k_p");
-  EXPECT_CONTAINS(error_of(replace(kGood, "k_p: 1", "k_p: fast")), "controller.tracker.params.k_p: must be a real number");
-  EXPECT_CONTAINS(error_of(replace(kGood, "k_p: 1", "k_p: 2*pie")), "controller.tracker.params.k_p: expected a finite number, got '2*pie'");
+  EXPECT_CONTAINS(error_of(replace(kGood, "k_p: 1", "k_p: fast")), "controller.tracker.params.k_p: must be a real number, got 'fast'");
+  EXPECT_CONTAINS(error_of(replace(kGood, "k_p: 1", "k_p: 2*pie")), "controller.tracker.params.k_p: must be a real number, got '2*pie'");
+  EXPECT_CONTAINS(error_of(replace(kGood, "k_p: 1", "k_p: '1'")),
+                  "controller.tracker.params.k_p: must be a real number, got the string '1'");
 }
 
 TEST(Config, SetOverridesAnyScalarOrListAndIsValidatedToo) {
