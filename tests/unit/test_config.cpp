@@ -1,58 +1,16 @@
 // Config rejection: every bad input names the file, the line and the key path.
-#include <gtest/gtest.h>
-
-#include <fstream>
-
-#include "config.hpp"
-#include "ntrailer/error.hpp"
+#include "config_test_support.hpp"
 
 using namespace ntrailer;
+using namespace ntrailer::test;
 
 namespace {
-
-const char* kGood = R"(name: t
-horizon: 5
-plant:
-  lengths: [0.25, 0.25]
-  initial: {beta: [0, 0], theta: pi/2, x: 0, y: 0}
-reference:
-  omega: 0.15
-  v: -0.2
-  initial: {theta: pi/2, x: -1, y: 0}
-controller:
-  gains: [50, 20]
-  tracker: {plugin: vfo, params: {k_a: 2, k_p: 1}}
-  estimators:
-    - {plugin: filtered, params: {T_F: 0.05}}
-    - {plugin: zero}
-)";
-
-std::string write(const std::string& text) {
-  static int n = 0;
-  const std::string f = testing::TempDir() + "/cfg_" + std::to_string(::getpid()) + "_" + std::to_string(n++) + ".yaml";
-  std::ofstream(f) << text;
-  return f;
-}
 
 std::string replace(std::string s, const std::string& from, const std::string& to) {
   const auto p = s.find(from);
   EXPECT_NE(p, std::string::npos) << from;
   return s.replace(p, from.size(), to);
 }
-
-/// The error message of loading `text` (with overrides), or "" if it loads.
-std::string error_of(const std::string& text, const std::vector<std::string>& sets = {}, std::string* file = nullptr) {
-  const std::string f = write(text);
-  if (file) *file = f;
-  try {
-    load_config(f, sets, {});
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-#define EXPECT_CONTAINS(hay, needle) EXPECT_NE(std::string(hay).find(needle), std::string::npos) << (hay)
 
 }  // namespace
 

@@ -1,58 +1,17 @@
 // The config schema and the hostile inputs of issue 10 (#1, #4, #5, #8, #9, #11, #12): every one
 // exits as invalid input, located at its key, or now runs.
-#include <gtest/gtest.h>
-#include <unistd.h>
-
 #include <chrono>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "config.hpp"
-#include "ntrailer/error.hpp"
+#include "config_test_support.hpp"
 #include "ntrailer/feasible_reference.hpp"
 #include "ntrailer/parameters.hpp"
 #include "schema.hpp"
 
 using namespace ntrailer;
+using namespace ntrailer::test;
 
 namespace {
-
-const char* kGood = R"(name: t
-horizon: 5
-plant:
-  lengths: [0.25, 0.25]
-  initial: {beta: [0, 0], theta: pi/2, x: 0, y: 0}
-reference:
-  omega: 0.15
-  v: -0.2
-  initial: {theta: pi/2, x: -1, y: 0}
-controller:
-  gains: [50, 20]
-  tracker: {plugin: vfo, params: {k_a: 2, k_p: 1}}
-  estimators:
-    - {plugin: filtered, params: {T_F: 0.05}}
-    - {plugin: zero}
-)";
-
-std::string write(const std::string& text) {
-  static int n = 0;
-  const std::string f = testing::TempDir() + "/schema_" + std::to_string(::getpid()) + "_" + std::to_string(n++) + ".yaml";
-  std::ofstream(f) << text;
-  return f;
-}
-
-/// The error message of loading `file` (with overrides), or "" if it loads.
-std::string error_at(const std::string& file, const std::vector<std::string>& sets = {}) {
-  try {
-    load_config(file, sets, {});
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-std::string error_of(const std::string& text, const std::vector<std::string>& sets = {}) { return error_at(write(text), sets); }
-
-#define EXPECT_CONTAINS(hay, needle) EXPECT_NE(std::string(hay).find(needle), std::string::npos) << (hay)
 
 /// Every key path of a YAML map (maps only; lists are values).
 void key_paths(const YAML::Node& n, const std::string& at, std::vector<std::string>& out) {
