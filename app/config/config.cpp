@@ -164,9 +164,9 @@ RunSetup instantiate(const Config& c) {
   m.sigma = r.reference->sigma();
   std::vector<std::shared_ptr<const BetaDotEstimator>> est;
   try {
-    for (const auto& e : c.estimators) est.push_back(PluginRegistry::make_estimator(e.plugin, e.params));
+    for (const auto& e : c.estimators) est.push_back(PluginRegistry::make<BetaDotEstimator>(e.plugin, e.params));
     r.controller = std::make_unique<CascadeController>(
-        m, PluginRegistry::make_tracker(c.tracker.plugin, c.tracker.params), std::move(est));
+        m, PluginRegistry::make<Tracker>(c.tracker.plugin, c.tracker.params), std::move(est));
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {  // a combination the declared bounds cannot express

@@ -11,7 +11,7 @@
 
 namespace ntrailer {
 
-PluginChoice read_plugin(const YamlView& v, PluginKind kind, PluginRegistry& reg);
+PluginChoice read_plugin(const YamlView& v, const PluginKindId& kind, PluginRegistry& reg);
 std::vector<PluginChoice> read_estimators(const YamlView& v, std::size_t modules, PluginRegistry& reg);
 /// The block as in a resolved config: every parameter, the version, the file in a comment.
 void emit_plugin(YAML::Emitter& e, const PluginChoice& p);
