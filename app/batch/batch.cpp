@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "ntrailer/shortest.hpp"
+#include "atomic_file.hpp"
 #include "progress.hpp"
 #include "summary_schema.hpp"
 #include "worker.hpp"
@@ -90,6 +91,10 @@ void Pool::record(long index, const nlohmann::json& result, const std::string& k
   row.push_back(key.empty() ? Cell{} : Cell{key});
   db_.put(r.id, row);
   ++(stored_[index].empty() ? count_.fresh : count_.changed);
+  if (o_.keep_runs && !simulated(result.value("termination", std::string(kError)))) {
+    std::filesystem::create_directories(r.out);  // the reason beside the run's stderr.log
+    write_atomically(r.out / "failure.json", result.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  }
   unexported_ = true;
 }
 
@@ -181,7 +186,7 @@ BatchCount Pool::run() {
   std::vector<pollfd> fds;
   for (;;) {
     while (workers_.size() < static_cast<std::size_t>(jobs) && next_ < runs_.size()) {  // (re)start workers
-      workers_.push_back(start_worker(runs_, o_, workers_));
+      workers_.push_back(start_worker(runs_, o_));
       assign(workers_.back());
     }
     if (workers_.empty()) break;

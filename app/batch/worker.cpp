@@ -5,6 +5,7 @@
 #include <sys/prctl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -117,20 +118,23 @@ void run_one(long index, const BatchRun& r, const BatchOptions& o, PluginRegistr
   send(up, 'K', index, key);
   if (c) result = simulate_run(*c, r, o);
   const std::string text = result.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-  if (o.keep_runs && !simulated(result.value("termination", std::string(kError)))) {
-    try {
-      write_atomically(r.out / "failure.json", result.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "internal error: %s\n", e.what());
-    }
-  }
   std::fflush(stderr);
   send(up, 'R', index, text);
 }
 
+/// Closes every file the batch process had open except stdin/out/err and `keep`: the other
+/// workers' pipes, the database, and the output folder's lock (which must end with the batch
+/// process, not live on in a worker).
+void close_inherited(std::initializer_list<int> keep) {
+  std::vector<int> fds;
+  for (const auto& e : std::filesystem::directory_iterator("/proc/self/fd")) fds.push_back(std::stoi(e.path().filename()));
+  for (int fd : fds)
+    if (fd > 2 && std::find(keep.begin(), keep.end(), fd) == keep.end()) ::close(fd);
+}
+
 }  // namespace
 
-Worker start_worker(const std::vector<BatchRun>& runs, const BatchOptions& o, const std::vector<Worker>& others) {
+Worker start_worker(const std::vector<BatchRun>& runs, const BatchOptions& o) {
   int down[2], up[2];
   if (::pipe(down) != 0 || ::pipe(up) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
   std::fflush(nullptr);
@@ -140,12 +144,7 @@ Worker start_worker(const std::vector<BatchRun>& runs, const BatchOptions& o, co
   if (pid == 0) {
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (::getppid() != parent) ::_exit(1);
-    for (const Worker& w : others) {  // not the other workers' pipes
-      ::close(w.to);
-      ::close(w.from);
-    }
-    ::close(down[1]);
-    ::close(up[0]);
+    close_inherited({down[0], up[1]});
     const int devnull = ::open("/dev/null", O_RDWR);
     ::dup2(devnull, STDIN_FILENO);
     ::dup2(devnull, STDOUT_FILENO);

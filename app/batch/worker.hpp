@@ -35,8 +35,8 @@ struct WorkerMessage {
 /// Takes a complete message off the front of `received`, if there is one.
 std::optional<WorkerMessage> take_message(std::string& received);
 
-/// Forks a worker for `runs`; `others` are the pipes it must not keep open.
-Worker start_worker(const std::vector<BatchRun>& runs, const BatchOptions& o, const std::vector<Worker>& others);
+/// Forks a worker for `runs`. It keeps open only its own pipes (and stdin/out/err).
+Worker start_worker(const std::vector<BatchRun>& runs, const BatchOptions& o);
 
 /// The stderr file of a worker (BatchOptions::scratch/worker-PID.log).
 std::filesystem::path worker_log(const BatchOptions& o, pid_t pid);

@@ -60,11 +60,14 @@ base: $src/configs/paper/sim2.yaml
 grid: {controller.tracker: [{plugin: vfo}, {plugin: throwing, params: {segfault: true}}, {plugin: nope}]}
 set: [horizon=1.5]
 EOT
-"$bin" sweep "$tmp/crash.yaml" --out "$tmp/crash" --plugin-path "$fixtures" --quiet > "$tmp/crash.log" 2>&1
+"$bin" sweep "$tmp/crash.yaml" --out "$tmp/crash" --plugin-path "$fixtures" --keep-runs --quiet > "$tmp/crash.log" 2>&1
 [ $? -eq 3 ] && ok "exit 3 when a run was not simulated" || bad "crash sweep exit: $(cat "$tmp/crash.log")"
 grep -q ",crashed," "$tmp/crash/runs.csv" && grep -q ",invalid_input," "$tmp/crash/runs.csv" && ok "terminations crashed, invalid_input" || bad "terminations"
 grep -q "crashed: signal 11 (SEGV)" "$tmp/crash/runs.csv" && ok "segfault recorded" || bad "segfault: $(cat "$tmp/crash/runs.csv")"
 grep -q "invalid input: error: .*no tracker plugin 'nope'" "$tmp/crash/runs.csv" && ok "invalid input recorded" || bad "invalid input row"
 [ "$(grep -c ',ok,' "$tmp/crash/runs.csv")" -eq 1 ] && ok "the good run still ran" || bad "good run"
+[ -s "$tmp/crash/runs/00000/timeseries.csv" ] && grep -q '"termination": "ok"' "$tmp/crash/runs/00000/summary.json" \
+  && grep -q '"termination": "crashed"' "$tmp/crash/runs/00001/failure.json" && grep -q "no tracker plugin 'nope'" "$tmp/crash/runs/00002/stderr.log" \
+  && ok "--keep-runs: run folders with summary, failure and stderr" || bad "--keep-runs folders: $(ls -R "$tmp/crash/runs" | head)"
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]
