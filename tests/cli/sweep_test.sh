@@ -3,12 +3,7 @@
 # (kill -9) resumes without losing or duplicating a row; a crashing run is recorded, not fatal
 # (exit 3: a run was not simulated); results.db holds the rows runs.csv exports.
 # Args: NTRAILER_BIN SOURCE_DIR FIXTURE_DIR
-set -u
-bin=$(realpath "$1"); src=$(realpath "$2"); fixtures=$(realpath "$3")
-tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-fails=0; passes=0
-ok() { echo "ok   $1"; passes=$((passes+1)); }
-bad() { echo "FAIL $1"; fails=$((fails+1)); }
+. "$(dirname "$0")/../results/batch_harness.sh"
 # runs.csv without the wall_s column (the only one that differs between identical runs)
 strip() { [ -f "$1" ] || { echo "MISSING $1"; return; }; /usr/bin/python3 -c 'import csv,sys
 r=list(csv.reader(open(sys.argv[1]))); i=r[0].index("wall_s")
@@ -69,5 +64,4 @@ grep -q "invalid input: error: .*no tracker plugin 'nope'" "$tmp/crash/runs.csv"
 [ -s "$tmp/crash/runs/00000/timeseries.csv" ] && grep -q '"termination": "ok"' "$tmp/crash/runs/00000/summary.json" \
   && grep -q '"termination": "crashed"' "$tmp/crash/runs/00001/failure.json" && grep -q "no tracker plugin 'nope'" "$tmp/crash/runs/00002/stderr.log" \
   && ok "--keep-runs: run folders with summary, failure and stderr" || bad "--keep-runs folders: $(ls -R "$tmp/crash/runs" | head)"
-echo "$passes passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish

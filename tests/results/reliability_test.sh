@@ -3,12 +3,7 @@
 # edit or a rebuilt plugin (#3), a hanging plugin (#7), two writers of one folder (#10), sweep
 # sizes that overflow (#13), escaping (#14), bad merges (#15), exit codes of batches (#16).
 # Args: NTRAILER_BIN SOURCE_DIR FIXTURE_DIR
-set -u
-bin=$(realpath "$1"); src=$(realpath "$2"); fixtures=$(realpath "$3")
-tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-fails=0; passes=0
-ok() { echo "ok   $1"; passes=$((passes+1)); }
-bad() { echo "FAIL $1"; fails=$((fails+1)); }
+. "$(dirname "$0")/batch_harness.sh"
 col() { /usr/bin/python3 -c 'import csv,sys
 for r in csv.DictReader(open(sys.argv[1], newline="")): print(r["id"], r[sys.argv[2]])' "$1" "$2"; }
 
@@ -89,5 +84,4 @@ mkdir -p "$tmp/cut" && head -2 "$tmp/e0/runs.csv" | sed '2s/,[^,]*$//' > "$tmp/c
 "$bin" merge "$tmp/m" "$tmp/cut" > "$tmp/m.log" 2>&1; rc=$?
 [ $rc -eq 2 ] && grep -q "cut/runs.csv: row 1 has" "$tmp/m.log" && [ ! -e "$tmp/m/results.db" ] && ok "merge: a short row refused" || bad "merge short row: exit $rc $(cat "$tmp/m.log")"
 
-echo "$passes passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish
