@@ -151,14 +151,14 @@ int Pool::poll_timeout_ms() {
   double wait = 0.25;  // wake at least every 0.25 s: timeouts, commits, the periodic runs.csv export
   if (o_.run_timeout > 0)
     for (const Worker& w : workers_)
-      if (w.current >= 0 && !w.timed_out) wait = std::min(wait, w.started + o_.run_timeout - now_s());
+      if (w.current >= 0 && !w.timed_out) wait = std::min(wait, w.started + kill_after(o_.run_timeout) - now_s());
   return static_cast<int>(std::ceil(std::max(0.0, wait) * 1000));
 }
 
 void Pool::kill_overdue() {
   if (o_.run_timeout <= 0) return;
   for (Worker& w : workers_)
-    if (w.current >= 0 && !w.timed_out && now_s() - w.started >= o_.run_timeout) {
+    if (w.current >= 0 && !w.timed_out && now_s() - w.started >= kill_after(o_.run_timeout)) {
       ::kill(w.pid, SIGKILL);  // its pipe closes: retired by read_from
       w.timed_out = true;
     }

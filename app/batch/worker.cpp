@@ -58,7 +58,20 @@ std::optional<WorkerMessage> take_message(std::string& received) {
   return m;
 }
 
+double kill_after(double run_timeout) {
+  if (!core_has_time_limit<SimulationOptions>() || run_timeout <= 0) return run_timeout;
+  return run_timeout + std::max(2.0, 0.1 * run_timeout);
+}
+
 namespace {
+
+/// Hands --run-timeout to the run as simulation.wall_time_limit when the core has that limit; set
+/// after the resume key is taken, so changing --run-timeout does not rerun finished runs.
+template <class Options>
+void limit_wall_time(Options& o, double run_timeout) {
+  if constexpr (core_has_time_limit<Options>())
+    if (run_timeout > 0) o.wall_time_limit = run_timeout;
+}
 
 void send(int fd, char type, long index, const std::string& payload) {
   if (!write_all(fd, std::string(1, type) + " " + std::to_string(index) + " " + std::to_string(payload.size()) + "\n" +
@@ -116,7 +129,10 @@ void run_one(long index, const BatchRun& r, const BatchOptions& o, PluginRegistr
   if (!c) key = refused_key(r, o);
   if (key == stored) return send(up, 'S', index, "");
   send(up, 'K', index, key);
-  if (c) result = simulate_run(*c, r, o);
+  if (c) {
+    limit_wall_time(c->simulation, o.run_timeout);
+    result = simulate_run(*c, r, o);
+  }
   const std::string text = result.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   std::fflush(stderr);
   send(up, 'R', index, text);

@@ -35,6 +35,17 @@ struct WorkerMessage {
 /// Takes a complete message off the front of `received`, if there is one.
 std::optional<WorkerMessage> take_message(std::string& received);
 
+/// Whether the core ends a run at `simulation.wall_time_limit` (SimulationOptions::wall_time_limit):
+/// then a batch's --run-timeout is handed to each run and the worker's kill is only a backstop.
+template <class Options>
+constexpr bool core_has_time_limit() {
+  return requires(Options o) { o.wall_time_limit = 1.0; };
+}
+
+/// Seconds after which the batch process kills a run's worker: --run-timeout itself, or with a
+/// core limit a little later, so the run can end on its own (with its metrics) first.
+double kill_after(double run_timeout);
+
 /// Forks a worker for `runs`. It keeps open only its own pipes (and stdin/out/err).
 Worker start_worker(const std::vector<BatchRun>& runs, const BatchOptions& o);
 

@@ -9,6 +9,8 @@
 #include "csv.hpp"
 #include "ntrailer/error.hpp"
 #include "results_db.hpp"
+#include "ntrailer/simulator.hpp"
+#include "worker.hpp"
 
 using namespace ntrailer;
 
@@ -66,4 +68,24 @@ TEST(ResultsDb, CellsFromText) {
   EXPECT_EQ(cell_from_text("4", "TEXT"), Cell{std::string("4")});
   EXPECT_EQ(cell_from_text("", "REAL"), Cell{});
   EXPECT_EQ(cell_text(Cell{0.1}), "0.1");
+}
+
+// --run-timeout reaches the core's wall-clock limit once SimulationOptions has one.
+namespace {
+struct WithLimit {
+  double wall_time_limit = 0;
+};
+struct WithoutLimit {};
+}  // namespace
+static_assert(core_has_time_limit<WithLimit>());
+static_assert(!core_has_time_limit<WithoutLimit>());
+
+TEST(Batch, KillComesAfterTheCoreLimitWhenThereIsOne) {
+  if (core_has_time_limit<SimulationOptions>()) {
+    EXPECT_EQ(kill_after(10), 12);
+    EXPECT_EQ(kill_after(100), 110);
+  } else {
+    EXPECT_EQ(kill_after(10), 10);
+  }
+  EXPECT_EQ(kill_after(0), 0);
 }
