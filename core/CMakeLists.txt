@@ -1,12 +1,17 @@
 # libntrailer_core: the scalar types, plants, reference, SCM chain, controller and simulator.
 add_library(ntrailer_core SHARED
   src/cascade_controller.cpp
+  src/controller.cpp
   src/feasible_reference.cpp
   src/gain_design.cpp
+  src/held_input_plant.cpp
   src/linearization.cpp
+  src/loop_observers.cpp
+  src/loop_state.cpp
   src/parameters.cpp
   src/plant.cpp
   src/reference.cpp
+  src/sampled_loop.cpp
   src/simulator.cpp)
 add_library(ntrailer::core ALIAS ntrailer_core)
 target_include_directories(ntrailer_core PUBLIC

@@ -207,7 +207,8 @@ Config load_config(const std::filesystem::path& file, const std::vector<std::str
   // horizon and simulation
   if (auto hz = root.maybe("horizon")) c.simulation.horizon = hz->real_positive();
   if (auto sim = root.maybe("simulation")) {
-    sim->expect_map({"integrator", "substeps", "tolerance", "jackknife_limit", "divergence_limit", "log_period"});
+    sim->expect_map({"integrator", "substeps", "tolerance", "jackknife_limit", "divergence_limit", "log_period",
+                     "wall_time_limit"});
     if (auto x = sim->maybe("integrator"))
       c.simulation.integrator = x->choice({"rk4", "dopri5"}) == "rk4" ? Integrator::Rk4 : Integrator::Dopri5;
     if (auto x = sim->maybe("substeps")) {
@@ -219,6 +220,7 @@ Config load_config(const std::filesystem::path& file, const std::vector<std::str
     if (auto x = sim->maybe("jackknife_limit")) c.simulation.jackknife_limit = x->real_positive();
     if (auto x = sim->maybe("divergence_limit")) c.simulation.divergence_limit = x->real_positive();
     if (auto x = sim->maybe("log_period")) c.simulation.log_period = x->real_positive();
+    if (auto x = sim->maybe("wall_time_limit")) c.simulation.wall_time_limit = x->real_nonnegative();
   }
   {  // the grid of control samples must fit the horizon and the logging period
     const double h = c.simulation.sample_period;
@@ -326,7 +328,8 @@ std::string to_yaml(const Config& c) {
   e << YAML::Key << "tolerance" << YAML::Value << shortest(s.abs_tol);
   e << YAML::Key << "jackknife_limit" << YAML::Value << shortest(s.jackknife_limit);
   e << YAML::Key << "divergence_limit" << YAML::Value << shortest(s.divergence_limit);
-  e << YAML::Key << "log_period" << YAML::Value << shortest(s.log_period) << YAML::EndMap;
+  e << YAML::Key << "log_period" << YAML::Value << shortest(s.log_period);
+  e << YAML::Key << "wall_time_limit" << YAML::Value << shortest(s.wall_time_limit) << YAML::EndMap;
   e << YAML::Key << "noise" << YAML::Value << YAML::BeginMap << YAML::Key << "seed" << YAML::Value << c.noise.seed;
   e << YAML::Key << "variance" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "beta" << YAML::Value
     << shortest(c.noise.var_beta) << YAML::Key << "theta" << YAML::Value << shortest(c.noise.var_theta) << YAML::Key << "x"
@@ -349,6 +352,9 @@ RunSetup instantiate(const Config& c) {
   for (int i = 0; i < c.trailers(); ++i) m.modules.push_back({c.model_lengths[i], c.gains[i]});
   m.folding_avoidance = c.folding_avoidance;
   m.sigma = r.reference->sigma();
+  m.sample_period = c.simulation.sample_period;
+  m.tracker_name = c.tracker.plugin->descriptor->name;
+  for (const auto& e : c.estimators) m.estimator_names.push_back(e.plugin->descriptor->name);
   std::vector<std::shared_ptr<const BetaDotEstimator>> est;
   try {
     for (const auto& e : c.estimators) est.push_back(PluginRegistry::make_estimator(e.plugin, e.params));
@@ -356,6 +362,10 @@ RunSetup instantiate(const Config& c) {
         m, PluginRegistry::make_tracker(c.tracker.plugin, c.tracker.params), std::move(est));
   } catch (const InputError&) {
     throw;
+  } catch (const ControllerError& e) {  // the module's key path: controller.estimators.<i − 1>
+    const std::string key = e.module() > 0 ? "controller.estimators." + std::to_string(e.module() - 1) : "controller";
+    throw InputError(c.file.string() + ": " + key + ": " + e.what() + " (tracker '" + c.tracker.plugin->descriptor->name +
+                     "')");
   } catch (const std::exception& e) {  // a combination the declared bounds cannot express
     throw InputError(c.file.string() + ": controller: " + e.what() + " (tracker '" + c.tracker.plugin->descriptor->name +
                      "')");

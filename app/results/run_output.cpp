@@ -61,7 +61,8 @@ std::string summary_json(const RunSummary& s, const std::string& name) {
   return o.str();
 }
 
-RunOutput::RunOutput(std::filesystem::path dir, int trailers, const std::string& resolved_config)
+RunOutput::RunOutput(std::filesystem::path dir, int trailers, const std::string& resolved_config,
+                     const std::vector<std::string>& signals)
     : dir_(std::move(dir)), N_(trailers) {
   std::filesystem::create_directories(dir_);
   // Remove what a previous run left, summary first: no stale file may look like this run's result.
@@ -76,6 +77,7 @@ RunOutput::RunOutput(std::filesystem::path dir, int trailers, const std::string&
   for (int i = 1; i <= N_; ++i) h += ",beta_t_" + std::to_string(i);
   h += ",e_theta,e_x,e_y,e_norm,omega_0,v_0";
   for (int i = 1; i <= N_; ++i) h += ",beta_d_" + std::to_string(i);
+  for (const std::string& s : signals) h += "," + s;  // the controller's signals, appended
   std::fprintf(csv_, "%s\n", h.c_str());
 }
 
@@ -92,6 +94,7 @@ void RunOutput::record(const LogRecord& r) {
   const double en = std::sqrt(r.e.theta * r.e.theta + r.e.x * r.e.x + r.e.y * r.e.y);
   std::fprintf(f, ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", r.e.theta, r.e.x, r.e.y, en, r.omega0, r.v0);
   for (double x : r.beta_d) std::fprintf(f, ",%.17g", x);
+  for (double x : r.signals) std::fprintf(f, ",%.17g", x);
   std::fputc('\n', f);
 }
 
@@ -103,7 +106,7 @@ void RunOutput::finish(const RunSummary& s, const std::string& name) {
 }
 
 RunSummary run_to_folder(const Config& c, const RunSetup& setup, const std::filesystem::path& out) {
-  RunOutput writer(out, c.trailers(), to_yaml(c));
+  RunOutput writer(out, c.trailers(), to_yaml(c), setup.controller->signal_names());
   const RunSummary s = simulate(setup.loop(), [&](const LogRecord& r) { writer.record(r); });
   writer.finish(s, c.name);
   return s;

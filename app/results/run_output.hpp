@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "config.hpp"
 #include "ntrailer/simulator.hpp"
@@ -21,7 +22,9 @@ std::string summary_json(const RunSummary& s, const std::string& name);
 
 class RunOutput {
  public:
-  RunOutput(std::filesystem::path dir, int trailers, const std::string& resolved_config);
+  /// `signals`: the controller's signal names, appended to timeseries.csv's columns.
+  RunOutput(std::filesystem::path dir, int trailers, const std::string& resolved_config,
+            const std::vector<std::string>& signals = {});
   ~RunOutput();
   RunOutput(const RunOutput&) = delete;
   RunOutput& operator=(const RunOutput&) = delete;

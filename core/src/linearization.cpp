@@ -5,84 +5,65 @@
 #include <stdexcept>
 
 #include "ntrailer/feasible_reference.hpp"
+#include "ntrailer/sampled_loop.hpp"
 
 namespace ntrailer {
 namespace {
 
-/// The loop's state at a sample: plant configuration and controller state.
-struct Snapshot {
-  std::vector<double> q;
-  CascadeController::State cs;
-};
-
+/// The one-sample map of the sampled loop in the coordinates of the deviation from steady motion.
 class SampledMap {
  public:
-  SampledMap(const Plant& plant, const CascadeController& c, const UnicycleReference& ref, std::vector<double> beta_t,
-             const SimulationOptions& o)
-      : plant_(plant), c_(c), ref_(ref), beta_t_(std::move(beta_t)), o_(o), N_(plant.trailers()) {}
+  SampledMap(const SampledLoop& loop, const UnicycleReference& ref, std::vector<double> beta_t, int trailers)
+      : loop_(loop), ref_(ref), beta_t_(std::move(beta_t)), N_(trailers) {}
 
-  /// One controller sample at t, then the plant over [t, t + h] with zero-order hold.
-  void advance(Snapshot& s, double t) const {
-    const ReferenceSample<double> r = ref_.sample(t);
-    if (c_.lie_order()) {
-      const ReferenceSample<Jet> rj = ref_.sample_jet(t, c_.lie_order());
-      c_.step(s.cs, t, s.q, r, &rj);
-    } else {
-      c_.step(s.cs, t, s.q, r);
-    }
-    plant_.rk4(s.q, s.cs.omega_d[0], s.cs.v_d[0], o_.sample_period / o_.substeps, o_.substeps);
-  }
-
-  /// Deviations from the steady motion at t: β − β_t, θ − θ_t, (x, y) − (x_t, y_t) in the reference
-  /// frame, then the controller's continuous states as they are.
-  Eigen::VectorXd deviation(const Snapshot& s, double t) const {
+  /// Deviations from the steady motion at t: β − β_t, θ − θ_t, (x, y) − (x_t, y_t) in the
+  /// reference frame, then the controller's discrete state as it is.
+  Eigen::VectorXd deviation(const LoopState& s, double t) const {
     const Posture<double> p = ref_.posture(t);
+    const std::span<const double> q = s.continuous(), xd = s.discrete();
     Eigen::VectorXd X(size(s));
-    for (int i = 0; i < N_; ++i) X[i] = s.q[i] - beta_t_[i];
-    const double c = std::cos(p.theta), sn = std::sin(p.theta), dx = s.q[N_ + 1] - p.x, dy = s.q[N_ + 2] - p.y;
-    X[N_] = s.q[N_] - p.theta;
+    for (int i = 0; i < N_; ++i) X[i] = q[i] - beta_t_[i];
+    const double c = std::cos(p.theta), sn = std::sin(p.theta), dx = q[N_ + 1] - p.x, dy = q[N_ + 2] - p.y;
+    X[N_] = q[N_] - p.theta;
     X[N_ + 1] = c * dx + sn * dy;
     X[N_ + 2] = -sn * dx + c * dy;
-    int k = N_ + 3;
-    for (double v : s.cs.tracker_x) X[k++] = v;
-    for (double v : s.cs.tracker_xdot) X[k++] = v;
-    for (double v : s.cs.estimator_state) X[k++] = v;
+    for (std::size_t i = 0; i < xd.size(); ++i) X[N_ + 3 + i] = xd[i];
     return X;
   }
 
   /// Adds δ to coordinate j of `deviation`.
-  void perturb(Snapshot& s, double t, int j, double d) const {
+  void perturb(LoopState& s, int j, double d) const {
+    const std::span<double> q = s.continuous();
     if (j < N_ + 1) {
-      s.q[j] += d;
+      q[j] += d;
       return;
     }
     if (j < N_ + 3) {
-      const double th = ref_.posture(t).theta, c = std::cos(th), sn = std::sin(th);
+      const double th = ref_.posture(s.t()).theta, c = std::cos(th), sn = std::sin(th);
       const double ex = j == N_ + 1 ? d : 0.0, ey = j == N_ + 2 ? d : 0.0;
-      s.q[N_ + 1] += c * ex - sn * ey;
-      s.q[N_ + 2] += sn * ex + c * ey;
+      q[N_ + 1] += c * ex - sn * ey;
+      q[N_ + 2] += sn * ex + c * ey;
       return;
     }
-    int k = j - (N_ + 3);
-    for (auto* v : {&s.cs.tracker_x, &s.cs.tracker_xdot, &s.cs.estimator_state}) {
-      if (k < static_cast<int>(v->size())) {
-        (*v)[k] += d;
-        return;
-      }
-      k -= static_cast<int>(v->size());
-    }
+    s.discrete()[j - (N_ + 3)] += d;
   }
 
-  int size(const Snapshot& s) const {
-    return N_ + 3 + static_cast<int>(s.cs.tracker_x.size() + s.cs.tracker_xdot.size() + s.cs.estimator_state.size());
+  int size(const LoopState& s) const { return N_ + 3 + static_cast<int>(s.discrete().size()); }
+  /// The names of the deviation's coordinates: beta_i, theta, x_r, y_r, then <part>_<i>.
+  std::vector<std::string> coordinates(const LoopState& s) const {
+    std::vector<std::string> c;
+    for (int i = 1; i <= N_; ++i) c.push_back("beta_" + std::to_string(i));
+    for (const char* n : {"theta", "x_r", "y_r"}) c.push_back(n);
+    for (const StatePart& p : s.discrete_layout())
+      for (std::size_t i = 0; i < p.size; ++i) c.push_back(p.name + "_" + std::to_string(i));
+    return c;
   }
+  void advance(LoopState& s) const { loop_.advance(s); }
 
  private:
-  const Plant& plant_;
-  const CascadeController& c_;
+  const SampledLoop& loop_;
   const UnicycleReference& ref_;
   std::vector<double> beta_t_;
-  const SimulationOptions& o_;
   int N_;
 };
 
@@ -100,16 +81,22 @@ SampledLinearization linearize_sampled(const Plant& plant, const CascadeControll
                                   "is not the flatness one");
   }
   if (v_t == 0.0) throw std::invalid_argument("linearize: v_t = 0 has no steady motion to track");
-  const double h = options.sample_period;
+  if (options.sample_period != controller.sample_period())
+    throw std::invalid_argument("linearize: the options' sample period is not the controller's");
+  const double h = controller.sample_period();
   constexpr int kWarmup = 3;  // samples on the steady motion before linearising (estimators started)
   const UnicycleReference ref(Profile{omega_t}, Profile{v_t}, Posture<double>{0.0, 0.0, 0.0}, (kWarmup + 2) * h);
   const std::vector<double> beta_t = feasible_configuration(ref, plant.lengths(), 0.0).beta;
-  const SampledMap map(plant, controller, ref, beta_t, options);
+  const NTrailerDynamics dynamics(plant);
+  // The map by RK4 with the configured substeps, every sample of the reference afresh.
+  const SampledLoop loop(dynamics, ref, controller, LoopOptions{Integrator::Rk4, options.substeps, 0.0, 0.0, false, {}});
+  const SampledMap map(loop, ref, beta_t, N);
 
-  Snapshot base{beta_t, controller.make_state()};
-  base.q.insert(base.q.end(), {0.0, 0.0, 0.0});
-  for (int k = 0; k < kWarmup; ++k) map.advance(base, k * h);
-  const double t = kWarmup * h;
+  std::vector<double> q0 = beta_t;
+  q0.insert(q0.end(), {0.0, 0.0, 0.0});
+  LoopState base = loop.make_state(std::move(q0));
+  for (int k = 0; k < kWarmup; ++k) map.advance(base);
+  const double t = base.t();
 
   const int n = map.size(base);
   SampledLinearization L;
@@ -118,24 +105,18 @@ SampledLinearization linearize_sampled(const Plant& plant, const CascadeControll
   auto jacobian = [&](double delta) {  // central differences of the real one-sample map
     Eigen::MatrixXd A(n, n);
     for (int j = 0; j < n; ++j) {
-      Snapshot plus = base, minus = base;
-      map.perturb(plus, t, j, delta);
-      map.perturb(minus, t, j, -delta);
-      map.advance(plus, t);
-      map.advance(minus, t);
+      LoopState plus = base, minus = base;
+      map.perturb(plus, j, delta);
+      map.perturb(minus, j, -delta);
+      map.advance(plus);
+      map.advance(minus);
       A.col(j) = (map.deviation(plus, t + h) - map.deviation(minus, t + h)) / (2 * delta);
     }
     return A;
   };
   L.A = jacobian(1e-6);
   L.inconsistency = (L.A - jacobian(1e-7)).cwiseAbs().maxCoeff() / std::max(1.0, L.A.cwiseAbs().maxCoeff());
-  for (int i = 1; i <= N; ++i) L.coordinates.push_back("beta_" + std::to_string(i));
-  for (const char* s : {"theta", "x_r", "y_r"}) L.coordinates.push_back(s);
-  for (std::size_t i = 0; i < base.cs.tracker_x.size(); ++i) L.coordinates.push_back("tracker_x_" + std::to_string(i));
-  for (std::size_t i = 0; i < base.cs.tracker_xdot.size(); ++i)
-    L.coordinates.push_back("tracker_xdot_" + std::to_string(i));
-  for (std::size_t i = 0; i < base.cs.estimator_state.size(); ++i)
-    L.coordinates.push_back("estimator_" + std::to_string(i));
+  L.coordinates = map.coordinates(base);
 
   Eigen::EigenSolver<Eigen::MatrixXd> es(L.A, false);
   L.eigenvalues = es.eigenvalues();

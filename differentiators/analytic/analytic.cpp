@@ -3,7 +3,8 @@
 // through the reference, the tracker and the SCM chain (docs/mathematics.md, "exact β̇").
 // It coincides with the true derivative on the manifold β = β_d. Optional safeguards, applied to
 // the exact value: a saturation |β̇| ≤ limit (0 = none) and a first-order low-pass with time
-// constant T_F (0 = none).
+// constant T_F (0 = none). The value is reported exact only when neither acts (the controller then
+// propagates it exactly along the chain); signal: lie_derivative, the exact value before both.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -29,14 +30,18 @@ class Analytic final : public EstimatorPlugin<Analytic> {
   bool needs_lie_derivative() const override { return true; }
   int state_size() const override { return 1; }  // low-pass output
   void reset(std::span<double> s, double, double) const override { s[0] = std::numeric_limits<double>::quiet_NaN(); }
-  double estimate(std::span<double> s, const EstimatorInput& in) const override {
+  std::vector<std::string> signal_names() const override { return {"lie_derivative"}; }
+  EstimatorOutput estimate(std::span<double> s, const EstimatorInput& in) const override {
+    const bool saturated = limit_ > 0.0 && std::abs(in.lie_derivative) > limit_;
     double y = limit_ > 0.0 ? std::clamp(in.lie_derivative, -limit_, limit_) : in.lie_derivative;
-    if (T_ > 0.0 && !std::isnan(s[0])) {
+    const bool filtered = T_ > 0.0 && !std::isnan(s[0]);
+    if (filtered) {
       const double a = std::exp(-in.h / T_);
       y = a * s[0] + (1.0 - a) * y;
     }
     s[0] = y;
-    return y;
+    if (!in.signals.empty()) in.signals[0] = in.lie_derivative;
+    return {y, !saturated && !filtered};
   }
 
  private:

@@ -18,6 +18,9 @@
 // ramp-invariant stages); tustin and backward_euler are the bilinear and backward-difference
 // equivalents, which are products over the cascade. The first sample after reset returns 0 and
 // sets x = y = 0. order = 1 is computed exactly as before (bit-identical outputs).
+//
+// Signals: difference_quotient (u_k − u_{k−1})/h, the unfiltered derivative (0 on the first sample),
+// and for order 2 first_stage x_k.
 #include <cmath>
 #include <ntrailer/sdk.hpp>
 
@@ -45,8 +48,20 @@ class Filtered final : public EstimatorPlugin<Filtered> {
     s[1] = beta_d0;
     if (order_ == 2) s[2] = 0.0;
   }
-  double estimate(std::span<double> s, const EstimatorInput& in) const override {
-    if (order_ == 2) return estimate2(s, in);
+  std::vector<std::string> signal_names() const override {
+    if (order_ == 2) return {"difference_quotient", "first_stage"};
+    return {"difference_quotient"};
+  }
+  EstimatorOutput estimate(std::span<double> s, const EstimatorInput& in) const override {
+    if (!in.signals.empty()) in.signals[0] = in.h > 0.0 ? (in.beta_d - s[1]) / in.h : 0.0;
+    const double y = order_ == 2 ? estimate2(s, in) : estimate1(s, in);
+    if (order_ == 2 && !in.signals.empty()) in.signals[1] = s[2];
+    return {y, false};
+  }
+
+ private:
+  /// order 1: s[0] = y_{k−1}, s[1] = u_{k−1}.
+  double estimate1(std::span<double> s, const EstimatorInput& in) const {
     const double h = in.h, du = in.beta_d - s[1];
     double y = 0.0;
     if (h > 0.0) {
@@ -65,7 +80,6 @@ class Filtered final : public EstimatorPlugin<Filtered> {
     return y;
   }
 
- private:
   /// order 2: s[0] = y_{k−1}, s[1] = u_{k−1}, s[2] = x_{k−1} (the first-order filtered derivative).
   double estimate2(std::span<double> s, const EstimatorInput& in) const {
     const double h = in.h, du = in.beta_d - s[1], x0 = s[2], y0 = s[0];

@@ -71,6 +71,8 @@
 // reset) only records the sample. Should an update ever produce a non-finite value (possible only
 // with inputs near the overflow limit), the differentiator restarts at the sample and returns 0,
 // so the output is finite for every finite input.
+//
+// Signals: z0 (the estimate of β_d itself) and raw (the estimate before that restart).
 #include <array>
 #include <cmath>
 #include <ntrailer/sdk.hpp>
@@ -119,13 +121,23 @@ class Levant final : public EstimatorPlugin<Levant> {
     s[n_ + 1] = beta_d0;
   }
 
-  double estimate(std::span<double> s, const EstimatorInput& in) const override {
+  std::vector<std::string> signal_names() const override { return {"z0", "raw"}; }
+  EstimatorOutput estimate(std::span<double> s, const EstimatorInput& in) const override {
+    const double y = update(s, in);
+    if (!in.signals.empty()) in.signals[0] = s[0];
+    return {y, false};
+  }
+
+ private:
+  double update(std::span<double> s, const EstimatorInput& in) const {
     const double h = in.h, f = in.beta_d;
     double* z = s.data();
     double* past = z + n_ + 2;  // implicit only: h_{k−1}, …, h_{k−n}
     if (!(h > 0.0) || !std::isfinite(h)) {  // first sample after reset (or no time elapsed)
       s[n_ + 1] = f;
-      return output(z, past);
+      const double y = output(z, past);
+      if (!in.signals.empty()) in.signals[1] = y;
+      return y;
     }
     switch (method_) {
       case Method::ExplicitEuler: step_explicit(z, s[n_ + 1], h, false); break;
@@ -138,6 +150,7 @@ class Levant final : public EstimatorPlugin<Levant> {
     }
     s[n_ + 1] = f;
     const double y = output(z, past);
+    if (!in.signals.empty()) in.signals[1] = y;
     bool finite = std::isfinite(y);
     for (int i = 0; i < state_size(); ++i) finite = finite && std::isfinite(s[i]);
     if (!finite) {  // restart at the sample rather than propagate inf/NaN
@@ -147,7 +160,6 @@ class Levant final : public EstimatorPlugin<Levant> {
     return y;
   }
 
- private:
   enum class Method { ExplicitEuler, Implicit, Homogeneous };
   static Method method_of(const std::string& m) {
     return m == "explicit_euler" ? Method::ExplicitEuler : m == "homogeneous" ? Method::Homogeneous : Method::Implicit;

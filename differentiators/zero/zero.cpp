@@ -11,7 +11,7 @@ class Zero final : public EstimatorPlugin<Zero> {
   static constexpr const char* kCitation = "Section 3.1 and Sim2 of the paper";
   static std::vector<ParameterSpec> parameters() { return {}; }
   explicit Zero(const ParameterValues&) {}
-  double estimate(std::span<double>, const EstimatorInput&) const override { return 0.0; }
+  EstimatorOutput estimate(std::span<double>, const EstimatorInput&) const override { return {0.0, false}; }
 };
 
 }  // namespace ntrailer

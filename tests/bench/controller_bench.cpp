@@ -117,18 +117,18 @@ void BM_ControllerStep(benchmark::State& state) {
     return;
   }
   const std::vector<Sample> samples = ring(N);
-  CascadeController::State cs = ctl->make_state();
+  const auto cs = ctl->make_state();
   // Warm up: a first step (h = 0, estimator reset) outside the timing.
-  ctl->step(cs, samples[0].t, samples[0].q, samples[0].ref);
+  ControlOutput u = ctl->step(*cs, {samples[0].t, samples[0].q, samples[0].ref});
   long k = 1;
   for (auto _ : state) {
     const Sample& s = samples[k % kRing];
-    ctl->step(cs, kT0 + k * kH, s.q, s.ref);
-    benchmark::DoNotOptimize(std::as_const(cs.omega_d[0]));  // const: see sim1_bench.cpp
-    benchmark::DoNotOptimize(std::as_const(cs.v_d[0]));
+    u = ctl->step(*cs, {kT0 + k * kH, s.q, s.ref});
+    benchmark::DoNotOptimize(std::as_const(u.omega0));  // const: see sim1_bench.cpp
+    benchmark::DoNotOptimize(std::as_const(u.v0));
     ++k;
   }
-  if (!std::isfinite(cs.omega_d[0]) || !std::isfinite(cs.v_d[0])) state.SkipWithError("non-finite controller output");
+  if (!std::isfinite(u.omega0) || !std::isfinite(u.v0)) state.SkipWithError("non-finite controller output");
   state.SetItemsProcessed(state.iterations());
   state.counters["N"] = N;
 }
@@ -150,16 +150,16 @@ void BM_ControllerStepExact(benchmark::State& state) {
   std::vector<ReferenceSample<Jet>> jets;
   jets.reserve(kRing);
   for (const Sample& s : samples) jets.push_back(sim1_reference().sample_jet(s.t, ctl->lie_order()));
-  CascadeController::State cs = ctl->make_state();
-  ctl->step(cs, samples[0].t, samples[0].q, samples[0].ref, &jets[0]);
+  const auto cs = ctl->make_state();
+  ControlOutput u = ctl->step(*cs, {samples[0].t, samples[0].q, samples[0].ref, &jets[0]});
   long k = 1;
   for (auto _ : state) {
     const long i = k % kRing;
-    ctl->step(cs, kT0 + k * kH, samples[i].q, samples[i].ref, &jets[i]);
-    benchmark::DoNotOptimize(std::as_const(cs.omega_d[0]));
+    u = ctl->step(*cs, {kT0 + k * kH, samples[i].q, samples[i].ref, &jets[i]});
+    benchmark::DoNotOptimize(std::as_const(u.omega0));
     ++k;
   }
-  if (!std::isfinite(cs.omega_d[0]) || !std::isfinite(cs.v_d[0])) state.SkipWithError("non-finite controller output");
+  if (!std::isfinite(u.omega0) || !std::isfinite(u.v0)) state.SkipWithError("non-finite controller output");
   state.SetItemsProcessed(state.iterations());
   state.counters["N"] = N;
   state.counters["jet_order"] = ctl->lie_order();
@@ -188,30 +188,30 @@ void BM_ControllerStepRatio(benchmark::State& state) {
   const std::vector<Sample> samples = ring(N);
   std::vector<ReferenceSample<Jet>> jets;
   for (const Sample& s : samples) jets.push_back(sim1_reference().sample_jet(s.t, exact->lie_order()));
-  CascadeController::State fs = filtered->make_state(), es = exact->make_state();
-  filtered->step(fs, samples[0].t, samples[0].q, samples[0].ref);
-  exact->step(es, samples[0].t, samples[0].q, samples[0].ref, &jets[0]);
+  const auto fs = filtered->make_state(), es = exact->make_state();
+  ControlOutput uf = filtered->step(*fs, {samples[0].t, samples[0].q, samples[0].ref});
+  ControlOutput ue = exact->step(*es, {samples[0].t, samples[0].q, samples[0].ref, &jets[0]});
   double tf = 0.0, te = 0.0;
   long k = 1;
   for (auto _ : state) {
     const double t0 = thread_cpu_seconds();
     for (int j = 0; j < kRing; ++j) {
       const long i = (k + j) % kRing;
-      filtered->step(fs, kT0 + (k + j) * kH, samples[i].q, samples[i].ref);
-      benchmark::DoNotOptimize(std::as_const(fs.omega_d[0]));
+      uf = filtered->step(*fs, {kT0 + (k + j) * kH, samples[i].q, samples[i].ref});
+      benchmark::DoNotOptimize(std::as_const(uf.omega0));
     }
     const double t1 = thread_cpu_seconds();
     for (int j = 0; j < kRing; ++j) {
       const long i = (k + j) % kRing;
-      exact->step(es, kT0 + (k + j) * kH, samples[i].q, samples[i].ref, &jets[i]);
-      benchmark::DoNotOptimize(std::as_const(es.omega_d[0]));
+      ue = exact->step(*es, {kT0 + (k + j) * kH, samples[i].q, samples[i].ref, &jets[i]});
+      benchmark::DoNotOptimize(std::as_const(ue.omega0));
     }
     const double t2 = thread_cpu_seconds();
     tf += t1 - t0;
     te += t2 - t1;
     k += kRing;
   }
-  if (!std::isfinite(es.omega_d[0]) || !std::isfinite(fs.omega_d[0])) state.SkipWithError("non-finite controller output");
+  if (!std::isfinite(ue.omega0) || !std::isfinite(uf.omega0)) state.SkipWithError("non-finite controller output");
   const double steps = static_cast<double>(state.iterations()) * kRing;
   state.counters["filtered_ns"] = 1e9 * tf / steps;
   state.counters["exact_ns"] = 1e9 * te / steps;

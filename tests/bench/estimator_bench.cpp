@@ -85,7 +85,7 @@ void bm_estimate(benchmark::State& state, const Config& c) {
     in.beta_d = u[k];
     in.t = t += kH;
     in.h = kH;
-    benchmark::DoNotOptimize(e->estimate(st, in));
+    benchmark::DoNotOptimize(e->estimate(st, in).value);
     if (++k == kRing) k = 0;
   }
   state.SetItemsProcessed(state.iterations());

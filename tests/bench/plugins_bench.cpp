@@ -81,15 +81,15 @@ void controller_step(benchmark::State& state, const std::string& est) {
   q[N] = r.theta + 0.02;
   q[N + 1] = r.x - 0.01;
   q[N + 2] = r.y;
-  auto s = c.make_state();
+  const auto s = c.make_state();
   const ReferenceSample<double> rs = ref.sample(t0);
   const ReferenceSample<Jet> rj = ref.sample_jet(t0, std::max(c.lie_order(), 0));
-  c.step(s, t0, q, rs, &rj);
+  c.step(*s, {t0, q, rs, &rj});
   double t = t0;
   for (auto _ : state) {
     t += 1e-3;
-    c.step(s, t, q, rs, &rj);
-    benchmark::DoNotOptimize(s.omega_d[0]);
+    ControlOutput u = c.step(*s, {t, q, rs, &rj});
+    benchmark::DoNotOptimize(u.omega0);
   }
   state.SetItemsProcessed(state.iterations());
 }

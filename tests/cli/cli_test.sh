@@ -36,7 +36,7 @@ check run 0 '"status": "ok"' -- "$bin" run configs/paper/sim2.yaml --set horizon
 for f in config.yaml timeseries.csv summary.json; do
   if [ -s "$tmp/sim2/$f" ]; then passes=$((passes+1)); else echo "FAIL missing $f"; fails=$((fails+1)); fi
 done
-if head -1 "$tmp/sim2/timeseries.csv" | grep -q "^t,beta_1,beta_2,beta_3,theta_N,x_N,y_N,theta_t,x_t,y_t,beta_t_1,beta_t_2,beta_t_3,e_theta,e_x,e_y,e_norm,omega_0,v_0,beta_d_1,beta_d_2,beta_d_3$" \
+if head -1 "$tmp/sim2/timeseries.csv" | grep -q "^t,beta_1,beta_2,beta_3,theta_N,x_N,y_N,theta_t,x_t,y_t,beta_t_1,beta_t_2,beta_t_3,e_theta,e_x,e_y,e_norm,omega_0,v_0,beta_d_1,beta_d_2,beta_d_3\(,\|$\)" \
    && [ "$(wc -l < "$tmp/sim2/timeseries.csv")" -eq 502 ]; then passes=$((passes+1)); else echo "FAIL csv header/rows"; fails=$((fails+1)); fi
 # The resolved config reruns to the same result.
 check rerun 0 '"status": "ok"' -- "$bin" run "$tmp/sim2/config.yaml" --out "$tmp/rerun"

@@ -231,7 +231,7 @@ std::vector<double> run(const BetaDotEstimator& e, std::span<double> state, cons
     in.t = s.t[k];
     in.h = (k == from && do_reset) ? 0.0 : s.t[k] - s.t[k - 1];
     in.lie_derivative = s.dudt[k];
-    y.push_back(e.estimate(state, in));
+    y.push_back(e.estimate(state, in).value);
   }
   return y;
 }
@@ -651,7 +651,7 @@ TEST(Robustness, FiniteOutputsForFiniteInputs) {
       const double h = k ? c.h(k) : 0.0;
       t += h;
       EstimatorInput in{c.u(k), t, h, 0.0};
-      const double y = e->estimate(st, in);
+      const double y = e->estimate(st, in).value;
       if (!std::isfinite(y) && finite) {
         finite = false;
         bad = k;

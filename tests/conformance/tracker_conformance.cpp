@@ -27,9 +27,9 @@
 //                        end of the run (60 s). References from q̄_t(0) = (π/2, −1, 0) (Section 4):
 //                        line (ω_t = 0), circle (ω_t = 0.15), Sim1 (ω_t = 0.15(1 + sin 0.3τ)), each
 //                        forward (v_t = +0.2 m/s) and backward (v_t = −0.2 m/s, as in Sim1/Sim2).
-//     SampledData.*      the framework's loop: RK4 at 1 ms with zero-order hold, tracker sampled at
-//                        1 ms, its states Euler-integrated between samples as
-//                        core/src/cascade_controller.cpp does; line and circle.
+//     SampledData.*      the framework's loop (SampledLoop, the LTPT alone as a cascade of N = 0
+//                        modules on the lone unicycle): tracker sampled at 1 ms, zero-order hold,
+//                        RK4 at 1 ms, its states Euler-held between samples; line and circle.
 //     ContinuousTime.*   the law itself: tracker evaluated at every RK4 stage (1 ms), its states
 //                        integrated with the plant; line, circle and Sim1.
 //     SampledDataSim1.*  Sim1 in the framework's loop, where a held ω lags the time-varying ω_t and
@@ -55,10 +55,13 @@
 #include <thread>
 #include <vector>
 
+#include "ntrailer/cascade_controller.hpp"
 #include "ntrailer/error.hpp"
+#include "ntrailer/held_input_plant.hpp"
 #include "ntrailer/plugin_registry.hpp"
 #include "ntrailer/profile.hpp"
 #include "ntrailer/reference.hpp"
+#include "ntrailer/sampled_loop.hpp"
 
 namespace {
 
@@ -104,12 +107,14 @@ UnicycleReference make_reference(const Scenario& s, double horizon) {
 
 Scenario sim1(double v) { return {"sim1", Profile{0.15, 0.15, 0.3, 0.0}, Profile{v}}; }
 
-/// Everything one run keeps (what CascadeController::State holds for the tracker).
+/// What a hook sees of the tracker's run state at a sample (after its evaluation there).
 struct Workspace {
   std::vector<double> x, xdot;
   std::vector<Atan2cMemory> mem;
   explicit Workspace(const Tracker& t)
       : x(t.state_size(), 0.0), xdot(t.state_size(), 0.0), mem(t.memory_size()) {}
+  Workspace(std::span<const double> x_, std::span<const double> xdot_, std::span<const Atan2cMemory> mem_)
+      : x(x_.begin(), x_.end()), xdot(xdot_.begin(), xdot_.end()), mem(mem_.begin(), mem_.end()) {}
 };
 
 /// One sample of a run, for bit-wise comparison.
@@ -127,39 +132,110 @@ struct RunResult {
   std::vector<Sample> trace;  // when requested
 };
 
+/// Called at every sample of a sampled run with the tracker's input there, its run state after the
+/// evaluation and the output (ω, v) it gave.
 using SampleHook =
-    std::function<void(const TrackerInput<double>&, const Workspace&, const TrackerOutput<double>& previous)>;
+    std::function<void(const TrackerInput<double>&, const Workspace&, const TrackerOutput<double>& output)>;
 
 double e_norm(const Posture<double>& r, const Posture<double>& q) {
   return std::sqrt((r.theta - q.theta) * (r.theta - q.theta) + (r.x - q.x) * (r.x - q.x) + (r.y - q.y) * (r.y - q.y));
 }
 
-/// RK4 step of the unicycle with (ω, v) held.
-Posture<double> rk4(const Posture<double>& q, double omega, double v, double h) {
-  auto f = [&](const Posture<double>& p) { return Posture<double>{omega, v * std::cos(p.theta), v * std::sin(p.theta)}; };
-  auto add = [](const Posture<double>& p, const Posture<double>& d, double k) {
-    return Posture<double>{p.theta + k * d.theta, p.x + k * d.x, p.y + k * d.y};
-  };
-  const auto k1 = f(q), k2 = f(add(q, k1, h / 2)), k3 = f(add(q, k2, h / 2)), k4 = f(add(q, k3, h));
-  return {q.theta + h / 6 * (k1.theta + 2 * k2.theta + 2 * k3.theta + k4.theta),
-          q.x + h / 6 * (k1.x + 2 * k2.x + 2 * k3.x + k4.x), q.y + h / 6 * (k1.y + 2 * k2.y + 2 * k3.y + k4.y)};
-}
+/// The checks at every sample, common to both loops: derivatives written, outputs finite, ‖ē‖
+/// bounded; the statistics of ‖ē‖ and the trace. False (res.failure set) when the run must stop.
+class SampleChecks {
+ public:
+  SampleChecks(RunResult& res, bool keep_trace) : res_(res), keep_(keep_trace) {}
+  bool check(double t, const Posture<double>& ref, const Posture<double>& q, std::span<const double> x,
+             std::span<const double> xdot, const TrackerOutput<double>& out) {
+    for (std::size_t i = 0; i < xdot.size(); ++i)
+      if (!std::isfinite(xdot[i]))
+        return fail("state derivative " + std::to_string(i) + " not written (or not finite) at t = " + std::to_string(t));
+    if (!std::isfinite(out.omega) || !std::isfinite(out.v)) return fail("non-finite output at t = " + std::to_string(t));
+    const double e = e_norm(ref, q);
+    res_.e_max = std::max(res_.e_max, e);
+    if (t >= kConvergedBy - 1e-9) res_.tail_max = std::max(res_.tail_max, e);
+    if (e < kTol) {
+      if (!settled_) res_.settle = t;
+      settled_ = true;
+    } else {
+      settled_ = false;
+    }
+    if (e > 100.0 || !std::isfinite(e))
+      return fail("diverged: ‖ē‖ = " + std::to_string(e) + " at t = " + std::to_string(t));
+    if (keep_) res_.trace.push_back({out.omega, out.v, q, std::vector<double>(x.begin(), x.end())});
+    return true;
+  }
+  bool fail(const std::string& why) {
+    res_.failure = why;
+    return false;
+  }
+  void finish() {
+    if (!settled_) res_.settle = std::numeric_limits<double>::infinity();
+  }
+
+ private:
+  RunResult& res_;
+  bool keep_;
+  bool settled_ = false;
+};
 
 /// How the loop is closed.
 enum class Loop {
-  SampledZoh,     // tracker sampled every h, (ω, v) held, plant by RK4, x_c += h ẋ_c (the framework)
+  SampledZoh,     // the framework's SampledLoop: tracker sampled every h, (ω, v) held, unicycle by RK4
   ContinuousRk4,  // tracker evaluated at every RK4 stage, x_c integrated with the plant by RK4
 };
 
-RunResult run(const Tracker& trk, const UnicycleReference& ref, Posture<double> q, double horizon, bool keep_trace,
-              const SampleHook& hook = {}, Loop loop = Loop::SampledZoh, double h = kH) {
+/// The framework's loop with the LTPT alone (a cascade of N = 0 modules) on the lone unicycle.
+class SampledRun final : public LoopObserver {
+ public:
+  SampledRun(const CascadeController& c, SampleChecks& checks, const SampleHook& hook)
+      : c_(c), checks_(checks), hook_(hook) {}
+  std::optional<LoopStop> on_control(const LoopState& s) override {
+    const std::span<const double> q = s.continuous();
+    const TrackerInput<double> in{s.reference(), {q[0], q[1], q[2]}, s.t(), c_.model().sigma};
+    const TrackerOutput<double> out{s.input().omega0, s.input().v0};
+    if (!checks_.check(s.t(), s.reference().q, in.q, s.discrete("tracker_x"), s.discrete("tracker_xdot"), out))
+      return LoopStop{Termination::Divergence, {}, "stopped by the checks"};
+    if (hook_) hook_(in, Workspace(s.discrete("tracker_x"), s.discrete("tracker_xdot"), c_.tracker_memory(s.controller())), out);
+    return std::nullopt;
+  }
+
+ private:
+  const CascadeController& c_;
+  SampleChecks& checks_;
+  const SampleHook& hook_;
+};
+
+RunResult run_sampled(const std::shared_ptr<const Tracker>& trk, const UnicycleReference& ref, Posture<double> q,
+                      double horizon, bool keep_trace, const SampleHook& hook, double h) {
   RunResult res;
+  SampleChecks checks(res, keep_trace);
+  ControllerModel m;
+  m.sigma = ref.sigma();
+  m.sample_period = h;
+  m.tracker_name = desc().name;
+  const CascadeController c(m, trk, {});
+  const UnicycleDynamics unicycle;
+  const SampledLoop loop(unicycle, ref, c, LoopOptions{Integrator::Rk4, 1, 0.0, 0.0, false, {}});
+  LoopState s = loop.make_state({q.theta, q.x, q.y});
+  SampledRun observer(c, checks, hook);
+  LoopObserver* observers[] = {&observer};
+  const auto stop = loop.run(s, std::lround(horizon / h), observers);
+  if (stop && res.failure.empty()) res.failure = "evaluate threw: " + stop->status;
+  checks.finish();
+  return res;
+}
+
+/// The law in continuous time: classical RK4 on (q̄, x_c) with the tracker inside every stage.
+RunResult run_continuous(const Tracker& trk, const UnicycleReference& ref, Posture<double> q, double horizon,
+                         bool keep_trace, double h) {
+  RunResult res;
+  SampleChecks checks(res, keep_trace);
   Workspace w(trk);
   const long steps = std::lround(horizon / h);
-  TrackerOutput<double> out{};
-  bool settled = false;
   const double sigma = ref.sigma();
-  // Continuous loop: ẏ for y = (θ, x, y, x_c) at τ (writes the Atan2c memories like any evaluation).
+  // ẏ for y = (θ, x, y, x_c) at τ (writes the Atan2c memories like any evaluation).
   std::vector<double> stage_x(w.x.size());
   auto f = [&](double t, const Posture<double>& p, const std::vector<double>& x, Posture<double>& dp,
                std::vector<double>& dx) {
@@ -170,65 +246,25 @@ RunResult run(const Tracker& trk, const UnicycleReference& ref, Posture<double> 
     dp = {o.omega, o.v * std::cos(p.theta), o.v * std::sin(p.theta)};
     return o;
   };
+  const std::size_t n = w.x.size();
+  auto axpy = [n](const std::vector<double>& x, const std::vector<double>& d, double a) {
+    std::vector<double> r(n);
+    for (std::size_t i = 0; i < n; ++i) r[i] = x[i] + a * d[i];
+    return r;
+  };
+  auto padd = [](const Posture<double>& p, const Posture<double>& d, double a) {
+    return Posture<double>{p.theta + a * d.theta, p.x + a * d.x, p.y + a * d.y};
+  };
   for (long k = 0; k <= steps; ++k) {
     const double t = k * h;
     const ReferenceSample<double> r = ref.sample(t);
-    const TrackerInput<double> in{r, q, t, sigma};
-    if (k == 0) {
-      trk.initial_state(in, w.x);
-    } else if (loop == Loop::SampledZoh) {
-      for (std::size_t i = 0; i < w.x.size(); ++i) w.x[i] += h * w.xdot[i];  // as the framework does
-    }
-    if (hook) hook(in, w, out);
+    TrackerOutput<double> out{};
     try {
-      std::fill(w.xdot.begin(), w.xdot.end(), std::numeric_limits<double>::quiet_NaN());
-      TrackerContext<double> ctx(w.x, w.xdot, w.mem, true);
-      out = trk.evaluate(in, ctx);
-    } catch (const std::exception& e) {
-      res.failure = "evaluate threw at t = " + std::to_string(t) + ": " + e.what();
-      return res;
-    }
-    for (std::size_t i = 0; i < w.xdot.size(); ++i)
-      if (!std::isfinite(w.xdot[i])) {
-        res.failure = "state derivative " + std::to_string(i) + " not written (or not finite) at t = " +
-                      std::to_string(t);
-        return res;
-      }
-    if (!std::isfinite(out.omega) || !std::isfinite(out.v)) {
-      res.failure = "non-finite output at t = " + std::to_string(t);
-      return res;
-    }
-    const double e = e_norm(r.q, q);
-    res.e_max = std::max(res.e_max, e);
-    if (t >= kConvergedBy - 1e-9) res.tail_max = std::max(res.tail_max, e);
-    if (e < kTol) {
-      if (!settled) res.settle = t;
-      settled = true;
-    } else {
-      settled = false;
-    }
-    if (e > 100.0 || !std::isfinite(e)) {
-      res.failure = "diverged: ‖ē‖ = " + std::to_string(e) + " at t = " + std::to_string(t);
-      return res;
-    }
-    if (keep_trace) res.trace.push_back({out.omega, out.v, q, w.x});
-    if (k == steps) break;
-    if (loop == Loop::SampledZoh) {
-      q = rk4(q, out.omega, out.v, h);
-      continue;
-    }
-    // Classical RK4 on (q̄, x_c) with the tracker inside; k1 is the sample's own evaluation.
-    try {
-      const std::size_t n = w.x.size();
-      auto axpy = [n](const std::vector<double>& x, const std::vector<double>& d, double a) {
-        std::vector<double> r(n);
-        for (std::size_t i = 0; i < n; ++i) r[i] = x[i] + a * d[i];
-        return r;
-      };
-      auto padd = [](const Posture<double>& p, const Posture<double>& d, double a) {
-        return Posture<double>{p.theta + a * d.theta, p.x + a * d.x, p.y + a * d.y};
-      };
-      const Posture<double> p1{out.omega, out.v * std::cos(q.theta), out.v * std::sin(q.theta)};
+      if (k == 0) trk.initial_state(TrackerInput<double>{r, q, t, sigma}, w.x);
+      Posture<double> p1;
+      out = f(t, q, w.x, p1, w.xdot);  // k1 of the step: the sample's own evaluation
+      if (!checks.check(t, r.q, q, w.x, w.xdot, out)) return res;
+      if (k == steps) break;
       const std::vector<double> x1 = w.xdot;
       Posture<double> p2, p3, p4;
       std::vector<double> x2(n), x3(n), x4(n);
@@ -239,12 +275,19 @@ RunResult run(const Tracker& trk, const UnicycleReference& ref, Posture<double> 
            q.x + h / 6 * (p1.x + 2 * p2.x + 2 * p3.x + p4.x), q.y + h / 6 * (p1.y + 2 * p2.y + 2 * p3.y + p4.y)};
       for (std::size_t i = 0; i < n; ++i) w.x[i] += h / 6 * (x1[i] + 2 * x2[i] + 2 * x3[i] + x4[i]);
     } catch (const std::exception& e) {
-      res.failure = "evaluate threw inside the step from t = " + std::to_string(t) + ": " + e.what();
+      res.failure = "evaluate threw at or after t = " + std::to_string(t) + ": " + e.what();
       return res;
     }
   }
-  if (!settled) res.settle = std::numeric_limits<double>::infinity();
+  checks.finish();
   return res;
+}
+
+RunResult run(const std::shared_ptr<const Tracker>& trk, const UnicycleReference& ref, Posture<double> q,
+              double horizon, bool keep_trace, const SampleHook& hook = {}, Loop loop = Loop::SampledZoh,
+              double h = kH) {
+  if (loop == Loop::SampledZoh) return run_sampled(trk, ref, q, horizon, keep_trace, hook, h);
+  return run_continuous(*trk, ref, q, horizon, keep_trace, h);
 }
 
 /// The two starts: 0.3 m / 0.3 rad off the reference, on either side.
@@ -455,13 +498,13 @@ TEST(Determinism, TwoRunsOnOneObjectBitIdentical) {
   REQUIRE_PLUGIN();
   const auto trk = make();
   const auto ref = make_reference(sim1(-0.2), 10.0);
-  const RunResult a = run(*trk, ref, starts()[0], 10.0, true);
+  const RunResult a = run(trk, ref, starts()[0], 10.0, true);
   ASSERT_EQ(a.failure, "");
-  const RunResult b = run(*trk, ref, starts()[0], 10.0, true);  // a fresh context = the framework's reset
+  const RunResult b = run(trk, ref, starts()[0], 10.0, true);  // a fresh context = the framework's reset
   ASSERT_EQ(b.failure, "");
   EXPECT_TRUE(same_trace(a.trace, b.trace));
   // A second, independently constructed object gives the same run.
-  const RunResult c = run(*make(), ref, starts()[0], 10.0, true);
+  const RunResult c = run(make(), ref, starts()[0], 10.0, true);
   EXPECT_TRUE(same_trace(a.trace, c.trace));
 }
 
@@ -469,11 +512,11 @@ TEST(Determinism, ConcurrentRunsOnSharedObjectBitIdentical) {
   REQUIRE_PLUGIN();
   const auto trk = make();
   const auto ref = make_reference(sim1(-0.2), 10.0);
-  const RunResult serial0 = run(*trk, ref, starts()[0], 10.0, true);
-  const RunResult serial1 = run(*trk, ref, starts()[1], 10.0, true);
+  const RunResult serial0 = run(trk, ref, starts()[0], 10.0, true);
+  const RunResult serial1 = run(trk, ref, starts()[1], 10.0, true);
   RunResult par0, par1;
-  std::thread t0([&] { par0 = run(*trk, ref, starts()[0], 10.0, true); });
-  std::thread t1([&] { par1 = run(*trk, ref, starts()[1], 10.0, true); });
+  std::thread t0([&] { par0 = run(trk, ref, starts()[0], 10.0, true); });
+  std::thread t1([&] { par1 = run(trk, ref, starts()[1], 10.0, true); });
   t0.join();
   t1.join();
   EXPECT_TRUE(same_trace(serial0.trace, par0.trace)) << "run state must live in the context, not in the object";
@@ -487,7 +530,7 @@ struct JetCase {
   std::vector<Jet> x;
 };
 
-/// Inputs as series along a path through the sample: q̄(s) with q̄̇ from the previous (held) output,
+/// Inputs as series along a path through the sample: q̄(s) with q̄̇ from the sample's (held) output,
 /// the states with their last derivative, τ + s.
 JetCase jet_input(const UnicycleReference& ref, const TrackerInput<double>& in, const Workspace& w,
                   const TrackerOutput<double>& prev, int order) {
@@ -543,7 +586,7 @@ void along_run(const std::function<void(const Tracker&, const UnicycleReference&
   const auto trk = make();
   const auto ref = make_reference(sim1(-0.2), 6.0);
   long k = 0;
-  const RunResult r = run(*trk, ref, starts()[0], 6.0, false,
+  const RunResult r = run(trk, ref, starts()[0], 6.0, false,
                           [&](const TrackerInput<double>& in, const Workspace& w, const TrackerOutput<double>& prev) {
                             if (k++ % 250 == 0 && in.t > 0.2) check(*trk, ref, in, w, prev);
                           });
@@ -652,7 +695,7 @@ void expect_converges(const ConvergenceCase& c, Loop loop, const std::string& wh
   for (const Posture<double>& q0 : starts()) {
     SCOPED_TRACE("start " + std::to_string(i) + ": (" + std::to_string(q0.theta) + ", " + std::to_string(q0.x) +
                  ", " + std::to_string(q0.y) + ")");
-    const RunResult r = run(*trk, ref, q0, kHorizon, false, {}, loop);
+    const RunResult r = run(trk, ref, q0, kHorizon, false, {}, loop);
     ASSERT_EQ(r.failure, "");
     report(what + " " + label(c), i, r);
     ::testing::Test::RecordProperty("settle_s_start" + std::to_string(i), std::to_string(r.settle));
@@ -701,11 +744,11 @@ TEST_P(SampledDataSim1, ResidualBelow1e6OrFirstOrderInH) {
   int i = 0;
   for (const Posture<double>& q0 : starts()) {
     SCOPED_TRACE("start " + std::to_string(i));
-    const RunResult r1 = run(*trk, ref, q0, kHorizon, false, {}, Loop::SampledZoh, kH);
+    const RunResult r1 = run(trk, ref, q0, kHorizon, false, {}, Loop::SampledZoh, kH);
     ASSERT_EQ(r1.failure, "");
     report("sampled 1 ms " + label(GetParam()), i, r1);
     if (r1.tail_max >= kTol) {
-      const RunResult r2 = run(*trk, ref, q0, kHorizon, false, {}, Loop::SampledZoh, kH / 2);
+      const RunResult r2 = run(trk, ref, q0, kHorizon, false, {}, Loop::SampledZoh, kH / 2);
       ASSERT_EQ(r2.failure, "");
       const double ratio = r2.tail_max / r1.tail_max, extrapolated = std::abs(2 * r2.tail_max - r1.tail_max);
       std::printf("[ result   ]   h = 0.5 ms: max ‖ē‖ over [40, 60] s = %.3g; ratio %.3f; extrapolated to h = 0: %.3g\n",

@@ -12,6 +12,14 @@ using namespace ntrailer;
 
 namespace {
 
+/// One controller sample: its state and what it set.
+struct Sampled {
+  std::unique_ptr<ControllerState> state;
+  ControlOutput u;
+  std::vector<double> beta_d, beta_dot_d;  // index j = module j (0 unused)
+  Sampled copy() const { return {state->clone(), u, beta_d, beta_dot_d}; }
+};
+
 struct Fixture {
   PluginRegistry reg;
   UnicycleReference ref{Profile{0.15, 0.15, 0.3, 0.0}, Profile{-0.2, 0, 0, 0}, {M_PI / 2, -1.0, 0.0}, 30.0};
@@ -29,11 +37,22 @@ struct Fixture {
         m, PluginRegistry::make_tracker(tracker, resolve_parameters(tracker->descriptor->parameters, {}, "t")), est);
   }
   /// A fresh controller sample (memories anchored at the measured β).
-  CascadeController::State sample(const CascadeController& c, double t, const std::vector<double>& q) {
-    auto s = c.make_state();
+  Sampled sample(const CascadeController& c, double t, const std::vector<double>& q) {
+    Sampled r{c.make_state()};
+    step(c, r, t, q);
+    return r;
+  }
+  /// The next sample of r's state at t (the tracker states move by h·ẋ_c).
+  void step(const CascadeController& c, Sampled& r, double t, const std::vector<double>& q) {
     const ReferenceSample<Jet> rj = ref.sample_jet(t, std::max(c.lie_order(), 0));
-    c.step(s, t, q, ref.sample(t), &rj);
-    return s;
+    const ReferenceSample<double> rs = ref.sample(t);
+    std::vector<double> signals(c.signal_names().size());
+    r.u = c.step(*r.state, {t, q, rs, &rj, signals});
+    const std::span<const double> bd = c.beta_desired(*r.state);
+    r.beta_d.assign(1, 0.0);  // index j = module j
+    r.beta_d.insert(r.beta_d.end(), bd.begin(), bd.end());
+    r.beta_dot_d.assign(1, 0.0);  // the signals beta_dot_d_1 … beta_dot_d_N follow omega_d_N, v_d_N
+    r.beta_dot_d.insert(r.beta_dot_d.end(), signals.begin() + 2, signals.begin() + 2 + c.trailers());
   }
 };
 
@@ -81,10 +100,15 @@ TEST(Analytic, EqualsFiniteDifferenceAlongThePlantFlowOnTheManifold) {
       // Fourth-order central difference along the plant flow with u_0 held (the flow at t0).
       const double d = 1e-4;
       auto beta_d_at = [&](double dt) {
-        const auto qd = flow(plant, q, s0.omega_d[0], s0.v_d[0], dt);
-        auto sd = s0;  // continue from s0: tracker states move by dt·ẋ_c, memories stay on their branch
-        const ReferenceSample<Jet> rj = f.ref.sample_jet(t0 + dt, N);
-        c->step(sd, t0 + dt, qd, f.ref.sample(t0 + dt), &rj);
+        const auto qd = flow(plant, q, s0.u.omega0, s0.u.v0, dt);
+        // Continue from s0: the tracker states move by dt·ẋ_c (the step adds h·ẋ_c, so (dt − h)·ẋ_c
+        // first), the memories stay on their branch.
+        Sampled sd = s0.copy();
+        const StatePart& x = part(c->discrete_layout(), "tracker_x");
+        const StatePart& xdot = part(c->discrete_layout(), "tracker_xdot");
+        const std::span<double> xd = sd.state->discrete();
+        for (std::size_t i = 0; i < x.size; ++i) xd[x.offset + i] += (dt - c->sample_period()) * xd[xdot.offset + i];
+        f.step(*c, sd, t0 + dt, qd);
         return sd.beta_d;
       };
       const auto p1 = beta_d_at(d), m1 = beta_d_at(-d), p2 = beta_d_at(2 * d), m2 = beta_d_at(-2 * d);

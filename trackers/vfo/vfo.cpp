@@ -22,6 +22,8 @@ class Vfo final : public TrackerPlugin<Vfo> {
   explicit Vfo(const ParameterValues& p) : ka_(p.real("k_a")), kp_(p.real("k_p")) {}
 
   int memory_size() const override { return 1; }  // the Atan2c of θ_a
+  /// θ_a (26) and the orientation error e_a = θ_a − θ_N.
+  std::vector<std::string> signal_names() const override { return {"theta_a", "e_a"}; }
 
   template <class T>
   TrackerOutput<T> law(const TrackerInput<T>& in, TrackerContext<T>& ctx) const {
@@ -35,6 +37,10 @@ class Vfo final : public TrackerPlugin<Vfo> {
     const T dhy = kp_ * (r.dq.y - v * s) + r.ddq.y;
     const T theta_a = ctx.atan2c(0, in.sigma * hy, in.sigma * hx, value(th));  // (26)
     const T dtheta_a = (dhy * hx - hy * dhx) / (hx * hx + hy * hy);
+    if (ctx.logging()) {
+      ctx.signal(0, theta_a);
+      ctx.signal(1, theta_a - th);
+    }
     return {ka_ * (theta_a - th) + dtheta_a, v};   // (24) orienting control
   }
 

@@ -1,12 +1,24 @@
-// The cascaded controller of Fig. 3: the LTPT block followed by SCM_N … SCM_1, run sampled-data.
-// The object holds only what is fixed for a run (model, tracker, estimators); everything that
-// changes lives in CascadeController::State, so one controller can drive many runs in parallel.
+// The cascaded controller of Fig. 3: the LTPT block followed by SCM_N … SCM_1, run sampled-data
+// with period h. The object holds only what is fixed for a run (model, tracker, estimators);
+// everything that changes lives in its ControllerState, so one controller can drive many runs in
+// parallel. That state's real-valued part is laid out as
+//   "tracker_x"    x_c, the tracker's continuous states (Euler-held between samples: x_c += h ẋ_c),
+//   "tracker_xdot" ẋ_c of the last sample,
+//   "estimator"    every module's estimator state, module 1 first;
+// the Atan2c memories, the last sample's outputs and the jet workspaces are private to it.
+// With N = 0 modules the LTPT alone drives the vehicle (a lone unicycle, the tracker conformance suite).
+//
+// Signals (ControllerInput::signals), in this order: omega_d_N, v_d_N (the LTPT's output),
+// beta_dot_d_1 … beta_dot_d_N (each module's β̇ estimate), tracker.<name> for the tracker's, then
+// estimator<i>.<name> for module i's.
 #pragma once
 
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
+#include "ntrailer/controller.hpp"
 #include "ntrailer/estimator.hpp"
 #include "ntrailer/reference.hpp"
 #include "ntrailer/scm.hpp"
@@ -18,55 +30,62 @@ struct ControllerModel {
   std::vector<ScmParameters> modules;  // SCM_1 … SCM_N (index 0 = module 1)
   bool folding_avoidance = true;       // (23) instead of (7)
   double sigma = 1.0;                  // σ = sgn(v_tN)
+  double sample_period = 1e-3;         // h [s]
+  /// The plugins' names, for errors (PluginFailure, TerminationDetail); empty: "tracker", "estimator".
+  std::string tracker_name;
+  std::vector<std::string> estimator_names;  // module 1 … N
 };
 
-class CascadeController {
+class CascadeController final : public Controller {
  public:
+  /// Throws ControllerError (with the module concerned) for parts that cannot work together.
   CascadeController(ControllerModel model, std::shared_ptr<const Tracker> tracker,
                     std::vector<std::shared_ptr<const BetaDotEstimator>> estimators);
+  ~CascadeController() override;
 
-  struct State {
-    bool started = false;
-    double t_prev = 0.0;
-    std::vector<double> tracker_x, tracker_xdot;
-    std::vector<Atan2cMemory> tracker_memory;
-    std::vector<Atan2cMemory> chain_memory;      // one Atan2c per SCM_i
-    std::vector<double> estimator_state;         // all modules, concatenated
-    // Outputs of the last step (index i = segment i): ω_di, v_di for i = 0..N, β_di for i = 1..N.
-    std::vector<double> omega_d, v_d, beta_d, beta_dot_d;
-    // Workspace of the Lie derivative (jets along the desired flow), used only when an estimator asks.
-    std::vector<Jet> jet_x, jet_xdot, jet_xm;
-  };
+  int trailers() const override { return static_cast<int>(model_.modules.size()); }
+  double sample_period() const override { return model_.sample_period; }
+  /// The Taylor order the Lie derivative needs (0 when no estimator asks for it).
+  int jet_order() const override { return lie_order_; }
+  const StateLayout& discrete_layout() const override { return layout_; }
+  const std::vector<std::string>& signal_names() const override { return signal_names_; }
+  std::unique_ptr<ControllerState> make_state() const override;
+  void reset(ControllerState& s) const override;
+  /// One controller sample at t_k = k h from the measured q = [β, θ_N, x_N, y_N]: the LTPT (12)–(13),
+  /// then SCM_N … SCM_1 (7)/(23), (11). `in.ref_jets` is required when jet_order() > 0.
+  ControlOutput step(ControllerState& s, const ControllerInput& in) const override;
+  std::span<const double> beta_desired(const ControllerState& s) const override;
 
-  int trailers() const { return static_cast<int>(model_.modules.size()); }
-  State make_state() const;
-  /// Back to the state before the first sample (a new run).
-  void reset(State& s) const;
-
-  /// One controller sample at time t from the measured q = [β, θ_N, x_N, y_N]; the inputs
-  /// u_0 = (ω_0, v_0) are s.omega_d[0], s.v_d[0]. `ref_jets` (Taylor series of the reference of
-  /// order lie_order()) is required when lie_order() > 0.
-  void step(State& s, double t, std::span<const double> q, const ReferenceSample<double>& ref,
-            const ReferenceSample<Jet>* ref_jets = nullptr) const;
+  /// The tracker's Atan2c memories in a state of this controller (read-only: tests, conformance).
+  std::span<const Atan2cMemory> tracker_memory(const ControllerState& s) const;
 
   const ControllerModel& model() const { return model_; }
-  /// The Taylor order the Lie derivative needs (0 when no estimator asks for it).
   int lie_order() const { return lie_order_; }
   const Tracker& tracker() const { return *tracker_; }
 
  private:
+  class State;
+  static State& state_of(ControllerState& s);
+  static const State& state_of(const ControllerState& s);
+  const std::string& estimator_name(int module) const;
+
   ControllerModel model_;
   std::shared_ptr<const Tracker> tracker_;
   std::vector<std::shared_ptr<const BetaDotEstimator>> estimators_;
   std::vector<int> estimator_offset_;
   int lie_order_ = 0;  // N − j_min + 1 for the lowest module j_min whose estimator needs it
   int lie_lowest_ = 0; // j_min
+  StateLayout layout_;
+  std::vector<std::string> signal_names_;
+  std::vector<int> signal_offset_;  // tracker's, then module 1 … N's estimator's; last = size
 
   struct TrackerFlow {
     Jet omega, v;  // ω_dN, v_dN along the desired flow
   };
   TrackerFlow tracker_flow(State& s, double t, std::span<const double> q, const ReferenceSample<Jet>& rj,
                            const TrackerOutput<double>& phi0) const;
+  /// SCM_N … SCM_1 from (ω_dN, v_dN) in s; along the desired flow too when `flow` is given.
+  void chain(State& s, const ControllerInput& in, TrackerFlow* flow, bool first, double h) const;
 };
 
 }  // namespace ntrailer

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <optional>
+#include <sstream>
 #include <string>
 
 namespace ntrailer {
@@ -29,12 +30,22 @@ constexpr const char* to_string(Termination t) {
   return "ok";
 }
 
-/// Structured detail of an early end: when, which joint (1-based), which plugin, the value seen.
+/// Structured detail of an early end: when, which joint (1-based), which plugin (its name, and the
+/// SCM module, 1-based, when it is a module's estimator), the value seen.
 struct TerminationDetail {
   std::optional<double> time;
   std::optional<int> joint;
   std::optional<std::string> plugin;
   std::optional<double> value;
+  std::optional<int> module;
 };
+
+/// " at t = 1.234 s": the end of every status line (6 significant digits).
+inline std::string at_time(double t) {
+  std::ostringstream os;
+  os.precision(6);
+  os << " at t = " << t << " s";
+  return os.str();
+}
 
 }  // namespace ntrailer

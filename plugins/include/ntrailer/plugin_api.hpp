@@ -17,7 +17,7 @@
 namespace ntrailer {
 
 /// Bumped whenever Tracker, BetaDotEstimator, their inputs or PluginDescriptor change layout.
-inline constexpr std::uint32_t kPluginApiVersion = 1;
+inline constexpr std::uint32_t kPluginApiVersion = 2;  // 2: EstimatorOutput, signals
 
 enum class PluginKind : int { Tracker = 1, Estimator = 2 };
 const char* to_string(PluginKind k);

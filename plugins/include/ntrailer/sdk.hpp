@@ -5,8 +5,10 @@
 //   template <class T> TrackerOutput<T> law(const TrackerInput<T>&, TrackerContext<T>&) const;
 // derives from TrackerPlugin<MyTracker>, and ends the file with NTRAILER_TRACKER(MyTracker).
 // The CRTP base turns the single templated law into the double and Jet virtuals.
-// Estimators likewise: EstimatorPlugin<E>, `double estimate(std::span<double>, const EstimatorInput&) const`,
-// and NTRAILER_ESTIMATOR(E).
+// Estimators likewise: EstimatorPlugin<E>,
+// `EstimatorOutput estimate(std::span<double>, const EstimatorInput&) const` (the value and whether it
+// is the exact Lie derivative), and NTRAILER_ESTIMATOR(E). Either kind may override signal_names()
+// and publish them (TrackerContext::signal, EstimatorInput::signals) for the time series.
 #pragma once
 
 #include <boost/dll/alias.hpp>

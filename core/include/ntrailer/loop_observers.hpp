@@ -1,0 +1,111 @@
+// The observers simulate() puts on the sampled loop: the early ends (non-finite values, jack-knife,
+// divergence, the wall-clock limit), the run's metrics and the time-series log. Each is small and
+// keeps its own per-run values; the order in which they are given to SampledLoop::run is the order
+// in which a sample's checks happen (the first stop wins).
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "ntrailer/posture.hpp"
+#include "ntrailer/run_summary.hpp"
+#include "ntrailer/sampled_loop.hpp"
+
+namespace ntrailer {
+
+/// A NaN or ±inf in the configuration or ē (after sample), or in u_0 (after control).
+class NonFiniteGuard final : public LoopObserver {
+ public:
+  std::optional<LoopStop> on_sample(const LoopState& s) override;
+  std::optional<LoopStop> on_control(const LoopState& s) override;
+};
+
+/// Some |β_i| beyond `limit` [rad] (the first joint i found).
+class JackKnifeGuard final : public LoopObserver {
+ public:
+  JackKnifeGuard(int trailers, double limit) : N_(trailers), limit_(limit) {}
+  std::optional<LoopStop> on_sample(const LoopState& s) override;
+
+ private:
+  int N_;
+  double limit_;
+};
+
+/// ‖ē‖ beyond `limit`.
+class DivergenceGuard final : public LoopObserver {
+ public:
+  explicit DivergenceGuard(double limit) : limit_(limit) {}
+  std::optional<LoopStop> on_sample(const LoopState& s) override;
+
+ private:
+  double limit_;
+};
+
+/// The run's wall-clock time beyond `seconds`, read every `every` samples (the clock is not free).
+class WallClockLimit final : public LoopObserver {
+ public:
+  explicit WallClockLimit(double seconds, long every = 1000);
+  std::optional<LoopStop> on_sample(const LoopState& s) override;
+
+ private:
+  double seconds_;
+  long every_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+/// Peaks, integral, tail maximum and settling of ‖ē‖, peaks of β and u_0, written into `out`
+/// (finish() adds the settling time once the run has ended).
+class RunMetrics final : public LoopObserver {
+ public:
+  RunMetrics(RunSummary& out, int trailers, double h, double tail_from)
+      : r_(out), N_(trailers), h_(h), tail_from_(tail_from) {}
+  std::optional<LoopStop> on_sample(const LoopState& s) override;
+  std::optional<LoopStop> on_control(const LoopState& s) override;
+  /// settle_time_1e2: the first sample time after which ‖ē‖ < 1e-2 to the end (an ok run only).
+  void finish(double e_norm_final);
+
+ private:
+  RunSummary& r_;
+  int N_;
+  double h_, tail_from_;
+  double last_above_ = -1.0;  // last sample time with ‖ē‖ ≥ 1e-2
+};
+
+/// One logged sample (true state, not the noisy measurement).
+struct LogRecord {
+  double t;
+  std::span<const double> q;            // β_1..β_N, θ_N, x_N, y_N
+  Posture<double> ref;                  // q̄_t
+  std::span<const double> beta_t;       // β_t1..β_tN (flatness)
+  Posture<double> e;                    // ē = q̄_t − q̄ (5)
+  double omega0, v0;
+  std::span<const double> beta_d;       // β_d1..β_dN
+  /// The controller's signals (Controller::signal_names(), e.g. tracker.theta_a), in that order.
+  std::span<const std::string> signal_names = {};
+  std::span<const double> signals = {};
+};
+
+using LogSink = std::function<void(const LogRecord&)>;
+
+/// Every `every`-th sample and the last one to `sink`, with the controller's signals.
+class SampleLog final : public LoopObserver {
+ public:
+  /// `beta_t`: β_t1..β_tN of the reference at t (flatness).
+  SampleLog(LogSink sink, const Controller& controller, std::function<std::vector<double>(double)> beta_t,
+            long every, long last)
+      : sink_(std::move(sink)), controller_(controller), beta_t_(std::move(beta_t)), every_(every), last_(last) {}
+  bool wants_signals(long k) const override { return k % every_ == 0 || k == last_; }
+  std::optional<LoopStop> on_control(const LoopState& s) override;
+
+ private:
+  LogSink sink_;
+  const Controller& controller_;
+  std::function<std::vector<double>(double)> beta_t_;
+  long every_, last_;
+  std::vector<double> nan_beta_d_;
+};
+
+}  // namespace ntrailer

@@ -1,0 +1,98 @@
+// The sampled-data loop (Fig. 3 closed around the plant): one controller period advances a
+// LoopState from t_k = k h to t_{k+1}:
+//   sample   the reference at t_k (forward from the previous sample's cursor, or afresh) and ē;
+//   control  the measurement (with the noise of Fig. 7), the reference jets when the controller
+//            asks, the controller's step → u_0;
+//   hold     the plant over [t_k, t_{k+1}] with u_0 held (RK4 with substeps, or adaptive dopri5).
+// simulate(), the linearisation of the sampled loop and the tracker conformance suite all drive
+// this one loop. What is computed about a run — metrics, early ends, logging — is not inside it:
+// LoopObservers see the state after `sample` and after `control` and may end the run.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "ntrailer/controller.hpp"
+#include "ntrailer/held_input_plant.hpp"
+#include "ntrailer/loop_state.hpp"
+#include "ntrailer/reference.hpp"
+#include "ntrailer/termination.hpp"
+
+namespace ntrailer {
+
+enum class Integrator { Rk4, Dopri5 };
+
+/// Additive, normally distributed measurement noise on the feedback signals (Fig. 7).
+struct MeasurementNoise {
+  double var_beta = 0.0, var_theta = 0.0, var_x = 0.0, var_y = 0.0;
+  std::uint64_t seed = 0;
+  bool enabled() const { return var_beta > 0 || var_theta > 0 || var_x > 0 || var_y > 0; }
+};
+
+struct LoopOptions {
+  Integrator integrator = Integrator::Rk4;
+  int substeps = 4;                         // RK4 steps per sample (dopri5: initial step h/substeps)
+  double abs_tol = 1e-10, rel_tol = 1e-10;  // dopri5 only
+  /// Sample the reference forward from the previous sample (a run); false: every sample afresh
+  /// (UnicycleReference::sample(t), for maps evaluated from copies of one state).
+  bool reference_cursor = true;
+  MeasurementNoise noise;
+};
+
+/// Why a run ends early.
+struct LoopStop {
+  Termination termination = Termination::Ok;
+  TerminationDetail detail;
+  std::string status;  // the human-readable line
+};
+
+/// Sees every sample of a run; may end it. Observers are called in the order given to run().
+class LoopObserver {
+ public:
+  virtual ~LoopObserver();
+  /// After `sample` at t_k: the true configuration s.continuous(), s.reference(), s.error().
+  virtual std::optional<LoopStop> on_sample(const LoopState&) { return std::nullopt; }
+  /// After `control` at t_k: s.input() is u_0 for [t_k, t_{k+1}).
+  virtual std::optional<LoopStop> on_control(const LoopState&) { return std::nullopt; }
+  /// True when on_control at sample k reads s.signals() (the controller writes them only then).
+  virtual bool wants_signals(long) const { return false; }
+};
+
+class SampledLoop {
+ public:
+  /// The objects must outlive the loop. Throws std::invalid_argument when the controller's N does
+  /// not fit the plant's state.
+  SampledLoop(const HeldInputPlant& plant, const UnicycleReference& reference, const Controller& controller,
+              LoopOptions options = {});
+
+  /// The state at t_0 = 0 with configuration q0 and the controller before its first sample.
+  LoopState make_state(std::vector<double> q0) const;
+  double period() const { return h_; }
+
+  void sample(LoopState& s) const;
+  /// Throws PluginFailure (or what the controller throws) when the controller fails.
+  void control(LoopState& s, bool signals = false) const;
+  void hold(LoopState& s) const;
+  /// One period: sample, control, hold.
+  void advance(LoopState& s) const;
+
+  /// From s (at t_k) until the sample `last` (controlled, not held) or an observer's stop. A
+  /// controller that throws ends the run with Termination::PluginError.
+  std::optional<LoopStop> run(LoopState& s, long last, std::span<LoopObserver* const> observers) const;
+
+  const Controller& controller() const { return controller_; }
+  const UnicycleReference& reference() const { return reference_; }
+
+ private:
+  const HeldInputPlant& plant_;
+  const UnicycleReference& reference_;
+  const Controller& controller_;
+  LoopOptions o_;
+  double h_;
+  double sd_beta_, sd_theta_, sd_x_, sd_y_;
+};
+
+}  // namespace ntrailer

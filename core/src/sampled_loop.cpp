@@ -1,0 +1,128 @@
+#include "ntrailer/sampled_loop.hpp"
+
+#include <boost/numeric/odeint.hpp>
+#include <cmath>
+#include <stdexcept>
+
+#include "ntrailer/error.hpp"
+#include "ntrailer/random.hpp"
+
+namespace ntrailer {
+namespace {
+
+namespace odeint = boost::numeric::odeint;
+using StateVector = std::vector<double>;
+using Dopri5 = decltype(odeint::make_controlled(1.0, 1.0, odeint::runge_kutta_dopri5<StateVector>()));
+
+LoopStop plugin_error(const std::string& what, double t) {
+  LoopStop s{Termination::PluginError, {}, "plugin error: " + what + at_time(t)};
+  s.detail.time = t;
+  return s;
+}
+
+}  // namespace
+
+LoopObserver::~LoopObserver() = default;
+
+SampledLoop::SampledLoop(const HeldInputPlant& plant, const UnicycleReference& reference, const Controller& controller,
+                         LoopOptions options)
+    : plant_(plant),
+      reference_(reference),
+      controller_(controller),
+      o_(options),
+      h_(controller.sample_period()),
+      sd_beta_(std::sqrt(options.noise.var_beta)),
+      sd_theta_(std::sqrt(options.noise.var_theta)),
+      sd_x_(std::sqrt(options.noise.var_x)),
+      sd_y_(std::sqrt(options.noise.var_y)) {
+  if (controller.trailers() + 3 != plant.state_size())
+    throw std::invalid_argument("sampled loop: the controller's N does not fit the plant's state");
+  if (o_.substeps < 1) throw std::invalid_argument("sampled loop: substeps must be >= 1");
+}
+
+LoopState SampledLoop::make_state(std::vector<double> q0) const {
+  if (static_cast<int>(q0.size()) != plant_.state_size())
+    throw std::invalid_argument("sampled loop: q0 must have N+3 entries");
+  LoopState s;
+  s.measured_.resize(q0.size());
+  s.q_ = std::move(q0);
+  s.controller_ = controller_.make_state();
+  s.layout_ = &controller_.discrete_layout();
+  s.signal_names_ = &controller_.signal_names();
+  s.signals_.assign(s.signal_names_->size(), std::numeric_limits<double>::quiet_NaN());
+  s.rng_.seed(o_.noise.seed);
+  if (o_.integrator == Integrator::Dopri5)
+    s.integrator_ = odeint::make_controlled(o_.abs_tol, o_.rel_tol, odeint::runge_kutta_dopri5<StateVector>());
+  return s;
+}
+
+void SampledLoop::sample(LoopState& s) const {
+  const int N = controller_.trailers();
+  s.ref_ = o_.reference_cursor ? reference_.sample(s.t_, s.cursor_) : reference_.sample(s.t_);
+  const std::vector<double>& q = s.q_;
+  s.e_ = {s.ref_.q.theta - q[N], s.ref_.q.x - q[N + 1], s.ref_.q.y - q[N + 2]};  // (5)
+  s.e_norm_ = std::sqrt(s.e_.theta * s.e_.theta + s.e_.x * s.e_.x + s.e_.y * s.e_.y);
+}
+
+void SampledLoop::control(LoopState& s, bool signals) const {
+  const int N = controller_.trailers();
+  std::vector<double>& m = s.measured_;
+  for (int i = 0; i < N + 3; ++i) m[i] = s.q_[i];
+  if (o_.noise.enabled()) {  // Fig. 7
+    for (int i = 0; i < N; ++i) m[i] += sd_beta_ * standard_normal(s.rng_);
+    m[N] += sd_theta_ * standard_normal(s.rng_);
+    m[N + 1] += sd_x_ * standard_normal(s.rng_);
+    m[N + 2] += sd_y_ * standard_normal(s.rng_);
+  }
+  const int order = controller_.jet_order();
+  if (order) s.ref_jets_ = reference_.sample_jet(s.t_, order);
+  const ControllerInput in{s.t_, m, s.ref_, order ? &s.ref_jets_ : nullptr,
+                           signals ? std::span<double>(s.signals_) : std::span<double>()};
+  s.u_ = controller_.step(*s.controller_, in);
+}
+
+void SampledLoop::hold(LoopState& s) const {
+  const double omega = s.u_.omega0, v = s.u_.v0;
+  if (o_.integrator == Integrator::Rk4) {
+    plant_.rk4(s.q_, omega, v, h_ / o_.substeps, o_.substeps);
+  } else {
+    auto system = [&](const StateVector& x, StateVector& dx, double) { plant_.derivative(x, omega, v, dx); };
+    odeint::integrate_adaptive(std::any_cast<Dopri5&>(s.integrator_), system, s.q_, s.t_, s.t_ + h_, h_ / o_.substeps);
+  }
+  ++s.k_;
+  s.t_ = s.k_ * h_;
+}
+
+void SampledLoop::advance(LoopState& s) const {
+  sample(s);
+  control(s);
+  hold(s);
+}
+
+std::optional<LoopStop> SampledLoop::run(LoopState& s, long last, std::span<LoopObserver* const> observers) const {
+  for (;;) {
+    sample(s);
+    for (LoopObserver* o : observers)
+      if (auto stop = o->on_sample(s)) return stop;
+    bool signals = false;
+    for (LoopObserver* o : observers) signals = signals || o->wants_signals(s.k_);
+    try {
+      control(s, signals);
+    } catch (const PluginFailure& e) {
+      LoopStop stop = plugin_error(e.what(), s.t_);
+      stop.detail.plugin = e.plugin();
+      if (e.module() > 0) stop.detail.module = e.module();
+      return stop;
+    } catch (const std::exception& e) {
+      return plugin_error(e.what(), s.t_);
+    } catch (...) {
+      return plugin_error("the controller threw an exception that is not a std::exception", s.t_);
+    }
+    for (LoopObserver* o : observers)
+      if (auto stop = o->on_control(s)) return stop;
+    if (s.k_ == last) return std::nullopt;
+    hold(s);
+  }
+}
+
+}  // namespace ntrailer
