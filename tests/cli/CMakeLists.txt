@@ -10,3 +10,6 @@ set_tests_properties(sweep PROPERTIES LABELS cli TIMEOUT 300)
 # The figure tool (tools/plot.py) on a short run: every subcommand writes its PNG and SVG.
 add_test(NAME plot COMMAND bash ${PROJECT_SOURCE_DIR}/tools/test_plot.sh $<TARGET_FILE:ntrailer>)
 set_tests_properties(plot PROPERTIES LABELS cli TIMEOUT 300 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The controller's signals as appended time-series columns.
+add_test(NAME cli.signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signals_test.sh $<TARGET_FILE:ntrailer> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.signals PROPERTIES LABELS cli)

@@ -1,0 +1,106 @@
+// The observers of a run, each alone and in simulate(): early ends with their structured detail
+// (jack-knife, divergence, non-finite, the wall-clock limit) and the metrics.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "config.hpp"
+#include "ntrailer/error.hpp"
+#include "ntrailer/loop_observers.hpp"
+#include "ntrailer/simulator.hpp"
+
+using namespace ntrailer;
+
+namespace {
+
+const std::string kSim2 = std::string(NTRAILER_SOURCE_DIR) + "/configs/paper/sim2.yaml";
+
+/// A loop on Sim2 and its state after `samples` samples (sampled and controlled, not held).
+struct Fixture {
+  Config config = load_config(kSim2, {"horizon=1"}, {});
+  RunSetup setup = instantiate(config);
+  NTrailerDynamics plant{*setup.plant};
+  SampledLoop loop{plant, *setup.reference, *setup.controller, LoopOptions{}};
+  LoopState at(long samples) {
+    LoopState s = loop.make_state(setup.q0);
+    for (long k = 0; k < samples; ++k) loop.advance(s);
+    loop.sample(s);
+    loop.control(s);
+    return s;
+  }
+};
+
+}  // namespace
+
+TEST(Observers, JackKnifeNamesTheJointAndTheAngle) {
+  Fixture f;
+  f.setup.q0[1] = 0.4;  // β_2
+  const LoopState s = f.at(0);
+  EXPECT_FALSE(JackKnifeGuard(3, 0.5).on_sample(s));
+  const auto stop = JackKnifeGuard(3, 0.3).on_sample(s);
+  ASSERT_TRUE(stop);
+  EXPECT_EQ(stop->termination, Termination::JackKnife);
+  EXPECT_EQ(stop->status, "jack-knife: |beta_2| = 0.4 rad > limit 0.3 at t = 0 s");
+  EXPECT_EQ(stop->detail.joint, 2);
+  EXPECT_EQ(stop->detail.value, 0.4);
+}
+
+TEST(Observers, DivergenceAndNonFinite) {
+  Fixture f;
+  LoopState s = f.at(3);
+  const auto d = DivergenceGuard(0.5).on_sample(s);  // Sim2 starts 1 m off
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->termination, Termination::Divergence);
+  EXPECT_EQ(d->detail.value, s.error_norm());
+  EXPECT_FALSE(DivergenceGuard(100).on_sample(s));
+  NonFiniteGuard g;
+  EXPECT_FALSE(g.on_sample(s));
+  EXPECT_FALSE(g.on_control(s));
+  s.continuous()[0] = std::numeric_limits<double>::quiet_NaN();
+  const auto n = g.on_sample(s);
+  ASSERT_TRUE(n);
+  EXPECT_EQ(n->termination, Termination::NonFinite);
+  EXPECT_EQ(n->status, "non-finite state at t = 0.003 s");
+}
+
+TEST(Observers, MetricsIntegrateAndTrackPeaks) {
+  Fixture f;
+  RunSummary r;
+  RunMetrics m(r, 3, 1e-3, 0.0);
+  double integral = 0.0, peak = 0.0;
+  LoopState s = f.loop.make_state(f.setup.q0);
+  for (long k = 0; k <= 20; ++k) {
+    f.loop.sample(s);
+    m.on_sample(s);
+    f.loop.control(s);
+    m.on_control(s);
+    if (k > 0) integral += 1e-3 * s.error_norm();
+    peak = std::max(peak, std::abs(s.input().omega0));
+    f.loop.hold(s);
+  }
+  EXPECT_EQ(r.e_norm_integral, integral);
+  EXPECT_EQ(r.max_abs_omega0, peak);
+  EXPECT_TRUE(r.e_norm_tail_max.has_value());
+  m.finish(0.5);
+  EXPECT_FALSE(r.settle_time_1e2.has_value()) << "‖ē‖ ≥ 1e-2 at the end: not settled";
+}
+
+TEST(Observers, WallClockLimitEndsTheRunWithTimeLimit) {
+  const Config c = load_config(kSim2, {"simulation.wall_time_limit=1e-9"}, {});
+  EXPECT_EQ(c.simulation.wall_time_limit, 1e-9);
+  const RunSummary s = simulate(instantiate(c).loop());
+  EXPECT_EQ(s.termination, Termination::TimeLimit);
+  EXPECT_EQ(s.status.rfind("time limit: wall-clock time ", 0), 0u) << s.status;
+  EXPECT_NE(s.status.find("> limit 1e-09 s at t = 1 s"), std::string::npos) << s.status;
+  EXPECT_EQ(s.t_end, 1.0);  // checked every 1000 samples
+  EXPECT_EQ(s.steps, 1000);
+  const RunSummary unlimited = simulate(instantiate(load_config(kSim2, {"horizon=1.5"}, {})).loop());
+  EXPECT_TRUE(unlimited.ok());
+}
+
+TEST(Observers, WallClockLimitKeyIsValidatedAndResolved) {
+  EXPECT_THROW(load_config(kSim2, {"simulation.wall_time_limit=-1"}, {}), InputError);
+  const Config c = load_config(kSim2, {"simulation.wall_time_limit=30"}, {});
+  EXPECT_NE(to_yaml(c).find("wall_time_limit: 30"), std::string::npos);
+}
