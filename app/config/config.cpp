@@ -162,6 +162,9 @@ RunSetup instantiate(const Config& c) {
   for (int i = 0; i < c.trailers(); ++i) m.modules.push_back({c.model_lengths[i], c.gains[i]});
   m.folding_avoidance = c.folding_avoidance;
   m.sigma = r.reference->sigma();
+  m.sample_period = c.simulation.sample_period;
+  m.tracker_name = c.tracker.plugin->descriptor->name;
+  for (const auto& e : c.estimators) m.estimator_names.push_back(e.plugin->descriptor->name);
   std::vector<std::shared_ptr<const BetaDotEstimator>> est;
   try {
     for (const auto& e : c.estimators) est.push_back(PluginRegistry::make<BetaDotEstimator>(e.plugin, e.params));
@@ -169,6 +172,10 @@ RunSetup instantiate(const Config& c) {
         m, PluginRegistry::make<Tracker>(c.tracker.plugin, c.tracker.params), std::move(est));
   } catch (const InputError&) {
     throw;
+  } catch (const ControllerError& e) {  // the module's key path: controller.estimators.<i − 1>
+    const std::string key = e.module() > 0 ? "controller.estimators." + std::to_string(e.module() - 1) : "controller";
+    throw InputError(c.file.string() + ": " + key + ": " + e.what() + " (tracker '" + c.tracker.plugin->descriptor->name +
+                     "')");
   } catch (const std::exception& e) {  // a combination the declared bounds cannot express
     throw InputError(c.file.string() + ": controller: " + e.what() + " (tracker '" + c.tracker.plugin->descriptor->name +
                      "')");

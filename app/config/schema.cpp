@@ -318,6 +318,9 @@ std::vector<K> simulation_keys() {
                    "time-series period, a multiple of `controller.sample_period` and at most `horizon` (checked)",
                    "≈ 0.01: the multiple of h nearest 10 ms")
                   .positive().unit("s"));
+  v.push_back(real("simulation.wall_time_limit", [](auto& c) -> auto& { return c.simulation.wall_time_limit; },
+                   "wall-clock limit of the run; when reached the run ends with termination `time_limit` (0: none)")
+                  .nonnegative().unit("s"));
   return v;
 }
 

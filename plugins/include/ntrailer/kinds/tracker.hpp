@@ -1,5 +1,5 @@
 // Plugin kind "tracker" (the LTPT, core/include/ntrailer/tracker.hpp), interface
-// "ntrailer.tracker/1". A tracker author writes one class with
+// "ntrailer.tracker/2". A tracker author writes one class with
 //   static constexpr const char* kName, kVersion, kDescription, kCitation;
 //   static std::vector<ParameterSpec> parameters();
 //   explicit MyTracker(const ParameterValues&);
@@ -20,7 +20,7 @@ template <>
 struct PluginKindTraits<Tracker> {
   static constexpr const char* kKind = "tracker";
   /// Bump the number when Tracker's virtual functions change.
-  static constexpr const char* kInterface = "ntrailer.tracker/1";
+  static constexpr const char* kInterface = "ntrailer.tracker/2";
   /// What crosses the boundary: the inputs, outputs and contexts on double and Jet.
   static InterfaceLayout layout() {
     return {sizeof(TrackerInput<double>),  sizeof(TrackerInput<Jet>),   sizeof(TrackerOutput<double>),
