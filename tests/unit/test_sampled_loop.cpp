@@ -195,9 +195,9 @@ TEST(Signals, PluginSignalsOfVfoAndEstimators) {
 
 TEST(ExactFlag, AnalyticSaysExactOnlyWhenNeitherSaturatedNorFiltered) {
   PluginRegistry reg;
-  const auto p = reg.load(PluginKind::Estimator, "analytic");
+  const auto p = reg.load<BetaDotEstimator>("analytic");
   auto make = [&](double limit, double T) {
-    return PluginRegistry::make_estimator(p, resolve_parameters(p->descriptor->parameters,
+    return PluginRegistry::make<BetaDotEstimator>(p, resolve_parameters(p->descriptor->parameters,
                                                                 {{"limit", limit}, {"T_F", T}}, "analytic"));
   };
   std::vector<double> st(1);
