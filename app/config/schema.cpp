@@ -319,7 +319,8 @@ std::vector<K> simulation_keys() {
                    "≈ 0.01: the multiple of h nearest 10 ms")
                   .positive().unit("s"));
   v.push_back(real("simulation.wall_time_limit", [](auto& c) -> auto& { return c.simulation.wall_time_limit; },
-                   "wall-clock limit of the run; when reached the run ends with termination `time_limit` (0: none)")
+                   "the run stops (termination `time_limit`) once it has used this much wall-clock time, "
+                   "checked every 1000 samples; 0 = no limit")
                   .nonnegative().unit("s"));
   return v;
 }

@@ -195,7 +195,7 @@ TEST(Signals, PluginSignalsOfVfoAndEstimators) {
 
 TEST(ExactFlag, AnalyticSaysExactOnlyWhenNeitherSaturatedNorFiltered) {
   PluginRegistry reg;
-  const auto p = reg.load(kind_of<BetaDotEstimator>(), "analytic");
+  const auto p = reg.load<BetaDotEstimator>("analytic");
   auto make = [&](double limit, double T) {
     return PluginRegistry::make<BetaDotEstimator>(p, resolve_parameters(p->descriptor->parameters,
                                                                 {{"limit", limit}, {"T_F", T}}, "analytic"));

@@ -19,7 +19,7 @@ namespace ntrailer {
 template <>
 struct PluginKindTraits<Tracker> {
   static constexpr const char* kKind = "tracker";
-  /// Bump the number when Tracker's virtual functions change.
+  /// Bump the number when Tracker's virtual functions change (2: signal_names, TrackerContext signals).
   static constexpr const char* kInterface = "ntrailer.tracker/2";
   /// What crosses the boundary: the inputs, outputs and contexts on double and Jet.
   static InterfaceLayout layout() {
