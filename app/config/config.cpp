@@ -354,6 +354,8 @@ RunSetup instantiate(const Config& c) {
     for (const auto& e : c.estimators) est.push_back(PluginRegistry::make<BetaDotEstimator>(e.plugin, e.params));
     r.controller = std::make_unique<CascadeController>(
         m, PluginRegistry::make<Tracker>(c.tracker.plugin, c.tracker.params), std::move(est));
+  } catch (const PluginError& e) {  // an object that breaks its kind's contract (e.g. a negative size)
+    throw InputError(c.file.string() + ": controller: " + e.what());
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {  // a combination the declared bounds cannot express

@@ -10,3 +10,7 @@ set_tests_properties(sweep PROPERTIES LABELS cli TIMEOUT 300)
 # The figure tool (tools/plot.py) on a short run: every subcommand writes its PNG and SVG.
 add_test(NAME plot COMMAND bash ${PROJECT_SOURCE_DIR}/tools/test_plot.sh $<TARGET_FILE:ntrailer>)
 set_tests_properties(plot PROPERTIES LABELS cli TIMEOUT 300 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# Bad plugin files and folders, plugin names and sizes, design's tracker capability (issue 10).
+add_test(NAME cli.plugin_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_files_test.sh $<TARGET_FILE:ntrailer>
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-fixtures)
+set_tests_properties(cli.plugin_files PROPERTIES LABELS cli TIMEOUT 120)
