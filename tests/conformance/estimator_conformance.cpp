@@ -2,14 +2,16 @@
 // library with one parameter set.
 //
 //   estimator_conformance --plugin /path/to/libntrailer_estimator_NAME.so
-//                         [--param NAME=VALUE]... [--h SECONDS] [--max-error E] [--order P] [gtest flags]
+//                         [--param NAME=VALUE]... [--h SECONDS] [--max-error [SIGNAL=]E]... [--order P]
+//                         [gtest flags]
 //
 // --param values are converted to the type the plugin declares for NAME; --h is the base sample
 // period of the signal tests (default 1e-3 s). CMake registers several entries per in-tree plugin
 // (conformance.estimator.levant.n1_implicit, conformance.estimator.filtered.tustin, ...).
 // --max-error and --order declare the accuracy of an estimator the suite has no model for (an
-// out-of-tree one): Sine, Polynomial, Ramp and VariablePeriod then assert error ≤ E, OrderInH the
-// ratio err(h)/err(h/2) within [0.75, 1.33]·2^P. The measured errors are printed in any case.
+// out-of-tree one): Sine, Polynomial, Ramp and VariablePeriod then assert error ≤ E (SIGNAL =
+// sine, polynomial, ramp or variable_period for one test, none for all), OrderInH the ratio
+// err(h)/err(h/2) within [0.75, 1.33]·2^P. The measured errors are printed in any case.
 //
 // Checks for every estimator (test names): the kind-independent ones of common_checks.hpp
 // (Handshake.*, SelfDescription.*, Parameters.*; the exercise of an accepted value: finite
@@ -116,7 +118,7 @@ using conformance::sci;
 using conformance::specs;
 double g_h = 1e-3;
 // An accuracy declared on the command line, for an estimator without an in-tree model (below).
-double g_max_error = std::numeric_limits<double>::quiet_NaN();  // --max-error E
+std::map<std::string, double> g_max_error;  // --max-error [SIGNAL=]E, by signal ("" = every signal)
 double g_order = std::numeric_limits<double>::quiet_NaN();      // --order P
 
 std::shared_ptr<BetaDotEstimator> make(const Given& g) {
@@ -483,16 +485,20 @@ TEST(Robustness, FiniteOutputsForFiniteInputs) {
 /// The accuracy an out-of-tree estimator declared on the command line, as text.
 std::string declared() {
   std::string d;
-  if (std::isfinite(g_max_error)) d += "declared --max-error " + sci(g_max_error);
+  for (const auto& [signal, e] : g_max_error)
+    d += (d.empty() ? "declared --max-error " : ", --max-error ") + signal + (signal.empty() ? "" : "=") + sci(e);
   if (std::isfinite(g_order)) d += std::string(d.empty() ? "" : ", ") + "declared --order " + sci(g_order);
   return d.empty() ? "no accuracy model in the suite and none declared (--max-error, --order)" : d;
 }
-/// err ≤ --max-error if declared, else a skip saying the error was only printed.
-void expect_declared_error(double err) {
-  if (!std::isfinite(g_max_error))
-    GTEST_SKIP() << "no accuracy model for plugin '" << desc().name
-                 << "' and no --max-error: the error is printed above, finiteness checked";
-  EXPECT_LE(err, g_max_error) << "the declared --max-error";
+/// err ≤ the --max-error declared for `signal` (or for every signal), else a skip saying the
+/// error was only printed.
+void expect_declared_error(const std::string& signal, double err) {
+  auto it = g_max_error.find(signal);
+  if (it == g_max_error.end()) it = g_max_error.find("");
+  if (it == g_max_error.end())
+    GTEST_SKIP() << "no accuracy model for plugin '" << desc().name << "' and no --max-error for " << signal
+                 << ": the error is printed above, finiteness checked";
+  EXPECT_LE(err, it->second) << "the declared --max-error for " << signal;
 }
 
 /// Runs the signal, checks finiteness, and the accuracy model where there is one.
@@ -588,7 +594,7 @@ void check_signal(const Signal& sig) {
   ASSERT_TRUE(all_finite(y));
   const double err = max_error(s, y, sig.t_window);
   report(sig.name + " error", sci(err) + " with " + describe(given()) + ", h = " + sci(h) + "; " + declared());
-  expect_declared_error(err);
+  expect_declared_error(sig.name, err);
 }
 
 TEST(Signals, Sine) {
@@ -796,7 +802,7 @@ TEST(Signals, VariablePeriod) {
   } else {  // no in-tree model: --max-error, when declared
     report("variable period", "error " + sci(err) + " with h_k in [" + sci(h_min) + ", " + sci(h_max) + "]; " +
                                   declared());
-    expect_declared_error(err);
+    expect_declared_error("variable_period", err);
     return;
   }
   report("variable period", "error " + sci(err) + " with h_k in [" + sci(h_min) + ", " + sci(h_max) + "]; bound " +
@@ -835,11 +841,18 @@ int main(int argc, char** argv) {
     };
     if (ntrailer::conformance::parse_common_argument(a, next)) continue;
     if (a == "--h") g_h = positive(a, next(), 0.1);
-    else if (a == "--max-error") g_max_error = positive(a, next(), 1e300);
+    else if (a == "--max-error") {
+      const std::string v = next();
+      const auto eq = v.find('=');
+      const std::string signal = eq == std::string::npos ? "" : v.substr(0, eq);
+      if (!signal.empty() && signal != "sine" && signal != "polynomial" && signal != "ramp" && signal != "variable_period")
+        std::exit((std::fprintf(stderr, "--max-error %s: signals are sine, polynomial, ramp, variable_period\n", v.c_str()), 2));
+      g_max_error[signal] = positive(a, eq == std::string::npos ? v : v.substr(eq + 1), 1e300);
+    }
     else if (a == "--order") g_order = positive(a, next(), 10.0);
     else {
       std::fprintf(stderr, "unknown argument '%s'\nusage: %s --plugin LIB [--param NAME=VALUE]... [--h H] "
-                   "[--max-error E] [--order P]\n", a.c_str(), argv[0]);
+                   "[--max-error [SIGNAL=]E]... [--order P]\n", a.c_str(), argv[0]);
       return 2;
     }
   }
