@@ -1,13 +1,17 @@
 # The plugin author's CMake helper. One line per plugin:
 #   ntrailer_add_tracker(NAME source.cpp...)     -> libntrailer_tracker_NAME.so
 #   ntrailer_add_estimator(NAME source.cpp...)   -> libntrailer_estimator_NAME.so
+#   ntrailer_add_plugin(KIND NAME source.cpp...) -> libntrailer_KIND_NAME.so (any kind)
 # The library is a MODULE with hidden visibility (only the handshake and descriptor aliases are
 # exported), written to NTRAILER_PLUGIN_OUTPUT_DIR (default: <build>/plugins) and installed to
 # NTRAILER_PLUGIN_INSTALL_DIR (default: <libdir>/ntrailer/plugins).
 include_guard(GLOBAL)
 include(GNUInstallDirs)
 
-function(_ntrailer_add_plugin kind name)
+function(ntrailer_add_plugin kind name)
+  if(NOT kind MATCHES "^[a-z0-9_]+$" OR NOT name MATCHES "^[a-z0-9_]+$")
+    message(FATAL_ERROR "ntrailer_add_plugin(${kind} ${name}): kind and name must be of [a-z0-9_]")
+  endif()
   if(NOT ARGN)
     message(FATAL_ERROR "ntrailer_add_${kind}(${name}): no source files")
   endif()
@@ -33,9 +37,9 @@ function(_ntrailer_add_plugin kind name)
 endfunction()
 
 function(ntrailer_add_tracker name)
-  _ntrailer_add_plugin(tracker ${name} ${ARGN})
+  ntrailer_add_plugin(tracker ${name} ${ARGN})
 endfunction()
 
 function(ntrailer_add_estimator name)
-  _ntrailer_add_plugin(estimator ${name} ${ARGN})
+  ntrailer_add_plugin(estimator ${name} ${ARGN})
 endfunction()
