@@ -37,19 +37,9 @@ void type_params() {
       return;
     }
     try {
-      std::size_t used = text.size();
-      switch (spec->type) {
-        case ParameterType::Real: g.given[name] = std::stod(text, &used); break;
-        case ParameterType::Integer: g.given[name] = std::stol(text, &used); break;
-        case ParameterType::Boolean:
-          if (text != "true" && text != "false") throw std::invalid_argument(text);
-          g.given[name] = text == "true";
-          break;
-        case ParameterType::Text: g.given[name] = text; break;
-      }
-      if (used != text.size()) throw std::invalid_argument(text);
-    } catch (const std::exception&) {
-      g.param_error = "--param " + name + "=" + text + ": not a " + to_string(spec->type);
+      g.given[name] = parse_parameter(*spec, text);  // the one parser of configs, --set and --param
+    } catch (const std::invalid_argument& e) {
+      g.param_error = "--param " + name + "=" + text + ": " + e.what();
       return;
     }
   }
