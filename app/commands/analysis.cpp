@@ -151,7 +151,7 @@ const Realisation* chosen(const std::vector<Realisation>& all, const std::string
 
 void require_finite_positive(const char* option, double x) {
   if (!std::isfinite(x) || !(x > 0))
-    throw InputError(std::string("--q and --r: must be > 0 and finite (") + option + " " + fmt(x) + ")");
+    throw InputError(std::string(option) + " " + fmt(x) + ": must be a finite number > 0");
 }
 
 /// The sampled loop with the design's values (β̇_d := 0) on a straight line.

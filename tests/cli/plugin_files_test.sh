@@ -79,9 +79,9 @@ expect "negative memory size: exit 2" 2 "memory_size -3: sizes must be >= 0" -- 
 # --- design -----------------------------------------------------------------------------------------
 n10="$src/configs/scale/n10.yaml"
 for q in inf nan -1 0 -inf; do
-  expect "design --q $q: exit 2" 2 "^error: --q and --r: must be > 0 and finite \(--q $q\)" -- "$bin" design "$n10" "--q=$q"
+  expect "design --q $q: exit 2" 2 "^error: --q $q: must be a finite number > 0" -- "$bin" design "$n10" "--q=$q"
 done
-expect "design --r inf: exit 2" 2 "^error: --q and --r: must be > 0 and finite \(--r inf\)" -- "$bin" design "$n10" --r inf
+expect "design --r inf: exit 2" 2 "^error: --r inf: must be a finite number > 0" -- "$bin" design "$n10" --r inf
 out=$("$bin" design "$n10" --q 100 2>&1)
 if [[ $(grep -cE '^  [a-z_]+( \(|: not realisable)' <<<"$out") -eq 2 ]] && grep -q '^  kanayama (' <<<"$out" &&
    grep -q '^  vfo: not realisable' <<<"$out"; then ok "design lists exactly the trackers with the capability"
