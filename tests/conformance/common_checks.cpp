@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <cstring>
 #include <set>
+#include <thread>
 
 #include "ntrailer/error.hpp"
 
@@ -147,6 +149,35 @@ std::string not_ready() {
   return g.param_error;
 }
 
+namespace {
+::testing::AssertionResult same(const Trace& a, const Trace& b) {
+  if (!b.failure.empty()) return ::testing::AssertionFailure() << "the run failed: " << b.failure;
+  if (a.values.size() != b.values.size())
+    return ::testing::AssertionFailure() << "lengths " << a.values.size() << " vs " << b.values.size();
+  for (std::size_t k = 0; k < a.values.size(); ++k)
+    if (std::memcmp(&a.values[k], &b.values[k], sizeof(double)) != 0)
+      return ::testing::AssertionFailure() << "first difference at value " << k << ": " << a.values[k] << " vs "
+                                           << b.values[k];
+  return ::testing::AssertionSuccess();
+}
+}  // namespace
+
+void expect_deterministic(const std::function<Trace(int object, int variant)>& run) {
+  const Trace solo[2] = {run(0, 0), run(0, 1)};
+  for (const Trace& t : solo) ASSERT_EQ(t.failure, "");
+  EXPECT_TRUE(same(solo[0], run(0, 0))) << "a second run on one object differs (run state kept in the object?)";
+  EXPECT_TRUE(same(solo[0], run(1, 0))) << "a second object gives a different run";
+  Trace parallel[2][2];
+  std::thread threads[2];
+  for (int v = 0; v < 2; ++v)
+    threads[v] = std::thread([&, v] { for (Trace& t : parallel[v]) t = run(0, v); });
+  for (std::thread& t : threads) t.join();
+  for (int v = 0; v < 2; ++v)
+    for (const Trace& t : parallel[v])
+      EXPECT_TRUE(same(solo[v], t)) << "concurrent runs on one shared object differ from the solo run (variant " << v
+                                    << "): run state must live outside the object";
+}
+
 Given with(Given g, const std::string& name, ParameterValue v) {
   g[name] = std::move(v);
   return g;
@@ -212,7 +243,9 @@ TEST(SelfDescription, EveryParameterHasDescriptionAndValidDefault) {
     EXPECT_FALSE(s.description.empty()) << "no description";
     ASSERT_TRUE(s.default_value.has_value()) << "no default";
     EXPECT_EQ(s.violation(*s.default_value), "") << "the default violates its own spec: " << s.describe();
-    if (s.min && s.max) EXPECT_LE(*s.min, *s.max) << "empty range";
+    if (s.min && s.max) {
+      EXPECT_LE(*s.min, *s.max) << "empty range";
+    }
     EXPECT_FALSE(s.describe().empty());
   }
 }

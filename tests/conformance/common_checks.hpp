@@ -18,6 +18,7 @@
 //                        passes the exercise.
 //   Parameters.TextChoicesEnforced           every declared choice constructs; other texts rejected.
 //   Parameters.UnknownNamesWrongTypesAndNonFiniteRejected
+// and, for the kind's suite to call with its own loop, expect_deterministic() (below).
 // All parameter checks start from the values under test (--param, else the defaults).
 //
 // A kind's suite calls, in main: parse_common_argument() for each argument, then load_subject().
@@ -30,6 +31,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "ntrailer/plugin_registry.hpp"
 
@@ -74,6 +76,25 @@ const Given& given();
 std::string not_ready();
 /// "tracker.NAME": the key path used in parameter messages.
 std::string where();
+
+/// One run of an object of the suite's kind, flattened to numbers for a bit-wise comparison.
+struct Trace {
+  std::vector<double> values;
+  std::string failure;  // empty: the run completed
+};
+
+/// Determinism, for any kind. `run(object, variant)` runs one of two objects made from the values
+/// under test (object 0 is shared by the concurrent runs) on one of two inputs (variant 0 or 1).
+/// Asserted: both solo runs complete; a second run on the same object (a fresh run state: the
+/// framework's reset), a run on the second object, and the two variants run concurrently on the
+/// shared object (each twice in its own thread) are all bit-identical to the solo runs.
+void expect_deterministic(const std::function<Trace(int object, int variant)>& run);
+template <class I>
+void expect_deterministic(const std::function<Trace(const I&, int variant)>& run) {
+  const ParameterValues v = resolve_parameters(specs(), given(), where());
+  const std::shared_ptr<I> objects[2] = {PluginRegistry::make<I>(plugin(), v), PluginRegistry::make<I>(plugin(), v)};
+  expect_deterministic([&](int object, int variant) { return run(*objects[object], variant); });
+}
 
 Given with(Given g, const std::string& name, ParameterValue v);
 std::string describe(const Given& g);

@@ -16,9 +16,10 @@
 // Checks for every estimator (test names): the kind-independent ones of common_checks.hpp
 // (Handshake.*, SelfDescription.*, Parameters.*; the exercise of an accepted value: finite
 // estimates on sin t), then
-//   Determinism.*      two passes over one signal are bit-identical after reset() (also on a state
-//                      buffer filled with NaN before reset, and on a second object); interleaved and
-//                      concurrent runs sharing one object equal solo runs (no mutable members).
+//   Determinism.*      conformance::expect_deterministic on two signals (reruns, a second object,
+//                      concurrent runs on one shared object: bit-identical); two passes after reset()
+//                      on one dirty buffer and on a NaN-filled one are bit-identical; interleaved
+//                      runs sharing one object equal solo runs (no mutable members).
 //   Robustness.*       finite outputs for finite inputs: steps, values up to 1e150, periods from
 //                      1e-12 s to 1e3 s, random periods.
 // Signal tests (skipped for "zero", which estimates 0, and for estimators that need the Lie
@@ -94,7 +95,6 @@
 #include <random>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "common_checks.hpp"
@@ -389,49 +389,38 @@ bool bit_identical(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
-TEST(Determinism, TwoPassesAfterResetAreBitIdentical) {
-  REQUIRE_PLUGIN();
-  const auto e = make(given());
-  const Samples s = determinism_signal();
-  std::vector<double> st(e->state_size(), 0.0);
-  const auto a = run(*e, st, s);
-  const auto b = run(*e, st, s);  // same buffer, dirty from pass a
-  EXPECT_TRUE(bit_identical(a, b)) << "second pass after reset differs";
-  std::vector<double> nan_state(e->state_size(), std::numeric_limits<double>::quiet_NaN());
-  EXPECT_TRUE(bit_identical(a, run(*e, nan_state, s))) << "reset() leaves part of the state uninitialised";
-  EXPECT_TRUE(bit_identical(a, run(*make(given()), s))) << "a second object gives a different result";
-  EXPECT_TRUE(all_finite(a));
+Samples determinism_signal_2() {
+  return sample([](double t) { return 0.5 * t - std::cos(t); }, [](double t) { return 0.5 + std::sin(t); }, 5.0, 2e-3);
 }
 
-TEST(Determinism, InterleavedAndConcurrentRunsOnOneObjectEqualSoloRuns) {
+TEST(Determinism, RunsBitIdenticalAlsoConcurrentlyOnOneObject) {
+  REQUIRE_PLUGIN();
+  const Samples signals[2] = {determinism_signal(), determinism_signal_2()};
+  conformance::expect_deterministic<BetaDotEstimator>([&](const BetaDotEstimator& e, int variant) {
+    const auto y = run(e, signals[variant]);
+    return conformance::Trace{y, all_finite(y) ? "" : "non-finite estimate"};
+  });
+}
+
+TEST(Determinism, ResetInitialisesTheWholeStateAndInterleavedRunsEqualSoloRuns) {
   REQUIRE_PLUGIN();
   const auto e = make(given());
-  const Samples s1 = determinism_signal();
-  Samples s2 = sample([](double t) { return 0.5 * t - std::cos(t); }, [](double t) { return 0.5 + std::sin(t); }, 5.0,
-                      2e-3);
-  const auto solo1 = run(*e, s1), solo2 = run(*e, s2);
+  const Samples s1 = determinism_signal(), s2 = determinism_signal_2();
+  std::vector<double> st(e->state_size(), 0.0);
+  const auto a = run(*e, st, s1);
+  EXPECT_TRUE(bit_identical(a, run(*e, st, s1))) << "second pass after reset on the same (dirty) buffer differs";
+  std::vector<double> nan_state(e->state_size(), std::numeric_limits<double>::quiet_NaN());
+  EXPECT_TRUE(bit_identical(a, run(*e, nan_state, s1))) << "reset() leaves part of the state uninitialised";
+  const auto solo2 = run(*e, s2);
   // interleaved: one sample of each run in turn, each with its own state
   std::vector<double> st1(e->state_size()), st2(e->state_size()), y1, y2;
   const std::size_t n = std::max(s1.t.size(), s2.t.size());
   for (std::size_t k = 0; k < n; ++k) {
-    if (k < s1.t.size()) {
-      const auto y = run(*e, st1, s1, k == 0, k, k + 1);
-      y1.push_back(y[0]);
-    }
-    if (k < s2.t.size()) {
-      const auto y = run(*e, st2, s2, k == 0, k, k + 1);
-      y2.push_back(y[0]);
-    }
+    if (k < s1.t.size()) y1.push_back(run(*e, st1, s1, k == 0, k, k + 1)[0]);
+    if (k < s2.t.size()) y2.push_back(run(*e, st2, s2, k == 0, k, k + 1)[0]);
   }
-  EXPECT_TRUE(bit_identical(solo1, y1)) << "interleaved run 1 differs from the solo run";
+  EXPECT_TRUE(bit_identical(a, y1)) << "interleaved run 1 differs from the solo run";
   EXPECT_TRUE(bit_identical(solo2, y2)) << "interleaved run 2 differs from the solo run";
-  // concurrent: two threads on the shared object
-  std::vector<double> c1, c2;
-  std::thread t1([&] { for (int i = 0; i < 3; ++i) c1 = run(*e, s1); });
-  std::thread t2([&] { for (int i = 0; i < 3; ++i) c2 = run(*e, s2); });
-  t1.join();
-  t2.join();
-  EXPECT_TRUE(bit_identical(solo1, c1) && bit_identical(solo2, c2)) << "concurrent runs differ";
 }
 
 // ---------------------------------------------------------------------------------------------

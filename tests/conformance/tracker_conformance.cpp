@@ -7,9 +7,10 @@
 //
 // Checks (test names): the kind-independent ones of common_checks.hpp (Handshake.*,
 // SelfDescription.*, Parameters.*), then
-//   Determinism.*        two closed-loop runs on one tracker object are bit-identical, also when run
-//                        concurrently on that shared object (all run state is in the context), and
-//                        every evaluation writes every declared state derivative.
+//   Determinism.*        conformance::expect_deterministic on Sim1 backward from the two starts:
+//                        reruns, a second object and concurrent runs on one shared object are
+//                        bit-identical (all run state is in the context); every evaluation writes
+//                        every declared state derivative (checked in every run).
 //   Jet.*                evaluation on Jet at order 0, and the constant term at order 2, equals the
 //                        double evaluation (outputs and state derivatives); the order-2 coefficients
 //                        match finite differences of the double law along the same path.
@@ -235,51 +236,20 @@ std::vector<Posture<double>> starts() {
            kRefStart.y + 0.3 * std::sin(th - 3 * std::numbers::pi / 4)}};
 }
 
-bool bit_equal(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
-::testing::AssertionResult same_trace(const std::vector<Sample>& a, const std::vector<Sample>& b) {
-  if (a.size() != b.size()) return ::testing::AssertionFailure() << "lengths " << a.size() << " vs " << b.size();
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    bool eq = bit_equal(a[k].omega, b[k].omega) && bit_equal(a[k].v, b[k].v) && bit_equal(a[k].q.theta, b[k].q.theta) &&
-              bit_equal(a[k].q.x, b[k].q.x) && bit_equal(a[k].q.y, b[k].q.y) && a[k].x.size() == b[k].x.size();
-    for (std::size_t i = 0; eq && i < a[k].x.size(); ++i) eq = bit_equal(a[k].x[i], b[k].x[i]);
-    if (!eq)
-      return ::testing::AssertionFailure() << "first difference at sample " << k << " (t = " << k * kH
-                                           << " s): omega " << a[k].omega << " vs " << b[k].omega << ", v " << a[k].v
-                                           << " vs " << b[k].v;
-  }
-  return ::testing::AssertionSuccess();
-}
-
 // =============================================================================================
 // Determinism and reset
-TEST(Determinism, TwoRunsOnOneObjectBitIdentical) {
+TEST(Determinism, RunsBitIdenticalAlsoConcurrentlyOnOneObject) {
   REQUIRE_PLUGIN();
-  const auto trk = make();
   const auto ref = make_reference(sim1(-0.2), 10.0);
-  const RunResult a = run(*trk, ref, starts()[0], 10.0, true);
-  ASSERT_EQ(a.failure, "");
-  const RunResult b = run(*trk, ref, starts()[0], 10.0, true);  // a fresh context = the framework's reset
-  ASSERT_EQ(b.failure, "");
-  EXPECT_TRUE(same_trace(a.trace, b.trace));
-  // A second, independently constructed object gives the same run.
-  const RunResult c = run(*make(), ref, starts()[0], 10.0, true);
-  EXPECT_TRUE(same_trace(a.trace, c.trace));
-}
-
-TEST(Determinism, ConcurrentRunsOnSharedObjectBitIdentical) {
-  REQUIRE_PLUGIN();
-  const auto trk = make();
-  const auto ref = make_reference(sim1(-0.2), 10.0);
-  const RunResult serial0 = run(*trk, ref, starts()[0], 10.0, true);
-  const RunResult serial1 = run(*trk, ref, starts()[1], 10.0, true);
-  RunResult par0, par1;
-  std::thread t0([&] { par0 = run(*trk, ref, starts()[0], 10.0, true); });
-  std::thread t1([&] { par1 = run(*trk, ref, starts()[1], 10.0, true); });
-  t0.join();
-  t1.join();
-  EXPECT_TRUE(same_trace(serial0.trace, par0.trace)) << "run state must live in the context, not in the object";
-  EXPECT_TRUE(same_trace(serial1.trace, par1.trace)) << "run state must live in the context, not in the object";
+  conformance::expect_deterministic<Tracker>([&](const Tracker& trk, int start) {
+    const RunResult r = run(trk, ref, starts()[start], 10.0, true);  // a fresh context = the framework's reset
+    conformance::Trace t{{}, r.failure};
+    for (const Sample& k : r.trace) {
+      t.values.insert(t.values.end(), {k.omega, k.v, k.q.theta, k.q.x, k.q.y});
+      t.values.insert(t.values.end(), k.x.begin(), k.x.end());
+    }
+    return t;
+  });
 }
 
 // =============================================================================================
