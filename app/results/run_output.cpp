@@ -4,13 +4,14 @@
 
 namespace ntrailer {
 
-std::vector<std::string> timeseries_columns(int N) {
+std::vector<std::string> timeseries_columns(int N, const std::vector<std::string>& signals) {
   std::vector<std::string> h{"t"};
   for (int i = 1; i <= N; ++i) h.push_back("beta_" + std::to_string(i));
   for (const char* c : {"theta_N", "x_N", "y_N", "theta_t", "x_t", "y_t"}) h.emplace_back(c);
   for (int i = 1; i <= N; ++i) h.push_back("beta_t_" + std::to_string(i));
   for (const char* c : {"e_theta", "e_x", "e_y", "e_norm", "omega_0", "v_0"}) h.emplace_back(c);
   for (int i = 1; i <= N; ++i) h.push_back("beta_d_" + std::to_string(i));
+  h.insert(h.end(), signals.begin(), signals.end());  // the controller's signals, appended
   return h;
 }
 
@@ -22,16 +23,18 @@ void write_timeseries_row(CsvWriter& f, const LogRecord& r) {
   const double en = std::sqrt(r.e.theta * r.e.theta + r.e.x * r.e.x + r.e.y * r.e.y);
   f.number(r.e.theta).number(r.e.x).number(r.e.y).number(en).number(r.omega0).number(r.v0);
   for (double x : r.beta_d) f.number(x);
+  for (double x : r.signals) f.number(x);
   f.end_row();
 }
 
-RunOutput::RunOutput(std::filesystem::path dir, int trailers, const std::string& resolved_config)
+RunOutput::RunOutput(std::filesystem::path dir, int trailers, const std::string& resolved_config,
+                     const std::vector<std::string>& signals)
     : dir_(std::move(dir)), lock_(dir_) {
   // Remove what a previous run left, summary first: no stale file may look like this run's result.
   for (const char* f : {"summary.json", "timeseries.csv", "config.yaml"}) std::filesystem::remove(dir_ / f);
   write_atomically(dir_ / "config.yaml", resolved_config);
   csv_ = std::make_unique<CsvWriter>(dir_ / "timeseries.csv.partial");
-  csv_->row(timeseries_columns(trailers));
+  csv_->row(timeseries_columns(trailers, signals));
 }
 
 void RunOutput::record(const LogRecord& r) { write_timeseries_row(*csv_, r); }
@@ -43,7 +46,7 @@ void RunOutput::finish(const RunSummary& s, const std::string& name) {
 }
 
 RunSummary run_to_folder(const Config& c, const RunSetup& setup, const std::filesystem::path& out) {
-  RunOutput writer(out, c.trailers(), to_yaml(c));
+  RunOutput writer(out, c.trailers(), to_yaml(c), setup.controller->signal_names());
   const RunSummary s = simulate(setup.loop(), [&](const LogRecord& r) { writer.record(r); });
   writer.finish(s, c.name);
   return s;

@@ -20,14 +20,16 @@
 
 namespace ntrailer {
 
-/// The columns of timeseries.csv for N trailers.
-std::vector<std::string> timeseries_columns(int trailers);
+/// The columns of timeseries.csv for N trailers, then the controller's signals (e.g. tracker.theta_a).
+std::vector<std::string> timeseries_columns(int trailers, const std::vector<std::string>& signals = {});
 /// One row of timeseries.csv.
 void write_timeseries_row(CsvWriter& csv, const LogRecord& r);
 
 class RunOutput {
  public:
-  RunOutput(std::filesystem::path dir, int trailers, const std::string& resolved_config);
+  /// `signals`: the controller's signal names, appended to timeseries.csv's columns.
+  RunOutput(std::filesystem::path dir, int trailers, const std::string& resolved_config,
+            const std::vector<std::string>& signals = {});
   RunOutput(const RunOutput&) = delete;
   RunOutput& operator=(const RunOutput&) = delete;
 

@@ -54,6 +54,8 @@ const std::vector<SummaryField>& summary_fields() {
        [](S s, N) { return maybe(s.detail.joint); }},
       {"detail.plugin", T::Text, "", "which plugin failed", true, nullptr, false,
        [](S s, N) { return maybe(s.detail.plugin); }},
+      {"detail.module", T::Integer, "", "which SCM module (1-based) when the plugin is a module's estimator", true,
+       nullptr, false, [](S s, N) { return maybe(s.detail.module); }},
       {"detail.value", T::Real, "", "the value that ended the run (|β_i| in rad, ‖ē‖)", true, nullptr, false,
        [](S s, N) { return maybe(s.detail.value); }},
       {"t_end", T::Real, "s", "time of the last sample", true, nullptr, false, [](S s, N) { return real(s.t_end); }},
