@@ -64,6 +64,8 @@ std::string schema_json() {
     if (k.max) j["max"] = *k.max, j["max_exclusive"] = k.max_exclusive;
     if (!k.choices.empty()) j["choices"] = k.choices;
     if (!k.count.empty()) j["count"] = k.count;
+    if (k.kind == KeyKind::Profile) j["fields"] = {"offset", "amplitude", "frequency", "phase"};  // or a number
+    if (k.kind == KeyKind::Plugin || k.kind == KeyKind::Estimators) j["fields"] = {"plugin", "params", "version"};
     j["unit"] = k.unit;
     j["doc"] = plain_text(k.doc);
     keys.push_back(j);

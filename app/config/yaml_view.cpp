@@ -156,8 +156,8 @@ std::string YamlView::where() const {
   if (m.line < 0)  // a map that --set created on its way to a deeper key
     for (const std::string& o : src_->overridden)
       if (o.rfind(path_ + ".", 0) == 0) return "--set " + o + ": " + path_;
-  if (m.line < 0) return src_->file + ": " + path_;
-  return src_->file + ":" + position(m) + ": " + path_;
+  const std::string at = m.line < 0 ? src_->file : src_->file + ":" + position(m);
+  return path_.empty() ? at : at + ": " + path_;  // the top level has no key path
 }
 
 void YamlView::fail(const std::string& message) const { throw InputError(where() + ": " + message); }

@@ -76,6 +76,14 @@ check config-directory 2 "configs: cannot open the config file: it is a director
 check set-into-scalar 2 "controller.gains.0 is a scalar, it has no key 'foo'" -- "$bin" validate configs/paper/sim2.yaml --set controller.gains.0.foo=1
 check set-duplicate 2 "--set controller.tracker: controller.tracker.params.k_a: duplicate key" -- "$bin" validate configs/paper/sim2.yaml --set 'controller.tracker={plugin: vfo, params: {k_a: 1, k_a: 2}}'
 check set-blame 2 "^error: --set foo.bar: foo: unknown key 'foo'" -- "$bin" validate configs/paper/sim2.yaml --set foo.bar=1
+printf 'base: %s\ngrid: {[a]: [1]}\n' "$(pwd)/configs/paper/sim2.yaml" > "$tmp/sweep-key.yaml"
+check sweep-list-key 2 "sweep-key.yaml:2:8: grid: keys must be strings" -- "$bin" sweep "$tmp/sweep-key.yaml" --out "$tmp/sk"
+printf 'base: %s\nrandom: {~: {uniform: [0, 1]}}\n' "$(pwd)/configs/paper/sim2.yaml" > "$tmp/sweep-null.yaml"
+check sweep-null-key 2 "sweep-null.yaml:2:10: random: keys must be strings" -- "$bin" sweep "$tmp/sweep-null.yaml" --out "$tmp/sn"
+printf 'base: %s\nsamples: 9.2e18\n' "$(pwd)/configs/paper/sim2.yaml" > "$tmp/sweep-samples.yaml"
+check sweep-samples 2 "sweep-samples.yaml:2:10: samples: expected an integer, got '9.2e18'" -- "$bin" sweep "$tmp/sweep-samples.yaml" --out "$tmp/ss"
+printf 'horizon: 5\n' > "$tmp/top.yaml"
+check missing-top-key 2 "^error: .*top.yaml:1:1: missing required key 'plant'" -- "$bin" validate "$tmp/top.yaml"
 rm -rf results/sim2-cli-test
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]
