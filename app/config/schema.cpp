@@ -266,7 +266,7 @@ std::vector<K> controller_keys() {
                   .positive().unit("s"));
   v.push_back(plain("controller.tracker", KeyKind::Plugin, "the LTPT (section 3)").required());
   v.back().on_read([](const YamlView& x, ReadContext& c) {
-    c.config.tracker = read_plugin(x, PluginKind::Tracker, *c.plugins);
+    c.config.tracker = read_plugin(x, kind_of<Tracker>(), *c.plugins);
   });
   v.back().emit([](YAML::Emitter& e, const Config& c) { emit_plugin(e, c.tracker); });
   v.push_back(plain("controller.estimators", KeyKind::Estimators,
