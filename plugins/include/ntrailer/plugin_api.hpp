@@ -4,7 +4,7 @@
 //  - ntrailer_plugin_descriptor: const PluginDescriptor&() — self-description and factory.
 // Nothing here names a kind. A kind (tracker, estimator, ...) is an interface class I with a
 // specialisation of PluginKindTraits<I> (ntrailer/kinds/*.hpp): its interface name
-// ("ntrailer.tracker/1"), its file-name kind ("tracker") and its own handshake entry (the layout
+// ("ntrailer.tracker/2"), its file-name kind ("tracker") and its own handshake entry (the layout
 // of what crosses the boundary for that kind). The descriptor carries the kind's interface name
 // and layout as the plugin was built, and an opaque factory whose objects are I*: adding a kind
 // adds a header, it changes neither this file nor the other kinds.
@@ -56,7 +56,7 @@ struct PluginDescriptor {
   std::vector<ParameterSpec> parameters;
   // The kind: what the factory's objects implement.
   std::string kind;               // "tracker": the file is libntrailer_<kind>_<name>.so
-  std::string interface;          // "ntrailer.tracker/1"
+  std::string interface;          // "ntrailer.tracker/2"
   InterfaceLayout interface_layout;  // PluginKindTraits<I>::layout() as the plugin was compiled
   /// Opaque factory: a new I* (I the kind's interface) cast to void*, owned by the caller.
   std::function<void*(const ParameterValues&)> make;
@@ -80,7 +80,7 @@ struct PluginKindTraits;
 /// A kind as the loader sees it (no type).
 struct PluginKindId {
   std::string kind;       // "tracker"
-  std::string interface;  // "ntrailer.tracker/1"
+  std::string interface;  // "ntrailer.tracker/2"
 };
 template <class Interface>
 PluginKindId kind_of() {

@@ -1,7 +1,9 @@
 // Plugin kind "estimator" (the β̇ estimator, core/include/ntrailer/estimator.hpp), interface
-// "ntrailer.estimator/1". An estimator author writes one class deriving from
+// "ntrailer.estimator/2". An estimator author writes one class deriving from
 // EstimatorPlugin<E> with kName/kVersion/kDescription/kCitation, parameters(), a constructor from
-// ParameterValues, state_size()/reset()/estimate(), and ends the file with NTRAILER_ESTIMATOR(E).
+// ParameterValues, state_size()/reset()/estimate() (returning EstimatorOutput{value, exact}),
+// optionally signal_names(), and ends the file with NTRAILER_ESTIMATOR(E). Version 2: EstimatorOutput
+// and signals.
 #pragma once
 
 #include <string>
@@ -16,7 +18,7 @@ template <>
 struct PluginKindTraits<BetaDotEstimator> {
   static constexpr const char* kKind = "estimator";
   /// Bump the number when BetaDotEstimator's virtual functions change.
-  static constexpr const char* kInterface = "ntrailer.estimator/1";
+  static constexpr const char* kInterface = "ntrailer.estimator/2";
   static InterfaceLayout layout() { return {sizeof(EstimatorInput)}; }
   static void check(const BetaDotEstimator& e, const std::string& name) {
     if (e.state_size() < 0)
