@@ -19,6 +19,16 @@ set(CMAKE_BUILD_RPATH "${PROJECT_BINARY_DIR}/lib")
 
 option(NTRAILER_BUILD_TESTS "Build the tests" ON)
 option(NTRAILER_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# libFuzzer harnesses (tests/fuzz, docs/reliability.md): everything instrumented with
+# -fsanitize=fuzzer-no-link,address,undefined; needs CMAKE_CXX_COMPILER=clang++. Run tools/fuzz.sh.
+option(NTRAILER_BUILD_FUZZERS "Build the libFuzzer harnesses (clang++ only)" OFF)
+if(NTRAILER_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "NTRAILER_BUILD_FUZZERS needs clang++ (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options filesystem)
 find_package(yaml-cpp REQUIRED)
@@ -34,6 +44,9 @@ set(NTRAILER_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/lib/ntrailer/plugins)
 add_subdirectory(trackers)
 add_subdirectory(differentiators)
 add_subdirectory(app)
+if(NTRAILER_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(NTRAILER_BUILD_TESTS)
   enable_testing()

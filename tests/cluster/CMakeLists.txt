@@ -1,0 +1,5 @@
+# Sweeps on a real Slurm (label: cluster): a private one-node cluster started by the test itself.
+# Skipped (exit 77) unless root with slurm-wlm and munge installed; .ci/run sets
+# NTRAILER_REQUIRE_CLUSTER=1, which turns that skip into a failure.
+add_test(NAME cluster.slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:ntrailer> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cluster.slurm PROPERTIES LABELS cluster SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses (tests/fuzz) with clang into build-fuzz/ and runs each of them:
+# first every seed and recorded regression input once, then SECONDS of fuzzing (default 60).
+# Fails on any crash, sanitizer report, uncaught non-input exception, timeout or memory blow-up.
+#   tools/fuzz.sh [SECONDS] [HARNESS...]        HARNESS: config, sweep (default: all)
+# New inputs the fuzzer finds are kept in build-fuzz/fuzz/corpus-HARNESS (reused by the next run);
+# a failing input is written to build-fuzz/fuzz/HARNESS-crash-* (or -timeout-, -oom-): copy it to
+# tests/fuzz/regressions/HARNESS/ with a name saying what it is. docs/reliability.md has more.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-60}
+shift || true
+harnesses=("$@")
+[ ${#harnesses[@]} -gt 0 ] || harnesses=(config sweep)
+command -v clang++ > /dev/null || { echo "fuzz.sh: clang++ not found (./setup.sh installs clang)"; exit 1; }
+launcher=()
+command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+  -DNTRAILER_BUILD_FUZZERS=ON -DNTRAILER_BUILD_TESTS=OFF -DNTRAILER_BUILD_BENCHMARKS=OFF "${launcher[@]}" > /dev/null
+cmake --build build-fuzz -j "$(nproc)" --target fuzzers
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+work=build-fuzz/fuzz
+mkdir -p "$work"
+# Inputs of a harness to replay: its seeds, its regressions (and the repository's configs).
+inputs() {
+  find "tests/fuzz/seeds/$1" "tests/fuzz/regressions/$1" -type f ! -name '.*' 2>/dev/null
+  [ "$1" != config ] || find configs -name '*.yaml'
+}
+failed=()
+for h in "${harnesses[@]}"; do
+  bin=build-fuzz/bin/fuzz_$h
+  [ -x "$bin" ] || { echo "fuzz.sh: no harness '$h'"; exit 2; }
+  common=(-timeout=10 -rss_limit_mb=2048 -dict=tests/fuzz/yaml.dict)
+  echo "== fuzz_$h: replaying seeds and regressions"
+  # The inputs that pass seed the fuzzing (one that fails would stop it at once).
+  rm -rf "$work/seeds-$h"; mkdir -p "$work/seeds-$h" "$work/corpus-$h"
+  n=0
+  while IFS= read -r f; do
+    n=$((n + 1))
+    if "$bin" "${common[@]}" "$f" > "$work/replay.log" 2>&1; then
+      cp "$f" "$work/seeds-$h/$(echo "$f" | tr / _)"
+    else
+      echo "FAIL fuzz_$h $f"
+      grep -E "FINDING|ERROR|SUMMARY|runtime error|timeout|out-of-memory" "$work/replay.log" | head -3 | cut -c1-300
+      failed+=("$h:$f")
+    fi
+  done < <(inputs "$h" | sort)
+  echo "   $n inputs replayed"
+  echo "== fuzz_$h: fuzzing for ${seconds}s"
+  if ! "$bin" "${common[@]}" -max_total_time="$seconds" -print_final_stats=1 \
+       -artifact_prefix="$work/$h-" "$work/corpus-$h" "$work/seeds-$h" > "$work/$h.log" 2>&1; then
+    tail -40 "$work/$h.log"
+    failed+=("$h:fuzzing (see $work/$h.log and $work/$h-*)")
+  fi
+  grep -E "^(stat::number_of_executed_units|stat::new_units_added)|^Done " "$work/$h.log" | sed 's/^/   /' || true
+done
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "fuzz.sh: ${#failed[@]} failure(s):"; printf '  %s\n' "${failed[@]}"
+  exit 1
+fi
+echo "fuzz.sh: no findings"
