@@ -35,6 +35,22 @@ set: [horizon=60, simulation.log_period=1]
 EOT
 "$bin" sweep "$tmp/sweep.yaml" --out "$tmp/ref" --jobs 2 --quiet > /dev/null 2>&1 || bad "unsharded sweep exit"
 [ "$(($(wc -l < "$tmp/ref/runs.csv") - 1))" -eq 20 ] && ok "unsharded: 20 rows" || bad "unsharded row count"
+# The finished runs of a shard folder as "id wall_s" lines: from results.db when the sweep keeps
+# one, else from the runs' summary.json files. A run that is redone gets another wall_s.
+finished() { /usr/bin/python3 - "$1" <<'EOP'
+import glob, json, os, sqlite3, sys
+d = sys.argv[1]
+if os.path.exists(os.path.join(d, "results.db")):
+    rows = sqlite3.connect(os.path.join(d, "results.db")).execute("select id, wall_s from runs").fetchall()
+else:
+    rows = [(os.path.basename(os.path.dirname(f)), json.load(open(f)).get("wall_s"))
+            for f in glob.glob(os.path.join(d, "runs", "*", "summary.json"))]
+for i, w in sorted(rows): print(i, repr(float(w)))
+EOP
+}
+# The "id wall_s" lines of a runs.csv.
+csv_walls() { /usr/bin/python3 -c 'import csv,sys
+for r in csv.DictReader(open(sys.argv[1])): print(r["id"], repr(float(r["wall_s"])))' "$1"; }
 submit() { NTRAILER_BIN=$bin "$src/tools/slurm/submit_sweep.sh" "$tmp/sweep.yaml" "$@"; }
 
 # 1. Array of 3 shards + dependent merge.
@@ -49,22 +65,22 @@ cmp -s "$tmp/ref/aggregate.json" "$tmp/a/all/aggregate.json" && ok "merged aggre
 # 2. Cancel task 1 mid-way, resubmit that index alone, merge again.
 read -r array merge <<< "$(submit "$tmp/b" 3)"
 for _ in $(seq 1200); do
-  n=$(ls "$tmp"/b/shard-1/runs/*/summary.json 2> /dev/null | wc -l); [ "$n" -ge 1 ] && break; sleep 0.05
+  [ -n "$(finished "$tmp/b/shard-1" 2> /dev/null)" ] && break; sleep 0.05
 done
 scancel "${array}_1"
 slurm_wait "${array}" 180 || bad "array still queued"
-done_before=$(ls "$tmp"/b/shard-1/runs/*/summary.json 2> /dev/null | wc -l)
+kept=$(finished "$tmp/b/shard-1")
+done_before=$(grep -c . <<< "$kept")
 [ "$(slurm_state "${array}_1")" = CANCELLED ] && [ "$done_before" -lt 7 ] && ok "task 1 cancelled after $done_before of its 7 runs" ||
   bad "task 1 not cut short: $(slurm_state "${array}_1"), $done_before runs"
 [ "$(squeue -h -j "$merge" -o %T)" = PENDING ] && [ ! -e "$tmp/b/all" ] && ok "the merge did not run after the cancelled task" ||
   bad "merge after a cancelled task: $(squeue -h -j "$merge" -o '%T %r') $(slurm_state "$merge")"
 scancel "$merge"
-kept=$(stat -c '%n %i %Y' "$tmp"/b/shard-1/runs/*/summary.json 2> /dev/null)
 read -r array2 merge2 <<< "$(submit "$tmp/b" 3 1)"
 slurm_wait "$merge2" 180 || bad "second merge still queued"
 [ "$(slurm_state "$merge2")" = COMPLETED ] && ok "resubmitted task 1 ($array2) and the merge completed" || bad "resubmission: $(slurm_state "${array2}_1") $(slurm_state "$merge2")"
-[ -n "$kept" ] && [ "$(stat -c '%n %i %Y' $(cut -d' ' -f1 <<< "$kept"))" = "$kept" ] &&
-  ok "task 1 kept the $done_before runs finished before the cancel" || bad "finished runs redone: $kept"
+[ -n "$kept" ] && [ "$(grep -Fxf <(echo "$kept") <(csv_walls "$tmp/b/shard-1/runs.csv"))" = "$kept" ] &&
+  ok "task 1 kept the $done_before runs finished before the cancel" || bad "finished runs redone or lost: $kept"
 [ "$(strip "$tmp/ref/runs.csv")" = "$(strip "$tmp/b/all/runs.csv")" ] && ok "after the resubmission: the same rows as the unsharded sweep" || bad "rows differ after resubmission"
 [ "$(cut -d, -f1 "$tmp/b/all/runs.csv" | sort | uniq -d)" = "" ] && [ "$(($(wc -l < "$tmp/b/all/runs.csv") - 1))" -eq 20 ] &&
   ok "20 rows, no id twice" || bad "lost or duplicated rows"
