@@ -24,7 +24,7 @@ work=build-fuzz/fuzz
 mkdir -p "$work"
 # Inputs of a harness to replay: its seeds, its regressions (and the repository's configs).
 inputs() {
-  find "tests/fuzz/seeds/$1" "tests/fuzz/regressions/$1" -type f ! -name '.*' 2>/dev/null
+  find "tests/fuzz/seeds/$1" "tests/fuzz/regressions/$1" -type f ! -name '.*' ! -name '*.md' 2>/dev/null
   [ "$1" != config ] || find configs -name '*.yaml'
 }
 failed=()
