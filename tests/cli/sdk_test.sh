@@ -21,8 +21,8 @@ test -f "$lib" && test -f "$est"
 listing=$("$ntrailer" plugins --plugin-path "$tmp/saturated_tracker/plugins" --plugin-path "$tmp/difference_estimator/plugins")
 grep -q "^tracker saturated 0.1.0" <<<"$listing"
 grep -q "^estimator difference 0.1.0" <<<"$listing"
-grep -q "interface: ntrailer.tracker/1" <<<"$listing"
-grep -q "interface: ntrailer.estimator/1" <<<"$listing"
+grep -q "interface: ntrailer.tracker/2" <<<"$listing"
+grep -q "interface: ntrailer.estimator/2" <<<"$listing"
 ! grep -q "^not loaded:" <<<"$listing"
 out=$("$ntrailer" run "$src/configs/paper/sim2.yaml" --plugin-path "$tmp/saturated_tracker/plugins" \
         --set 'controller.tracker={plugin: saturated}' --out "$tmp/run")

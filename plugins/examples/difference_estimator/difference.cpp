@@ -16,12 +16,12 @@ class Difference final : public ntrailer::EstimatorPlugin<Difference> {
 
   int state_size() const override { return 1; }  // β_d(t_{k−1})
   void reset(std::span<double> s, double beta_d0, double) const override { s[0] = beta_d0; }
-  double estimate(std::span<double> s, const ntrailer::EstimatorInput& in) const override {
+  ntrailer::EstimatorOutput estimate(std::span<double> s, const ntrailer::EstimatorInput& in) const override {
     const double previous = s[0];
     s[0] = in.beta_d;
-    if (!(in.h > 0.0)) return 0.0;  // first sample after reset: no period yet
+    if (!(in.h > 0.0)) return {0.0, false};  // first sample after reset: no period yet
     const double d = (in.beta_d - previous) / in.h;
-    return std::isfinite(d) ? d : 0.0;
+    return {std::isfinite(d) ? d : 0.0, false};  // an estimate, never the exact Lie derivative
   }
 };
 
