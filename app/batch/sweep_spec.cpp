@@ -2,6 +2,7 @@
 
 #include <random>
 
+#include "config.hpp"
 #include "ntrailer/error.hpp"
 #include "ntrailer/random.hpp"
 #include "ntrailer/shortest.hpp"
@@ -73,6 +74,10 @@ SweepSpec read_sweep(const std::string& file) {
   s.base = (dir / v.at("base").text()).lexically_normal();
   if (!std::filesystem::exists(s.base)) v.at("base").fail("no such config: " + s.base.string());
   s.name = v.has("name") ? v.at("name").text() : std::filesystem::path(file).stem().string();
+  if (const std::string why = validate_run_name(s.name); !why.empty()) {  // results/<name>: never outside
+    if (v.has("name")) v.at("name").fail(why);
+    throw InputError(file + ": name: the default name, the file's stem, " + why + "; give a name: key");
+  }
   if (auto x = v.maybe("seed")) {
     const long seed = x->integer();
     if (seed < 0) x->fail("must be >= 0");
