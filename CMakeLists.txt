@@ -34,6 +34,7 @@ set(NTRAILER_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/lib/ntrailer/plugins)
 add_subdirectory(trackers)
 add_subdirectory(differentiators)
 add_subdirectory(app)
+add_subdirectory(python)  # the Python module (option NTRAILER_BUILD_PYTHON, ON when pybind11 is found)
 
 if(NTRAILER_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,106 @@
+#include "adapter.hpp"
+
+#include <cmath>
+
+#include "config.hpp"
+#include "ntrailer/error.hpp"
+#include "ntrailer/plugin_registry.hpp"
+#include "run_output.hpp"
+
+namespace ntrailer::python {
+namespace {
+
+/// The config's controller with its tracker law replaced (model and estimators as configured).
+std::unique_ptr<CascadeController> with_tracker(const Config& c, const CascadeController& configured,
+                                                std::shared_ptr<const Tracker> tracker) {
+  std::vector<std::shared_ptr<const BetaDotEstimator>> est;
+  for (const auto& e : c.estimators) est.push_back(PluginRegistry::make_estimator(e.plugin, e.params));
+  try {
+    return std::make_unique<CascadeController>(configured.model(), std::move(tracker), std::move(est));
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {  // e.g. an exact estimator with a tracker that has no Jet law
+    throw InputError(c.file.string() + ": controller: " + e.what() + " (Python tracker)");
+  }
+}
+
+TerminationInfo termination_of(const RunSummary& s) {
+  TerminationInfo t;
+  t.reason = to_string(s.termination);
+  t.status = s.status;
+  t.time = s.detail.time;
+  t.value = s.detail.value;
+  t.joint = s.detail.joint;
+  t.plugin = s.detail.plugin;
+  return t;
+}
+
+std::size_t expected_rows(const SimulationOptions& o) {
+  return static_cast<std::size_t>(std::llround(o.horizon / o.log_period)) + 2;
+}
+
+}  // namespace
+
+RunResult run(const RunRequest& rq) {
+  const Config cfg = load_config(rq.config, rq.sets, rq.plugin_paths);
+  RunSetup setup = instantiate(cfg);
+  RunResult r;
+  r.name = cfg.name;
+  r.config_yaml = to_yaml(cfg);
+  if (rq.tracker) {
+    setup.controller = with_tracker(cfg, *setup.controller, rq.tracker);
+    r.config_yaml = "# controller.tracker: the law of the Python tracker " + rq.tracker_label +
+                    " replaced the plugin's below\n" + r.config_yaml;
+  }
+  ColumnSink columns(cfg.trailers(), expected_rows(cfg.simulation));
+  RunSummary s;
+  if (rq.out) {
+    RunOutput writer(*rq.out, cfg.trailers(), r.config_yaml);
+    s = simulate(setup.loop(), [&](const LogRecord& x) {
+      writer.record(x);
+      columns.record(x);
+    });
+    writer.finish(s, cfg.name);
+  } else {
+    s = simulate(setup.loop(), [&](const LogRecord& x) { columns.record(x); });
+  }
+  r.summary_json = summary_json(s, cfg.name);
+  r.termination = termination_of(s);
+  r.columns = columns.take();
+  return r;
+}
+
+std::string validate(const RunRequest& rq) {
+  const Config cfg = load_config(rq.config, rq.sets, rq.plugin_paths);
+  instantiate(cfg);  // plugins constructed: combined checks happen here too
+  return to_yaml(cfg);
+}
+
+PluginList plugins(const std::vector<std::filesystem::path>& plugin_paths) {
+  PluginRegistry reg(plugin_paths);
+  PluginList list;
+  for (const auto& p : reg.search_path()) list.search_path.push_back(p.string());
+  for (const auto& p : reg.discover()) {
+    const PluginDescriptor& d = *p->descriptor;
+    PluginInfo info{to_string(d.kind), d.name, d.version, d.description, d.citation, p->file.string(), {}};
+    for (const ParameterSpec& s : d.parameters) {
+      ParameterInfo pi;
+      pi.name = s.name;
+      pi.type = to_string(s.type);
+      pi.description = s.description;
+      pi.unit = s.unit;
+      pi.describe = s.describe();
+      if (s.default_value) pi.default_text = to_string(*s.default_value);
+      pi.min = s.min;
+      pi.max = s.max;
+      pi.min_exclusive = s.min_exclusive;
+      pi.max_exclusive = s.max_exclusive;
+      pi.choices = s.choices;
+      info.parameters.push_back(std::move(pi));
+    }
+    list.plugins.push_back(std::move(info));
+  }
+  return list;
+}
+
+}  // namespace ntrailer::python

@@ -1,0 +1,25 @@
+"""ntrailer.plugins lists what `ntrailer plugins` lists, with the parameter specs."""
+
+import ntrailer
+from conftest import run_cli
+
+
+def test_every_plugin_of_the_cli_with_its_specs():
+    listed = ntrailer.plugins()
+    text = run_cli("plugins").stdout
+    for p in listed:
+        assert f"{p['kind']} {p['name']} {p['version']}\n" in text
+        assert f"file: {p['file']}\n" in text
+        for s in p["parameters"]:
+            assert s["describe"] in text
+    names = {(p["kind"], p["name"]) for p in listed}
+    assert {("tracker", "vfo"), ("tracker", "kanayama"), ("estimator", "filtered"), ("estimator", "analytic")} <= names
+    assert len(names) == text.count("\n  file: ")
+
+
+def test_the_specs_are_structured():
+    vfo = next(p for p in ntrailer.plugins() if p["name"] == "vfo")
+    k_a = next(s for s in vfo["parameters"] if s["name"] == "k_a")
+    assert k_a["type"] == "real" and k_a["default"] == "2"
+    assert k_a["min"] == 0 and k_a["min_exclusive"] and k_a["max"] is None
+    assert vfo["file"].endswith("libntrailer_tracker_vfo.so")
