@@ -43,19 +43,15 @@ void PyTracker::initial_state(const TrackerInput<double>& in, std::span<double> 
 }
 
 namespace {
+int jet_order(double) { return 0; }
+int jet_order(const Jet& t) { return t.order(); }
+
 /// A broken contract of the law, raised in Python as a TypeError once the run has ended.
 [[noreturn]] void contract_error(const std::string& message) {
   PyErr_SetString(PyExc_TypeError, message.c_str());
   throw py::error_already_set();
 }
 
-/// A returned value as T; on Jets a plain number is a constant of the input's order.
-template <class T>
-T scalar_as(py::handle v, const TrackerInput<T>& in) {
-  if constexpr (std::is_same_v<T, Jet>)
-    if (py::isinstance<py::float_>(v) || py::isinstance<py::int_>(v)) return Jet(v.cast<double>(), in.t.order());
-  return v.cast<T>();
-}
 }  // namespace
 
 template <class T>
@@ -65,14 +61,15 @@ TrackerOutput<T> PyTracker::call_law(const TrackerInput<T>& in, TrackerContext<T
     py::function law = py::get_override(static_cast<const Tracker*>(this), "law");
     if (!law) throw std::runtime_error("a Python tracker must define law(self, inp, ctx)");
     if (memories_ < 0) memories_ = memory_size(), states_ = state_size();
-    ContextView<T> view{&ctx, memories_, states_};
+    const int order = jet_order(in.t);
+    ContextView<T> view{&ctx, memories_, states_, order};
     const py::object out = law(py::cast(&in, py::return_value_policy::reference),
                                py::cast(&view, py::return_value_policy::reference));
     const std::string what = std::string("law() must return (omega, v) of the input's type (") +
                              (std::is_same_v<T, double> ? "float" : "Jet") + ")";
     if (!py::isinstance<py::tuple>(out) || py::len(out) != 2) contract_error(what + ", got " + py::repr(out).cast<std::string>());
     try {
-      return {scalar_as(out[py::int_(0)], in), scalar_as(out[py::int_(1)], in)};
+      return {scalar_as<T>(out[py::int_(0)], order), scalar_as<T>(out[py::int_(1)], order)};
     } catch (const py::cast_error&) {
       contract_error(what + ", got " + py::repr(out).cast<std::string>());
     }
@@ -127,9 +124,9 @@ void bind_scalar_types(py::module_& m, const std::string& suffix) {
              check(i, c.states, "state");
              return c.ctx->state(i);
            }, py::arg("i"), "Continuous state x_c[i].")
-      .def("set_state_dot", [](ContextView<T>& c, int i, const T& v) {
+      .def("set_state_dot", [](ContextView<T>& c, int i, py::handle v) {
              check(i, c.states, "state");
-             c.ctx->set_state_dot(i, v);
+             c.ctx->set_state_dot(i, scalar_as<T>(v, c.order));
            }, py::arg("i"), py::arg("value"), "Sets dx_c[i]/dt.");
 }
 

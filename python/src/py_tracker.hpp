@@ -34,6 +34,16 @@ template <class T>
 struct ContextView {
   TrackerContext<T>* ctx;
   int memories, states;
+  int order;  // of the input's Jets (0 on floats): a plain number given for a Jet becomes a constant of it
 };
+
+/// A Python value as T; on Jets a plain number is a constant of the given order.
+template <class T>
+T scalar_as(pybind11::handle v, int order) {
+  if constexpr (std::is_same_v<T, Jet>)
+    if (pybind11::isinstance<pybind11::float_>(v) || pybind11::isinstance<pybind11::int_>(v))
+      return Jet(v.cast<double>(), order);
+  return v.cast<T>();
+}
 
 }  // namespace ntrailer::python

@@ -86,3 +86,31 @@ def test_jet_arithmetic_and_math_dispatch():
     assert t < 1.0 and 0.0 < t and (-t).value == -0.3
     with pytest.raises(TypeError):
         ntrailer.math.sin("x")
+
+
+def test_a_python_tracker_with_a_continuous_state():
+    class Clocked(PyVfo):
+        """VFO plus a state x_c with ẋ_c = 1 from x_c(0) = 5 (so x_c = 5 + τ), logged on floats."""
+
+        def __init__(self):
+            super().__init__()
+            self.seen = []
+
+        def state_size(self):
+            return 1
+
+        def initial_state(self, inp):
+            return [5.0 + inp.t]
+
+        def law(self, inp, ctx):
+            ctx.set_state_dot(0, 1.0)  # a plain number, also when the law runs on Jets
+            if isinstance(inp.t, float):
+                self.seen.append((inp.t, ctx.state(0)))
+            return super().law(inp, ctx)
+
+    tracker = Clocked()
+    r = ntrailer.run(config("paper/sim1"), set={**ANALYTIC, "horizon": 1}, tracker=tracker)
+    assert r.termination["reason"] == "ok" and len(tracker.seen) == 1001  # samples at 0, h, ..., 1 s
+    assert max(abs(x - (5.0 + t)) for t, x in tracker.seen) < 1e-12
+    cpp = ntrailer.run(config("paper/sim1"), set={**ANALYTIC, "horizon": 1})
+    assert max_difference(r, cpp) <= 1e-12  # the state does not enter the law
