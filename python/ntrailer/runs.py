@@ -140,6 +140,8 @@ def plugins(plugin_path=None):
 
 
 def schema():
-    """The config schema. Not yet provided by the C++ side: returns what exists, i.e.
-    {"available": False, "plugins": plugins(), "documentation": "docs/configuration.md"}."""
-    return {"available": False, "plugins": plugins(), "documentation": "docs/configuration.md"}
+    """The config schema, as `ntrailer schema --json`: {"schema": "ntrailer run config", "keys":
+    [...]}, one dict per key in the order of config.yaml with path ("simulation.substeps"), kind,
+    type (e.g. "real > 0 [s]"), required, default, min, max, min_exclusive, max_exclusive,
+    choices, count, unit and doc (present where they apply)."""
+    return json.loads(_ntrailer.schema_json())

@@ -6,6 +6,7 @@
 #include "ntrailer/error.hpp"
 #include "ntrailer/plugin_registry.hpp"
 #include "run_output.hpp"
+#include "schema.hpp"
 
 namespace ntrailer::python {
 namespace {
@@ -75,6 +76,8 @@ std::string validate(const RunRequest& rq) {
   instantiate(cfg);  // plugins constructed: combined checks happen here too
   return to_yaml(cfg);
 }
+
+std::string schema_json() { return ntrailer::schema_json(); }
 
 PluginList plugins(const std::vector<std::filesystem::path>& plugin_paths) {
   PluginRegistry reg(plugin_paths);

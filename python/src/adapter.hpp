@@ -64,6 +64,10 @@ struct PluginList {
   std::vector<PluginInfo> plugins;
 };
 
+/// The config schema (every key: path, kind, type, default, bounds, unit, doc) as JSON text, as
+/// `ntrailer schema --json` prints it.
+std::string schema_json();
+
 /// Every plugin found on the search path (extra folders first), as `ntrailer plugins` lists them.
 PluginList plugins(const std::vector<std::filesystem::path>& plugin_paths);
 

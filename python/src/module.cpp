@@ -124,6 +124,7 @@ PYBIND11_MODULE(_ntrailer, m) {
           return validate(rq);
         }, py::arg("config"), py::arg("sets"), py::arg("plugin_paths"), "The resolved config YAML (see ntrailer.validate).");
   m.def("plugins", &plugin_list, py::arg("plugin_paths"), "Every plugin found (see ntrailer.plugins).");
+  m.def("schema_json", &schema_json, "The config schema as JSON text (see ntrailer.schema).");
   m.def("yaml_text", &yaml_text, py::arg("value"), py::arg("flow"), "YAML text of a Python value.");
   m.def("python_value", &python_value, py::arg("yaml_text"), "A YAML document as Python values.");
 }

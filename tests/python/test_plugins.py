@@ -1,4 +1,5 @@
-"""ntrailer.plugins lists what `ntrailer plugins` lists, with the parameter specs."""
+"""ntrailer.plugins lists what `ntrailer plugins` lists, with the parameter specs; ntrailer.schema
+is `ntrailer schema --json`."""
 
 import ntrailer
 from conftest import run_cli
@@ -23,3 +24,12 @@ def test_the_specs_are_structured():
     assert k_a["type"] == "real" and k_a["default"] == "2"
     assert k_a["min"] == 0 and k_a["min_exclusive"] and k_a["max"] is None
     assert vfo["file"].endswith("libntrailer_tracker_vfo.so")
+
+
+def test_the_schema_is_the_cli_schema():
+    import json
+    s = ntrailer.schema()
+    assert s == json.loads(run_cli("schema", "--json").stdout)
+    horizon = next(k for k in s["keys"] if k["path"] == "horizon")
+    assert horizon["default"] == 60 and horizon["min"] == 0 and horizon["min_exclusive"]
+    assert {"controller.gains", "controller.tracker", "simulation.substeps"} <= {k["path"] for k in s["keys"]}
