@@ -13,6 +13,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import threading
 
 import numpy as np
 
@@ -105,7 +106,9 @@ def _run_cli(args, progress):
 
 @contextlib.contextmanager
 def _folder(out):
-    """`out` (created), or a temporary folder removed afterwards."""
+    """`out` (created), or a temporary folder removed afterwards — by a background thread, since
+    removing a thousand run folders can take longer than the sweep (the interpreter waits for it
+    at exit)."""
     if out is not None:
         os.makedirs(out, exist_ok=True)
         yield os.fspath(out)
@@ -114,7 +117,7 @@ def _folder(out):
     try:
         yield folder
     finally:
-        shutil.rmtree(folder, ignore_errors=True)
+        threading.Thread(target=shutil.rmtree, args=(folder, True), name="ntrailer-cleanup").start()
 
 
 @contextlib.contextmanager
