@@ -54,16 +54,21 @@ RunResult run(const RunRequest& rq) {
                     " replaced the plugin's below\n" + r.config_yaml;
   }
   ColumnSink columns(cfg.trailers(), expected_rows(cfg.simulation));
+  std::size_t logged = 0;
+  const auto keep = [&](const LogRecord& x) {
+    columns.record(x);
+    if (rq.poll && ++logged % 256 == 0) rq.poll();
+  };
   RunSummary s;
   if (rq.out) {
     RunOutput writer(*rq.out, cfg.trailers(), r.config_yaml);
     s = simulate(setup.loop(), [&](const LogRecord& x) {
       writer.record(x);
-      columns.record(x);
+      keep(x);
     });
     writer.finish(s, cfg.name);
   } else {
-    s = simulate(setup.loop(), [&](const LogRecord& x) { columns.record(x); });
+    s = simulate(setup.loop(), keep);
   }
   r.summary_json = summary_json(s, cfg.name);
   r.termination = termination_of(s);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -21,6 +22,7 @@ struct RunRequest {
   std::optional<std::filesystem::path> out;          // none: nothing written, results in memory
   std::shared_ptr<const Tracker> tracker;            // replaces the config's tracker law if set
   std::string tracker_label;                         // what the resolved config says about it
+  std::function<void()> poll;                        // called every few hundred logged samples; may throw to stop
 };
 
 /// How a run ended (the summary's termination, as plain values).

@@ -47,11 +47,23 @@ RunRequest request(const std::string& config, std::vector<std::string> sets, std
   return rq;
 }
 
+/// On the main thread (the one signals reach): a poll that turns Ctrl-C into KeyboardInterrupt
+/// during a run. Other threads get none (they would wait for the GIL for nothing).
+std::function<void()> interrupt_poll() {
+  const py::module_ threading = py::module_::import("threading");
+  if (!threading.attr("current_thread")().is(threading.attr("main_thread")())) return {};
+  return [] {
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+  };
+}
+
 py::dict run_config(const std::string& config, std::vector<std::string> sets, std::vector<std::string> plugin_paths,
              std::optional<std::string> out, std::shared_ptr<ntrailer::Tracker> tracker, const std::string& label) {
   RunRequest rq = request(config, std::move(sets), std::move(plugin_paths), std::move(out));
   rq.tracker = tracker;
   rq.tracker_label = label;
+  rq.poll = interrupt_poll();
   RunResult r;
   {
     py::gil_scoped_release simulating;  // Python threads run on meanwhile (a Python tracker re-acquires it)

@@ -88,3 +88,19 @@ def test_validate_returns_the_resolved_config():
     c = ntrailer.validate(config("paper/sim1"), set={"controller.tracker": {"plugin": "kanayama"}})
     assert c["controller"]["tracker"]["plugin"] == "kanayama"
     assert os.path.basename(c["controller"]["estimators"][0]["plugin"]) == "filtered"
+
+
+def test_ctrl_c_stops_a_run(tmp_path):
+    import signal
+    import threading
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        ntrailer.run(config("paper/sim1"), set={"horizon": 6000}, out=tmp_path)  # minutes if not stopped
+        raise AssertionError("not interrupted")
+    except KeyboardInterrupt:
+        pass
+    finally:
+        timer.cancel()
+    assert not (tmp_path / "summary.json").exists()  # stopped during the run, not after it
+    assert (tmp_path / "timeseries.csv.partial").exists()
