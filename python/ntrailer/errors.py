@@ -4,9 +4,10 @@ import re
 
 # The C++ messages: "FILE:LINE:COL: KEY.PATH: message", "--set KEY: KEY.PATH: message",
 # "FILE: KEY.PATH: message" (no position known) and "--set KEY=VALUE: message".
-_LOCATED = re.compile(r"^(?P<file>.+?):(?P<line>\d+):(?P<column>\d+): (?P<key>[^\s:]+): (?P<message>.*)$", re.S)
+_LOCATED = re.compile(r"^(?P<file>.+?):(?P<line>\d+):(?P<column>\d+): (?:(?P<key>[^\s:]*): )?(?P<message>.*)$", re.S)
 _SET = re.compile(r"^--set (?P<set>[^\s:=]+)(?:=[^:]*)?: (?:(?P<key>[^\s:]+): )?(?P<message>.*)$", re.S)
 _FILE_KEY = re.compile(r"^(?P<file>[^\s:]+): (?P<key>[A-Za-z_][\w.]*): (?P<message>.*)$", re.S)
+_FILE = re.compile(r"^(?P<file>[^\s:]+\.ya?ml|<dict>): (?P<message>.*)$", re.S)
 
 
 class InputError(ValueError):
@@ -27,7 +28,7 @@ class InputError(ValueError):
         self.message = text
         m = _LOCATED.match(text)
         if m:
-            self.file, self.key_path, self.message = m["file"], m["key"], m["message"]
+            self.file, self.key_path, self.message = m["file"], m["key"] or None, m["message"]
             self.line, self.column = int(m["line"]), int(m["column"])
             return
         m = _SET.match(text)
@@ -39,3 +40,7 @@ class InputError(ValueError):
         m = _FILE_KEY.match(text)
         if m:
             self.file, self.key_path, self.message = m["file"], m["key"], m["message"]
+            return
+        m = _FILE.match(text)
+        if m:
+            self.file, self.message = m["file"], m["message"]

@@ -74,3 +74,13 @@ def test_a_config_of_the_wrong_type():
         ntrailer.run(42)
     with pytest.raises(TypeError):
         ntrailer.run(config("paper/sim2"), set={"horizon": object()})
+
+
+def test_errors_without_a_key():
+    with pytest.raises(ntrailer.InputError) as e:
+        ntrailer.run("no/such.yaml")
+    assert (e.value.file, e.value.key_path) == ("no/such.yaml", None) and "cannot open" in e.value.message
+    with pytest.raises(ntrailer.InputError) as e:
+        ntrailer.run({"horizon": 1})
+    assert (e.value.file, e.value.line, e.value.key_path) == ("<dict>", 1, None)
+    assert e.value.message == "missing required key 'plant'"
