@@ -14,6 +14,7 @@ import subprocess
 import sys
 import tempfile
 import threading
+import warnings
 
 import numpy as np
 
@@ -83,8 +84,12 @@ def cli():
     raise RuntimeError("the ntrailer executable was not found (set NTRAILER_CLI)")
 
 
+NOT_SIMULATED = 3  # the batch commands' exit status when some run was not simulated (its row says why)
+
+
 def _run_cli(args, progress):
-    """Runs the CLI, forwarding its progress (stderr) as it comes; InputError on exit status 2."""
+    """Runs the CLI, forwarding its progress (stderr) as it comes; InputError on exit status 2; a
+    warning when some run was not simulated (exit status 3: the table is complete all the same)."""
     proc = subprocess.Popen([cli()] + args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     err = bytearray()
     while True:
@@ -100,7 +105,10 @@ def _run_cli(args, progress):
     if code == 2:
         lines = [l for l in text.splitlines() if l.startswith("error: ")]
         raise InputError(lines[-1][len("error: "):] if lines else text.strip())
-    if code != 0:
+    if code == NOT_SIMULATED:
+        lines = text.strip().splitlines()
+        warnings.warn(f"ntrailer {args[0]}: {lines[-1] if lines else 'some runs were not simulated'}", stacklevel=3)
+    elif code != 0:
         raise RuntimeError(f"ntrailer {args[0]} failed (exit status {code}): {text.strip()}")
 
 
