@@ -26,22 +26,6 @@ py::object PyTracker::take_error() const {
   return e;
 }
 
-void PyTracker::initial_state(const TrackerInput<double>& in, std::span<double> x) const {
-  if (x.empty()) return;
-  py::gil_scoped_acquire gil;
-  try {
-    py::function f = py::get_override(static_cast<const Tracker*>(this), "initial_state");
-    if (!f) return;  // zeros
-    const auto v = f(py::cast(&in, py::return_value_policy::reference)).cast<std::vector<double>>();
-    if (v.size() != x.size())
-      throw std::runtime_error("initial_state returned " + std::to_string(v.size()) + " values, state_size() is " +
-                               std::to_string(x.size()));
-    std::copy(v.begin(), v.end(), x.begin());
-  } catch (py::error_already_set& e) {
-    keep(e);
-  }
-}
-
 namespace {
 int jet_order(double) { return 0; }
 int jet_order(const Jet& t) { return t.order(); }
@@ -54,24 +38,42 @@ int jet_order(const Jet& t) { return t.order(); }
 
 }  // namespace
 
+void PyTracker::initial_state(const TrackerInput<double>& in, std::span<double> x) const {
+  if (x.empty()) return;
+  py::gil_scoped_acquire gil;
+  try {
+    py::function f = py::get_override(static_cast<const Tracker*>(this), "initial_state");
+    if (!f) return;  // zeros
+    const auto v = f(py::cast(&in, py::return_value_policy::reference)).cast<std::vector<double>>();
+    if (v.size() != x.size())
+      contract_error("initial_state() returned " + std::to_string(v.size()) + " values, state_size() is " +
+                     std::to_string(x.size()));
+    std::copy(v.begin(), v.end(), x.begin());
+  } catch (py::error_already_set& e) {
+    keep(e);
+  }
+}
+
 template <class T>
 TrackerOutput<T> PyTracker::call_law(const TrackerInput<T>& in, TrackerContext<T>& ctx) const {
   py::gil_scoped_acquire gil;
   try {
     py::function law = py::get_override(static_cast<const Tracker*>(this), "law");
-    if (!law) throw std::runtime_error("a Python tracker must define law(self, inp, ctx)");
+    if (!law) contract_error("a Python tracker must define law(self, inp, ctx)");
     if (memories_ < 0) memories_ = memory_size(), states_ = state_size();
     const int order = jet_order(in.t);
     ContextView<T> view{&ctx, memories_, states_, order};
     const py::object out = law(py::cast(&in, py::return_value_policy::reference),
                                py::cast(&view, py::return_value_policy::reference));
-    const std::string what = std::string("law() must return (omega, v) of the input's type (") +
-                             (std::is_same_v<T, double> ? "float" : "Jet") + ")";
-    if (!py::isinstance<py::tuple>(out) || py::len(out) != 2) contract_error(what + ", got " + py::repr(out).cast<std::string>());
+    const auto wrong = [&] {
+      return std::string("law() must return (omega, v) of the input's type (") +
+             (std::is_same_v<T, double> ? "float" : "Jet") + "), got " + py::repr(out).cast<std::string>();
+    };
+    if (!py::isinstance<py::tuple>(out) || py::len(out) != 2) contract_error(wrong());
     try {
       return {scalar_as<T>(out[py::int_(0)], order), scalar_as<T>(out[py::int_(1)], order)};
     } catch (const py::cast_error&) {
-      contract_error(what + ", got " + py::repr(out).cast<std::string>());
+      contract_error(wrong());
     }
   } catch (py::error_already_set& e) {
     keep(e);

@@ -114,3 +114,21 @@ def test_a_python_tracker_with_a_continuous_state():
     assert max(abs(x - (5.0 + t)) for t, x in tracker.seen) < 1e-12
     cpp = ntrailer.run(config("paper/sim1"), set={**ANALYTIC, "horizon": 1})
     assert max_difference(r, cpp) <= 1e-12  # the state does not enter the law
+
+
+def test_a_tracker_without_a_law_or_with_a_wrong_state_raises():
+    class NoLaw(ntrailer.Tracker):
+        pass
+
+    with pytest.raises(TypeError, match="must define law"):
+        ntrailer.run(config("paper/sim2"), set={"horizon": 1}, tracker=NoLaw())
+
+    class WrongState(PyVfo):
+        def state_size(self):
+            return 2
+
+        def initial_state(self, inp):
+            return [0.0]
+
+    with pytest.raises(TypeError, match=r"initial_state\(\) returned 1 values, state_size\(\) is 2"):
+        ntrailer.run(config("paper/sim2"), set={"horizon": 1}, tracker=WrongState())
