@@ -10,7 +10,7 @@ namespace {
 
 /// The given parameters of a plugin block, typed and checked by their declarations.
 std::map<std::string, ParameterValue> read_params(const YamlView& params, const std::vector<ParameterSpec>& specs,
-                                                  PluginKind kind, const std::string& plugin) {
+                                                  const PluginKindId& kind, const std::string& plugin) {
   if (!params.node().IsMap()) params.fail("expected a map of parameters");
   std::map<std::string, ParameterValue> given;
   for (const auto& [key, located] : params.entries()) {
@@ -35,7 +35,7 @@ std::map<std::string, ParameterValue> read_params(const YamlView& params, const 
 
 }  // namespace
 
-PluginChoice read_plugin(const YamlView& v, PluginKind kind, PluginRegistry& reg) {
+PluginChoice read_plugin(const YamlView& v, const PluginKindId& kind, PluginRegistry& reg) {
   v.expect_map({"plugin", "params", "version"});
   const YamlView name = v.at("plugin");
   PluginChoice c;
@@ -56,12 +56,12 @@ PluginChoice read_plugin(const YamlView& v, PluginKind kind, PluginRegistry& reg
 }
 
 std::vector<PluginChoice> read_estimators(const YamlView& est, std::size_t N, PluginRegistry& reg) {
-  if (est.node().IsMap()) return std::vector<PluginChoice>(N, read_plugin(est, PluginKind::Estimator, reg));  // one for all
+  if (est.node().IsMap()) return std::vector<PluginChoice>(N, read_plugin(est, kind_of<BetaDotEstimator>(), reg));  // one for all
   if (est.size() != N)
     est.fail("expected " + std::to_string(N) + " estimators (one per SCM module, module 1 first), got " +
              std::to_string(est.size()));
   std::vector<PluginChoice> v;
-  for (std::size_t i = 0; i < N; ++i) v.push_back(read_plugin(est.item(i), PluginKind::Estimator, reg));
+  for (std::size_t i = 0; i < N; ++i) v.push_back(read_plugin(est.item(i), kind_of<BetaDotEstimator>(), reg));
   return v;
 }
 

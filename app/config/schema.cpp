@@ -52,7 +52,7 @@ std::string SchemaKey::type_text() const {
       return "list of reals" + bound_text(*this) + u + (count.empty() ? "" : ", " + count + " entries");
     case KeyKind::Choice: {
       std::string s;
-      for (const auto& c : choices) s += (s.empty() ? "`" : " | `") + c + "`";
+      for (const auto& c : choices) s += (s.empty() ? "`" : " \\| `") + c + "`";
       return s;
     }
     case KeyKind::Profile: return "profile" + u;
@@ -266,7 +266,7 @@ std::vector<K> controller_keys() {
                   .positive().unit("s"));
   v.push_back(plain("controller.tracker", KeyKind::Plugin, "the LTPT (section 3)").required());
   v.back().on_read([](const YamlView& x, ReadContext& c) {
-    c.config.tracker = read_plugin(x, PluginKind::Tracker, *c.plugins);
+    c.config.tracker = read_plugin(x, kind_of<Tracker>(), *c.plugins);
   });
   v.back().emit([](YAML::Emitter& e, const Config& c) { emit_plugin(e, c.tracker); });
   v.push_back(plain("controller.estimators", KeyKind::Estimators,
@@ -315,7 +315,7 @@ std::vector<K> simulation_keys() {
                    "the run stops when ‖ē‖ exceeds this limit")
                   .positive());
   v.push_back(real("simulation.log_period", [](auto& c) -> auto& { return c.simulation.log_period; },
-                   "time-series period, a multiple of `controller.sample_period` (checked)",
+                   "time-series period, a multiple of `controller.sample_period` and at most `horizon` (checked)",
                    "≈ 0.01: the multiple of h nearest 10 ms")
                   .positive().unit("s"));
   return v;
