@@ -5,6 +5,7 @@ import json
 import os
 import shutil
 import tempfile
+import warnings
 
 from . import _ntrailer
 from .errors import InputError
@@ -132,11 +133,16 @@ def validate(config, set=None, plugin_path=None):
 
 def plugins(plugin_path=None):
     """Every plugin found on the search path (plugin_path first, then NTRAILER_PLUGIN_PATH, then the
-    built-in folder), as `ntrailer plugins` lists them: a list of dicts with kind ("tracker" or
-    "estimator"), name, version, description, citation, file and parameters (a list of dicts:
-    name, type, default (YAML text or None), min, max, min_exclusive, max_exclusive, choices,
-    description, unit, describe (the one-line spec))."""
-    return _ntrailer.plugins(path_list(plugin_path))["plugins"]
+    built-in folder), as `ntrailer plugins` lists them: a list of dicts with kind ("tracker",
+    "estimator", ...), interface ("ntrailer.tracker/1"), name, version, description, citation,
+    file, capabilities (interfaces) and parameters (a list of dicts: name, type, default (YAML
+    text or None), min, max, min_exclusive, max_exclusive, choices, description, unit, describe
+    (the one-line spec)). A file on the search path that is not a usable plugin is reported by a
+    warning (the CLI's "not loaded" list)."""
+    found = _ntrailer.plugins(path_list(plugin_path))
+    for bad in found["problems"]:
+        warnings.warn(f"not loaded: {bad['file']}: {bad['reason']}", stacklevel=2)
+    return found["plugins"]
 
 
 def schema():

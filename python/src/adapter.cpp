@@ -15,7 +15,7 @@ namespace {
 std::unique_ptr<CascadeController> with_tracker(const Config& c, const CascadeController& configured,
                                                 std::shared_ptr<const Tracker> tracker) {
   std::vector<std::shared_ptr<const BetaDotEstimator>> est;
-  for (const auto& e : c.estimators) est.push_back(PluginRegistry::make_estimator(e.plugin, e.params));
+  for (const auto& e : c.estimators) est.push_back(PluginRegistry::make<BetaDotEstimator>(e.plugin, e.params));
   try {
     return std::make_unique<CascadeController>(configured.model(), std::move(tracker), std::move(est));
   } catch (const InputError&) {
@@ -88,9 +88,12 @@ PluginList plugins(const std::vector<std::filesystem::path>& plugin_paths) {
   PluginRegistry reg(plugin_paths);
   PluginList list;
   for (const auto& p : reg.search_path()) list.search_path.push_back(p.string());
-  for (const auto& p : reg.discover()) {
+  const PluginDiscovery found = reg.discover();
+  for (const auto& bad : found.problems) list.problems.push_back({bad.file.string(), bad.reason});
+  for (const auto& p : found.plugins) {
     const PluginDescriptor& d = *p->descriptor;
-    PluginInfo info{to_string(d.kind), d.name, d.version, d.description, d.citation, p->file.string(), {}};
+    PluginInfo info{d.kind, d.interface, d.name, d.version, d.description, d.citation, p->file.string(), {}, {}};
+    for (const auto& cap : d.capabilities) info.capabilities.push_back(cap.interface);
     for (const ParameterSpec& s : d.parameters) {
       ParameterInfo pi;
       pi.name = s.name;

@@ -57,13 +57,19 @@ struct ParameterInfo {
 };
 
 struct PluginInfo {
-  std::string kind, name, version, description, citation, file;
+  std::string kind, interface, name, version, description, citation, file;
   std::vector<ParameterInfo> parameters;
+  std::vector<std::string> capabilities;  // interfaces of the optional capabilities
+};
+
+struct PluginProblemInfo {
+  std::string file, reason;  // a file on the search path that is not a usable plugin
 };
 
 struct PluginList {
   std::vector<std::string> search_path;
   std::vector<PluginInfo> plugins;
+  std::vector<PluginProblemInfo> problems;
 };
 
 /// The config schema (every key: path, kind, type, default, bounds, unit, doc) as JSON text, as

@@ -94,7 +94,7 @@ py::dict plugin_dict(const PluginInfo& p) {
     params.append(d);
   }
   py::dict d;
-  d["kind"] = p.kind, d["name"] = p.name, d["version"] = p.version, d["description"] = p.description;
+  d["kind"] = p.kind, d["interface"] = p.interface, d["capabilities"] = p.capabilities, d["name"] = p.name, d["version"] = p.version, d["description"] = p.description;
   d["citation"] = p.citation, d["file"] = p.file, d["parameters"] = params;
   return d;
 }
@@ -104,9 +104,12 @@ py::dict plugin_list(std::vector<std::string> plugin_paths) {
   const PluginList l = ntrailer::python::plugins(paths);
   py::list items;
   for (const auto& p : l.plugins) items.append(plugin_dict(p));
+  py::list problems;
+  for (const auto& b : l.problems) problems.append(py::dict(py::arg("file") = b.file, py::arg("reason") = b.reason));
   py::dict d;
   d["search_path"] = l.search_path;
   d["plugins"] = items;
+  d["problems"] = problems;
   return d;
 }
 

@@ -1,6 +1,8 @@
 """ntrailer.plugins lists what `ntrailer plugins` lists, with the parameter specs; ntrailer.schema
 is `ntrailer schema --json`."""
 
+import pytest
+
 import ntrailer
 from conftest import run_cli
 
@@ -10,7 +12,7 @@ def test_every_plugin_of_the_cli_with_its_specs():
     text = run_cli("plugins").stdout
     for p in listed:
         assert f"{p['kind']} {p['name']} {p['version']}\n" in text
-        assert f"file: {p['file']}\n" in text
+        assert f"file: {p['file']}\n" in text and f"interface: {p['interface']}\n" in text
         for s in p["parameters"]:
             assert s["describe"] in text
     names = {(p["kind"], p["name"]) for p in listed}
@@ -24,6 +26,14 @@ def test_the_specs_are_structured():
     assert k_a["type"] == "real" and k_a["default"] == "2"
     assert k_a["min"] == 0 and k_a["min_exclusive"] and k_a["max"] is None
     assert vfo["file"].endswith("libntrailer_tracker_vfo.so")
+    assert vfo["interface"] == "ntrailer.tracker/1" and isinstance(vfo["capabilities"], list)
+
+
+def test_a_bad_file_on_the_plugin_path_is_a_warning(tmp_path):
+    (tmp_path / "libntrailer_tracker_broken.so").write_text("not a library")
+    with pytest.warns(UserWarning, match="not loaded: .*libntrailer_tracker_broken.so"):
+        listed = ntrailer.plugins(tmp_path)
+    assert "vfo" in {p["name"] for p in listed}
 
 
 def test_the_schema_is_the_cli_schema():
