@@ -7,5 +7,5 @@ foreach(test IN LISTS ntrailer_python_tests)
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test})
   set_tests_properties(python_${name} PROPERTIES LABELS python TIMEOUT 300
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;NTRAILER_CLI=$<TARGET_FILE:ntrailer>;MPLBACKEND=Agg")
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;NTRAILER_CLI=$<TARGET_FILE:ntrailer>;MPLBACKEND=Agg;NTRAILER_BUILD_DIR=${PROJECT_BINARY_DIR}")
 endforeach()
