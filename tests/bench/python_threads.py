@@ -23,12 +23,17 @@ CONFIG = "configs/paper/sim1.yaml"
 
 
 def best(repeat, f):
-    times = []
+    return min(measured(repeat, f))[0]
+
+
+def measured(repeat, f):
+    """[(wall s, process CPU s)] of `repeat` calls."""
+    out = []
     for _ in range(repeat):
-        start = time.perf_counter()
+        start, cpu = time.perf_counter(), time.process_time()
         f()
-        times.append(time.perf_counter() - start)
-    return min(times)
+        out.append((time.perf_counter() - start, time.process_time() - cpu))
+    return out
 
 
 def in_threads(runs, threads):
@@ -48,9 +53,11 @@ def main():
     p.add_argument("--repeat", type=int, default=3)
     a = p.parse_args()
     one = best(a.repeat, lambda: in_threads(a.runs, 1))
-    two = best(a.repeat, lambda: in_threads(a.runs, 2))
-    print(f"{a.runs} Sim1 runs: 1 thread {one:.3f} s, 2 threads {two:.3f} s, speed-up {one / two:.2f} "
-          f"(cores: {os.cpu_count()}, load {os.getloadavg()[0]:.1f})")
+    two, two_cpu = min(measured(a.repeat, lambda: in_threads(a.runs, 2)))
+    # CPU time over wall time: above 1 only if the threads really ran at once (a held GIL keeps it <= 1),
+    # whatever else the machine runs; the wall-clock speed-up needs two idle cores.
+    print(f"{a.runs} Sim1 runs: 1 thread {one:.3f} s, 2 threads {two:.3f} s, speed-up {one / two:.2f}, "
+          f"CPU/wall with 2 threads {two_cpu / two:.2f} (cores: {os.cpu_count()}, load {os.getloadavg()[0]:.1f})")
     walls = []
     run = best(a.repeat, lambda: walls.append(ntrailer.run(CONFIG).summary["wall_s"]))
     sim = min(walls)
