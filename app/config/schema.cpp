@@ -318,6 +318,10 @@ std::vector<K> simulation_keys() {
                    "time-series period, a multiple of `controller.sample_period` and at most `horizon` (checked)",
                    "≈ 0.01: the multiple of h nearest 10 ms")
                   .positive().unit("s"));
+  v.push_back(real("simulation.wall_time_limit", [](auto& c) -> auto& { return c.simulation.wall_time_limit; },
+                   "the run stops (termination `time_limit`) once it has used this much wall-clock time, "
+                   "checked every 1000 samples; 0 = no limit")
+                  .nonnegative().unit("s"));
   return v;
 }
 
