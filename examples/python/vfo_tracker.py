@@ -18,6 +18,9 @@ class PyVfo(ntrailer.Tracker):
     def memory_size(self):
         return 1  # the Atan2c of θ_a
 
+    def signal_names(self):
+        return ["theta_a", "e_a"]  # θ_a (26) and e_a = θ_a − θ_N: columns tracker.theta_a, tracker.e_a
+
     def law(self, inp, ctx):
         r, q, kp = inp.ref, inp.q, self.k_p
         th = q.theta
@@ -29,4 +32,7 @@ class PyVfo(ntrailer.Tracker):
         dhy = kp * (r.dq.y - v * s) + r.ddq.y
         theta_a = ctx.atan2c(0, inp.sigma * hy, inp.sigma * hx, value(th))  # (26)
         dtheta_a = (dhy * hx - hy * dhx) / (hx * hx + hy * hy)
+        if ctx.logging():
+            ctx.signal(0, theta_a)
+            ctx.signal(1, theta_a - th)
         return self.k_a * (theta_a - th) + dtheta_a, v  # (24) orienting control

@@ -134,7 +134,7 @@ def validate(config, set=None, plugin_path=None):
 def plugins(plugin_path=None):
     """Every plugin found on the search path (plugin_path first, then NTRAILER_PLUGIN_PATH, then the
     built-in folder), as `ntrailer plugins` lists them: a list of dicts with kind ("tracker",
-    "estimator", ...), interface ("ntrailer.tracker/1"), name, version, description, citation,
+    "estimator", ...), interface ("ntrailer.tracker/2"), name, version, description, citation,
     file, capabilities (interfaces) and parameters (a list of dicts: name, type, default (YAML
     text or None), min, max, min_exclusive, max_exclusive, choices, description, unit, describe
     (the one-line spec)). A file on the search path that is not a usable plugin is reported by a

@@ -53,7 +53,8 @@ RunResult run(const RunRequest& rq) {
     r.config_yaml = "# controller.tracker: the law of the Python tracker " + rq.tracker_label +
                     " replaced the plugin's below\n" + r.config_yaml;
   }
-  ColumnSink columns(cfg.trailers(), expected_rows(cfg.simulation));
+  const std::vector<std::string>& signals = setup.controller->signal_names();
+  ColumnSink columns(cfg.trailers(), signals, expected_rows(cfg.simulation));
   std::size_t logged = 0;
   const auto keep = [&](const LogRecord& x) {
     columns.record(x);
@@ -61,7 +62,7 @@ RunResult run(const RunRequest& rq) {
   };
   RunSummary s;
   if (rq.out) {
-    RunOutput writer(*rq.out, cfg.trailers(), r.config_yaml);
+    RunOutput writer(*rq.out, cfg.trailers(), r.config_yaml, signals);
     s = simulate(setup.loop(), [&](const LogRecord& x) {
       writer.record(x);
       keep(x);

@@ -1,5 +1,6 @@
 // The time series of a run kept in memory, column by column (one vector per CSV column, the
-// same names and order as timeseries.csv), filled by the simulator's LogSink.
+// same names and order as timeseries.csv, the controller's signals last), filled by the
+// simulator's LogSink.
 #pragma once
 
 #include <string>
@@ -17,7 +18,7 @@ struct Columns {
 /// A LogSink target: names the columns for N trailers and appends one row per logged sample.
 class ColumnSink {
  public:
-  ColumnSink(int trailers, std::size_t expected_rows);
+  ColumnSink(int trailers, const std::vector<std::string>& signals, std::size_t expected_rows);
   void record(const LogRecord& r);
   Columns take() { return std::move(columns_); }
 

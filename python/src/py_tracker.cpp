@@ -13,6 +13,9 @@ namespace ntrailer::python {
 int PyTracker::state_size() const { PYBIND11_OVERRIDE(int, Tracker, state_size, ); }
 int PyTracker::memory_size() const { PYBIND11_OVERRIDE(int, Tracker, memory_size, ); }
 bool PyTracker::supports_jets() const { PYBIND11_OVERRIDE(bool, Tracker, supports_jets, ); }
+std::vector<std::string> PyTracker::signal_names() const {
+  PYBIND11_OVERRIDE(std::vector<std::string>, Tracker, signal_names, );
+}
 
 void PyTracker::keep(py::error_already_set& e) const {
   const std::string what = e.what();
@@ -60,9 +63,9 @@ TrackerOutput<T> PyTracker::call_law(const TrackerInput<T>& in, TrackerContext<T
   try {
     py::function law = py::get_override(static_cast<const Tracker*>(this), "law");
     if (!law) contract_error("a Python tracker must define law(self, inp, ctx)");
-    if (memories_ < 0) memories_ = memory_size(), states_ = state_size();
+    if (memories_ < 0) memories_ = memory_size(), states_ = state_size(), signals_ = int(signal_names().size());
     const int order = jet_order(in.t);
-    ContextView<T> view{&ctx, memories_, states_, order};
+    ContextView<T> view{&ctx, memories_, states_, signals_, order};
     const py::object out = law(py::cast(&in, py::return_value_policy::reference),
                                py::cast(&view, py::return_value_policy::reference));
     const auto wrong = [&] {
@@ -89,10 +92,10 @@ TrackerOutput<Jet> PyTracker::evaluate(const TrackerInput<Jet>& in, TrackerConte
 
 namespace {
 
-void check(int i, int size, const char* what) {
+void check(int i, int size, const char* what, const char* declared_by) {
   if (i < 0 || i >= size)
     throw py::index_error(std::string(what) + " " + std::to_string(i) + " outside [0, " + std::to_string(size) +
-                          ") (declare it with " + (what[0] == 'A' ? "memory_size()" : "state_size()") + ")");
+                          ") (declare it with " + declared_by + ")");
 }
 
 template <class T>
@@ -118,18 +121,25 @@ void bind_scalar_types(py::module_& m, const std::string& suffix) {
   py::class_<ContextView<T>>(m, ("TrackerContext" + suffix).c_str(),
                              "The law's memories (Atan2c) and continuous states, kept by the controller.")
       .def("atan2c", [](ContextView<T>& c, int slot, const T& y, const T& x, double anchor) {
-             check(slot, c.memories, "Atan2c slot");
+             check(slot, c.memories, "Atan2c slot", "memory_size()");
              return c.ctx->atan2c(slot, y, x, anchor);
            }, py::arg("slot"), py::arg("y"), py::arg("x"), py::arg("anchor"),
            "Atan2c(y, x) of instance `slot`: the branch nearest its previous output (the first call: nearest anchor).")
       .def("state", [](const ContextView<T>& c, int i) {
-             check(i, c.states, "state");
+             check(i, c.states, "state", "state_size()");
              return c.ctx->state(i);
            }, py::arg("i"), "Continuous state x_c[i].")
       .def("set_state_dot", [](ContextView<T>& c, int i, py::handle v) {
-             check(i, c.states, "state");
+             check(i, c.states, "state", "state_size()");
              c.ctx->set_state_dot(i, scalar_as<T>(v, c.order));
-           }, py::arg("i"), py::arg("value"), "Sets dx_c[i]/dt.");
+           }, py::arg("i"), py::arg("value"), "Sets dx_c[i]/dt.")
+      .def("signal", [](ContextView<T>& c, int i, py::handle v) {
+             check(i, c.signals, "signal", "signal_names()");
+             c.ctx->signal(i, scalar_as<T>(v, c.order));
+           }, py::arg("i"), py::arg("value"),
+           "Publishes signal i (signal_names()[i]): a column tracker.<name> of the time series (floats only).")
+      .def("logging", [](const ContextView<T>& c) { return c.ctx->logging(); },
+           "True when this evaluation's signals are logged (compute costly signals only then).");
 }
 
 }  // namespace
@@ -144,11 +154,14 @@ Subclass it, call super().__init__(), and define
 written with ntrailer.math so it runs on floats and on Jets (inp.t, inp.q.theta, ... are then
 Jets: the exact beta-dot estimator works). Optionally memory_size(self) (Atan2c instances used
 through ctx.atan2c), state_size(self) with initial_state(self, inp) -> list and
-ctx.state(i) / ctx.set_state_dot(i, v), supports_jets(self).)")
+ctx.state(i) / ctx.set_state_dot(i, v), signal_names(self) with ctx.signal(i, v) (columns
+tracker.<name> of the time series), supports_jets(self).)")
       .def(py::init<>())
       .def("state_size", &Tracker::state_size, "Number of continuous states x_c (default 0).")
       .def("memory_size", &Tracker::memory_size, "Number of Atan2c memories (default 0).")
-      .def("supports_jets", &Tracker::supports_jets, "False if the law cannot run on Jets (default True).");
+      .def("supports_jets", &Tracker::supports_jets, "False if the law cannot run on Jets (default True).")
+      .def("signal_names", &Tracker::signal_names,
+           "Names of the signals the law publishes with ctx.signal(i, value) (default none).");
 }
 
 }  // namespace ntrailer::python

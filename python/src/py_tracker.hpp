@@ -5,6 +5,9 @@
 
 #include <pybind11/pybind11.h>
 
+#include <string>
+#include <vector>
+
 #include "ntrailer/tracker.hpp"
 
 namespace ntrailer::python {
@@ -14,6 +17,7 @@ class PyTracker : public Tracker {
   int state_size() const override;
   int memory_size() const override;
   bool supports_jets() const override;
+  std::vector<std::string> signal_names() const override;
   void initial_state(const TrackerInput<double>& in, std::span<double> x) const override;
   TrackerOutput<double> evaluate(const TrackerInput<double>& in, TrackerContext<double>& ctx) const override;
   TrackerOutput<Jet> evaluate(const TrackerInput<Jet>& in, TrackerContext<Jet>& ctx) const override;
@@ -26,14 +30,14 @@ class PyTracker : public Tracker {
   TrackerOutput<T> call_law(const TrackerInput<T>& in, TrackerContext<T>& ctx) const;
   [[noreturn]] void keep(pybind11::error_already_set& e) const;
   mutable pybind11::object error_;  // guarded by the GIL
-  mutable int memories_ = -1, states_ = -1;  // memory_size(), state_size(), asked once
+  mutable int memories_ = -1, states_ = -1, signals_ = -1;  // memory_size(), state_size(), signals, asked once
 };
 
 /// The context handed to a Python law: Atan2c memories and continuous states, bounds-checked.
 template <class T>
 struct ContextView {
   TrackerContext<T>* ctx;
-  int memories, states;
+  int memories, states, signals;
   int order;  // of the input's Jets (0 on floats): a plain number given for a Jet becomes a constant of it
 };
 

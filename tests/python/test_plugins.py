@@ -26,7 +26,7 @@ def test_the_specs_are_structured():
     assert k_a["type"] == "real" and k_a["default"] == "2"
     assert k_a["min"] == 0 and k_a["min_exclusive"] and k_a["max"] is None
     assert vfo["file"].endswith("libntrailer_tracker_vfo.so")
-    assert vfo["interface"] == "ntrailer.tracker/1" and isinstance(vfo["capabilities"], list)
+    assert vfo["interface"].startswith("ntrailer.tracker/") and isinstance(vfo["capabilities"], list)
 
 
 def test_a_bad_file_on_the_plugin_path_is_a_warning(tmp_path):

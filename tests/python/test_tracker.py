@@ -28,7 +28,8 @@ def test_python_vfo_reproduces_sim1_with_the_filtered_estimator():
     cpp = ntrailer.run(config("paper/sim1"))
     py = ntrailer.run(config("paper/sim1"), tracker=PyVfo(k_a=2, k_p=1))
     assert py.termination["reason"] == "ok" and len(py.timeseries["t"]) == 6001
-    assert max_difference(py, cpp) <= 1e-12
+    assert max_difference(py, cpp) <= 1e-12  # every column, the signals tracker.theta_a, tracker.e_a too
+    assert {"tracker.theta_a", "tracker.e_a", "omega_d_N"} <= set(py.timeseries)
     assert abs(py.summary["e_norm_final"] - cpp.summary["e_norm_final"]) <= 1e-12
     assert py.config_yaml.startswith("# controller.tracker: the law of the Python tracker PyVfo")
 
