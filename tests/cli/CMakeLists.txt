@@ -13,6 +13,10 @@ set_tests_properties(plot PROPERTIES LABELS cli TIMEOUT 300 WORKING_DIRECTORY ${
 # The controller's signals as appended time-series columns.
 add_test(NAME cli.signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signals_test.sh $<TARGET_FILE:ntrailer> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.signals PROPERTIES LABELS cli)
+# Bad plugin files and folders, plugin names and sizes, design's tracker capability (issue 10).
+add_test(NAME cli.plugin_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_files_test.sh $<TARGET_FILE:ntrailer>
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-fixtures)
+set_tests_properties(cli.plugin_files PROPERTIES LABELS cli TIMEOUT 120)
 # The key reference of docs/configuration.md is generated from the config schema (app/config/schema.cpp).
 add_test(NAME docs.schema COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/schema_doc_test.sh $<TARGET_FILE:ntrailer> ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.schema PROPERTIES LABELS "cli;docs")
