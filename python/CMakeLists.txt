@@ -11,7 +11,9 @@ find_package(Python3 COMPONENTS Interpreter Development.Module)
 if(Python3_FOUND)
   find_package(pybind11 CONFIG QUIET)
 endif()
-if(pybind11_FOUND)
+# An AddressSanitizer build (tools/sanitize.sh, the fuzzers) cannot be imported by an uninstrumented
+# Python (the ASan runtime must come first): the module is off there unless asked for.
+if(pybind11_FOUND AND NOT NTRAILER_BUILD_FUZZERS AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize=[^ ]*address")
   set(ntrailer_python_default ON)
 else()
   set(ntrailer_python_default OFF)
