@@ -2,22 +2,13 @@
 
 #include <cmath>
 
+#include "run_output.hpp"
+
 namespace ntrailer::python {
 
-// The column names of timeseries.csv (RunOutput's header), in its order, the signals last.
 ColumnSink::ColumnSink(int trailers, const std::vector<std::string>& signals, std::size_t expected_rows) {
-  auto& n = columns_.names;
-  const auto indexed = [&](const std::string& stem) {
-    for (int i = 1; i <= trailers; ++i) n.push_back(stem + std::to_string(i));
-  };
-  n.push_back("t");
-  indexed("beta_");
-  n.insert(n.end(), {"theta_N", "x_N", "y_N", "theta_t", "x_t", "y_t"});
-  indexed("beta_t_");
-  n.insert(n.end(), {"e_theta", "e_x", "e_y", "e_norm", "omega_0", "v_0"});
-  indexed("beta_d_");
-  n.insert(n.end(), signals.begin(), signals.end());  // e.g. tracker.theta_a
-  columns_.values.resize(n.size());
+  columns_.names = timeseries_columns(trailers, signals);  // timeseries.csv's header, signals last
+  columns_.values.resize(columns_.names.size());
   for (auto& c : columns_.values) c.reserve(expected_rows);
 }
 
