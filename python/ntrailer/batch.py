@@ -155,20 +155,22 @@ def _common(jobs, plugin_path):
     return args
 
 
-def sweep(spec, jobs=None, out=None, plugin_path=None, progress=True, as_pandas=None):
+def sweep(spec, jobs=None, out=None, plugin_path=None, progress=True, as_pandas=None, keep_runs=False):
     """Runs a sweep (docs/configuration.md, "Sweeps") and returns its runs.csv as a table.
 
     spec        a sweep file, or a dict with its keys: base (a config path, relative to the current
                 folder), grid {key path: [values]}, random, samples, seed, set [...], name
     jobs        parallel worker processes (default: all cores)
-    out         the sweep's folder (runs/<id>/, runs.csv, aggregate.*); rerunning resumes it.
-                None: a temporary folder, removed after reading runs.csv
+    out         the sweep's folder (runs.csv, results.db, aggregate.*, and runs/<id>/ with
+                keep_runs); rerunning resumes it. None: a temporary folder, removed after reading
+    keep_runs   keep each run's folder runs/<id>/ (config, time series, summary), as --keep-runs
     progress    show the CLI's progress on sys.stderr
     as_pandas   None: a pandas DataFrame if pandas is installed, else a Table; True/False: force
     Raises InputError for an invalid sweep or base config.
     """
     with _spec_file(spec) as path, _folder(out) as folder:
-        _run_cli(["sweep", path, "--out", folder] + _common(jobs, plugin_path), progress)
+        keep = ["--keep-runs"] if keep_runs else []
+        _run_cli(["sweep", path, "--out", folder] + keep + _common(jobs, plugin_path), progress)
         return read_table(os.path.join(folder, "runs.csv"), as_pandas)
 
 

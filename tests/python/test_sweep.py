@@ -37,10 +37,11 @@ def cli_sweep(tmp_path_factory):
 
 def test_sweep_of_a_file_equals_the_cli(cli_sweep, tmp_path):
     spec, csv = cli_sweep
-    table = ntrailer.sweep(spec, jobs=2, out=tmp_path / "again", progress=False, as_pandas=False)
+    table = ntrailer.sweep(spec, jobs=2, out=tmp_path / "again", progress=False, as_pandas=False, keep_runs=True)
     assert table.rows == 4
     same_cells(table, csv)
     assert (tmp_path / "again" / "runs.csv").exists()
+    assert len(list((tmp_path / "again" / "runs").glob("*/summary.json"))) == 4
 
 
 def test_sweep_of_a_dict_equals_the_cli(cli_sweep, monkeypatch):
