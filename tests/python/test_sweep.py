@@ -53,7 +53,8 @@ def test_sweep_of_a_dict_equals_the_cli(cli_sweep, monkeypatch):
 
 def test_a_sweep_of_invalid_runs_says_so():
     spec = dict(SPEC, base=f"{ROOT}/configs/paper/sim2.yaml", grid={"controller.gains.0": [-1]})
-    table = ntrailer.sweep(spec, progress=False, as_pandas=False)
+    with pytest.warns(UserWarning, match="not simulated"):  # the CLI's exit status 3
+        table = ntrailer.sweep(spec, progress=False, as_pandas=False)
     assert table.rows == 1 and table["status"][0] != "ok"
 
 
