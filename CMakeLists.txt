@@ -34,6 +34,7 @@ set(NTRAILER_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/lib/ntrailer/plugins)
 add_subdirectory(trackers)
 add_subdirectory(differentiators)
 add_subdirectory(app)
+add_subdirectory(controllers)
 
 if(NTRAILER_BUILD_TESTS)
   enable_testing()

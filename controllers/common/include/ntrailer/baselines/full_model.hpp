@@ -1,0 +1,38 @@
+// The full standard N-trailer model on x = q = [β_1 … β_N, θ_N, x_N, y_N] (Section 2) with inputs
+// u = u_0 = (ω_0, v_0), and its exact Jacobians A = ∂f/∂x, B = ∂f/∂u:
+//   ω_i = v_{i−1} sin β_i / L_i,  v_i = v_{i−1} cos β_i          (2)
+//   β̇_i = ω_{i−1} − ω_i  (9),   θ̇_N = ω_N,  ẋ_N = v_N cos θ_N,  ẏ_N = v_N sin θ_N   (1)
+// The Jacobians are hand-derived by carrying ∂v_i/∂(β, v_0) along the chain (2): a forward pass of
+// O(N²), the sparsity of the chain (v_i depends on β_1..β_i only) used directly. Chosen over the
+// project's Jet (a series in one variable τ, not a gradient) and over Eigen's AutoDiffScalar (a
+// dynamic gradient per scalar: heap vectors in the innermost loop, ~N× slower here); checked
+// against central differences in controllers/test/test_full_model.cpp.
+#pragma once
+
+#include <Eigen/Dense>
+#include <vector>
+
+namespace ntrailer::baselines {
+
+using Vector = Eigen::VectorXd;
+using Matrix = Eigen::MatrixXd;
+using Input = Eigen::Vector2d;  // (ω_0, v_0)
+
+class FullModel {
+ public:
+  explicit FullModel(std::vector<double> lengths);
+
+  int trailers() const { return static_cast<int>(L_.size()); }
+  int state_size() const { return trailers() + 3; }
+  const std::vector<double>& lengths() const { return L_; }
+
+  /// ẋ = f(x, u).
+  void derivative(const Vector& x, const Input& u, Vector& dx) const;
+  /// ẋ = f(x, u) and its Jacobians A (n×n), B (n×2).
+  void derivative(const Vector& x, const Input& u, Vector& dx, Matrix& A, Matrix& B) const;
+
+ private:
+  std::vector<double> L_;
+};
+
+}  // namespace ntrailer::baselines

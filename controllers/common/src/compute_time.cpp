@@ -1,0 +1,14 @@
+#include <algorithm>
+
+#include "ntrailer/baselines/local_loop.hpp"
+
+namespace ntrailer::baselines {
+
+ComputeTime ComputeTime::of(std::vector<double> s) {
+  if (s.empty()) return {};
+  const auto mid = s.begin() + static_cast<long>(s.size() / 2);
+  std::nth_element(s.begin(), mid, s.end());
+  return {*mid, *std::max_element(s.begin(), s.end())};
+}
+
+}  // namespace ntrailer::baselines

@@ -1,0 +1,71 @@
+#include "ntrailer/baselines/full_model.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace ntrailer::baselines {
+
+FullModel::FullModel(std::vector<double> lengths) : L_(std::move(lengths)) {
+  if (L_.empty()) throw std::invalid_argument("FullModel: N >= 1 trailers needed");
+  for (double l : L_)
+    if (!(l > 0.0)) throw std::invalid_argument("FullModel: trailer lengths must be > 0");
+}
+
+void FullModel::derivative(const Vector& x, const Input& u, Vector& dx) const {
+  const int N = trailers();
+  dx.resize(N + 3);
+  double w_prev = u[0], v_prev = u[1];
+  for (int i = 1; i <= N; ++i) {  // (2), (9)
+    const double w = v_prev * std::sin(x[i - 1]) / L_[i - 1];
+    v_prev *= std::cos(x[i - 1]);
+    dx[i - 1] = w_prev - w;
+    w_prev = w;
+  }
+  dx[N] = w_prev;  // (1), i = N
+  dx[N + 1] = v_prev * std::cos(x[N]);
+  dx[N + 2] = v_prev * std::sin(x[N]);
+}
+
+// Forward pass along (2) with the gradients of v_{i−1} with respect to z = (β_1..β_N, v_0):
+//   ∂v_i = cos β_i ∂v_{i−1} − v_{i−1} sin β_i e_{β_i},   ∂ω_i = (sin β_i ∂v_{i−1} + v_{i−1} cos β_i e_{β_i}) / L_i.
+// ω_0 enters only β̇_1 (∂β̇_1/∂ω_0 = 1).
+void FullModel::derivative(const Vector& x, const Input& u, Vector& dx, Matrix& A, Matrix& B) const {
+  const int N = trailers(), n = N + 3;
+  dx.resize(n);
+  A.setZero(n, n);
+  B.setZero(n, 2);
+  Eigen::VectorXd dv = Eigen::VectorXd::Zero(N + 1), dw_prev = Eigen::VectorXd::Zero(N + 1), dw(N + 1);
+  dv[N] = 1.0;  // ∂v_0/∂v_0 (index N of z is v_0)
+  double w_prev = u[0], v_prev = u[1];
+  for (int i = 1; i <= N; ++i) {
+    const double s = std::sin(x[i - 1]), c = std::cos(x[i - 1]), invL = 1.0 / L_[i - 1];
+    const double w = v_prev * s * invL;
+    dw = (s * invL) * dv;
+    dw[i - 1] += v_prev * c * invL;
+    // β̇_i = ω_{i−1} − ω_i
+    dx[i - 1] = w_prev - w;
+    A.row(i - 1).head(N) = (dw_prev - dw).head(N).transpose();
+    B(i - 1, 1) = dw_prev[N] - dw[N];
+    dv[i - 1] = 0.0;  // (dv holds ∂v_{i−1}; v_{i−1} does not depend on β_i)
+    dv *= c;
+    dv[i - 1] = -v_prev * s;
+    v_prev *= c;
+    w_prev = w;
+    dw_prev = dw;
+  }
+  B(0, 0) = 1.0;
+  const double st = std::sin(x[N]), ct = std::cos(x[N]);
+  dx[N] = w_prev;
+  dx[N + 1] = v_prev * ct;
+  dx[N + 2] = v_prev * st;
+  A.row(N).head(N) = dw_prev.head(N).transpose();
+  B(N, 1) = dw_prev[N];
+  A.row(N + 1).head(N) = ct * dv.head(N).transpose();
+  A.row(N + 2).head(N) = st * dv.head(N).transpose();
+  A(N + 1, N) = -v_prev * st;
+  A(N + 2, N) = v_prev * ct;
+  B(N + 1, 1) = ct * dv[N];
+  B(N + 2, 1) = st * dv[N];
+}
+
+}  // namespace ntrailer::baselines

@@ -1,0 +1,53 @@
+// The paper's references (Section 4) and starts for the baselines' tests.
+#pragma once
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "ntrailer/reference.hpp"
+
+namespace ntrailer::baselines::test {
+
+constexpr double kPi = std::numbers::pi;
+
+/// Sim1: ω_t = 0.15 (1 + sin 0.3τ), v_t = −0.2; Sim2: ω_t = 0.15, v_t = −0.2; q̄_t(0) = (π/2, −1, 0).
+inline UnicycleReference sim_reference(bool sim1, double horizon) {
+  const Profile omega = sim1 ? Profile{0.15, 0.15, 0.3, 0.0} : Profile{0.15, 0.0, 0.0, 0.0};
+  return UnicycleReference(omega, Profile{-0.2, 0.0, 0.0, 0.0}, {kPi / 2, -1.0, 0.0}, horizon);
+}
+
+/// q(0) = [0 … 0, θ_0, 0, 0]: Sim1 θ_0 = π/2, Sim2 θ_0 = π.
+inline std::vector<double> sim_start(bool sim1, int N) {
+  std::vector<double> q(N + 3, 0.0);
+  q[N] = sim1 ? kPi / 2 : kPi;
+  return q;
+}
+
+/// The feasible configuration q_t(0) displaced by 0.02 rad in θ_N and −0.02 m in x_N (as
+/// configs/scale/n10.yaml's near_reference start).
+inline std::vector<double> near_start(const Eigen::VectorXd& q_t0) {
+  std::vector<double> q(q_t0.data(), q_t0.data() + q_t0.size());
+  const int N = static_cast<int>(q.size()) - 3;
+  q[N] += 0.02;
+  q[N + 1] -= 0.02;
+  return q;
+}
+
+/// The closed-form steady β of Section 4 on a circle: |β_is| = π/2 − arctan(r_i/L_i),
+/// r_i² = r_t² + L_N² + … + L_{i+1}², sgn β_is = sgn(σ ω_t).
+inline std::vector<double> circle_steady_beta(const std::vector<double>& L, double omega_t, double v_t) {
+  const int N = static_cast<int>(L.size());
+  const double sign = (v_t < 0) == (omega_t > 0) ? -1.0 : 1.0;
+  std::vector<double> beta(N);
+  double r2 = (v_t / omega_t) * (v_t / omega_t);
+  for (int i = N; i >= 1; --i) {
+    beta[i - 1] = sign * (kPi / 2 - std::atan(std::sqrt(r2) / L[i - 1]));
+    r2 += L[i - 1] * L[i - 1];
+  }
+  return beta;
+}
+
+}  // namespace ntrailer::baselines::test

@@ -1,0 +1,61 @@
+// Time-varying LQR along the feasible full reference (docs/baselines.md, "TV-LQR").
+// Every gain period the full model is linearised along (q_t, u_t) over H stages of length Δ
+// (RK4 sensitivities of the sampled model, common/discretization.hpp), the Riccati recursion is
+// run backward from P_H = p_H·Q, and its first gain K_0 is kept; every sample the feedback
+//   u_0 = u_t(τ + h/2) − K_0 (q − q_t(τ))
+// is applied and held for the sample period h (the feed-forward at mid-sample: the held input's
+// mean matches u_t to O(h²), which removes the O(h) residual a zero-order hold of u_t(τ) leaves) (β − β_t, θ_N − θ_tN, x_N − x_tN, y_N − y_tN: angles are not wrapped — θ is continuous).
+// The object is immutable; everything a run changes lives in TvlqrController::State.
+#pragma once
+
+#include <deque>
+
+#include "ntrailer/baselines/full_reference.hpp"
+#include "ntrailer/baselines/riccati.hpp"
+
+namespace ntrailer::baselines {
+
+struct TvlqrParameters {
+  TrackingWeights weights;
+  int stages = 100;           // H
+  double stage_dt = 0.1;      // Δ [s] (HΔ = 10 s of preview)
+  int substeps = 1;           // RK4 steps per stage in the linearisation
+  double terminal = 1.0;      // P_H = terminal · Q
+  double sample_period = 1e-3;  // h: the period the output is held for [s]
+  double gain_period = 0.1;   // how often K_0 is recomputed [s] (the receding horizon's shift)
+};
+
+class TvlqrController {
+ public:
+  TvlqrController(std::vector<double> lengths, TvlqrParameters p);
+
+  /// One stage of the linearisation along (q_t, u_t), starting at time t.
+  struct Stage {
+    double t;
+    Matrix A, B;
+  };
+  struct State {
+    double next_gain_time = 0.0;
+    Matrix K;                  // the current K_0
+    long gain_updates = 0;     // Riccati recursions run so far
+    std::deque<Stage> stages;  // the horizon's linearisation, reused when the next gain time lies on its grid
+  };
+  State make_state() const { return {}; }
+  void reset(State& s) const { s = State{}; }
+
+  /// The tractor inputs at time t for the measured q (N+3 entries).
+  Input step(State& s, double t, const Vector& q, const FullReference& ref) const;
+  /// K_0 of the recursion started at time t (the gain step() uses until the next gain time);
+  /// `stages` is brought to the H stages t + kΔ, reusing those already there.
+  Matrix gain(double t, const FullReference& ref, std::deque<Stage>& stages) const;
+
+  const TvlqrParameters& parameters() const { return p_; }
+  const FullModel& model() const { return model_; }
+
+ private:
+  FullModel model_;
+  TvlqrParameters p_;
+  Matrix Q_, R_;
+};
+
+}  // namespace ntrailer::baselines
