@@ -9,7 +9,11 @@ add_library(ntrailer_baselines STATIC
   common/src/discretization.cpp
   common/src/full_model.cpp
   common/src/full_reference.cpp
+  common/src/reference_lq.cpp
   common/src/riccati.cpp
+  nmpc/nmpc.cpp
+  nmpc/ocp.cpp
+  nmpc/qp.cpp
   tvlqr/tvlqr.cpp)
 target_include_directories(ntrailer_baselines PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ntrailer_baselines PUBLIC ntrailer::core)
@@ -19,6 +23,8 @@ if(NTRAILER_BUILD_TESTS)
   include(GoogleTest)
   add_executable(ntrailer_baselines_tests
     test/test_full_model.cpp
+    test/test_nmpc.cpp
+    test/test_qp.cpp
     test/test_tvlqr.cpp)
   target_link_libraries(ntrailer_baselines_tests PRIVATE ntrailer_baselines GTest::gtest_main)
   gtest_discover_tests(ntrailer_baselines_tests PROPERTIES LABELS "unit;baselines" DISCOVERY_TIMEOUT 30)

@@ -48,6 +48,19 @@ struct Direction {
   ArrayXd dsl, dsu, dzl, dzu;
 };
 
+/// Cholesky of H + JᵀDJ; near convergence D spans many decades and round-off can cost the
+/// factorisation its definiteness: a diagonal shift of 1e-14…1e-8 of the largest entry then restores it.
+Eigen::LLT<MatrixXd> factorize(MatrixXd& M) {
+  Eigen::LLT<MatrixXd> llt(M);
+  const double big = M.diagonal().cwiseAbs().maxCoeff();
+  for (double shift = 1e-14; llt.info() != Eigen::Success && shift <= 1e-8; shift *= 100) {
+    M.diagonal().array() += shift * big;
+    llt.compute(M);
+  }
+  if (llt.info() != Eigen::Success) throw std::runtime_error("solve_qp: reduced KKT matrix not positive definite");
+  return llt;
+}
+
 }  // namespace
 
 QpResult solve_qp(const Qp& qp, const QpOptions& opt) {
@@ -100,8 +113,7 @@ QpResult solve_qp(const Qp& qp, const QpOptions& opt) {
     MatrixXd M = qp.H;
     M.diagonal() += D.head(n).matrix();
     if (mc > 0) M.noalias() += qp.C.transpose() * D.tail(mc).matrix().asDiagonal() * qp.C;
-    const Eigen::LLT<MatrixXd> llt(M);
-    if (llt.info() != Eigen::Success) throw std::runtime_error("solve_qp: reduced KKT matrix not positive definite");
+    const Eigen::LLT<MatrixXd> llt = factorize(M);
 
     auto direction = [&](const ArrayXd& rcl, const ArrayXd& rcu) {
       const ArrayXd al = (-rcl - it.zl * rpl) / it.sl * ml, au = (-rcu - it.zu * rpu) / it.su * mu;

@@ -8,10 +8,7 @@
 // The object is immutable; everything a run changes lives in TvlqrController::State.
 #pragma once
 
-#include <deque>
-
-#include "ntrailer/baselines/full_reference.hpp"
-#include "ntrailer/baselines/riccati.hpp"
+#include "ntrailer/baselines/reference_lq.hpp"
 
 namespace ntrailer::baselines {
 
@@ -29,25 +26,17 @@ class TvlqrController {
  public:
   TvlqrController(std::vector<double> lengths, TvlqrParameters p);
 
-  /// One stage of the linearisation along (q_t, u_t), starting at time t.
-  struct Stage {
-    double t;
-    Matrix A, B;
-  };
   struct State {
     double next_gain_time = 0.0;
     Matrix K;                  // the current K_0
     long gain_updates = 0;     // Riccati recursions run so far
-    std::deque<Stage> stages;  // the horizon's linearisation, reused when the next gain time lies on its grid
+    StageCache stages;       // the horizon's linearisation, reused when the next gain time lies on its grid
   };
   State make_state() const { return {}; }
   void reset(State& s) const { s = State{}; }
 
   /// The tractor inputs at time t for the measured q (N+3 entries).
   Input step(State& s, double t, const Vector& q, const FullReference& ref) const;
-  /// K_0 of the recursion started at time t (the gain step() uses until the next gain time);
-  /// `stages` is brought to the H stages t + kΔ, reusing those already there.
-  Matrix gain(double t, const FullReference& ref, std::deque<Stage>& stages) const;
 
   const TvlqrParameters& parameters() const { return p_; }
   const FullModel& model() const { return model_; }
@@ -55,7 +44,7 @@ class TvlqrController {
  private:
   FullModel model_;
   TvlqrParameters p_;
-  Matrix Q_, R_;
+  ReferenceLq lq_;
 };
 
 }  // namespace ntrailer::baselines

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <numeric>
 
 #include "ntrailer/baselines/local_loop.hpp"
 
@@ -6,9 +7,11 @@ namespace ntrailer::baselines {
 
 ComputeTime ComputeTime::of(std::vector<double> s) {
   if (s.empty()) return {};
+  double total = 0.0;
+  for (double x : s) total += x;
   const auto mid = s.begin() + static_cast<long>(s.size() / 2);
   std::nth_element(s.begin(), mid, s.end());
-  return {*mid, *std::max_element(s.begin(), s.end())};
+  return {*mid, *std::max_element(s.begin(), s.end()), total};
 }
 
 }  // namespace ntrailer::baselines

@@ -24,6 +24,7 @@ struct LoopOptions {
 
 struct ComputeTime {
   double median_s = 0.0, max_s = 0.0;  // controller_step_median_s, controller_step_max_s
+  double total_s = 0.0;                // summed over the calls
   static ComputeTime of(std::vector<double> seconds);
 };
 

@@ -1,0 +1,45 @@
+// The NMPC baseline as a sampled controller: a real-time iteration (one Gauss–Newton SQP step of
+// the Ocp, warm-started from the previous horizon shifted in time) every update period, its first
+// input held in between (multi-rate: e.g. 20 ms updates inside the 1 ms loop). The object is
+// immutable; a run's horizon, held input and counters live in NmpcController::State.
+#pragma once
+
+#include "nmpc/ocp.hpp"
+
+namespace ntrailer::baselines {
+
+struct NmpcParameters {
+  OcpParameters ocp;
+  double update_period = 0.02;  // [s]: the RTI runs every 20 ms inside the 1 ms loop, its input held
+  QpOptions qp;
+};
+
+class NmpcController {
+ public:
+  NmpcController(std::vector<double> lengths, NmpcParameters p);
+
+  struct State {
+    bool started = false;
+    double next_update = 0.0;
+    double t_applied = 0.0;  // when `held` was computed
+    Trajectory z;            // the current horizon (after the last iteration)
+    StageCache terminal;     // the terminal LQ recursion's stages
+    Input held = Input::Zero();
+    long updates = 0;
+    long qp_iterations = 0;  // summed over the updates
+    IterationStats last;
+  };
+  State make_state() const { return {}; }
+  void reset(State& s) const { s = State{}; }
+
+  Input step(State& s, double t, const Vector& q, const FullReference& ref) const;
+
+  const Ocp& ocp() const { return ocp_; }
+  const NmpcParameters& parameters() const { return p_; }
+
+ private:
+  Ocp ocp_;
+  NmpcParameters p_;
+};
+
+}  // namespace ntrailer::baselines

@@ -1,0 +1,86 @@
+// The optimal-control problem of the NMPC baseline (docs/baselines.md, "NMPC"), in multiple
+// shooting on the full kinematics sampled by RK4 (common/discretization.hpp):
+//   min  Σ_{k<H} ‖s_k − q_t(τ_k)‖²_Q + ‖u_k − u_t(τ_k)‖²_R + ‖s_H − q_t(τ_H)‖²_P
+//   s.t. s_0 = q (the measurement),  s_{k+1} = F(s_k, u_k),  τ_k = t + kΔ,
+//        |ω_0k| ≤ ω_max, |v_0k| ≤ v_max,  |u_k − u_{k−1}| ≤ rate·Δ (u_{−1}: the input applied last),
+//        |β_i(s_k)| ≤ β_max (k = 1..H),   β_max = jack-knife limit − margin.
+// Q weighs the last trailer's posture error and β − β_t (TrackingWeights, as in tvlqr). The
+// terminal weight P is the cost-to-go of the LQ problem along the reference beyond the horizon
+// (reference_lq.hpp: the Riccati recursion over `terminal_stages` more stages from τ_H), so that a
+// short horizon behaves like a long one; with terminal_stages = 0, P = terminal · Q.
+// One Gauss–Newton SQP iteration (the real-time iteration) linearises the shooting gaps, condenses
+// the states out (δS = G δU + g) and solves the box- and inequality-constrained QP in δU by the
+// interior-point method of qp.hpp; the cost is quadratic, so Gauss–Newton is its exact Hessian.
+#pragma once
+
+#include <limits>
+
+#include "ntrailer/baselines/reference_lq.hpp"
+#include "nmpc/qp.hpp"
+
+namespace ntrailer::baselines {
+
+struct OcpParameters {
+  TrackingWeights weights;
+  int stages = 20;        // H (HΔ = 2 s)
+  double stage_dt = 0.1;  // Δ [s]
+  int substeps = 2;       // RK4 steps per stage
+  double terminal = 1.0;    // the weight at the end of the terminal recursion (or P itself): terminal · Q
+  int terminal_stages = 100;  // stages of the LQ recursion behind the horizon (0: none)
+  double omega_max = 2.0, v_max = 1.0;  // actuator bounds [rad/s, m/s] (∞ allowed)
+  double omega_rate_max = std::numeric_limits<double>::infinity(),
+         v_rate_max = std::numeric_limits<double>::infinity();  // [rad/s², m/s²]
+  double beta_max = 2.6;  // jack-knife limit 2.8 − margin 0.2 [rad]
+};
+
+/// The shooting nodes and controls of one horizon starting at t0, with the reference on its grid.
+struct Trajectory {
+  double t0 = 0.0;
+  Matrix s;   // n×(H+1)
+  Matrix u;   // 2×H
+  Matrix xr;  // q_t(τ_k), n×(H+1)
+  Matrix ur;  // u_t(τ_k), 2×H
+  Matrix P;   // terminal weight (n×n)
+};
+
+struct IterationStats {
+  int qp_iterations = 0;
+  bool qp_converged = false;
+  double gap_norm = 0.0;  // max |F(s_k, u_k) − s_{k+1}| before the step
+  double step_norm = 0.0; // max |δu|
+};
+
+class Ocp {
+ public:
+  Ocp(std::vector<double> lengths, OcpParameters p);
+
+  /// Nodes on the reference (s_0 = q), controls u_t projected into the bounds. `cache`: the
+  /// terminal recursion's stages (per-run state, reused by later horizons on the same grid).
+  Trajectory initial_guess(double t, const Vector& q, const FullReference& ref, StageCache& cache) const;
+  /// The warm start for time t from a trajectory of an earlier time: nodes interpolated, controls
+  /// held, the part beyond the old horizon taken from the reference.
+  Trajectory shifted(const Trajectory& old, double t, const FullReference& ref, StageCache& cache) const;
+  /// The cost of the trajectory (its own nodes, whatever the gaps).
+  double cost(const Trajectory& z) const;
+  /// Max |F(s_k, u_k) − s_{k+1}| and |s_0 − q|.
+  double infeasibility(const Trajectory& z, const Vector& q) const;
+  /// One Gauss–Newton SQP step in place; u_prev: the input applied before (for the rate bounds;
+  /// ignored when the rates are unbounded), dt_prev the time since it was applied.
+  IterationStats iterate(Trajectory& z, const Vector& q, const Input& u_prev, double dt_prev,
+                         const QpOptions& qp = {}) const;
+
+  const OcpParameters& parameters() const { return p_; }
+  const FullModel& model() const { return model_; }
+  int state_size() const { return model_.state_size(); }
+
+ private:
+  void fill_reference(Trajectory& z, const FullReference& ref, StageCache& cache) const;
+  Input project(const Input& u) const;
+
+  FullModel model_;
+  OcpParameters p_;
+  Vector qdiag_, rdiag_;
+  ReferenceLq terminal_lq_;
+};
+
+}  // namespace ntrailer::baselines
