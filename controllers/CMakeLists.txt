@@ -18,14 +18,21 @@ add_library(ntrailer_baselines STATIC
 target_include_directories(ntrailer_baselines PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ntrailer_baselines PUBLIC ntrailer::core)
 
+# The converged reference solver: the only target linking Ipopt (pkg-config ipopt, coinor-libipopt-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+add_library(ntrailer_baselines_ipopt STATIC nmpc/ipopt_ocp.cpp)
+target_link_libraries(ntrailer_baselines_ipopt PUBLIC ntrailer_baselines PRIVATE PkgConfig::IPOPT)
+
 if(NTRAILER_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(ntrailer_baselines_tests
     test/test_full_model.cpp
     test/test_nmpc.cpp
+    test/test_ipopt.cpp
     test/test_qp.cpp
     test/test_tvlqr.cpp)
-  target_link_libraries(ntrailer_baselines_tests PRIVATE ntrailer_baselines GTest::gtest_main)
+  target_link_libraries(ntrailer_baselines_tests PRIVATE ntrailer_baselines_ipopt GTest::gtest_main)
   gtest_discover_tests(ntrailer_baselines_tests PROPERTIES LABELS "unit;baselines" DISCOVERY_TIMEOUT 30)
 endif()

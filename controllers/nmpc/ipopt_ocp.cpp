@@ -1,0 +1,162 @@
+#include "nmpc/ipopt_ocp.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+#include <cmath>
+#include <stdexcept>
+
+#include "ntrailer/baselines/discretization.hpp"
+
+namespace ntrailer::baselines {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+constexpr Number kInf = 2e19;  // beyond Ipopt's nlp_*_bound_inf (1e19): no bound
+
+class OcpNlp final : public Ipopt::TNLP {
+ public:
+  OcpNlp(const Ocp& ocp, const Trajectory& guess, const Vector& q)
+      : ocp_(ocp), p_(ocp.parameters()), z_(guess), q_(q), n_(ocp.state_size()), H_(p_.stages) {}
+
+  IpoptSolution solution;
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
+    n = n_ * (H_ + 1) + 2 * H_;
+    m = n_ * H_;
+    nnz_jac = H_ * (n_ * n_ + n_ + 2 * n_);
+    nnz_h = 0;
+    style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index, Number* xl, Number* xu, Index m, Number* gl, Number* gu) override {
+    const int N = n_ - 3;
+    for (int k = 0; k <= H_; ++k)
+      for (int i = 0; i < n_; ++i) {
+        const int j = n_ * k + i;
+        if (k == 0) xl[j] = xu[j] = q_[i];  // s_0 = q
+        else if (i < N) xl[j] = -p_.beta_max, xu[j] = p_.beta_max;
+        else xl[j] = -kInf, xu[j] = kInf;
+      }
+    for (int k = 0; k < H_; ++k) {
+      const int j = n_ * (H_ + 1) + 2 * k;
+      xl[j] = std::isfinite(p_.omega_max) ? -p_.omega_max : -kInf;
+      xu[j] = std::isfinite(p_.omega_max) ? p_.omega_max : kInf;
+      xl[j + 1] = std::isfinite(p_.v_max) ? -p_.v_max : -kInf;
+      xu[j + 1] = std::isfinite(p_.v_max) ? p_.v_max : kInf;
+    }
+    for (Index i = 0; i < m; ++i) gl[i] = gu[i] = 0.0;
+    return true;
+  }
+
+  bool get_starting_point(Index, bool init_x, Number* x, bool init_z, Number*, Number*, Index, bool init_lambda,
+                          Number*) override {
+    if (!init_x || init_z || init_lambda) return false;
+    Eigen::Map<Matrix>(x, n_, H_ + 1) = z_.s;
+    Eigen::Map<Matrix>(x + n_ * (H_ + 1), 2, H_) = z_.u;
+    for (int i = 0; i < n_; ++i) x[i] = q_[i];
+    return true;
+  }
+
+  bool eval_f(Index, const Number* x, bool, Number& f) override {
+    f = ocp_.cost(with(x));
+    return true;
+  }
+
+  bool eval_grad_f(Index, const Number* x, bool, Number* g) override {
+    const Trajectory z = with(x);
+    const Vector qd = p_.weights.Q(n_ - 3).diagonal(), rd = p_.weights.R().diagonal();
+    for (int k = 0; k <= H_; ++k) {
+      const Vector e = z.s.col(k) - z.xr.col(k);
+      const Vector gk = k < H_ ? Vector(2.0 * qd.cwiseProduct(e)) : Vector(2.0 * z.P * e);
+      Eigen::Map<Vector>(g + n_ * k, n_) = gk;
+    }
+    for (int k = 0; k < H_; ++k)
+      Eigen::Map<Vector>(g + n_ * (H_ + 1) + 2 * k, 2) = 2.0 * rd.cwiseProduct(z.u.col(k) - z.ur.col(k));
+    return true;
+  }
+
+  bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
+    const Trajectory z = with(x);
+    for (int k = 0; k < H_; ++k)
+      Eigen::Map<Vector>(g + n_ * k, n_) =
+          rk4_step(ocp_.model(), z.s.col(k), z.u.col(k), p_.stage_dt, p_.substeps) - z.s.col(k + 1);
+    return true;
+  }
+
+  // Row block k (gap k): ∂/∂s_k = A_k (dense), ∂/∂s_{k+1} = −I, ∂/∂u_k = B_k.
+  bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* row, Index* col, Number* val) override {
+    const int uoff = n_ * (H_ + 1);
+    if (val == nullptr) {
+      Index e = 0;
+      for (int k = 0; k < H_; ++k)
+        for (int i = 0; i < n_; ++i) {
+          for (int j = 0; j < n_; ++j) row[e] = n_ * k + i, col[e++] = n_ * k + j;
+          row[e] = n_ * k + i, col[e++] = n_ * (k + 1) + i;
+          for (int j = 0; j < 2; ++j) row[e] = n_ * k + i, col[e++] = uoff + 2 * k + j;
+        }
+      return true;
+    }
+    const Trajectory z = with(x);
+    Index e = 0;
+    for (int k = 0; k < H_; ++k) {
+      const DiscreteStep d = rk4_step_sensitivity(ocp_.model(), z.s.col(k), z.u.col(k), p_.stage_dt, p_.substeps);
+      for (int i = 0; i < n_; ++i) {
+        for (int j = 0; j < n_; ++j) val[e++] = d.A(i, j);
+        val[e++] = -1.0;
+        for (int j = 0; j < 2; ++j) val[e++] = d.B(i, j);
+      }
+    }
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn status, Index, const Number* x, const Number*, const Number*, Index,
+                         const Number*, const Number*, Number obj, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    solution.z = with(x);
+    solution.cost = obj;
+    solution.solved = status == Ipopt::SUCCESS;
+  }
+
+ private:
+  /// The guess with its nodes and controls replaced by x.
+  Trajectory with(const Number* x) const {
+    Trajectory z = z_;
+    z.s = Eigen::Map<const Matrix>(x, n_, H_ + 1);
+    z.u = Eigen::Map<const Matrix>(x + n_ * (H_ + 1), 2, H_);
+    return z;
+  }
+
+  const Ocp& ocp_;
+  const OcpParameters& p_;
+  Trajectory z_;
+  Vector q_;
+  int n_, H_;
+};
+
+}  // namespace
+
+IpoptSolution solve_with_ipopt(const Ocp& ocp, const Trajectory& guess, const Vector& q, const IpoptOptions& o) {
+  const OcpParameters& p = ocp.parameters();
+  if (std::isfinite(p.omega_rate_max) || std::isfinite(p.v_rate_max))
+    throw std::invalid_argument("nmpc ipopt path: input-rate bounds are not supported");
+  Ipopt::SmartPtr<OcpNlp> nlp = new OcpNlp(ocp, guess, q);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetNumericValue("tol", o.tolerance);
+  app->Options()->SetIntegerValue("max_iter", o.max_iterations);
+  app->Options()->SetIntegerValue("print_level", o.print_level);
+  app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+  app->Options()->SetStringValue("sb", "yes");  // no banner
+  if (app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("nmpc ipopt path: Ipopt failed to initialise");
+  const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+  IpoptSolution s = nlp->solution;
+  const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
+  s.iterations = IsValid(stats) ? stats->IterationCount() : -1;
+  s.status = std::to_string(static_cast<int>(st));
+  return s;
+}
+
+}  // namespace ntrailer::baselines

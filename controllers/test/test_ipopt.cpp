@@ -1,0 +1,83 @@
+// The real-time iteration's problem solved two ways on a short horizon (H = 10, Δ = 0.1 s):
+// Gauss–Newton SQP (the RTI step repeated without shifting) and Ipopt agree on the optimal cost;
+// warm-starting Ipopt from the previous horizon shifted takes fewer iterations than a cold start.
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "nmpc/ipopt_ocp.hpp"
+#include "ntrailer/baselines/discretization.hpp"
+#include "scenarios.hpp"
+
+namespace ntrailer::baselines {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Problem {
+  std::vector<double> L = std::vector<double>(3, 0.25);
+  UnicycleReference ref = test::sim_reference(true, 30.0);
+  FullReference full{ref, L};
+  OcpParameters p = [] {
+    OcpParameters p;
+    p.stages = 10;
+    p.omega_max = 0.4;  // active in the first stages from the displaced start below
+    return p;
+  }();
+  Ocp ocp{L, p};
+  /// q_t(t) displaced by 0.15 m in x, 0.2 rad in θ_N and 0.1 rad in β_1.
+  Vector start(double t) const {
+    Vector q = full.at(t).q;
+    q[0] += 0.1;
+    q[3] += 0.2;
+    q[4] += 0.15;
+    return q;
+  }
+};
+
+Trajectory sqp(const Ocp& ocp, Trajectory z, const Vector& q, int& iterations) {
+  for (iterations = 1; iterations <= 50; ++iterations)
+    if (ocp.iterate(z, q, Input::Zero(), kInf).step_norm < 1e-12) break;
+  return z;
+}
+
+TEST(NmpcIpopt, GaussNewtonSqpAndIpoptAgreeOnTheCost) {
+  const Problem pr;
+  StageCache cache;
+  const Vector q = pr.start(5.0);
+  const Trajectory guess = pr.ocp.initial_guess(5.0, q, pr.full, cache);
+  Trajectory rti = guess;
+  pr.ocp.iterate(rti, q, Input::Zero(), kInf);  // one real-time iteration from the reference
+  int iterations = 0;
+  const Trajectory z = sqp(pr.ocp, guess, q, iterations);
+  const IpoptSolution s = solve_with_ipopt(pr.ocp, guess, q);
+  ASSERT_TRUE(s.solved) << "Ipopt status " << s.status;
+  const double J = pr.ocp.cost(z);
+  std::printf("[nmpc ipopt] SQP cost %.12g (%d iterations), Ipopt %.12g (%d iterations), one RTI from the "
+              "reference %.12g; |omega_0| bound active: %d\n",
+              J, iterations, s.cost, s.iterations, pr.ocp.cost(rti), z.u.row(0).cwiseAbs().maxCoeff() > 0.4 - 1e-6);
+  EXPECT_LT(pr.ocp.infeasibility(z, q), 1e-10);
+  EXPECT_NEAR(J, s.cost, 1e-6 * std::max(1.0, J));  // stated tolerance: 1e-6 relative
+  EXPECT_LT((z.u - s.z.u).cwiseAbs().maxCoeff(), 1e-4);
+  EXPECT_NEAR(z.u.row(0).cwiseAbs().maxCoeff(), 0.4, 1e-9);  // the bound is active at the optimum
+}
+
+TEST(NmpcIpopt, WarmStartReducesIterations) {
+  const Problem pr;
+  StageCache cache;
+  const Vector q0 = pr.start(5.0);
+  const IpoptSolution first = solve_with_ipopt(pr.ocp, pr.ocp.initial_guess(5.0, q0, pr.full, cache), q0);
+  ASSERT_TRUE(first.solved);
+  // The plant moves on by one stage under the optimal first input; the next problem at t = 5.1.
+  const Vector q1 = rk4_step(pr.ocp.model(), q0, first.z.u.col(0), 0.1, 4);
+  const IpoptSolution cold = solve_with_ipopt(pr.ocp, pr.ocp.initial_guess(5.1, q1, pr.full, cache), q1);
+  const IpoptSolution warm = solve_with_ipopt(pr.ocp, pr.ocp.shifted(first.z, 5.1, pr.full, cache), q1);
+  ASSERT_TRUE(cold.solved);
+  ASSERT_TRUE(warm.solved);
+  std::printf("[nmpc ipopt] iterations at t = 5.1: cold %d, warm %d\n", cold.iterations, warm.iterations);
+  EXPECT_LT(warm.iterations, cold.iterations);
+  EXPECT_NEAR(warm.cost, cold.cost, 1e-6 * std::max(1.0, cold.cost));
+}
+
+}  // namespace
+}  // namespace ntrailer::baselines
