@@ -18,8 +18,8 @@ constexpr Number kInf = 2e19;  // beyond Ipopt's nlp_*_bound_inf (1e19): no boun
 
 class OcpNlp final : public Ipopt::TNLP {
  public:
-  OcpNlp(const Ocp& ocp, const Trajectory& guess, const Vector& q)
-      : ocp_(ocp), p_(ocp.parameters()), z_(guess), q_(q), n_(ocp.state_size()), H_(p_.stages) {}
+  OcpNlp(const Ocp& ocp, const Trajectory& guess, const Vector& q, const IpoptMultipliers* warm)
+      : ocp_(ocp), p_(ocp.parameters()), z_(guess), q_(q), warm_(warm), n_(ocp.state_size()), H_(p_.stages) {}
 
   IpoptSolution solution;
 
@@ -52,9 +52,14 @@ class OcpNlp final : public Ipopt::TNLP {
     return true;
   }
 
-  bool get_starting_point(Index, bool init_x, Number* x, bool init_z, Number*, Number*, Index, bool init_lambda,
-                          Number*) override {
-    if (!init_x || init_z || init_lambda) return false;
+  bool get_starting_point(Index nv, bool init_x, Number* x, bool init_z, Number* zl, Number* zu, Index m,
+                          bool init_lambda, Number* lambda) override {
+    if (!init_x || ((init_z || init_lambda) && warm_ == nullptr)) return false;
+    if (init_z) {
+      Eigen::Map<Vector>(zl, nv) = warm_->zl;
+      Eigen::Map<Vector>(zu, nv) = warm_->zu;
+    }
+    if (init_lambda) Eigen::Map<Vector>(lambda, m) = warm_->lambda;
     Eigen::Map<Matrix>(x, n_, H_ + 1) = z_.s;
     Eigen::Map<Matrix>(x + n_ * (H_ + 1), 2, H_) = z_.u;
     for (int i = 0; i < n_; ++i) x[i] = q_[i];
@@ -113,10 +118,12 @@ class OcpNlp final : public Ipopt::TNLP {
     return true;
   }
 
-  void finalize_solution(Ipopt::SolverReturn status, Index, const Number* x, const Number*, const Number*, Index,
-                         const Number*, const Number*, Number obj, const Ipopt::IpoptData*,
+  void finalize_solution(Ipopt::SolverReturn status, Index nv, const Number* x, const Number* zl, const Number* zu,
+                         Index m, const Number*, const Number* lambda, Number obj, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
     solution.z = with(x);
+    solution.multipliers = {Eigen::Map<const Vector>(zl, nv), Eigen::Map<const Vector>(zu, nv),
+                            Eigen::Map<const Vector>(lambda, m)};
     solution.cost = obj;
     solution.solved = status == Ipopt::SUCCESS;
   }
@@ -134,22 +141,46 @@ class OcpNlp final : public Ipopt::TNLP {
   const OcpParameters& p_;
   Trajectory z_;
   Vector q_;
+  const IpoptMultipliers* warm_;
   int n_, H_;
 };
 
 }  // namespace
 
-IpoptSolution solve_with_ipopt(const Ocp& ocp, const Trajectory& guess, const Vector& q, const IpoptOptions& o) {
+IpoptMultipliers shifted(const IpoptMultipliers& m, int n, int H, int by) {
+  IpoptMultipliers r = m;
+  auto move = [&](Vector& v, const Vector& old, int offset, int width, int blocks) {
+    for (int k = 0; k < blocks; ++k)
+      v.segment(offset + width * k, width) = old.segment(offset + width * std::min(k + by, blocks - 1), width);
+  };
+  for (Vector* v : {&r.zl, &r.zu}) {
+    const Vector old = *v;
+    move(*v, old, 0, n, H + 1);
+    move(*v, old, n * (H + 1), 2, H);
+  }
+  move(r.lambda, m.lambda, 0, n, H);
+  return r;
+}
+
+IpoptSolution solve_with_ipopt(const Ocp& ocp, const Trajectory& guess, const Vector& q, const IpoptOptions& o,
+                               const IpoptMultipliers* warm) {
   const OcpParameters& p = ocp.parameters();
   if (std::isfinite(p.omega_rate_max) || std::isfinite(p.v_rate_max))
     throw std::invalid_argument("nmpc ipopt path: input-rate bounds are not supported");
-  Ipopt::SmartPtr<OcpNlp> nlp = new OcpNlp(ocp, guess, q);
+  Ipopt::SmartPtr<OcpNlp> nlp = new OcpNlp(ocp, guess, q, warm);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetNumericValue("tol", o.tolerance);
   app->Options()->SetIntegerValue("max_iter", o.max_iterations);
   app->Options()->SetIntegerValue("print_level", o.print_level);
   app->Options()->SetStringValue("hessian_approximation", "limited-memory");
   app->Options()->SetStringValue("sb", "yes");  // no banner
+  if (warm != nullptr) {
+    app->Options()->SetStringValue("warm_start_init_point", "yes");
+    for (const char* push : {"warm_start_bound_push", "warm_start_bound_frac", "warm_start_slack_bound_push",
+                             "warm_start_slack_bound_frac", "warm_start_mult_bound_push"})
+      app->Options()->SetNumericValue(push, 1e-6);
+    app->Options()->SetNumericValue("mu_init", 1e-4);
+  }
   if (app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("nmpc ipopt path: Ipopt failed to initialise");
   const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
   IpoptSolution s = nlp->solution;
@@ -157,6 +188,23 @@ IpoptSolution solve_with_ipopt(const Ocp& ocp, const Trajectory& guess, const Ve
   s.iterations = IsValid(stats) ? stats->IterationCount() : -1;
   s.status = std::to_string(static_cast<int>(st));
   return s;
+}
+
+IterationStats IpoptHorizonSolver::solve(const Ocp& ocp, Trajectory& z, const Vector& q, const Input&, double dt_prev,
+                                         std::any& memory) const {
+  const OcpParameters& p = ocp.parameters();
+  const auto* prev = std::any_cast<IpoptMultipliers>(&memory);
+  IpoptMultipliers warm;
+  if (prev != nullptr) {
+    const int by = std::isfinite(dt_prev) ? static_cast<int>(std::lround(dt_prev / p.stage_dt)) : 0;
+    warm = shifted(*prev, ocp.state_size(), p.stages, by);
+  }
+  const double gap = ocp.infeasibility(z, q);
+  const IpoptSolution s = solve_with_ipopt(ocp, z, q, o_, prev != nullptr ? &warm : nullptr);
+  const double step = (s.z.u - z.u).cwiseAbs().maxCoeff();
+  z = s.z;
+  memory = s.multipliers;
+  return {s.iterations, s.solved, gap, step};
 }
 
 }  // namespace ntrailer::baselines

@@ -9,7 +9,7 @@
 
 #include <string>
 
-#include "nmpc/ocp.hpp"
+#include "nmpc/nmpc.hpp"
 
 namespace ntrailer::baselines {
 
@@ -19,8 +19,14 @@ struct IpoptOptions {
   int print_level = 0;
 };
 
+/// Ipopt's multipliers: of the lower and upper variable bounds (w's layout) and of the gaps.
+struct IpoptMultipliers {
+  Vector zl, zu, lambda;
+};
+
 struct IpoptSolution {
   Trajectory z;          // the optimum (the guess's reference, grid and terminal weight)
+  IpoptMultipliers multipliers;
   double cost = 0.0;
   int iterations = 0;
   bool solved = false;
@@ -28,7 +34,31 @@ struct IpoptSolution {
 };
 
 /// Solves the OCP of `ocp` from the initial guess `guess` (its t0, reference and P define the
-/// problem) with s_0 = q.
-IpoptSolution solve_with_ipopt(const Ocp& ocp, const Trajectory& guess, const Vector& q, const IpoptOptions& o = {});
+/// problem) with s_0 = q. With `warm` multipliers the interior-point method starts from them too
+/// (Ipopt's warm_start_init_point, bound pushes 1e-6, μ_0 = 1e-4): a primal guess alone is pushed
+/// back into the interior and gains little.
+IpoptSolution solve_with_ipopt(const Ocp& ocp, const Trajectory& guess, const Vector& q, const IpoptOptions& o = {},
+                               const IpoptMultipliers* warm = nullptr);
+
+/// The multipliers of a solution moved forward by whole stages, the last stage repeated (the dual
+/// counterpart of Ocp::shifted).
+IpoptMultipliers shifted(const IpoptMultipliers& m, int state_size, int stages, int by);
+
+}  // namespace ntrailer::baselines
+
+namespace ntrailer::baselines {
+
+/// The NMPC update by Ipopt: the shifted horizon solved to convergence, warm-started from the
+/// previous solution's multipliers (shifted by the whole stages elapsed). IterationStats:
+/// qp_iterations = Ipopt's iterations, qp_converged = solved.
+class IpoptHorizonSolver final : public HorizonSolver {
+ public:
+  explicit IpoptHorizonSolver(IpoptOptions o = {}) : o_(o) {}
+  IterationStats solve(const Ocp& ocp, Trajectory& z, const Vector& q, const Input& u_prev, double dt_prev,
+                       std::any& memory) const override;
+
+ private:
+  IpoptOptions o_;
+};
 
 }  // namespace ntrailer::baselines

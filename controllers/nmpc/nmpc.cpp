@@ -14,7 +14,8 @@ Input NmpcController::step(State& s, double t, const Vector& q, const FullRefere
   if (s.started && t < s.next_update - 1e-9 * p_.update_period) return s.held;
   const double dt_prev = s.started ? t - s.t_applied : std::numeric_limits<double>::infinity();
   s.z = s.started ? ocp_.shifted(s.z, t, ref, s.terminal) : ocp_.initial_guess(t, q, ref, s.terminal);
-  s.last = ocp_.iterate(s.z, q, s.held, dt_prev, p_.qp);
+  s.last = p_.solver ? p_.solver->solve(ocp_, s.z, q, s.held, dt_prev, s.solver_memory)
+                     : ocp_.iterate(s.z, q, s.held, dt_prev, p_.qp);
   s.held = s.z.u.col(0);
   s.t_applied = t;
   s.next_update = t + p_.update_period;

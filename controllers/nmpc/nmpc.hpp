@@ -4,14 +4,28 @@
 // immutable; a run's horizon, held input and counters live in NmpcController::State.
 #pragma once
 
+#include <any>
+#include <memory>
+
 #include "nmpc/ocp.hpp"
 
 namespace ntrailer::baselines {
+
+/// What one update does to the shifted horizon: by default one real-time iteration; the Ipopt
+/// path (ipopt_ocp.hpp) solves it to convergence. `memory`: the solver's per-run state (e.g. the
+/// multipliers it warm-starts from).
+class HorizonSolver {
+ public:
+  virtual ~HorizonSolver() = default;
+  virtual IterationStats solve(const Ocp& ocp, Trajectory& z, const Vector& q, const Input& u_prev, double dt_prev,
+                               std::any& memory) const = 0;
+};
 
 struct NmpcParameters {
   OcpParameters ocp;
   double update_period = 0.02;  // [s]: the RTI runs every 20 ms inside the 1 ms loop, its input held
   QpOptions qp;
+  std::shared_ptr<const HorizonSolver> solver;  // none: the real-time iteration
 };
 
 class NmpcController {
@@ -28,6 +42,7 @@ class NmpcController {
     long updates = 0;
     long qp_iterations = 0;  // summed over the updates
     IterationStats last;
+    std::any solver_memory;
   };
   State make_state() const { return {}; }
   void reset(State& s) const { s = State{}; }
@@ -35,6 +50,7 @@ class NmpcController {
   Input step(State& s, double t, const Vector& q, const FullReference& ref) const;
 
   const Ocp& ocp() const { return ocp_; }
+  const FullModel& model() const { return ocp_.model(); }
   const NmpcParameters& parameters() const { return p_; }
 
  private:

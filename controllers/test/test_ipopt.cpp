@@ -1,6 +1,7 @@
 // The real-time iteration's problem solved two ways on a short horizon (H = 10, Δ = 0.1 s):
 // Gauss–Newton SQP (the RTI step repeated without shifting) and Ipopt agree on the optimal cost;
-// warm-starting Ipopt from the previous horizon shifted takes fewer iterations than a cold start.
+// warm-starting Ipopt from the previous horizon shifted (primal and dual) takes fewer iterations than
+// a cold start.
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -71,10 +72,13 @@ TEST(NmpcIpopt, WarmStartReducesIterations) {
   // The plant moves on by one stage under the optimal first input; the next problem at t = 5.1.
   const Vector q1 = rk4_step(pr.ocp.model(), q0, first.z.u.col(0), 0.1, 4);
   const IpoptSolution cold = solve_with_ipopt(pr.ocp, pr.ocp.initial_guess(5.1, q1, pr.full, cache), q1);
-  const IpoptSolution warm = solve_with_ipopt(pr.ocp, pr.ocp.shifted(first.z, 5.1, pr.full, cache), q1);
+  const IpoptMultipliers duals = shifted(first.multipliers, pr.ocp.state_size(), pr.p.stages, 1);
+  const IpoptSolution warm = solve_with_ipopt(pr.ocp, pr.ocp.shifted(first.z, 5.1, pr.full, cache), q1, {}, &duals);
+  const IpoptSolution primal = solve_with_ipopt(pr.ocp, pr.ocp.shifted(first.z, 5.1, pr.full, cache), q1);
   ASSERT_TRUE(cold.solved);
-  ASSERT_TRUE(warm.solved);
-  std::printf("[nmpc ipopt] iterations at t = 5.1: cold %d, warm %d\n", cold.iterations, warm.iterations);
+  ASSERT_TRUE(warm.solved) << "status " << warm.status << " after " << warm.iterations;
+  std::printf("[nmpc ipopt] iterations at t = 5.1: cold %d, primal warm start %d, primal-dual warm start %d\n",
+              cold.iterations, primal.iterations, warm.iterations);
   EXPECT_LT(warm.iterations, cold.iterations);
   EXPECT_NEAR(warm.cost, cold.cost, 1e-6 * std::max(1.0, cold.cost));
 }

@@ -9,8 +9,9 @@ add_executable(ntrailer_bench
   sim1_bench.cpp
   estimator_bench.cpp
   plugins_bench.cpp
+  baselines_bench.cpp
 )
-target_link_libraries(ntrailer_bench PRIVATE ntrailer_config benchmark::benchmark_main Threads::Threads)
+target_link_libraries(ntrailer_bench PRIVATE ntrailer_config ntrailer_baselines_ipopt benchmark::benchmark_main Threads::Threads)
 target_compile_definitions(ntrailer_bench PRIVATE
   NTRAILER_SIM1_CONFIG="${PROJECT_SOURCE_DIR}/configs/paper/sim1.yaml")
 set_target_properties(ntrailer_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

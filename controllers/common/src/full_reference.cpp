@@ -7,6 +7,14 @@ namespace ntrailer::baselines {
 FullReference::FullReference(const UnicycleReference& reference, std::vector<double> lengths)
     : ref_(&reference), L_(std::move(lengths)) {}
 
+FullReference FullReference::extended(const UnicycleReference& reference, std::vector<double> lengths, double horizon) {
+  auto own = std::make_shared<const UnicycleReference>(reference.omega_profile(), reference.v_profile(),
+                                                       reference.posture(0.0), horizon);
+  FullReference r(*own, std::move(lengths));
+  r.own_ = std::move(own);
+  return r;
+}
+
 ReferencePoint FullReference::at(double t) const {
   const int N = static_cast<int>(L_.size());
   const FeasibleConfiguration f = feasible_configuration(*ref_, L_, t);

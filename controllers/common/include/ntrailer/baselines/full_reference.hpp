@@ -6,6 +6,8 @@
 // controllers linearise along.
 #pragma once
 
+#include <memory>
+
 #include "ntrailer/baselines/full_model.hpp"
 #include "ntrailer/reference.hpp"
 
@@ -20,11 +22,15 @@ class FullReference {
  public:
   /// `lengths`: the controller's model lengths L_i. The reference must outlive this object.
   FullReference(const UnicycleReference& reference, std::vector<double> lengths);
+  /// The same reference (profiles and start) rebuilt over [0, horizon], owned: a controller that
+  /// previews beyond a run's horizon queries its own copy, the run's reference stays as it is.
+  static FullReference extended(const UnicycleReference& reference, std::vector<double> lengths, double horizon);
 
   ReferencePoint at(double t) const;
   const UnicycleReference& last_trailer() const { return *ref_; }
 
  private:
+  std::shared_ptr<const UnicycleReference> own_;
   const UnicycleReference* ref_;
   std::vector<double> L_;
 };

@@ -1,0 +1,80 @@
+// Controller plugin `nmpc`: multiple-shooting NMPC on the full kinematics, one real-time iteration
+// every update_period with the input held in between (nmpc.hpp, docs/baselines.md), or with
+// solver: ipopt the horizon solved to convergence at every update (the accuracy reference, slow).
+// Rate bounds of 0 mean "none". The only plugin linking Ipopt.
+#include <limits>
+#include <ntrailer/sdk.hpp>
+
+#include "nmpc/ipopt_ocp.hpp"
+#include "nmpc/nmpc.hpp"
+#include "plugin/baseline_controller.hpp"
+#include "plugin/weight_parameters.hpp"
+
+namespace ntrailer::baselines {
+
+class NmpcPlugin final : public ControllerFactory {
+ public:
+  static constexpr const char* kName = "nmpc";
+  static constexpr const char* kVersion = "1.0.0";
+  static constexpr const char* kDescription =
+      "NMPC on the full N-trailer kinematics: multiple shooting, real-time iteration, interior-point QP";
+  static constexpr const char* kCitation = "docs/baselines.md";
+  static std::vector<ParameterSpec> parameters() {
+    const NmpcParameters d;
+    std::vector<ParameterSpec> v = weight_parameters();
+    v.push_back(ParameterSpec::integer("stages", d.ocp.stages, "H, shooting intervals").at_least(1).at_most(1000));
+    v.push_back(ParameterSpec::real("stage_dt", d.ocp.stage_dt, "Δ, length of one shooting interval", "s").positive());
+    v.push_back(ParameterSpec::integer("substeps", d.ocp.substeps, "RK4 steps per interval").at_least(1).at_most(100));
+    v.push_back(ParameterSpec::real("terminal", d.ocp.terminal, "weight at the end of the terminal LQ recursion").at_least(0.0));
+    v.push_back(ParameterSpec::integer("terminal_stages", d.ocp.terminal_stages,
+                                       "stages of the LQ recursion behind the horizon (0: P = terminal · Q)")
+                    .at_least(0).at_most(10000));
+    v.push_back(ParameterSpec::real("update_period", d.update_period, "period of the real-time iteration", "s").positive());
+    v.push_back(ParameterSpec::real("omega_max", d.ocp.omega_max, "|ω_0| bound", "rad/s").positive());
+    v.push_back(ParameterSpec::real("v_max", d.ocp.v_max, "|v_0| bound", "m/s").positive());
+    v.push_back(ParameterSpec::real("omega_rate_max", 0.0, "|ω̇_0| bound (0: none)", "rad/s^2").at_least(0.0));
+    v.push_back(ParameterSpec::real("v_rate_max", 0.0, "|v̇_0| bound (0: none)", "m/s^2").at_least(0.0));
+    v.push_back(ParameterSpec::text("solver", "rti", {"rti", "ipopt"},
+                                    "rti: one Gauss-Newton SQP step per update; ipopt: converged by Ipopt"));
+    v.push_back(ParameterSpec::real("beta_max", d.ocp.beta_max, "|β_i| bound: the jack-knife limit less a margin", "rad")
+                    .positive());
+    return v;
+  }
+  explicit NmpcPlugin(const ParameterValues& v) {
+    constexpr double kNone = std::numeric_limits<double>::infinity();
+    OcpParameters& o = p_.ocp;
+    o.weights = read_weights(v);
+    o.stages = static_cast<int>(v.integer("stages"));
+    o.stage_dt = v.real("stage_dt");
+    o.substeps = static_cast<int>(v.integer("substeps"));
+    o.terminal = v.real("terminal");
+    o.terminal_stages = static_cast<int>(v.integer("terminal_stages"));
+    o.omega_max = v.real("omega_max");
+    o.v_max = v.real("v_max");
+    o.omega_rate_max = v.real("omega_rate_max") > 0 ? v.real("omega_rate_max") : kNone;
+    o.v_rate_max = v.real("v_rate_max") > 0 ? v.real("v_rate_max") : kNone;
+    o.beta_max = v.real("beta_max");
+    p_.update_period = v.real("update_period");
+    if (v.text("solver") == "ipopt") {
+      if (std::isfinite(o.omega_rate_max) || std::isfinite(o.v_rate_max))
+        throw std::invalid_argument("nmpc: solver ipopt does not take rate bounds (omega_rate_max, v_rate_max)");
+      p_.solver = std::make_shared<IpoptHorizonSolver>();
+    }
+  }
+  std::unique_ptr<Controller> make(const ControllerContext& c) const override {
+    check_context(c, kName);
+    const double ratio = p_.update_period / c.sample_period;
+    if (std::abs(ratio - std::round(ratio)) > 1e-6 || ratio < 0.5)
+      throw std::invalid_argument("nmpc: update_period must be a multiple of the sample period");
+    const OcpParameters& o = p_.ocp;
+    return std::make_unique<BaselineController<NmpcController>>(
+        NmpcController(c.lengths, p_), c, (o.stages + o.terminal_stages + 1) * o.stage_dt + p_.update_period);
+  }
+
+ private:
+  NmpcParameters p_;
+};
+
+}  // namespace ntrailer::baselines
+
+NTRAILER_CONTROLLER(ntrailer::baselines::NmpcPlugin)

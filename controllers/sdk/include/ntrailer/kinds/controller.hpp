@@ -1,0 +1,55 @@
+// Plugin kind "controller" (interface "ntrailer.controller/1"): a whole-vehicle controller
+// (ntrailer/controller.hpp) beside the built-in SCM cascade. A plugin object is made from its
+// parameters alone, so the plugin is a factory: make() builds the Controller for one run's
+// context — the controller's model of the lengths, the loop's sample period and the run's
+// reference (a predictive controller previews it beyond the sample's jets).
+// A plugin author writes one class with
+//   static constexpr const char* kName, kVersion, kDescription, kCitation;
+//   static std::vector<ParameterSpec> parameters();
+//   explicit MyController(const ParameterValues&);
+//   std::unique_ptr<Controller> make(const ControllerContext&) const override;
+// derives from ControllerFactory and ends the file with NTRAILER_CONTROLLER(MyController).
+#pragma once
+
+#include <boost/config.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ntrailer/controller.hpp"
+#include "ntrailer/error.hpp"
+#include "ntrailer/plugin_sdk.hpp"
+#include "ntrailer/reference.hpp"
+
+namespace ntrailer {
+
+/// What a whole-vehicle controller is built for.
+struct ControllerContext {
+  std::vector<double> lengths;                  // L_i of the controller's model (N = size)
+  double sample_period = 1e-3;                  // h of the loop
+  const UnicycleReference* reference = nullptr; // the run's last-trailer reference (outlives the controller)
+  double horizon = 0.0;                         // the run's horizon T
+};
+
+class BOOST_SYMBOL_VISIBLE ControllerFactory {
+ public:
+  virtual ~ControllerFactory() = default;
+  /// Throws std::invalid_argument when the context does not suit the controller.
+  virtual std::unique_ptr<Controller> make(const ControllerContext& context) const = 0;
+};
+
+template <>
+struct PluginKindTraits<ControllerFactory> {
+  static constexpr const char* kKind = "controller";
+  /// Bump the number when ControllerFactory, Controller or what they pass change.
+  static constexpr const char* kInterface = "ntrailer.controller/1";
+  static InterfaceLayout layout() {
+    return {sizeof(ControllerContext), sizeof(ControllerInput), sizeof(ControlOutput), sizeof(ReferenceSample<double>),
+            sizeof(Jet), static_cast<std::uint32_t>(Jet::kMaxOrder)};
+  }
+  static void check(const ControllerFactory&, const std::string&) {}
+};
+
+}  // namespace ntrailer
+
+#define NTRAILER_CONTROLLER(Class) NTRAILER_PLUGIN(::ntrailer::ControllerFactory, Class)
