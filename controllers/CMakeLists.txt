@@ -24,6 +24,26 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 add_library(ntrailer_baselines_ipopt STATIC nmpc/ipopt_ocp.cpp)
 target_link_libraries(ntrailer_baselines_ipopt PUBLIC ntrailer_baselines PRIVATE PkgConfig::IPOPT)
 
+# The plugin kind "controller" (ntrailer/kinds/controller.hpp), installed with the SDK.
+add_library(ntrailer_controller_sdk INTERFACE)
+target_include_directories(ntrailer_controller_sdk INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sdk/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+install(DIRECTORY sdk/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# The controller plugins, once core has the whole-vehicle Controller interface (ntrailer/controller.hpp).
+if(EXISTS ${PROJECT_SOURCE_DIR}/core/include/ntrailer/controller.hpp)
+  _ntrailer_add_plugin(controller tvlqr tvlqr/plugin.cpp)
+  target_link_libraries(ntrailer_controller_tvlqr PRIVATE ntrailer_baselines ntrailer_controller_sdk)
+  _ntrailer_add_plugin(controller nmpc nmpc/plugin.cpp)
+  target_link_libraries(ntrailer_controller_nmpc PRIVATE ntrailer_baselines_ipopt ntrailer_controller_sdk)
+  set_target_properties(ntrailer_controller_tvlqr ntrailer_controller_nmpc PROPERTIES
+    LIBRARY_OUTPUT_DIRECTORY ${NTRAILER_PLUGIN_OUTPUT_DIR})
+endif()
+
+# The closed-loop table of docs/baselines.md (run by hand: build/bin/baselines_table).
+add_executable(baselines_table tools/baselines_table.cpp)
+target_link_libraries(baselines_table PRIVATE ntrailer_baselines_ipopt)
+
 if(NTRAILER_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)

@@ -2,7 +2,7 @@
 // start 2 cm / 0.02 rad beside the feasible reference (a linear law is local: from the paper's
 // Sim2 start, 1 m and π/2 away, it jack-knifes or crawls — docs/baselines.md): Sim2 converges to the
 // circle and the closed-form steady β of Section 4; Sim1 converges; N = 10 on Sim1's reference
-// (where the cascade jack-knifes, docs/scale.md) converges too.
+// (where the cascade jack-knifes, docs/scale.md) lasts longer than the cascade but jack-knifes.
 #include <gtest/gtest.h>
 
 #include "ntrailer/baselines/local_loop.hpp"
@@ -47,18 +47,18 @@ TEST(Tvlqr, Sim1Converges) {
   EXPECT_LT(m.e_beta_norm_final, 1e-6);
 }
 
-/// N = 10 on Sim1's reference: finer stages (Δ = 0.04 s, 10 s preview). The law does not
-/// jack-knife where the cascade does (18.6–20.6 s, docs/scale.md) but tracks only practically:
-/// ‖ē‖ stays at the centimetre level, it does not converge (measured in docs/baselines.md).
-TEST(Tvlqr, TenTrailersOnSim1StayBoundedWithoutJackKnife) {
+/// N = 10 on Sim1's reference, finer stages (Δ = 0.04 s, 10 s preview): recorded as measured. The
+/// law tracks at the centimetre level and outlasts the cascade (which jack-knifes at 20.6 s with its
+/// LQR-designed gains, docs/scale.md), but it jack-knifes too, at 31.4 s: it does not track N = 10 on
+/// Sim1 (NMPC does, test_nmpc.cpp).
+TEST(Tvlqr, TenTrailersOnSim1OutlastTheCascadeButJackKnife) {
   TvlqrParameters p;
   p.stage_dt = 0.04;
   p.gain_period = 0.04;
   p.stages = 250;
-  const LoopMetrics m = run_tvlqr(true, 10, 30.0, {}, p);
-  ASSERT_FALSE(m.jackknifed);
-  EXPECT_LT(m.max_abs_beta, 0.5);
-  EXPECT_LT(m.e_norm_tail_max, 0.05);
+  const LoopMetrics m = run_tvlqr(true, 10, 40.0, {}, p);
+  EXPECT_TRUE(m.jackknifed);
+  EXPECT_GT(m.t_end, 25.0);
 }
 
 /// From the paper's Sim2 start the linear law does not reach the circle within 60 s: recorded,
