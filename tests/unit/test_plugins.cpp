@@ -30,13 +30,13 @@ TEST(Plugins, BuiltinFolderHoldsTheInTreePlugins) {
   auto vfo = reg.load<Tracker>("vfo");
   EXPECT_EQ(vfo->descriptor->name, "vfo");
   EXPECT_EQ(vfo->descriptor->kind, "tracker");
-  EXPECT_EQ(vfo->descriptor->interface, "ntrailer.tracker/1");
+  EXPECT_EQ(vfo->descriptor->interface, "ntrailer.tracker/2");
   EXPECT_FALSE(vfo->descriptor->version.empty());
   EXPECT_FALSE(vfo->descriptor->citation.empty());
   EXPECT_EQ(reg.load<Tracker>("vfo").get(), vfo.get());  // loaded once
   auto f = reg.load<BetaDotEstimator>("filtered");
   EXPECT_EQ(f->descriptor->kind, "estimator");
-  EXPECT_EQ(f->descriptor->interface, "ntrailer.estimator/1");
+  EXPECT_EQ(f->descriptor->interface, "ntrailer.estimator/2");
   bool saw_vfo = false, saw_zero = false;
   const PluginDiscovery found = reg.discover();
   EXPECT_TRUE(found.problems.empty());
@@ -152,9 +152,9 @@ TEST(Plugins, KindsAreKeyedByInterfaceName) {
   PluginRegistry reg;
   const auto vfo = reg.load<Tracker>("vfo");
   const std::string m = message_of([&] { PluginRegistry::make<BetaDotEstimator>(vfo, {}); });
-  EXPECT_NE(m.find("is tracker 'vfo' (interface ntrailer.tracker/1), expected a estimator (interface "
-                   "ntrailer.estimator/1)"), std::string::npos) << m;
-  EXPECT_EQ(kind_of<Tracker>().interface, "ntrailer.tracker/1");
+  EXPECT_NE(m.find("is tracker 'vfo' (interface ntrailer.tracker/2), expected a estimator (interface "
+                   "ntrailer.estimator/2)"), std::string::npos) << m;
+  EXPECT_EQ(kind_of<Tracker>().interface, "ntrailer.tracker/2");
   EXPECT_EQ(plugin_file_name(kind_of<BetaDotEstimator>(), "levant"), "libntrailer_estimator_levant.so");
   // A file named as an estimator that holds a tracker is refused by name and by interface.
   TempFolder dir("kinds");
