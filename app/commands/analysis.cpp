@@ -58,6 +58,7 @@ int cmd_stability(const std::vector<std::string>& args) {
   if (frozen < 1) throw InputError("--frozen: must be >= 1");
   const Config cfg = load_config(c->config, c->sets, {c->plugin_paths.begin(), c->plugin_paths.end()});
   const RunSetup setup = instantiate(cfg);
+  if (!setup.controller) throw InputError(cfg.file.string() + ": controller: stability linearises the cascade; not a controller.plugin");
   const double h = setup.options.sample_period;
   std::printf("# %s: N = %d, h = %g s; rho = spectral radius of the one-sample map, rate = ln(rho)/h [1/s]\n",
               cfg.name.c_str(), cfg.trailers(), h);

@@ -43,7 +43,9 @@ void read_map(const YamlView& v, const std::string& parent, ReadContext& ctx) {
   for (const SchemaKey* k : keys) {
     const auto x = v.maybe(k->name().c_str());
     if (!x) {
-      if (k->required) v.fail("missing required key '" + k->name() + "'");
+      const std::string other = k->required_unless.substr(k->required_unless.rfind('.') + 1);
+      if (k->required && (k->required_unless.empty() || !v.maybe(other.c_str())))
+        v.fail("missing required key '" + k->name() + "'");
       continue;
     }
     ctx.given.insert(k->path);
@@ -75,12 +77,25 @@ void check_grid(Config& c, const YamlView& root, const ReadContext& ctx) {
                   shortest(c.simulation.horizon) + " s)");
 }
 
+/// Beside controller.plugin: its default parameters unless given; the cascade's keys refused.
+void check_controller_keys(Config& c, const YamlView& root, const ReadContext& ctx) {
+  if (!c.controller_plugin.plugin) return;
+  if (!ctx.given.count("controller.params"))  // the plugin's defaults
+    c.controller_plugin.params =
+        resolve_parameters(c.controller_plugin.plugin->descriptor->parameters, {}, find(root, "controller")->where());
+  for (const char* k : {"controller.gains", "controller.tracker", "controller.estimators", "controller.folding_avoidance"})
+    if (ctx.given.count(k))
+      find(root, k)->fail("a key of the cascade; controller.plugin '" + c.controller_plugin.plugin->descriptor->name +
+                          "' does not take it");
+}
+
 /// What the keys imply together: the alternatives resolved, cross-key rules checked.
 void resolve(Config& c, const YamlView& root, const ReadContext& ctx) {
   const std::size_t N = c.lengths.size();
   if (c.plant_model == "off_axle" && c.hitch_offsets.empty())
     find(root, "plant")->fail("plant.model off_axle needs hitch_offsets (one per trailer)");
   if (c.model_lengths.empty()) c.model_lengths = c.lengths;
+  check_controller_keys(c, root, ctx);
   check_grid(c, root, ctx);
   const YamlView ref = *find(root, "reference");
   if (const std::string why = UnicycleReference::infeasible(c.omega_t, c.v_t, c.simulation.horizon); !why.empty())
@@ -151,13 +166,42 @@ std::string to_yaml(const Config& c) {
   return std::string(e.c_str()) + "\n";
 }
 
-ClosedLoop RunSetup::loop() const { return ClosedLoop{*plant, *reference, *controller, q0, options, noise}; }
+const Controller& RunSetup::active() const {
+  if (whole_vehicle) return *whole_vehicle;
+  return *controller;
+}
+
+ClosedLoop RunSetup::loop() const { return ClosedLoop{*plant, *reference, active(), q0, options, noise}; }
+
+namespace {
+/// controller.plugin's Controller, built for this run's lengths, period and reference.
+void instantiate_plugin_controller(const Config& c, RunSetup& r) {
+  try {
+    r.factory = PluginRegistry::make<ControllerFactory>(c.controller_plugin.plugin, c.controller_plugin.params);
+    r.whole_vehicle = r.factory->make(
+        ControllerContext{c.model_lengths, c.simulation.sample_period, r.reference.get(), c.simulation.horizon});
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {  // a combination the declared bounds cannot express
+    throw InputError(c.file.string() + ": controller: " + e.what() + " (controller '" +
+                     c.controller_plugin.plugin->descriptor->name + "')");
+  }
+}
+}  // namespace
+
 
 RunSetup instantiate(const Config& c) {
   RunSetup r;
   if (c.plant_model == "off_axle") r.plant = std::make_unique<OffAxleNTrailer>(c.lengths, c.hitch_offsets);
   else r.plant = std::make_unique<StandardNTrailer>(c.lengths);
   r.reference = std::make_unique<UnicycleReference>(c.omega_t, c.v_t, c.ref_start, c.simulation.horizon);
+  r.q0 = c.q0;
+  r.options = c.simulation;
+  r.noise = c.noise;
+  if (c.controller_plugin.plugin) {
+    instantiate_plugin_controller(c, r);
+    return r;
+  }
   ControllerModel m;
   for (int i = 0; i < c.trailers(); ++i) m.modules.push_back({c.model_lengths[i], c.gains[i]});
   m.folding_avoidance = c.folding_avoidance;
@@ -180,9 +224,6 @@ RunSetup instantiate(const Config& c) {
     throw InputError(c.file.string() + ": controller: " + e.what() + " (tracker '" + c.tracker.plugin->descriptor->name +
                      "')");
   }
-  r.q0 = c.q0;
-  r.options = c.simulation;
-  r.noise = c.noise;
   return r;
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ntrailer/cascade_controller.hpp"
+#include "ntrailer/kinds/controller.hpp"
 #include "ntrailer/plant.hpp"
 #include "ntrailer/plugin_registry.hpp"
 #include "ntrailer/profile.hpp"
@@ -45,6 +46,9 @@ struct Config {
   bool folding_avoidance = true;
   PluginChoice tracker;
   std::vector<PluginChoice> estimators;  // module 1..N
+  /// controller.plugin: a whole-vehicle controller (kind `controller`, docs/baselines.md) instead of
+  /// the cascade; empty (no plugin) for the built-in cascade of the keys above.
+  PluginChoice controller_plugin;
 
   SimulationOptions simulation;
   MeasurementNoise noise;
@@ -71,7 +75,10 @@ std::string to_yaml(const Config& c);
 struct RunSetup {
   std::unique_ptr<Plant> plant;
   std::unique_ptr<UnicycleReference> reference;
-  std::unique_ptr<CascadeController> controller;
+  std::unique_ptr<CascadeController> controller;   // the built-in cascade (none with controller.plugin)
+  std::shared_ptr<const ControllerFactory> factory;  // controller.plugin: keeps its library loaded
+  std::unique_ptr<Controller> whole_vehicle;        // controller.plugin's controller
+  const Controller& active() const;                 // the controller of the run
   ClosedLoop loop() const;
   std::vector<double> q0;
   SimulationOptions options;

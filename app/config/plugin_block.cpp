@@ -35,23 +35,33 @@ std::map<std::string, ParameterValue> read_params(const YamlView& params, const 
 
 }  // namespace
 
-PluginChoice read_plugin(const YamlView& v, const PluginKindId& kind, PluginRegistry& reg) {
-  v.expect_map({"plugin", "params", "version"});
-  const YamlView name = v.at("plugin");
+PluginChoice load_plugin(const YamlView& name, const PluginKindId& kind, PluginRegistry& reg) {
   PluginChoice c;
   try {
     c.plugin = reg.load(kind, name.text());
   } catch (const PluginError& e) {
     name.fail(e.what());
   }
-  if (auto ver = v.maybe("version"))  // a resolved config pins the versions it ran with
-    if (ver->text() != c.plugin->descriptor->version)
-      ver->fail("this config was resolved with " + name.text() + " " + ver->text() + ", but " +
-                c.plugin->file.string() + " is version " + c.plugin->descriptor->version);
+  return c;
+}
+
+void read_plugin_params(const YamlView& params, PluginChoice& c, const PluginKindId& kind) {
   const auto& specs = c.plugin->descriptor->parameters;
-  std::map<std::string, ParameterValue> given;
-  if (auto params = v.maybe("params")) given = read_params(*params, specs, kind, name.text());
-  c.params = resolve_parameters(specs, given, v.where());
+  c.params = resolve_parameters(specs, read_params(params, specs, kind, c.plugin->descriptor->name), params.where());
+}
+
+void check_plugin_version(const YamlView& ver, const PluginChoice& c) {  // a resolved config pins versions
+  if (ver.text() != c.plugin->descriptor->version)
+    ver.fail("this config was resolved with " + c.plugin->descriptor->name + " " + ver.text() + ", but " +
+             c.plugin->file.string() + " is version " + c.plugin->descriptor->version);
+}
+
+PluginChoice read_plugin(const YamlView& v, const PluginKindId& kind, PluginRegistry& reg) {
+  v.expect_map({"plugin", "params", "version"});
+  PluginChoice c = load_plugin(v.at("plugin"), kind, reg);
+  if (auto ver = v.maybe("version")) check_plugin_version(*ver, c);
+  if (auto params = v.maybe("params")) read_plugin_params(*params, c, kind);
+  else c.params = resolve_parameters(c.plugin->descriptor->parameters, {}, v.where());
   return c;
 }
 
@@ -65,10 +75,9 @@ std::vector<PluginChoice> read_estimators(const YamlView& est, std::size_t N, Pl
   return v;
 }
 
-void emit_plugin(YAML::Emitter& e, const PluginChoice& p) {
-  e << YAML::BeginMap << YAML::Key << "plugin" << YAML::Value << p.plugin->descriptor->name;
-  e << YAML::Key << "params" << YAML::Value << YAML::BeginMap;
-  for (const auto& [k, v] : p.params.all()) {
+void emit_params(YAML::Emitter& e, const ParameterValues& params) {
+  e << YAML::BeginMap;
+  for (const auto& [k, v] : params.all()) {
     e << YAML::Key << k << YAML::Value;
     std::visit([&](const auto& x) {
       if constexpr (std::is_same_v<std::decay_t<decltype(x)>, double>) e << shortest(x);
@@ -76,6 +85,12 @@ void emit_plugin(YAML::Emitter& e, const PluginChoice& p) {
     }, v);
   }
   e << YAML::EndMap;
+}
+
+void emit_plugin(YAML::Emitter& e, const PluginChoice& p) {
+  e << YAML::BeginMap << YAML::Key << "plugin" << YAML::Value << p.plugin->descriptor->name;
+  e << YAML::Key << "params" << YAML::Value;
+  emit_params(e, p.params);
   e << YAML::Key << "version" << YAML::Value << p.plugin->descriptor->version;
   e << YAML::EndMap << YAML::Comment(p.plugin->file.string());
 }

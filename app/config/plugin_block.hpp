@@ -12,6 +12,13 @@
 namespace ntrailer {
 
 PluginChoice read_plugin(const YamlView& v, const PluginKindId& kind, PluginRegistry& reg);
+/// The pieces of read_plugin, for a block whose keys live beside others (controller.plugin,
+/// controller.params, controller.version): the plugin named by `name` (parameters not yet
+/// resolved); the given `params` resolved into c.params; a pinned `version` checked.
+PluginChoice load_plugin(const YamlView& name, const PluginKindId& kind, PluginRegistry& reg);
+void read_plugin_params(const YamlView& params, PluginChoice& c, const PluginKindId& kind);
+void check_plugin_version(const YamlView& version, const PluginChoice& c);
+void emit_params(YAML::Emitter& e, const ParameterValues& params);
 std::vector<PluginChoice> read_estimators(const YamlView& v, std::size_t modules, PluginRegistry& reg);
 /// The block as in a resolved config: every parameter, the version, the file in a comment.
 void emit_plugin(YAML::Emitter& e, const PluginChoice& p);

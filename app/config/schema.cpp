@@ -23,6 +23,7 @@ const char* to_string(KeyKind k) {
     case KeyKind::Profile: return "profile";
     case KeyKind::Plugin: return "plugin block";
     case KeyKind::Estimators: return "estimators";
+    case KeyKind::Parameters: return "map of plugin parameters";
   }
   return "?";
 }
@@ -84,6 +85,7 @@ struct K {
   K& flow() { k.flow = true; return *this; }
   K& first() { k.read_first = true; return *this; }
   K& when(std::function<bool(const Config&)> f) { k.written = std::move(f); return *this; }
+  K& unless(std::string other) { k.required_unless = std::move(other); return *this; }
   K& on_read(std::function<void(const YamlView&, ReadContext&)> f) { k.read = std::move(f); return *this; }
   K& emit(std::function<void(YAML::Emitter&, const Config&)> f) { k.emit = std::move(f); return *this; }
 };
@@ -251,20 +253,22 @@ std::vector<K> reference_keys() {
 
 std::vector<K> controller_keys() {
   std::vector<K> v;
-  v.push_back(map("controller", "the cascade").required());
+  v.push_back(map("controller", "the cascade, or a whole-vehicle controller plugin (`plugin`)").required());
+  const auto cascade = [](const Config& c) { return !c.controller_plugin.plugin; };
+  const auto plugin = [](const Config& c) { return c.controller_plugin.plugin != nullptr; };
   v.push_back(reals("controller.lengths", [](auto& c) -> auto& { return c.model_lengths; }, "N",
                     "L_is, the controller's model of the lengths (Fig. 6 right: 1.05·L_i)")
                   .positive().unit("m").def("`plant.lengths`"));
   v.push_back(reals("controller.gains", [](auto& c) -> auto& { return c.gains; }, "N",
                     "k_1 … k_N; k_i belongs to SCM_i (k_1 next to the tractor)")
-                  .positive().required());
-  v.push_back(plain("controller.folding_avoidance", KeyKind::Boolean, "`true`: eq. (23); `false`: eq. (7)").def("true"));
+                  .positive().required().unless("controller.plugin").when(cascade));
+  v.push_back(plain("controller.folding_avoidance", KeyKind::Boolean, "`true`: eq. (23); `false`: eq. (7)").def("true").when(cascade));
   v.back().on_read([](const YamlView& x, ReadContext& c) { c.config.folding_avoidance = x.boolean(); });
   v.back().emit([](YAML::Emitter& e, const Config& c) { e << c.folding_avoidance; });
   v.push_back(real("controller.sample_period", [](auto& c) -> auto& { return c.simulation.sample_period; },
                    "h, the controller period; zero-order hold on u_0; `horizon` is a multiple of it")
                   .positive().unit("s"));
-  v.push_back(plain("controller.tracker", KeyKind::Plugin, "the LTPT (section 3)").required());
+  v.push_back(plain("controller.tracker", KeyKind::Plugin, "the LTPT (section 3)").required().unless("controller.plugin").when(cascade));
   v.back().on_read([](const YamlView& x, ReadContext& c) {
     c.config.tracker = read_plugin(x, kind_of<Tracker>(), *c.plugins);
   });
@@ -272,13 +276,33 @@ std::vector<K> controller_keys() {
   v.push_back(plain("controller.estimators", KeyKind::Estimators,
                     "the β̇_di estimator of each SCM module, **module 1 first**. A single map means the same "
                     "estimator for every module")
-                  .required());
+                  .required().unless("controller.plugin").when(cascade));
   v.back().on_read([](const YamlView& x, ReadContext& c) { c.config.estimators = read_estimators(x, c.config.lengths.size(), *c.plugins); });
   v.back().emit([](YAML::Emitter& e, const Config& c) {
     e << YAML::BeginSeq;
     for (const auto& p : c.estimators) emit_plugin(e, p);
     e << YAML::EndSeq;
   });
+  v.push_back(plain("controller.plugin", KeyKind::Text,
+                    "a whole-vehicle controller of plugin kind `controller` (`tvlqr`, `nmpc`: docs/baselines.md) "
+                    "instead of the cascade; then `gains`, `tracker`, `estimators`, `folding_avoidance` are refused")
+                  .def("– (the cascade)").when(plugin));
+  v.back().on_read([](const YamlView& x, ReadContext& c) { c.config.controller_plugin = load_plugin(x, kind_of<ControllerFactory>(), *c.plugins); });
+  v.back().emit([](YAML::Emitter& e, const Config& c) { e << c.controller_plugin.plugin->descriptor->name; });
+  v.push_back(plain("controller.params", KeyKind::Parameters, "the parameters of `controller.plugin` (`ntrailer plugins`)")
+                  .def("the plugin's defaults").when(plugin));
+  v.back().on_read([](const YamlView& x, ReadContext& c) {
+    if (!c.config.controller_plugin.plugin) x.fail("params belong to controller.plugin");
+    read_plugin_params(x, c.config.controller_plugin, kind_of<ControllerFactory>());
+  });
+  v.back().emit([](YAML::Emitter& e, const Config& c) { emit_params(e, c.controller_plugin.params); });
+  v.push_back(plain("controller.version", KeyKind::Text, "the version of `controller.plugin` a resolved config ran with")
+                  .def("–").when(plugin));
+  v.back().on_read([](const YamlView& x, ReadContext& c) {
+    if (!c.config.controller_plugin.plugin) x.fail("version belongs to controller.plugin");
+    check_plugin_version(x, c.config.controller_plugin);
+  });
+  v.back().emit([](YAML::Emitter& e, const Config& c) { e << c.controller_plugin.plugin->descriptor->version; });
   return v;
 }
 

@@ -24,7 +24,7 @@
 
 namespace ntrailer {
 
-enum class KeyKind { Map, Real, Integer, Boolean, Choice, Text, Reals, Texts, Profile, Plugin, Estimators };
+enum class KeyKind { Map, Real, Integer, Boolean, Choice, Text, Reals, Texts, Profile, Plugin, Estimators, Parameters };
 const char* to_string(KeyKind k);
 
 /// What a key's reader has at hand besides its value.
@@ -38,6 +38,7 @@ struct SchemaKey {
   std::string path;                   // "simulation.substeps"
   KeyKind kind = KeyKind::Real;
   bool required = false;
+  std::string required_unless;        // not required when this sibling key path is given
   std::string default_text;           // as written in config.yaml, or as documented ("file stem")
   std::optional<double> min, max;     // bounds of a number (or of each entry of a list)
   bool min_exclusive = false, max_exclusive = false;

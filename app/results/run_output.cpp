@@ -106,7 +106,7 @@ void RunOutput::finish(const RunSummary& s, const std::string& name) {
 }
 
 RunSummary run_to_folder(const Config& c, const RunSetup& setup, const std::filesystem::path& out) {
-  RunOutput writer(out, c.trailers(), to_yaml(c), setup.controller->signal_names());
+  RunOutput writer(out, c.trailers(), to_yaml(c), setup.active().signal_names());
   const RunSummary s = simulate(setup.loop(), [&](const LogRecord& r) { writer.record(r); });
   writer.finish(s, c.name);
   return s;

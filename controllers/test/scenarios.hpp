@@ -7,6 +7,8 @@
 
 #include <Eigen/Dense>
 
+#include "ntrailer/baselines/local_loop.hpp"
+#include "ntrailer/plant.hpp"
 #include "ntrailer/reference.hpp"
 
 namespace ntrailer::baselines::test {
@@ -48,6 +50,25 @@ inline std::vector<double> circle_steady_beta(const std::vector<double>& L, doub
     r2 += L[i - 1] * L[i - 1];
   }
   return beta;
+}
+
+/// Runs the law `Law` (TvlqrController, NmpcController) with parameters p on the paper's vehicle
+/// (N × 0.25 m, core's StandardNTrailer) along Sim1's or Sim2's reference from q0 (empty: 2 cm
+/// beside the reference) in the local loop; `after` then sees the law's state.
+template <class Law, class Params, class After>
+LoopMetrics run_law(bool sim1, int N, double horizon, const Params& p, std::vector<double> q0, After&& after) {
+  const std::vector<double> L(N, 0.25);
+  const UnicycleReference ref = sim_reference(sim1, horizon + 20.0);
+  const FullReference full(ref, L);
+  const StandardNTrailer plant(L);
+  const Law c(L, p);
+  typename Law::State s = c.make_state();
+  LoopOptions o;
+  o.horizon = horizon;
+  if (q0.empty()) q0 = near_start(full.at(0.0).q);
+  const LoopMetrics m = run_local_loop(plant, full, q0, o, [&](double t, const Vector& q) { return c.step(s, t, q, full); });
+  after(s);
+  return m;
 }
 
 }  // namespace ntrailer::baselines::test

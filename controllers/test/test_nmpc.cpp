@@ -16,19 +16,12 @@ struct NmpcRun {
 };
 
 NmpcRun run_nmpc(bool sim1, int N, double horizon, const NmpcParameters& p, std::vector<double> q0 = {}) {
-  const std::vector<double> L(N, 0.25);
-  const UnicycleReference ref = test::sim_reference(sim1, horizon + 20.0);
-  const FullReference full(ref, L);
-  const StandardNTrailer plant(L);
-  const NmpcController c(L, p);
-  NmpcController::State s = c.make_state();
-  LoopOptions o;
-  o.horizon = horizon;
   if (q0.empty()) q0 = test::sim_start(sim1, N);
   NmpcRun r;
-  r.m = run_local_loop(plant, full, q0, o, [&](double t, const Vector& q) { return c.step(s, t, q, full); });
-  r.updates = s.updates;
-  r.qp_iterations = s.qp_iterations;
+  r.m = test::run_law<NmpcController>(sim1, N, horizon, p, q0, [&](const NmpcController::State& s) {
+    r.updates = s.updates;
+    r.qp_iterations = s.qp_iterations;
+  });
   std::printf("[nmpc %s N=%d] tail %.3g settle %.3g max|beta| %.4f max|w0| %.4f max|v0| %.4f e_beta %.3g "
               "step median %.3g max %.3g s, update mean %.3g s, %.1f QP iterations per update\n",
               sim1 ? "sim1" : "sim2", N, r.m.e_norm_tail_max, r.m.settle_time_1e2.value_or(-1), r.m.max_abs_beta,

@@ -13,16 +13,7 @@ namespace ntrailer::baselines {
 namespace {
 
 LoopMetrics run_tvlqr(bool sim1, int N, double horizon, std::vector<double> q0 = {}, const TvlqrParameters& p = {}) {
-  const std::vector<double> L(N, 0.25);
-  const UnicycleReference ref = test::sim_reference(sim1, horizon + 20.0);
-  const FullReference full(ref, L);
-  const StandardNTrailer plant(L);
-  const TvlqrController c(L, p);
-  TvlqrController::State s = c.make_state();
-  LoopOptions o;
-  o.horizon = horizon;
-  if (q0.empty()) q0 = test::near_start(full.at(0.0).q);
-  const LoopMetrics m = run_local_loop(plant, full, q0, o, [&](double t, const Vector& q) { return c.step(s, t, q, full); });
+  const LoopMetrics m = test::run_law<TvlqrController>(sim1, N, horizon, p, q0, [](const auto&) {});
   std::printf("[tvlqr %s N=%d] tail %.3g settle %.3g max|beta| %.4f max|w0| %.4f max|v0| %.4f e_beta %.3g step median %.3g max %.3g s\n",
               sim1 ? "sim1" : "sim2", N, m.e_norm_tail_max, m.settle_time_1e2.value_or(-1), m.max_abs_beta,
               m.max_abs_omega0, m.max_abs_v0, m.e_beta_norm_final, m.compute.median_s, m.compute.max_s);

@@ -1,0 +1,75 @@
+// The controller plugins wired into runs: a config's `controller: {plugin, params}` loads the
+// plugin of kind `controller`, the run is driven by its Controller, the resolved config reads back,
+// and the cascade's keys are refused beside it.
+#include <gtest/gtest.h>
+
+#include "config.hpp"
+#include "ntrailer/error.hpp"
+#include "plugin/baseline_controller.hpp"
+#include "tvlqr/tvlqr.hpp"
+
+namespace ntrailer {
+namespace {
+
+const std::string kSim2Nmpc = std::string(NTRAILER_SOURCE_DIR) + "/configs/baselines/sim2-nmpc.yaml";
+const std::string kSim2Tvlqr = std::string(NTRAILER_SOURCE_DIR) + "/configs/baselines/sim2-tvlqr-near.yaml";
+
+TEST(ControllerPlugins, NmpcDrivesTheRun) {
+  const Config c = load_config(kSim2Nmpc, {"horizon=2"}, {});
+  ASSERT_TRUE(c.controller_plugin.plugin);
+  EXPECT_EQ(c.controller_plugin.plugin->descriptor->name, "nmpc");
+  EXPECT_EQ(c.controller_plugin.params.real("update_period"), 0.02);
+  const RunSetup s = instantiate(c);
+  EXPECT_FALSE(s.controller);  // no cascade
+  ASSERT_TRUE(s.whole_vehicle);
+  EXPECT_EQ(&s.active(), s.whole_vehicle.get());
+  const RunSummary r = simulate(s.loop());
+  EXPECT_TRUE(r.ok()) << r.status;
+  EXPECT_LE(r.max_abs_omega0, 2.0 * (1 + 1e-12));  // the plugin's bounds hold in the run
+  EXPECT_LE(r.max_abs_v0, 1.0 * (1 + 1e-12));
+  EXPECT_LT(r.e_norm_final, 1.8);                   // 1.8 at the start: it is tracking
+}
+
+TEST(ControllerPlugins, ResolvedConfigReadsBack) {
+  const Config c = load_config(kSim2Tvlqr, {"horizon=1", "controller.params={stages: 50}"}, {});
+  const std::string yaml = to_yaml(c);
+  EXPECT_NE(yaml.find("plugin: tvlqr"), std::string::npos);
+  EXPECT_EQ(yaml.find("gains"), std::string::npos);
+  const std::string file = testing::TempDir() + "/resolved_tvlqr.yaml";
+  std::FILE* f = std::fopen(file.c_str(), "w");
+  std::fputs(yaml.c_str(), f);
+  std::fclose(f);
+  const Config back = load_config(file, {}, {});
+  EXPECT_EQ(back.controller_plugin.params.integer("stages"), 50);
+  EXPECT_EQ(to_yaml(back), yaml);
+}
+
+TEST(ControllerPlugins, CascadeKeysAreRefusedBesideAPlugin) {
+  try {
+    load_config(kSim2Nmpc, {"controller.gains=[1, 2, 3]"}, {});
+    FAIL() << "accepted gains beside controller.plugin";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("controller.gains: a key of the cascade"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(load_config(kSim2Nmpc, {"controller.params={stages: 0}"}, {}), InputError);
+}
+
+TEST(ControllerPlugins, StepTimesAreKept) {
+  const Config c = load_config(kSim2Tvlqr, {"horizon=0.1"}, {});
+  const RunSetup s = instantiate(c);
+  using Adapter = baselines::BaselineController<baselines::TvlqrController>;
+  auto state = s.whole_vehicle->make_state();
+  EXPECT_EQ(Adapter::compute_time(*state).max_s, 0.0);  // none before the first step
+  for (int k = 0; k < 3; ++k) {
+    const ReferenceSample<double> ref = s.reference->sample(k * 1e-3);
+    s.whole_vehicle->step(*state, ControllerInput{k * 1e-3, s.q0, ref});
+  }
+  const baselines::ComputeTime t = Adapter::compute_time(*state);
+  EXPECT_GT(t.median_s, 0.0);
+  EXPECT_GE(t.max_s, t.median_s);
+  s.whole_vehicle->reset(*state);
+  EXPECT_EQ(Adapter::compute_time(*state).max_s, 0.0);
+}
+
+}  // namespace
+}  // namespace ntrailer
