@@ -2,21 +2,24 @@
 // library with one parameter set.
 //
 //   estimator_conformance --plugin /path/to/libntrailer_estimator_NAME.so
-//                         [--param NAME=VALUE]... [--h SECONDS] [--max-error E] [--order P] [gtest flags]
+//                         [--param NAME=VALUE]... [--h SECONDS] [--max-error [SIGNAL=]E]... [--order P]
+//                         [gtest flags]
 //
 // --param values are converted to the type the plugin declares for NAME; --h is the base sample
 // period of the signal tests (default 1e-3 s). CMake registers several entries per in-tree plugin
 // (conformance.estimator.levant.n1_implicit, conformance.estimator.filtered.tustin, ...).
 // --max-error and --order declare the accuracy of an estimator the suite has no model for (an
-// out-of-tree one): Sine, Polynomial, Ramp and VariablePeriod then assert error ≤ E, OrderInH the
-// ratio err(h)/err(h/2) within [0.75, 1.33]·2^P. The measured errors are printed in any case.
+// out-of-tree one): Sine, Polynomial, Ramp and VariablePeriod then assert error ≤ E (SIGNAL =
+// sine, polynomial, ramp or variable_period for one test, none for all), OrderInH the ratio
+// err(h)/err(h/2) within [0.75, 1.33]·2^P. The measured errors are printed in any case.
 //
 // Checks for every estimator (test names): the kind-independent ones of common_checks.hpp
 // (Handshake.*, SelfDescription.*, Parameters.*; the exercise of an accepted value: finite
 // estimates on sin t), then
-//   Determinism.*      two passes over one signal are bit-identical after reset() (also on a state
-//                      buffer filled with NaN before reset, and on a second object); interleaved and
-//                      concurrent runs sharing one object equal solo runs (no mutable members).
+//   Determinism.*      conformance::expect_deterministic on two signals (reruns, a second object,
+//                      concurrent runs on one shared object: bit-identical); two passes after reset()
+//                      on one dirty buffer and on a NaN-filled one are bit-identical; interleaved
+//                      runs sharing one object equal solo runs (no mutable members).
 //   Robustness.*       finite outputs for finite inputs: steps, values up to 1e150, periods from
 //                      1e-12 s to 1e3 s, random periods.
 // Signal tests (skipped for "zero", which estimates 0, and for estimators that need the Lie
@@ -92,7 +95,6 @@
 #include <random>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "common_checks.hpp"
@@ -116,7 +118,7 @@ using conformance::sci;
 using conformance::specs;
 double g_h = 1e-3;
 // An accuracy declared on the command line, for an estimator without an in-tree model (below).
-double g_max_error = std::numeric_limits<double>::quiet_NaN();  // --max-error E
+std::map<std::string, double> g_max_error;  // --max-error [SIGNAL=]E, by signal ("" = every signal)
 double g_order = std::numeric_limits<double>::quiet_NaN();      // --order P
 
 std::shared_ptr<BetaDotEstimator> make(const Given& g) {
@@ -387,49 +389,38 @@ bool bit_identical(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
-TEST(Determinism, TwoPassesAfterResetAreBitIdentical) {
-  REQUIRE_PLUGIN();
-  const auto e = make(given());
-  const Samples s = determinism_signal();
-  std::vector<double> st(e->state_size(), 0.0);
-  const auto a = run(*e, st, s);
-  const auto b = run(*e, st, s);  // same buffer, dirty from pass a
-  EXPECT_TRUE(bit_identical(a, b)) << "second pass after reset differs";
-  std::vector<double> nan_state(e->state_size(), std::numeric_limits<double>::quiet_NaN());
-  EXPECT_TRUE(bit_identical(a, run(*e, nan_state, s))) << "reset() leaves part of the state uninitialised";
-  EXPECT_TRUE(bit_identical(a, run(*make(given()), s))) << "a second object gives a different result";
-  EXPECT_TRUE(all_finite(a));
+Samples determinism_signal_2() {
+  return sample([](double t) { return 0.5 * t - std::cos(t); }, [](double t) { return 0.5 + std::sin(t); }, 5.0, 2e-3);
 }
 
-TEST(Determinism, InterleavedAndConcurrentRunsOnOneObjectEqualSoloRuns) {
+TEST(Determinism, RunsBitIdenticalAlsoConcurrentlyOnOneObject) {
+  REQUIRE_PLUGIN();
+  const Samples signals[2] = {determinism_signal(), determinism_signal_2()};
+  conformance::expect_deterministic<BetaDotEstimator>([&](const BetaDotEstimator& e, int variant) {
+    const auto y = run(e, signals[variant]);
+    return conformance::Trace{y, all_finite(y) ? "" : "non-finite estimate"};
+  });
+}
+
+TEST(Determinism, ResetInitialisesTheWholeStateAndInterleavedRunsEqualSoloRuns) {
   REQUIRE_PLUGIN();
   const auto e = make(given());
-  const Samples s1 = determinism_signal();
-  Samples s2 = sample([](double t) { return 0.5 * t - std::cos(t); }, [](double t) { return 0.5 + std::sin(t); }, 5.0,
-                      2e-3);
-  const auto solo1 = run(*e, s1), solo2 = run(*e, s2);
+  const Samples s1 = determinism_signal(), s2 = determinism_signal_2();
+  std::vector<double> st(e->state_size(), 0.0);
+  const auto a = run(*e, st, s1);
+  EXPECT_TRUE(bit_identical(a, run(*e, st, s1))) << "second pass after reset on the same (dirty) buffer differs";
+  std::vector<double> nan_state(e->state_size(), std::numeric_limits<double>::quiet_NaN());
+  EXPECT_TRUE(bit_identical(a, run(*e, nan_state, s1))) << "reset() leaves part of the state uninitialised";
+  const auto solo2 = run(*e, s2);
   // interleaved: one sample of each run in turn, each with its own state
   std::vector<double> st1(e->state_size()), st2(e->state_size()), y1, y2;
   const std::size_t n = std::max(s1.t.size(), s2.t.size());
   for (std::size_t k = 0; k < n; ++k) {
-    if (k < s1.t.size()) {
-      const auto y = run(*e, st1, s1, k == 0, k, k + 1);
-      y1.push_back(y[0]);
-    }
-    if (k < s2.t.size()) {
-      const auto y = run(*e, st2, s2, k == 0, k, k + 1);
-      y2.push_back(y[0]);
-    }
+    if (k < s1.t.size()) y1.push_back(run(*e, st1, s1, k == 0, k, k + 1)[0]);
+    if (k < s2.t.size()) y2.push_back(run(*e, st2, s2, k == 0, k, k + 1)[0]);
   }
-  EXPECT_TRUE(bit_identical(solo1, y1)) << "interleaved run 1 differs from the solo run";
+  EXPECT_TRUE(bit_identical(a, y1)) << "interleaved run 1 differs from the solo run";
   EXPECT_TRUE(bit_identical(solo2, y2)) << "interleaved run 2 differs from the solo run";
-  // concurrent: two threads on the shared object
-  std::vector<double> c1, c2;
-  std::thread t1([&] { for (int i = 0; i < 3; ++i) c1 = run(*e, s1); });
-  std::thread t2([&] { for (int i = 0; i < 3; ++i) c2 = run(*e, s2); });
-  t1.join();
-  t2.join();
-  EXPECT_TRUE(bit_identical(solo1, c1) && bit_identical(solo2, c2)) << "concurrent runs differ";
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -483,16 +474,20 @@ TEST(Robustness, FiniteOutputsForFiniteInputs) {
 /// The accuracy an out-of-tree estimator declared on the command line, as text.
 std::string declared() {
   std::string d;
-  if (std::isfinite(g_max_error)) d += "declared --max-error " + sci(g_max_error);
+  for (const auto& [signal, e] : g_max_error)
+    d += (d.empty() ? "declared --max-error " : ", --max-error ") + signal + (signal.empty() ? "" : "=") + sci(e);
   if (std::isfinite(g_order)) d += std::string(d.empty() ? "" : ", ") + "declared --order " + sci(g_order);
   return d.empty() ? "no accuracy model in the suite and none declared (--max-error, --order)" : d;
 }
-/// err ≤ --max-error if declared, else a skip saying the error was only printed.
-void expect_declared_error(double err) {
-  if (!std::isfinite(g_max_error))
-    GTEST_SKIP() << "no accuracy model for plugin '" << desc().name
-                 << "' and no --max-error: the error is printed above, finiteness checked";
-  EXPECT_LE(err, g_max_error) << "the declared --max-error";
+/// err ≤ the --max-error declared for `signal` (or for every signal), else a skip saying the
+/// error was only printed.
+void expect_declared_error(const std::string& signal, double err) {
+  auto it = g_max_error.find(signal);
+  if (it == g_max_error.end()) it = g_max_error.find("");
+  if (it == g_max_error.end())
+    GTEST_SKIP() << "no accuracy model for plugin '" << desc().name << "' and no --max-error for " << signal
+                 << ": the error is printed above, finiteness checked";
+  EXPECT_LE(err, it->second) << "the declared --max-error for " << signal;
 }
 
 /// Runs the signal, checks finiteness, and the accuracy model where there is one.
@@ -588,7 +583,7 @@ void check_signal(const Signal& sig) {
   ASSERT_TRUE(all_finite(y));
   const double err = max_error(s, y, sig.t_window);
   report(sig.name + " error", sci(err) + " with " + describe(given()) + ", h = " + sci(h) + "; " + declared());
-  expect_declared_error(err);
+  expect_declared_error(sig.name, err);
 }
 
 TEST(Signals, Sine) {
@@ -796,7 +791,7 @@ TEST(Signals, VariablePeriod) {
   } else {  // no in-tree model: --max-error, when declared
     report("variable period", "error " + sci(err) + " with h_k in [" + sci(h_min) + ", " + sci(h_max) + "]; " +
                                   declared());
-    expect_declared_error(err);
+    expect_declared_error("variable_period", err);
     return;
   }
   report("variable period", "error " + sci(err) + " with h_k in [" + sci(h_min) + ", " + sci(h_max) + "]; bound " +
@@ -835,11 +830,18 @@ int main(int argc, char** argv) {
     };
     if (ntrailer::conformance::parse_common_argument(a, next)) continue;
     if (a == "--h") g_h = positive(a, next(), 0.1);
-    else if (a == "--max-error") g_max_error = positive(a, next(), 1e300);
+    else if (a == "--max-error") {
+      const std::string v = next();
+      const auto eq = v.find('=');
+      const std::string signal = eq == std::string::npos ? "" : v.substr(0, eq);
+      if (!signal.empty() && signal != "sine" && signal != "polynomial" && signal != "ramp" && signal != "variable_period")
+        std::exit((std::fprintf(stderr, "--max-error %s: signals are sine, polynomial, ramp, variable_period\n", v.c_str()), 2));
+      g_max_error[signal] = positive(a, eq == std::string::npos ? v : v.substr(eq + 1), 1e300);
+    }
     else if (a == "--order") g_order = positive(a, next(), 10.0);
     else {
       std::fprintf(stderr, "unknown argument '%s'\nusage: %s --plugin LIB [--param NAME=VALUE]... [--h H] "
-                   "[--max-error E] [--order P]\n", a.c_str(), argv[0]);
+                   "[--max-error [SIGNAL=]E]... [--order P]\n", a.c_str(), argv[0]);
       return 2;
     }
   }

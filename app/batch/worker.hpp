@@ -1,0 +1,61 @@
+// The worker side of run_batch: a forked process that reads "INDEX STORED_KEY\n" requests, runs
+// them and answers with messages "TYPE INDEX LENGTH\n" + LENGTH bytes:
+//   K  the run's resume key (sent before it simulates, so a crash or a timeout is recorded with it)
+//   S  the stored key is still right: the run is kept (nothing else is sent for it)
+//   R  the run's result: summary.json's object, or a failure object {status, termination}
+// It dies with the batch process (PR_SET_PDEATHSIG), so a killed batch leaves no stray runs.
+#pragma once
+
+#include <sys/types.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "batch.hpp"
+
+namespace ntrailer {
+
+struct Worker {
+  pid_t pid = -1;
+  int to = -1, from = -1;   // parent's ends of the two pipes
+  long current = -1;        // index (in runs) of the run it is on, −1 when idle
+  std::string key;          // the current run's resume key, once sent
+  double started = 0;       // when the current run was assigned (steady clock, s)
+  bool timed_out = false;   // killed for exceeding the run timeout
+  std::string received;     // bytes read but not yet taken
+};
+
+struct WorkerMessage {
+  char type;
+  long index;
+  std::string payload;
+};
+
+/// Takes a complete message off the front of `received`, if there is one.
+std::optional<WorkerMessage> take_message(std::string& received);
+
+/// Whether the core ends a run at `simulation.wall_time_limit` (SimulationOptions::wall_time_limit):
+/// then a batch's --run-timeout is handed to each run and the worker's kill is only a backstop.
+template <class Options>
+constexpr bool core_has_time_limit() {
+  return requires(Options o) { o.wall_time_limit = 1.0; };
+}
+
+/// Seconds after which the batch process kills a run's worker: --run-timeout itself, or with a
+/// core limit a little later, so the run can end on its own (with its metrics) first.
+double kill_after(double run_timeout);
+
+/// Forks a worker for `runs`. It keeps open only its own pipes (and stdin/out/err).
+Worker start_worker(const std::vector<BatchRun>& runs, const BatchOptions& o);
+
+/// The stderr file of a worker (BatchOptions::scratch/worker-PID.log).
+std::filesystem::path worker_log(const BatchOptions& o, pid_t pid);
+
+/// The first "error: ..." line of a stderr file (the reason), else its last line.
+std::string reason_line(const std::filesystem::path& file);
+
+/// Writes all of `s` to `fd`; false on failure.
+bool write_all(int fd, std::string_view s);
+
+}  // namespace ntrailer
