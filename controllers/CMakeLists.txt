@@ -32,9 +32,9 @@ install(DIRECTORY sdk/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 # The controller plugins, once core has the whole-vehicle Controller interface (ntrailer/controller.hpp).
 if(EXISTS ${PROJECT_SOURCE_DIR}/core/include/ntrailer/controller.hpp)
-  _ntrailer_add_plugin(controller tvlqr tvlqr/plugin.cpp)
+  ntrailer_add_plugin(controller tvlqr tvlqr/plugin.cpp)
   target_link_libraries(ntrailer_controller_tvlqr PRIVATE ntrailer_baselines ntrailer_controller_sdk)
-  _ntrailer_add_plugin(controller nmpc nmpc/plugin.cpp)
+  ntrailer_add_plugin(controller nmpc nmpc/plugin.cpp)
   target_link_libraries(ntrailer_controller_nmpc PRIVATE ntrailer_baselines_ipopt ntrailer_controller_sdk)
   set_target_properties(ntrailer_controller_tvlqr ntrailer_controller_nmpc PROPERTIES
     LIBRARY_OUTPUT_DIRECTORY ${NTRAILER_PLUGIN_OUTPUT_DIR})
