@@ -1,0 +1,67 @@
+# Whole-vehicle baseline controllers (docs/baselines.md): a self-contained numerical library over
+# core's plant and reference, used by the controller plugins `tvlqr` and `nmpc`.
+#   common  the full N-trailer model with exact Jacobians, RK4 sensitivities, the feasible full
+#           reference (q_t, u_t) by flatness, the discrete Riccati recursion, a local test loop
+#   tvlqr   time-varying LQR along q_t
+#   nmpc    multiple-shooting NMPC: real-time iteration with a dense interior-point QP; Ipopt path
+add_library(ntrailer_baselines STATIC
+  common/src/compute_time.cpp
+  common/src/discretization.cpp
+  common/src/full_model.cpp
+  common/src/full_reference.cpp
+  common/src/reference_lq.cpp
+  common/src/riccati.cpp
+  nmpc/nmpc.cpp
+  nmpc/ocp.cpp
+  nmpc/qp.cpp
+  tvlqr/tvlqr.cpp)
+target_include_directories(ntrailer_baselines PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/include ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ntrailer_baselines PUBLIC ntrailer::core)
+
+# The converged reference solver: the only target linking Ipopt (pkg-config ipopt, coinor-libipopt-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+add_library(ntrailer_baselines_ipopt STATIC nmpc/ipopt_ocp.cpp)
+target_link_libraries(ntrailer_baselines_ipopt PUBLIC ntrailer_baselines PRIVATE PkgConfig::IPOPT)
+
+# The plugin kind "controller" (ntrailer/kinds/controller.hpp), installed with the SDK.
+add_library(ntrailer_controller_sdk INTERFACE)
+target_include_directories(ntrailer_controller_sdk INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/sdk/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+install(DIRECTORY sdk/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# The controller plugins, once core has the whole-vehicle Controller interface (ntrailer/controller.hpp).
+if(EXISTS ${PROJECT_SOURCE_DIR}/core/include/ntrailer/controller.hpp)
+  ntrailer_add_plugin(controller tvlqr tvlqr/plugin.cpp)
+  target_link_libraries(ntrailer_controller_tvlqr PRIVATE ntrailer_baselines ntrailer_controller_sdk)
+  ntrailer_add_plugin(controller nmpc nmpc/plugin.cpp)
+  target_link_libraries(ntrailer_controller_nmpc PRIVATE ntrailer_baselines_ipopt ntrailer_controller_sdk)
+  set_target_properties(ntrailer_controller_tvlqr ntrailer_controller_nmpc PROPERTIES
+    LIBRARY_OUTPUT_DIRECTORY ${NTRAILER_PLUGIN_OUTPUT_DIR})
+endif()
+
+# The closed-loop table of docs/baselines.md (run by hand: build/bin/baselines_table).
+add_executable(baselines_table tools/baselines_table.cpp)
+target_link_libraries(baselines_table PRIVATE ntrailer_baselines_ipopt)
+
+if(NTRAILER_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(ntrailer_baselines_tests
+    test/test_full_model.cpp
+    test/test_nmpc.cpp
+    test/test_ipopt.cpp
+    test/test_qp.cpp
+    test/test_tvlqr.cpp)
+  target_link_libraries(ntrailer_baselines_tests PRIVATE ntrailer_baselines_ipopt GTest::gtest_main)
+  gtest_discover_tests(ntrailer_baselines_tests PROPERTIES LABELS "unit;baselines" DISCOVERY_TIMEOUT 30)
+
+  if(TARGET ntrailer_controller_nmpc)
+    add_executable(ntrailer_controller_plugin_tests test/test_controller_plugins.cpp)
+    target_link_libraries(ntrailer_controller_plugin_tests PRIVATE ntrailer_config ntrailer_baselines ntrailer_controller_sdk GTest::gtest_main)
+    target_include_directories(ntrailer_controller_plugin_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(ntrailer_controller_plugin_tests PRIVATE NTRAILER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    add_dependencies(ntrailer_controller_plugin_tests ntrailer_controller_nmpc ntrailer_controller_tvlqr)
+    gtest_discover_tests(ntrailer_controller_plugin_tests PROPERTIES LABELS "unit;baselines" DISCOVERY_TIMEOUT 30)
+  endif()
+endif()

@@ -1,0 +1,38 @@
+// The feasible full reference (Section 2, A1) for a whole-vehicle controller: the configuration
+//   q_t(τ) = [β_t1 … β_tN, θ_tN, x_tN, y_tN]
+// and the tractor inputs u_t(τ) = (ω_t0, v_t0) that generate it, both by flatness from the
+// last-trailer reference (core's feasible_configuration: β_ti = atan2(σ L_i ω_ti, σ v_ti), …).
+// q_t and u_t satisfy q̇_t = f(q_t, u_t) exactly, so (q_t, u_t) is a trajectory of the model the
+// controllers linearise along.
+#pragma once
+
+#include <memory>
+
+#include "ntrailer/baselines/full_model.hpp"
+#include "ntrailer/reference.hpp"
+
+namespace ntrailer::baselines {
+
+struct ReferencePoint {
+  Vector q;  // q_t(τ)
+  Input u;   // (ω_t0, v_t0)
+};
+
+class FullReference {
+ public:
+  /// `lengths`: the controller's model lengths L_i. The reference must outlive this object.
+  FullReference(const UnicycleReference& reference, std::vector<double> lengths);
+  /// The same reference (profiles and start) rebuilt over [0, horizon], owned: a controller that
+  /// previews beyond a run's horizon queries its own copy, the run's reference stays as it is.
+  static FullReference extended(const UnicycleReference& reference, std::vector<double> lengths, double horizon);
+
+  ReferencePoint at(double t) const;
+  const UnicycleReference& last_trailer() const { return *ref_; }
+
+ private:
+  std::shared_ptr<const UnicycleReference> own_;
+  const UnicycleReference* ref_;
+  std::vector<double> L_;
+};
+
+}  // namespace ntrailer::baselines

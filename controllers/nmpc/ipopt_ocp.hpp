@@ -1,0 +1,64 @@
+// The same optimal-control problem as the real-time iteration (ocp.hpp), solved to convergence by
+// Ipopt: the accuracy reference of the NMPC baseline. Variables w = [s_0 … s_H, u_0 … u_{H−1}];
+// s_0 fixed to q by its bounds, the shooting gaps F(s_k, u_k) − s_{k+1} = 0 as equality
+// constraints with their exact sparse Jacobian (RK4 sensitivities), |β_i(s_k)| ≤ β_max and the input
+// bounds as variable bounds; the Hessian of the Lagrangian by Ipopt's limited-memory quasi-Newton
+// update (the cost is quadratic, the constraint curvature is what L-BFGS learns). Input-rate bounds
+// are not part of this path (refused). Only this file (and the nmpc plugin) link Ipopt.
+#pragma once
+
+#include <string>
+
+#include "nmpc/nmpc.hpp"
+
+namespace ntrailer::baselines {
+
+struct IpoptOptions {
+  double tolerance = 1e-8;  // Ipopt's tol (L-BFGS stalls near 1e-9 on these problems)
+  int max_iterations = 1000;
+  int print_level = 0;
+};
+
+/// Ipopt's multipliers: of the lower and upper variable bounds (w's layout) and of the gaps.
+struct IpoptMultipliers {
+  Vector zl, zu, lambda;
+};
+
+struct IpoptSolution {
+  Trajectory z;          // the optimum (the guess's reference, grid and terminal weight)
+  IpoptMultipliers multipliers;
+  double cost = 0.0;
+  int iterations = 0;
+  bool solved = false;
+  std::string status;
+};
+
+/// Solves the OCP of `ocp` from the initial guess `guess` (its t0, reference and P define the
+/// problem) with s_0 = q. With `warm` multipliers the interior-point method starts from them too
+/// (Ipopt's warm_start_init_point, bound pushes 1e-6, μ_0 = 1e-4): a primal guess alone is pushed
+/// back into the interior and gains little.
+IpoptSolution solve_with_ipopt(const Ocp& ocp, const Trajectory& guess, const Vector& q, const IpoptOptions& o = {},
+                               const IpoptMultipliers* warm = nullptr);
+
+/// The multipliers of a solution moved forward by whole stages, the last stage repeated (the dual
+/// counterpart of Ocp::shifted).
+IpoptMultipliers shifted(const IpoptMultipliers& m, int state_size, int stages, int by);
+
+}  // namespace ntrailer::baselines
+
+namespace ntrailer::baselines {
+
+/// The NMPC update by Ipopt: the shifted horizon solved to convergence, warm-started from the
+/// previous solution's multipliers (shifted by the whole stages elapsed). IterationStats:
+/// qp_iterations = Ipopt's iterations, qp_converged = solved.
+class IpoptHorizonSolver final : public HorizonSolver {
+ public:
+  explicit IpoptHorizonSolver(IpoptOptions o = {}) : o_(o) {}
+  IterationStats solve(const Ocp& ocp, Trajectory& z, const Vector& q, const Input& u_prev, double dt_prev,
+                       std::any& memory) const override;
+
+ private:
+  IpoptOptions o_;
+};
+
+}  // namespace ntrailer::baselines
