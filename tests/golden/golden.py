@@ -136,19 +136,24 @@ def sweep_rows(path):
     return out
 
 
-def record(binary):
+def record(binary, only=None):
+    """Runs everything (record) or only the runs a golden file holds (check: `only` = its run keys)."""
     result = {"runs": {}, "sweep": None, "commands": {}}
     for args in COMMANDS:
         p = subprocess.run([binary] + [a.format(src=SRC) for a in args], check=True, capture_output=True, text=True)
         result["commands"][" ".join(args)] = p.stdout
     with tempfile.TemporaryDirectory() as tmp:
         for cfg in run_configs():
+            if only is not None and cfg not in only:
+                continue
             out = os.path.join(tmp, cfg.replace("/", "_"))
             subprocess.run([binary, "run", os.path.join(SRC, cfg), "--out", out], check=True,
                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
             result["runs"][cfg] = {"summary": summary_numbers(os.path.join(out, "summary.json")),
                                    "timeseries": timeseries_digests(os.path.join(out, "timeseries.csv"))}
         for cfg, label, sets in VARIANTS:
+            if only is not None and cfg + ":" + label not in only:
+                continue
             out = os.path.join(tmp, cfg.replace("/", "_") + "-" + label)
             args = [binary, "run", os.path.join(SRC, cfg), "--out", out]
             for s in sets:
@@ -200,14 +205,16 @@ def main():
         print(__doc__)
         return 2
     mode, binary, file = sys.argv[1:]
-    now = record(binary)
+    golden = None
+    if mode == "check":
+        with open(file) as fh:
+            golden = json.load(fh)
+    now = record(binary, None if golden is None else set(golden["runs"]))
     if mode == "record":
         with open(file, "w") as fh:
             json.dump(now, fh, indent=1, sort_keys=True)
         print(f"recorded {len(now['runs'])} runs and {len(now['sweep'])} sweep rows into {file}")
         return 0
-    with open(file) as fh:
-        golden = json.load(fh)
     diffs = compare(golden, now)
     for d in diffs:
         print("DIFF", d)
