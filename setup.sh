@@ -1,6 +1,12 @@
 #!/usr/bin/env bash
-# One-step set-up: installs every dependency from Debian's packages, then configures and builds
-# ntrailer into build/ (binaries in build/bin, plugins in build/lib/ntrailer/plugins).
+# The README's two commands; each works alone on a fresh clone.
+#   ./setup.sh        installs what is missing (Debian packages), builds into build/ (binaries in
+#                     build/bin, plugins in build/lib/ntrailer/plugins), then runs the main job:
+#                     the paper's Sim1, its summary and its figures (results/sim1/)
+#   ./setup.sh test   installs what is missing, builds, then runs the whole test suite (ctest);
+#                     .ci/run calls this
+mode=${1:-run}
+case "$mode" in run|test) ;; *) echo "usage: ./setup.sh [test]" >&2; exit 2 ;; esac
 set -euo pipefail
 cd "$(dirname "$0")"
 packages=(g++ cmake ninja-build pkg-config
@@ -17,4 +23,9 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j "$(nproc)"
-echo "built: ./build/bin/ntrailer run configs/paper/sim1.yaml"
+if [ "$mode" = test ]; then
+  exec ctest --test-dir build --output-on-failure -j 2
+fi
+./build/bin/ntrailer run configs/paper/sim1.yaml --out results/sim1
+python3 tools/plot.py all results/sim1 --formats png
+echo "Sim1: results/sim1/ (summary.json, timeseries.csv, config.yaml, fig4.png, fig5.png)"
