@@ -4,21 +4,8 @@
 # (exit 3: a run was not simulated); results.db holds the rows runs.csv exports.
 # Args: NTRAILER_BIN SOURCE_DIR FIXTURE_DIR
 . "$(dirname "$0")/../results/batch_harness.sh"
-# runs.csv without the wall_s column (the only one that differs between identical runs)
-strip() { [ -f "$1" ] || { echo "MISSING $1"; return; }; /usr/bin/python3 -c 'import csv,sys
-r=list(csv.reader(open(sys.argv[1]))); i=r[0].index("wall_s")
-for row in r: print(",".join(c for j,c in enumerate(row) if j!=i))' "$1"; }
-cat > "$tmp/sweep.yaml" <<EOT
-base: $src/configs/paper/sim2.yaml
-name: t
-seed: 42
-samples: 3
-grid: {controller.gains.2: [4, 6]}
-random:
-  plant.initial.x: {uniform: [-0.2, 0.2]}
-  plant.initial.theta: {normal: [3.14159, 0.1]}
-set: [horizon=1.5]
-EOT
+. "$(dirname "$0")/../lib/sweep_fixture.sh"
+sim2_sweep "$tmp/sweep.yaml" t 42 3 "horizon=1.5"
 "$bin" sweep "$tmp/sweep.yaml" --out "$tmp/full" --jobs 2 > "$tmp/full.log" 2>&1 || bad "sweep exit"
 [ "$(($(wc -l < "$tmp/full/runs.csv") - 1))" -eq 6 ] && ok "6 rows" || bad "row count"
 grep -q "| ok | 6 |" "$tmp/full/aggregate.md" && ok "aggregate counts" || bad "aggregate: $(cat "$tmp/full/aggregate.md")"

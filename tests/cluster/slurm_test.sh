@@ -13,26 +13,13 @@ trap 'slurm_stop; rm -rf "$tmp"' EXIT
 fails=0; passes=0
 ok() { echo "ok   $1"; passes=$((passes+1)); }
 bad() { echo "FAIL $1"; fails=$((fails+1)); }
-# runs.csv without the wall_s column (the only one that differs between identical runs)
-strip() { [ -f "$1" ] || { echo "MISSING $1"; return; }; /usr/bin/python3 -c 'import csv,sys
-r=list(csv.reader(open(sys.argv[1]))); i=r[0].index("wall_s")
-for row in r: print(",".join(c for j,c in enumerate(row) if j!=i))' "$1"; }
+source "$src/tests/lib/sweep_fixture.sh"
 if ! slurm_start "$tmp/slurm"; then
   if [ "${NTRAILER_REQUIRE_CLUSTER:-0}" = 1 ]; then echo "FAIL private Slurm did not start: $slurm_reason"; exit 1; fi
   echo "SKIP private Slurm did not start: $slurm_reason"; exit 77
 fi
 ok "private Slurm up: $(sinfo -h -o '%N %c CPUs %m MB %T')"
-cat > "$tmp/sweep.yaml" <<EOT
-base: $src/configs/paper/sim2.yaml
-name: cluster
-seed: 7
-samples: 10
-grid: {controller.gains.2: [4, 6]}
-random:
-  plant.initial.x: {uniform: [-0.2, 0.2]}
-  plant.initial.theta: {normal: [3.14159, 0.1]}
-set: [horizon=60, simulation.log_period=1]
-EOT
+sim2_sweep "$tmp/sweep.yaml" cluster 7 10 "horizon=60, simulation.log_period=1"
 "$bin" sweep "$tmp/sweep.yaml" --out "$tmp/ref" --jobs 2 --quiet > /dev/null 2>&1 || bad "unsharded sweep exit"
 [ "$(($(wc -l < "$tmp/ref/runs.csv") - 1))" -eq 20 ] && ok "unsharded: 20 rows" || bad "unsharded row count"
 # The finished runs of a shard folder as "id wall_s" lines: from results.db when the sweep keeps
