@@ -20,7 +20,22 @@ done
 plot fig6 "$tmp/sim1" "$tmp/sim1-simplified" --labels "all filtered" "simplified" --out "$fig/fig6-left"
 plot fig6 "$tmp/sim1" "$tmp/sim1-L105" "$tmp/sim1-L095" --labels "nominal" "L +5 %" "L -5 %" --out "$fig/fig6-right"
 plot fig7 "$tmp/fig7" --out "$fig/fig7"
-# The study figures are compare's own e_norm.png over the Sim1 scenario of each study.
-"$bin" compare --spec "$src/configs/studies/trackers.yaml" --out "$tmp/trackers" > /dev/null 2>&1 || true
-[ -f "$tmp/trackers/e_norm.png" ] && cp "$tmp/trackers/e_norm.png" "$fig/trackers-sim1.png"
+# The study figures are compare's own e_norm.png: Sim1 with every tracker, and with the β̇ estimators.
+study() {  # study OUT FIGURE VARIANT...
+  local out=$1 figure=$2; shift 2
+  local args=(); for v in "$@"; do args+=(--variant "$v"); done
+  "$bin" compare "$src/configs/paper/sim1.yaml" "${args[@]}" --out "$tmp/$out" > /dev/null 2>&1 || true
+  cp "$tmp/$out/e_norm.png" "$fig/$figure"
+}
+tracker() { echo "$1: controller.tracker={plugin: $1}"; }
+study trackers trackers-sim1.png "vfo" "$(tracker kanayama)" "$(tracker samson)" "$(tracker morin_samson)" \
+  "$(tracker dfl)" "$(tracker tangent)"
+est="controller.estimators="
+study estimators estimators-sim1.png "zero: ${est}{plugin: zero}" \
+  "simplified: ${est}[{plugin: filtered, params: {T_F: 0.05}}, {plugin: zero}, {plugin: zero}]" \
+  "filtered 0.05: ${est}{plugin: filtered, params: {T_F: 0.05}}" \
+  "filtered 0.02: ${est}{plugin: filtered, params: {T_F: 0.02}}" \
+  "levant n1 L1 implicit: ${est}{plugin: levant, params: {order: 1, L: 1, discretisation: implicit}}" \
+  "analytic sat 0.5: ${est}{plugin: analytic, params: {limit: 0.5}}" \
+  "analytic (jack-knife): ${est}{plugin: analytic}"
 echo "figures redrawn in $fig"
