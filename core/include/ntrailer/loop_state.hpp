@@ -72,7 +72,8 @@ class LoopState {
   double e_norm_ = 0.0;
   std::vector<double> signals_;
   std::mt19937_64 rng_;
-  std::any integrator_;  // the adaptive stepper's memory (Dormand–Prince is first-same-as-last)
+  std::any integrator_;  // the adaptive stepper; odeint's integrate_adaptive takes it by value, so every
+                         // interval starts afresh (Dormand–Prince's FSAL derivative is recomputed with the new u_0)
 };
 
 }  // namespace ntrailer
