@@ -111,6 +111,15 @@ ResultsDb::ResultsDb(const std::filesystem::path& file, std::vector<Column> colu
     sqlite3_close(db_);
     throw std::runtime_error("cannot open " + file.string() + ": " + why);
   }
+  try {
+    open_table();
+  } catch (...) {  // the destructor does not run for a constructor that throws
+    sqlite3_close(db_);
+    throw;
+  }
+}
+
+void ResultsDb::open_table() {
   sqlite3_busy_timeout(db_, 10000);
   exec("PRAGMA synchronous=NORMAL");
   std::string create = "CREATE TABLE IF NOT EXISTS runs (id TEXT PRIMARY KEY";
@@ -122,7 +131,7 @@ ResultsDb::ResultsDb(const std::filesystem::path& file, std::vector<Column> colu
   std::vector<std::string> want{"id"};
   for (const Column& c : columns_) want.push_back(c.name);
   if (have != want)
-    throw InputError(file.string() + ": its table runs has other columns (a different sweep or command wrote "
+    throw InputError(file_.string() + ": its table runs has other columns (a different sweep or command wrote "
                      "this --out folder); use another --out or remove the folder");
 }
 

@@ -76,6 +76,7 @@ class ResultsDb {
 
   std::filesystem::path file_;
   std::vector<Column> columns_;
+  void open_table();  // creates or checks the table runs (the constructor's part after sqlite3_open)
   sqlite3* db_ = nullptr;
   bool in_transaction_ = false;
   double transaction_start_ = 0;  // steady clock, s
