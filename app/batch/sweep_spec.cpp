@@ -72,7 +72,9 @@ SweepSpec read_sweep(const std::string& file) {
   SweepSpec s;
   const auto dir = std::filesystem::path(file).parent_path();
   s.base = (dir / v.at("base").text()).lexically_normal();
-  if (!std::filesystem::exists(s.base)) v.at("base").fail("no such config: " + s.base.string());
+  std::error_code ec;  // a name too long or a folder without permission is an input error, not a crash
+  if (!std::filesystem::is_regular_file(s.base, ec))
+    v.at("base").fail("no such config: " + s.base.string() + (ec ? " (" + ec.message() + ")" : ""));
   s.name = v.has("name") ? v.at("name").text() : std::filesystem::path(file).stem().string();
   if (const std::string why = validate_run_name(s.name); !why.empty()) {  // results/<name>: never outside
     if (v.has("name")) v.at("name").fail(why);

@@ -62,6 +62,8 @@ check list-key 2 "key.yaml:4:58: controller.tracker.params: keys must be strings
 check name-absolute 2 "name: '/tmp/x' is not a plain file name" -- "$bin" run configs/paper/sim2.yaml --set name=/tmp/x --set horizon=0.1
 check name-dotdot 2 "name: '../../x' is not a plain file name" -- "$bin" run configs/paper/sim2.yaml --set name=../../x --set horizon=0.1
 printf 'base: %s/configs/paper/sim2.yaml\nname: ../../x\ngrid: {controller.gains.2: [4]}\nset: [horizon=0.1]\n' "$src" > "$tmp/sweep-name.yaml"
+printf 'base: %s.yaml\n' "$(printf 'x%.0s' $(seq 300))" > "$tmp/sweep-long.yaml"
+check sweep-base-too-long 2 "sweep-long.yaml:1:7: base: no such config: .*File name too long" -- "$bin" sweep "$tmp/sweep-long.yaml" --quiet
 check sweep-name-dotdot 2 "sweep-name.yaml:2:7: name: '../../x' is not a plain file name" -- "$bin" sweep "$tmp/sweep-name.yaml" --quiet
 { echo 'a: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol]'; p=a
   for n in b c d e f g h i j; do printf '%s: &%s [*%s, *%s, *%s, *%s, *%s, *%s, *%s, *%s, *%s]\n' $n $n $p $p $p $p $p $p $p $p $p; p=$n; done; } > "$tmp/bomb.yaml"
