@@ -1,6 +1,7 @@
 # libntrailer_core: the scalar types, plants, reference, SCM chain, controller and simulator.
 add_library(ntrailer_core SHARED
   src/cascade_controller.cpp
+  src/actuator.cpp
   src/controller.cpp
   src/feasible_reference.cpp
   src/gain_design.cpp
@@ -12,6 +13,7 @@ add_library(ntrailer_core SHARED
   src/plant.cpp
   src/reference.cpp
   src/sampled_loop.cpp
+  src/scenario_metrics.cpp
   src/simulator.cpp)
 add_library(ntrailer::core ALIAS ntrailer_core)
 target_include_directories(ntrailer_core PUBLIC

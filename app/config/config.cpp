@@ -171,7 +171,7 @@ const Controller& RunSetup::active() const {
   return *controller;
 }
 
-ClosedLoop RunSetup::loop() const { return ClosedLoop{*plant, *reference, active(), q0, options, noise}; }
+ClosedLoop RunSetup::loop() const { return ClosedLoop{*plant, *reference, active(), q0, options, noise, actuator}; }
 
 namespace {
 /// controller.plugin's Controller, built for this run's lengths, period and reference.
@@ -198,6 +198,7 @@ RunSetup instantiate(const Config& c) {
   r.q0 = c.q0;
   r.options = c.simulation;
   r.noise = c.noise;
+  r.actuator = c.actuator;
   if (c.controller_plugin.plugin) {
     instantiate_plugin_controller(c, r);
     return r;

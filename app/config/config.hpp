@@ -35,6 +35,7 @@ struct Config {
   std::vector<double> hitch_offsets;     // b_i (off_axle)
   std::vector<double> q0;                // [β_1..β_N, θ_N, x_N, y_N]
   std::optional<Posture<double>> near_reference;  // plant.initial.near_reference: q̄(0) − q̄_t(0), β(0) = β_t(0)
+  std::optional<ActuatorLimits> actuator;         // plant.actuator: bounds and lag of the tractor's inputs
 
   // reference (last trailer)
   Profile omega_t, v_t;
@@ -83,6 +84,7 @@ struct RunSetup {
   std::vector<double> q0;
   SimulationOptions options;
   MeasurementNoise noise;
+  std::optional<ActuatorLimits> actuator;
 };
 RunSetup instantiate(const Config& c);
 

@@ -3,6 +3,7 @@
 #include "schema.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "ntrailer/shortest.hpp"
@@ -184,6 +185,35 @@ std::vector<K> posture(const std::string& parent, Get get, const std::string& wh
           real(parent + ".y", [get](auto& c) -> auto& { return get(c).y; }, "y of " + what, "0").unit("m")};
 }
 
+/// plant.actuator (core/include/ntrailer/actuator.hpp): written back only when given, each bound only when finite.
+std::vector<K> actuator_keys() {
+  std::vector<K> v;
+  v.push_back(map("plant.actuator",
+                  "bounds and a first-order lag between the controller's command and the tractor's applied u_0 "
+                  "(docs/scenarios.md); timeseries.csv then also logs the command (`omega_0_cmd`, `v_0_cmd`)")
+                  .def("– (the command is applied)").when([](const Config& c) { return c.actuator.has_value(); }));
+  v.back().on_read([](const YamlView&, ReadContext& c) { c.config.actuator.emplace(); });
+  const auto bound = [](std::string name, double ActuatorLimits::*field, std::string doc, std::string unit) {
+    return real("plant.actuator." + name, [field](auto& c) -> auto& { return (*c.actuator).*field; }, std::move(doc), "∞")
+        .positive()
+        .unit(std::move(unit))
+        .when([field](const Config& c) { return c.actuator && std::isfinite((*c.actuator).*field); });
+  };
+  v.push_back(bound("omega_max", &ActuatorLimits::omega_max, "bound on \\|ω_0\\|", "rad/s"));
+  v.push_back(bound("v_max", &ActuatorLimits::v_max, "bound on \\|v_0\\|", "m/s"));
+  v.push_back(bound("omega_rate_max", &ActuatorLimits::omega_rate_max,
+                    "bound on \\|ω_0,k − ω_0,k−1\\|/h, the rate of the applied ω_0", "rad/s²"));
+  v.push_back(bound("v_rate_max", &ActuatorLimits::v_rate_max,
+                    "bound on \\|v_0,k − v_0,k−1\\|/h, the rate of the applied v_0", "m/s²"));
+  v.push_back(real("plant.actuator.time_constant", [](auto& c) -> auto& { return c.actuator->time_constant; },
+                   "T of the first-order lag T u̇ + u = u_cmd on both inputs, discretised exactly per sample; 0 = no lag",
+                   "0")
+                  .nonnegative()
+                  .unit("s")
+                  .when([](const Config& c) { return c.actuator && c.actuator->time_constant > 0.0; }));
+  return v;
+}
+
 std::vector<K> plant_keys() {
   std::vector<K> v;
   v.push_back(map("plant", "the vehicle").required());
@@ -229,6 +259,7 @@ std::vector<K> plant_keys() {
   for (K& k : posture("plant.initial.near_reference", [](auto& c) -> auto& { return *c.near_reference; },
                       "the offset q̄(0) − q̄_t(0)"))
     v.push_back(k);
+  for (K& k : actuator_keys()) v.push_back(std::move(k));
   return v;
 }
 

@@ -20,16 +20,19 @@
 
 namespace ntrailer {
 
-/// The columns of timeseries.csv for N trailers, then the controller's signals (e.g. tracker.theta_a).
-std::vector<std::string> timeseries_columns(int trailers, const std::vector<std::string>& signals = {});
+/// The columns of timeseries.csv for N trailers, the command omega_0_cmd, v_0_cmd when `commanded`
+/// (plant.actuator given), then the controller's signals (e.g. tracker.theta_a).
+std::vector<std::string> timeseries_columns(int trailers, const std::vector<std::string>& signals = {},
+                                            bool commanded = false);
 /// One row of timeseries.csv.
 void write_timeseries_row(CsvWriter& csv, const LogRecord& r);
 
 class RunOutput {
  public:
-  /// `signals`: the controller's signal names, appended to timeseries.csv's columns.
+  /// `signals`: the controller's signal names, appended to timeseries.csv's columns; `commanded`:
+  /// the rows carry the controller's command (LogRecord::commanded).
   RunOutput(std::filesystem::path dir, int trailers, const std::string& resolved_config,
-            const std::vector<std::string>& signals = {});
+            const std::vector<std::string>& signals = {}, bool commanded = false);
   RunOutput(const RunOutput&) = delete;
   RunOutput& operator=(const RunOutput&) = delete;
 

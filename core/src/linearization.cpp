@@ -89,7 +89,7 @@ SampledLinearization linearize_sampled(const Plant& plant, const CascadeControll
   const std::vector<double> beta_t = feasible_configuration(ref, plant.lengths(), 0.0).beta;
   const NTrailerDynamics dynamics(plant);
   // The map by RK4 with the configured substeps, every sample of the reference afresh.
-  const SampledLoop loop(dynamics, ref, controller, LoopOptions{Integrator::Rk4, options.substeps, 0.0, 0.0, false, {}});
+  const SampledLoop loop(dynamics, ref, controller, LoopOptions{Integrator::Rk4, options.substeps, 0.0, 0.0, false, {}, {}});
   const SampledMap map(loop, ref, beta_t, N);
 
   std::vector<double> q0 = beta_t;

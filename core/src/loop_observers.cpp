@@ -94,7 +94,8 @@ std::optional<LoopStop> SampleLog::on_control(const LoopState& s) {
   }
   const ReferenceSample<double>& ref = s.reference();
   sink_(LogRecord{s.t(), s.continuous(), ref.q, beta_t, s.error(), s.input().omega0, s.input().v0, beta_d,
-                  s.signal_names(), s.signals()});
+                  s.signal_names(), s.signals(),
+                  commanded_ ? std::optional<ControlOutput>(s.commanded()) : std::nullopt});
   return std::nullopt;
 }
 

@@ -11,6 +11,8 @@ LoopState::LoopState(const LoopState& o)
       layout_(o.layout_),
       signal_names_(o.signal_names_),
       u_(o.u_),
+      commanded_(o.commanded_),
+      saturated_(o.saturated_),
       cursor_(o.cursor_),
       ref_(o.ref_),
       ref_jets_(o.ref_jets_),

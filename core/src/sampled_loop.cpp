@@ -38,6 +38,7 @@ SampledLoop::SampledLoop(const HeldInputPlant& plant, const UnicycleReference& r
   if (controller.trailers() + 3 != plant.state_size())
     throw std::invalid_argument("sampled loop: the controller's N does not fit the plant's state");
   if (o_.substeps < 1) throw std::invalid_argument("sampled loop: substeps must be >= 1");
+  if (o_.actuator) actuator_.emplace(*o_.actuator, h_);
 }
 
 LoopState SampledLoop::make_state(std::vector<double> q0) const {
@@ -78,7 +79,14 @@ void SampledLoop::control(LoopState& s, bool signals) const {
   if (order) s.ref_jets_ = reference_.sample_jet(s.t_, order);
   const ControllerInput in{s.t_, m, s.ref_, order ? &s.ref_jets_ : nullptr,
                            signals ? std::span<double>(s.signals_) : std::span<double>()};
-  s.u_ = controller_.step(*s.controller_, in);
+  s.commanded_ = controller_.step(*s.controller_, in);
+  if (!actuator_) {
+    s.u_ = s.commanded_;
+    return;
+  }
+  const ActuatorOutput a = actuator_->apply(s.commanded_, s.k_ > 0 ? &s.u_ : nullptr);  // u_0 of t_{k−1}
+  s.u_ = a.applied;
+  s.saturated_ = a.saturated;
 }
 
 void SampledLoop::hold(LoopState& s) const {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "ntrailer/feasible_reference.hpp"
+#include "ntrailer/scenario_metrics.hpp"
 
 namespace ntrailer {
 namespace {
@@ -32,7 +33,7 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
 
   const NTrailerDynamics plant(loop.plant);
   const SampledLoop sampled(plant, loop.reference, loop.controller,
-                            LoopOptions{o.integrator, o.substeps, o.abs_tol, o.rel_tol, true, loop.noise});
+                            LoopOptions{o.integrator, o.substeps, o.abs_tol, o.rel_tol, true, loop.noise, loop.actuator});
   const double h = sampled.period();
   const long steps = std::lround(o.horizon / h);
 
@@ -43,8 +44,10 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
   DivergenceGuard divergence(o.divergence_limit);
   WallClockLimit wall(o.wall_time_limit);
   const auto beta_t = [&](double t) { return feasible_configuration(loop.reference, loop.plant.lengths(), t).beta; };
-  SampleLog logger(log, loop.controller, beta_t, std::max(1L, std::lround(o.log_period / h)), steps);
-  std::vector<LoopObserver*> observers{&finite, &metrics, &jack_knife, &divergence};
+  SampleLog logger(log, loop.controller, beta_t, std::max(1L, std::lround(o.log_period / h)), steps,
+                   loop.actuator.has_value());
+  InputMetrics inputs;
+  std::vector<LoopObserver*> observers{&finite, &metrics, &inputs, &jack_knife, &divergence};
   if (o.wall_time_limit > 0.0) observers.push_back(&wall);
   if (log) observers.push_back(&logger);
 
@@ -60,6 +63,7 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
   r.e_beta_norm_final = e_beta_norm(loop, s);
   r.steps = s.k();
   metrics.finish(r.e_norm_final);
+  inputs.finish(r);
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
 }

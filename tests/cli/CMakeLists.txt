@@ -20,3 +20,6 @@ set_tests_properties(cli.plugin_files PROPERTIES LABELS cli TIMEOUT 120)
 # The key reference of docs/configuration.md is generated from the config schema (app/config/schema.cpp).
 add_test(NAME docs.schema COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/schema_doc_test.sh $<TARGET_FILE:ntrailer> ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.schema PROPERTIES LABELS "cli;docs")
+# plant.actuator: bounds never exceeded, far bounds bit-identical to none, bad bounds refused (issue 11).
+add_test(NAME cli.actuator COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/actuator_test.sh $<TARGET_FILE:ntrailer> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.actuator PROPERTIES LABELS cli TIMEOUT 120)

@@ -198,7 +198,7 @@ RunResult run_sampled(const std::shared_ptr<const Tracker>& trk, const UnicycleR
   m.tracker_name = desc().name;
   const CascadeController c(m, trk, {});
   const UnicycleDynamics unicycle;
-  const SampledLoop loop(unicycle, ref, c, LoopOptions{Integrator::Rk4, 1, 0.0, 0.0, false, {}});
+  const SampledLoop loop(unicycle, ref, c, LoopOptions{Integrator::Rk4, 1, 0.0, 0.0, false, {}, {}});
   LoopState s = loop.make_state({q.theta, q.x, q.y});
   SampledRun observer(c, checks, hook);
   LoopObserver* observers[] = {&observer};

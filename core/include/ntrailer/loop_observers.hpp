@@ -81,11 +81,13 @@ struct LogRecord {
   Posture<double> ref;                  // q̄_t
   std::span<const double> beta_t;       // β_t1..β_tN (flatness)
   Posture<double> e;                    // ē = q̄_t − q̄ (5)
-  double omega0, v0;
+  double omega0, v0;                    // u_0 applied
   std::span<const double> beta_d;       // β_d1..β_dN
   /// The controller's signals (Controller::signal_names(), e.g. tracker.theta_a), in that order.
   std::span<const std::string> signal_names = {};
   std::span<const double> signals = {};
+  /// The controller's command when an actuator stands between it and the plant (else none).
+  std::optional<ControlOutput> commanded = {};
 };
 
 using LogSink = std::function<void(const LogRecord&)>;
@@ -93,10 +95,11 @@ using LogSink = std::function<void(const LogRecord&)>;
 /// Every `every`-th sample and the last one to `sink`, with the controller's signals.
 class SampleLog final : public LoopObserver {
  public:
-  /// `beta_t`: β_t1..β_tN of the reference at t (flatness).
+  /// `beta_t`: β_t1..β_tN of the reference at t (flatness). `commanded`: log the command too.
   SampleLog(LogSink sink, const Controller& controller, std::function<std::vector<double>(double)> beta_t,
-            long every, long last)
-      : sink_(std::move(sink)), controller_(controller), beta_t_(std::move(beta_t)), every_(every), last_(last) {}
+            long every, long last, bool commanded = false)
+      : sink_(std::move(sink)), controller_(controller), beta_t_(std::move(beta_t)), every_(every), last_(last),
+        commanded_(commanded) {}
   bool wants_signals(long k) const override { return k % every_ == 0 || k == last_; }
   std::optional<LoopStop> on_control(const LoopState& s) override;
 
@@ -105,6 +108,7 @@ class SampleLog final : public LoopObserver {
   const Controller& controller_;
   std::function<std::vector<double>(double)> beta_t_;
   long every_, last_;
+  bool commanded_;
   std::vector<double> nan_beta_d_;
 };
 

@@ -50,6 +50,8 @@ class LoopState {
   const Posture<double>& error() const { return e_; }                // ē = q̄_t − q̄ (5) at t_k
   double error_norm() const { return e_norm_; }                      // ‖ē‖
   const ControlOutput& input() const { return u_; }                  // u_0 held on [t_k, t_{k+1})
+  const ControlOutput& commanded() const { return commanded_; }      // the controller's u_0 (= input() without actuator)
+  bool saturated() const { return saturated_; }                      // an actuator bound cut the command at t_k
   /// The controller's signals at the last control phase that asked for them (names: signal_names()).
   std::span<const double> signals() const { return signals_; }
   const std::vector<std::string>& signal_names() const { return *signal_names_; }
@@ -64,7 +66,8 @@ class LoopState {
   std::unique_ptr<ControllerState> controller_;
   const StateLayout* layout_ = nullptr;
   const std::vector<std::string>* signal_names_ = nullptr;
-  ControlOutput u_;
+  ControlOutput u_, commanded_;
+  bool saturated_ = false;
   ReferenceCursor cursor_;
   ReferenceSample<double> ref_;
   ReferenceSample<Jet> ref_jets_;

@@ -23,6 +23,9 @@ struct RunSummary {
   std::optional<double> settle_time_1e2;  // first τ after which ‖ē‖ < 1e-2 until the end
   double e_norm_integral = 0.0;           // ∫‖ē‖ dτ
   double max_abs_omega0 = 0.0, max_abs_v0 = 0.0;
+  // The scenario metrics (scenario_metrics.hpp, docs/scenarios.md), over the control samples.
+  double omega0_peak = 0.0, omega0_rms = 0.0, v0_peak = 0.0, v0_rms = 0.0;  // u_0 applied
+  double saturated_fraction = 0.0;  // share of the samples at which an actuator bound cut the command
   long steps = 0;
   double wall_s = 0.0;
   bool ok() const { return termination == Termination::Ok; }

@@ -2,7 +2,7 @@
 // LoopState from t_k = k h to t_{k+1}:
 //   sample   the reference at t_k (forward from the previous sample's cursor, or afresh) and ē;
 //   control  the measurement (with the noise of Fig. 7), the reference jets when the controller
-//            asks, the controller's step → u_0;
+//            asks, the controller's step → the command, through the actuator (if any) → u_0;
 //   hold     the plant over [t_k, t_{k+1}] with u_0 held (RK4 with substeps, or adaptive dopri5).
 // simulate(), the linearisation of the sampled loop and the tracker conformance suite all drive
 // this one loop. What is computed about a run — metrics, early ends, logging — is not inside it:
@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "ntrailer/actuator.hpp"
 #include "ntrailer/controller.hpp"
 #include "ntrailer/held_input_plant.hpp"
 #include "ntrailer/loop_state.hpp"
@@ -40,6 +41,8 @@ struct LoopOptions {
   /// (UnicycleReference::sample(t), for maps evaluated from copies of one state).
   bool reference_cursor = true;
   MeasurementNoise noise;
+  /// The tractor's actuators between the controller's command and the plant; none: u_0 = command.
+  std::optional<ActuatorLimits> actuator;
 };
 
 /// Why a run ends early.
@@ -92,6 +95,7 @@ class SampledLoop {
   const Controller& controller_;
   LoopOptions o_;
   double h_;
+  std::optional<Actuator> actuator_;
   double sd_beta_, sd_theta_, sd_x_, sd_y_;
 };
 

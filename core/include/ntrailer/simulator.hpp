@@ -4,6 +4,7 @@
 // divergence, non-finite values, a plugin's exception, the wall-clock limit) and the log.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "ntrailer/cascade_controller.hpp"
@@ -37,6 +38,7 @@ struct ClosedLoop {
   std::vector<double> q0;
   SimulationOptions options;
   MeasurementNoise noise;
+  std::optional<ActuatorLimits> actuator = {};  // plant.actuator; none: the command is applied
 };
 
 /// Throws std::invalid_argument when the parts do not fit (q0's size, N, the sample period).
