@@ -29,7 +29,9 @@ TEST(Schema, EveryKeyIsDocumentedAndItsParentComesFirst) {
   for (const SchemaKey& k : config_schema()) {
     EXPECT_FALSE(k.doc.empty()) << k.path;
     EXPECT_TRUE(k.required || !k.default_text.empty()) << k.path << ": neither required nor a default";
-    if (!k.parent().empty()) EXPECT_TRUE(seen.count(k.parent())) << k.path << " before its parent";
+    if (!k.parent().empty()) {
+      EXPECT_TRUE(seen.count(k.parent())) << k.path << " before its parent";
+    }
     EXPECT_TRUE(seen.insert(k.path).second) << k.path << " twice";
     EXPECT_TRUE(k.kind == KeyKind::Map || k.read) << k.path << " has no reader";
   }
@@ -44,8 +46,9 @@ TEST(Schema, ResolvedConfigHoldsExactlyTheWrittenKeys) {
   key_paths(YAML::Load(to_yaml(c)), "", written);
   for (const std::string& p : written) EXPECT_NE(find_key(p), nullptr) << p << " written but not in the schema";
   for (const SchemaKey& k : config_schema())
-    if (!k.written && (k.emit || k.kind == KeyKind::Map) && k.path.find("near_reference") == std::string::npos)
+    if (!k.written && (k.emit || k.kind == KeyKind::Map) && k.path.find("near_reference") == std::string::npos) {
       EXPECT_NE(std::find(written.begin(), written.end(), k.path), written.end()) << k.path << " not written";
+    }
 }
 
 TEST(Schema, JsonListsEveryKeyWithTypeDefaultAndBounds) {

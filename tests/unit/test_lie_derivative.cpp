@@ -38,7 +38,7 @@ struct Fixture {
   }
   /// A fresh controller sample (memories anchored at the measured β).
   Sampled sample(const CascadeController& c, double t, const std::vector<double>& q) {
-    Sampled r{c.make_state()};
+    Sampled r{c.make_state(), {}, {}, {}};
     step(c, r, t, q);
     return r;
   }
