@@ -444,18 +444,36 @@ def fig5(run, full_range=False):
     return fig
 
 
+# Line styles of overlaid runs; their period (6) differs from tab10's (10), so runs i and j share
+# colour and style only if they are 30 apart, and beyond 10 runs the colours are distinct anyway.
+LINE_STYLES = ["-", "--", "-.", ":", (0, (5, 1.5, 1, 1.5, 1, 1.5)), (0, (8, 2))]
+
+
+def run_styles(n):
+    """A distinct (colour, line style) per run: tab10 colours for up to 10 runs, else n colours
+    sampled from the turbo colour map; line styles cycling through LINE_STYLES."""
+    if n <= 10:
+        colours = [plt.get_cmap("tab10")(i) for i in range(n)]
+    else:
+        colours = [plt.get_cmap("turbo")(0.05 + 0.9 * i / (n - 1)) for i in range(n)]
+    return [(colours[i], LINE_STYLES[i % len(LINE_STYLES)]) for i in range(n)]
+
+
 def fig6(runs, labels=None):
     if labels and len(labels) != len(runs):
         raise PlotError(f"--labels has {len(labels)} entries for {len(runs)} runs")
-    fig, ax = plt.subplots(figsize=(7.0, 4.2))
-    for i, run in enumerate(runs):
-        label = labels[i] if labels else run.title()
-        ax.semilogy(run.t, positive(run.col("e_norm")), lw=1.0, label=label)
+    columns = min(3, len(runs))
+    rows = -(-len(runs) // columns)
+    fig, ax = plt.subplots(figsize=(7.0, 4.2 + 0.22 * rows))
+    for run, (colour, style), label in zip(runs, run_styles(len(runs)), labels or [r.title() for r in runs]):
+        ax.semilogy(run.t, positive(run.col("e_norm")), lw=1.2, color=colour, ls=style, label=label)
     ax.set_xlabel("t [s]")
     ax.set_ylabel(r"$\|\bar e(\tau)\|$")
     ax.set_title("last-trailer posture error norm", fontsize=10)
     ax.grid(True, which="major", lw=0.3, alpha=0.6)
-    ax.legend(fontsize=8)
+    # Below the axes (and the x label), never over the curves; savefig's tight box includes it.
+    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=columns, frameon=False,
+              handlelength=3.5)
     fig.tight_layout()
     return fig
 

@@ -1,11 +1,14 @@
 #include "sweep_spec.hpp"
 
+#include <algorithm>
+#include <map>
 #include <random>
 
 #include "config.hpp"
 #include "ntrailer/error.hpp"
 #include "ntrailer/random.hpp"
 #include "ntrailer/shortest.hpp"
+#include "summary_schema.hpp"
 #include "yaml_view.hpp"
 
 namespace ntrailer {
@@ -19,23 +22,56 @@ std::uint64_t splitmix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-void read_grid(const YamlView& g, SweepSpec& s) {
-  if (!g.node().IsMap()) g.fail("expected a map KEY.PATH: [values]");
-  for (auto it = g.node().begin(); it != g.node().end(); ++it) {
-    const std::string key = it->first.Scalar();
-    const YamlView list = *g.maybe(key.c_str());
-    Dimension d{key, {}};
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      YAML::Emitter e;
-      e << YAML::Flow << list.item(i).node();
-      d.values.push_back(e.c_str());
+/// A zipped axis NAME: {zip: {KEY.PATH: [values], ...}}: every key with equally many values.
+Axis read_zip(const std::string& name, const YamlView& v) {
+  v.expect_map({"zip"});
+  const YamlView z = v.at("zip");
+  if (!z.node().IsMap() || z.node().size() == 0) z.fail("expected a map KEY.PATH: [values] of the keys varied together");
+  Axis a{name, {}};
+  for (const auto& [key, list] : z.entries()) {
+    a.keys.push_back(grid_key(key, list));
+    const GridKey& first = a.keys.front();
+    if (a.keys.back().values.size() != first.values.size())
+      list.fail("has " + std::to_string(a.keys.back().values.size()) + " values, " + first.key + " has " +
+                std::to_string(first.values.size()) + ": zipped keys vary together and need equally many values");
+  }
+  return a;
+}
+
+/// Each key and column once: a key varied on two axes (or in grid and random) is refused at `at`.
+void claim(std::map<std::string, std::string>& seen, const std::string& name, const std::string& where,
+           const YamlView& at) {
+  const auto [it, fresh] = seen.emplace(name, where);
+  if (!fresh) at.fail(name + " is varied twice (also by " + it->second + ")");
+}
+
+void read_grid(const YamlView& g, SweepSpec& s, std::map<std::string, std::string>& seen) {
+  if (!g.node().IsMap()) g.fail("expected a map KEY.PATH: [values] (or NAME: {zip: {KEY.PATH: [values], ...}})");
+  for (const auto& [name, v] : g.entries()) {
+    s.grid.push_back(v.node().IsMap() ? read_zip(name, v) : Axis{name, {grid_key(name, v)}});
+    for (const GridKey& k : s.grid.back().keys) {
+      claim(seen, k.key, v.path(), v);
+      for (const std::string& c : k.columns)
+        if (c != k.key) claim(seen, c, v.path() + " (its column)", v);
     }
-    if (d.values.empty()) list.fail("a grid dimension needs at least one value");
-    s.grid.push_back(d);
   }
 }
 
-void read_random(const YamlView& r, SweepSpec& s) {
+/// success: {below: X, field: NAME}: what counts as a success in the per-grid-point statistics.
+PointSuccess read_success(const YamlView& v) {
+  v.expect_map({"below", "field"});
+  PointSuccess p;
+  if (auto f = v.maybe("field")) {
+    p.field = f->text();
+    const auto& fs = summary_fields();
+    if (std::none_of(fs.begin(), fs.end(), [&](const SummaryField& x) { return x.name == p.field && x.column && x.type == FieldType::Real; }))
+      f->fail("not a real column of the results schema (docs/results.md), e.g. e_norm_tail_max, e_norm_wrapped_tail_max");
+  }
+  if (auto b = v.maybe("below")) p.below = b->real();
+  return p;
+}
+
+void read_random(const YamlView& r, SweepSpec& s, std::map<std::string, std::string>& seen) {
   if (!r.node().IsMap()) r.fail("expected a map KEY.PATH: {uniform: [lo, hi]} or {normal: [mean, sd]}");
   for (auto it = r.node().begin(); it != r.node().end(); ++it) {
     const std::string key = it->first.Scalar();
@@ -47,6 +83,7 @@ void read_random(const YamlView& r, SweepSpec& s) {
     const auto p = ab.reals(2);
     if (uni && !(p[0] < p[1])) ab.fail("uniform: [lo, hi] needs lo < hi");
     if (!uni && !(p[1] >= 0)) ab.fail("normal: [mean, sd] needs sd >= 0");
+    claim(seen, key, spec.path(), spec);
     s.random.push_back({key, uni ? "uniform" : "normal", p[0], p[1]});
   }
 }
@@ -54,8 +91,8 @@ void read_random(const YamlView& r, SweepSpec& s) {
 /// samples × ∏ grid sizes, refused (at `where`) when it overflows or exceeds kMaxSweepRuns.
 std::size_t run_count(const SweepSpec& s, const YamlView& where) {
   std::size_t n = static_cast<std::size_t>(s.samples);
-  for (const Dimension& d : s.grid)
-    if (__builtin_mul_overflow(n, d.values.size(), &n)) n = kMaxSweepRuns + 1;
+  for (const Axis& a : s.grid)
+    if (__builtin_mul_overflow(n, a.size(), &n)) n = kMaxSweepRuns + 1;
   if (n > kMaxSweepRuns)
     where.fail("the sweep has more than " + std::to_string(kMaxSweepRuns) +
                " runs (samples x grid sizes); split it into several sweep files");
@@ -68,7 +105,7 @@ SweepSpec read_sweep(const std::string& file) {
   auto src = std::make_shared<YamlSource>();
   YAML::Node root = load_yaml(file, {}, *src);
   const YamlView v(root, "", src);
-  v.expect_map({"base", "name", "seed", "samples", "grid", "random", "set", "seed_key"});
+  v.expect_map({"base", "name", "seed", "samples", "grid", "random", "set", "seed_key", "success"});
   SweepSpec s;
   const auto dir = std::filesystem::path(file).parent_path();
   s.base = (dir / v.at("base").text()).lexically_normal();
@@ -89,8 +126,10 @@ SweepSpec read_sweep(const std::string& file) {
     s.samples = x->integer();
     if (s.samples < 1) x->fail("must be >= 1");
   }
-  if (auto g = v.maybe("grid")) read_grid(*g, s);
-  if (auto r = v.maybe("random")) read_random(*r, s);
+  std::map<std::string, std::string> seen{{"id", "the run id"}, {"seed", "the run's seed"}};  // every column once
+  if (auto g = v.maybe("grid")) read_grid(*g, s, seen);
+  if (auto r = v.maybe("random")) read_random(*r, s, seen);
+  if (auto x = v.maybe("success")) s.success = read_success(*x);
   if (auto x = v.maybe("set")) s.sets = x->texts();
   if (auto x = v.maybe("seed_key")) s.seed_key = x->text();
   s.runs = run_count(s, v.maybe("samples") ? *v.maybe("samples") : v);
@@ -99,8 +138,15 @@ SweepSpec read_sweep(const std::string& file) {
 
 std::vector<Column> sweep_columns(const SweepSpec& s) {
   std::vector<Column> c{{"seed", "INTEGER"}};
-  for (const auto& d : s.grid) c.push_back({d.key, ""});
+  for (const std::string& g : grid_columns(s)) c.push_back({g, ""});
   for (const auto& r : s.random) c.push_back({r.key, ""});
+  return c;
+}
+
+std::vector<std::string> grid_columns(const SweepSpec& s) {
+  std::vector<std::string> c;
+  for (const Axis& a : s.grid)
+    for (const GridKey& k : a.keys) c.insert(c.end(), k.columns.begin(), k.columns.end());
   return c;
 }
 
@@ -120,17 +166,22 @@ std::vector<BatchRun> plan(const SweepSpec& s, const std::filesystem::path& out,
     b.out = out / "runs" / b.id;
     b.sets = s.sets;
     b.columns.push_back(static_cast<long long>(seed));
-    std::vector<std::string> values(s.grid.size());
     std::size_t g_index = k / static_cast<std::size_t>(s.samples);
-    for (std::size_t i = s.grid.size(); i-- > 0;) {  // last dimension fastest
-      values[i] = s.grid[i].values[g_index % s.grid[i].values.size()];
-      g_index /= s.grid[i].values.size();
+    std::vector<std::size_t> at(s.grid.size());
+    for (std::size_t i = s.grid.size(); i-- > 0;) {  // last axis fastest
+      at[i] = g_index % s.grid[i].size();
+      g_index /= s.grid[i].size();
     }
-    for (std::size_t i = 0; i < s.grid.size(); ++i) b.sets.push_back(s.grid[i].key + "=" + values[i]);
-    for (const auto& d : s.random)
-      values.push_back(shortest(d.kind == "uniform" ? d.a + (d.b - d.a) * uniform01(g) : d.a + d.b * standard_normal(g)));
-    for (std::size_t i = s.grid.size(); i < values.size(); ++i) b.sets.push_back(s.random[i - s.grid.size()].key + "=" + values[i]);
-    for (const auto& v : values) b.columns.push_back(cell_from_text(v, ""));
+    for (std::size_t i = 0; i < s.grid.size(); ++i)
+      for (const GridKey& key : s.grid[i].keys) {
+        b.sets.push_back(key.key + "=" + key.values[at[i]]);
+        b.columns.insert(b.columns.end(), key.cells[at[i]].begin(), key.cells[at[i]].end());
+      }
+    for (const auto& d : s.random) {
+      const std::string v = shortest(d.kind == "uniform" ? d.a + (d.b - d.a) * uniform01(g) : d.a + d.b * standard_normal(g));
+      b.sets.push_back(d.key + "=" + v);
+      b.columns.push_back(cell_from_text(v, ""));
+    }
     b.sets.push_back(s.seed_key + "=" + std::to_string(seed));
   }
   return p;

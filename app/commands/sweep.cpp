@@ -7,19 +7,23 @@
 //   name: my-sweep                        # default: the sweep file's stem (and results/<name>)
 //   seed: 1                               # master seed; run k gets seed splitmix64(seed, k)
 //   samples: 1000                         # random draws per grid point (default 1)
-//   grid:   {controller.gains.0: [30, 50, 70]}                # cartesian product
+//   grid:   {controller.gains.0: [30, 50, 70]}                # cartesian product of the axes
+//           T_F: {zip: {controller.estimators.0.params.T_F: [0.02, 0.05], ...}}  # keys varied together
+//   success: {below: 1e-3, field: e_norm_tail_max}  # per-grid-point success (samples > 1)
 //   random: {plant.initial.x: {uniform: [-0.5, 0.5]}, plant.initial.theta: {normal: [1.57, 0.1]}}
 //   set:    [horizon=20]                  # fixed overrides
 //   seed_key: noise.seed                  # where each run's seed is written (default noise.seed)
 // Output (docs/results.md): DIR/results.db (SQLite, table runs: id, seed, parameters, the results
 // schema's fields, written as runs finish), DIR/runs.csv (its export, refreshed every few seconds),
-// DIR/aggregate.md and aggregate.json; DIR/runs/<id>/ only with --keep-runs.
+// DIR/aggregate.md and aggregate.json (and DIR/points.csv with samples > 1); DIR/runs/<id>/ only
+// with --keep-runs.
 #include <boost/program_options.hpp>
 #include <unistd.h>
 
 #include <algorithm>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "aggregate.hpp"
@@ -85,7 +89,8 @@ int cmd_sweep(const std::vector<std::string>& args) {
   o.csv = dir / "runs.csv";
   const BatchCount n = run_batch(runs, o, db);
   db.export_csv(dir / "runs.csv");
-  std::cout << write_aggregate(dir, db);
+  const PointStats points{grid_columns(spec), spec.success};  // with several runs per grid point
+  std::cout << write_aggregate(dir, db, spec.samples > 1 ? &points : nullptr);
   return batch_exit(n, db, std::to_string(runs.size()) + " of " + std::to_string(spec.runs) + " in this shard; rows in " +
                                (dir / "results.db").string() + " and runs.csv");
 }
@@ -123,6 +128,19 @@ std::vector<std::vector<std::string>> read_shard(const std::filesystem::path& sh
                        " fields, the header " + std::to_string(header.size()));
   rows.erase(rows.begin());
   return rows;
+}
+
+/// The per-grid-point settings of a shard's aggregate.json, when it has statistics per point.
+std::optional<PointStats> shard_point_stats(const std::filesystem::path& shard) {
+  std::ifstream in(shard / "aggregate.json");
+  if (!in) return std::nullopt;
+  const nlohmann::json a = nlohmann::json::parse(in, nullptr, false);
+  if (a.is_discarded() || !a.contains("per_point")) return std::nullopt;
+  try {
+    return point_stats_from_json(a["per_point"]);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError((shard / "aggregate.json").string() + ": per_point: " + e.what());
+  }
 }
 
 /// OUT must not be (or hold) one of the shards.
@@ -164,7 +182,8 @@ int cmd_merge(const std::vector<std::string>& args) {
       }
     db.commit();
     db.export_csv(out / "runs.csv");
-    write_aggregate(out, db);
+    const auto points = shard_point_stats(shards[0]);
+    write_aggregate(out, db, points ? &*points : nullptr);
   } catch (...) {
     std::filesystem::remove(partial);  // nothing that looks like a merged result
     throw;

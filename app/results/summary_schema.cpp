@@ -62,6 +62,15 @@ const std::vector<SummaryField>& summary_fields() {
       {"e_norm_final", T::Real, "", "‖ē(t_end)‖", true, nullptr, false, [](S s, N) { return real(s.e_norm_final); }},
       {"e_norm_tail_max", T::Real, "", "max ‖ē‖ over the control samples in [¾·horizon, t_end]; null if the "
        "run ended before ¾·horizon", true, "%.3g", true, [](S s, N) { return maybe(s.e_norm_tail_max); }},
+      {"e_norm_wrapped_final", T::Real, "", "‖ē(t_end)‖ with e_θ wrapped to (−π, π]: small for a run that converged "
+       "whole turns off (see e_theta_turns_final)", true, nullptr, false,
+       [](S s, N) { return real(s.e_norm_wrapped_final); }},
+      {"e_norm_wrapped_tail_max", T::Real, "", "max over the control samples in [¾·horizon, t_end] of ‖ē‖ with e_θ "
+       "wrapped to (−π, π]; null if the run ended before ¾·horizon", true, "%.3g", true,
+       [](S s, N) { return maybe(s.e_norm_wrapped_tail_max); }},
+      {"e_theta_turns_final", T::Integer, "", "whole turns of e_θ at t_end, (e_θ − wrap(e_θ))/2π: 0 on the "
+       "reference's branch, −1 for a vehicle tracking at θ_t + 2π; null if e_θ is not finite", true, "%.0f", false,
+       [](S s, N) { return maybe(s.e_theta_turns_final); }},
       {"e_beta_norm_final", T::Real, "rad", "‖β_t − β‖ at t_end", true, nullptr, false,
        [](S s, N) { return real(s.e_beta_norm_final); }},
       {"beta_final", T::RealList, "rad", "β_1 … β_N at t_end", false, nullptr, false, [](S s, N) {

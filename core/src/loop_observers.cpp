@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <sstream>
+
+#include "ntrailer/atan2c.hpp"
 
 namespace ntrailer {
 namespace {
@@ -64,11 +67,24 @@ std::optional<LoopStop> WallClockLimit::on_sample(const LoopState& s) {
   return r;
 }
 
+double wrapped_error_norm(const Posture<double>& e) {
+  const double th = wrap_angle(e.theta);
+  return std::sqrt(th * th + e.x * e.x + e.y * e.y);
+}
+
+std::optional<long> heading_turns(double e_theta) {
+  if (!std::isfinite(e_theta)) return std::nullopt;
+  return std::lround((e_theta - wrap_angle(e_theta)) / (2.0 * std::numbers::pi));
+}
+
 std::optional<LoopStop> RunMetrics::on_sample(const LoopState& s) {
   const std::span<const double> q = s.continuous();
   const double t = s.t(), e = s.error_norm();
   for (int i = 0; i < N_; ++i) r_.max_abs_beta = std::max(r_.max_abs_beta, std::abs(q[i]));
-  if (t >= tail_from_ - 1e-12) r_.e_norm_tail_max = std::max(r_.e_norm_tail_max.value_or(0.0), e);
+  if (t >= tail_from_ - 1e-12) {
+    r_.e_norm_tail_max = std::max(r_.e_norm_tail_max.value_or(0.0), e);
+    r_.e_norm_wrapped_tail_max = std::max(r_.e_norm_wrapped_tail_max.value_or(0.0), wrapped_error_norm(s.error()));
+  }
   if (e >= 1e-2) last_above_ = t;
   if (s.k() > 0) r_.e_norm_integral += h_ * e;
   return std::nullopt;

@@ -56,6 +56,8 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
   }
   r.t_end = s.t();
   r.e_norm_final = s.error_norm();
+  r.e_norm_wrapped_final = wrapped_error_norm(s.error());
+  r.e_theta_turns_final = heading_turns(s.error().theta);
   r.beta_final.assign(s.continuous().begin(), s.continuous().begin() + N);
   r.e_beta_norm_final = e_beta_norm(loop, s);
   r.steps = s.k();

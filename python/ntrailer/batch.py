@@ -25,7 +25,9 @@ from .runs import config_file, path_list, set_overrides
 
 class Table(dict):
     """A table as {column name: 1-D NumPy array} (numbers as int64 or float64, empty cells NaN;
-    text columns as arrays of str), all of one length."""
+    text columns as arrays of str), all of one length. A sweep's table also has .points (see sweep)."""
+
+    points = None
 
     @property
     def rows(self):
@@ -159,7 +161,9 @@ def sweep(spec, jobs=None, out=None, plugin_path=None, progress=True, as_pandas=
     """Runs a sweep (docs/configuration.md, "Sweeps") and returns its runs.csv as a table.
 
     spec        a sweep file, or a dict with its keys: base (a config path, relative to the current
-                folder), grid {key path: [values]}, random, samples, seed, set [...], name
+                folder), grid {key path: [values], or name: {"zip": {key path: [values], ...}}
+                for keys varied together}, random, samples, seed, set [...], name, success
+                {"below": threshold, "field": metric}
     jobs        parallel worker processes (default: all cores)
     out         the sweep's folder (runs.csv, results.db, aggregate.*, and runs/<id>/ with
                 keep_runs); rerunning resumes it. None: a temporary folder, removed after reading
@@ -167,11 +171,22 @@ def sweep(spec, jobs=None, out=None, plugin_path=None, progress=True, as_pandas=
     progress    show the CLI's progress on sys.stderr
     as_pandas   None: a pandas DataFrame if pandas is installed, else a Table; True/False: force
     Raises InputError for an invalid sweep or base config.
+
+    With several runs per grid point (samples > 1) the per-grid-point statistics (points.csv: the
+    point's columns, runs, ok, success, success_rate, METRIC_p05/_p50/_p95) come with the table:
+    table.points (a Table) or, for a DataFrame, table.attrs["points"]; else None.
     """
     with _spec_file(spec) as path, _folder(out) as folder:
         keep = ["--keep-runs"] if keep_runs else []
         _run_cli(["sweep", path, "--out", folder] + keep + _common(jobs, plugin_path), progress)
-        return read_table(os.path.join(folder, "runs.csv"), as_pandas)
+        table = read_table(os.path.join(folder, "runs.csv"), as_pandas)
+        points = os.path.join(folder, "points.csv")
+        points = read_table(points, as_pandas) if os.path.exists(points) else None
+        if isinstance(table, Table):
+            table.points = points
+        else:
+            table.attrs["points"] = points
+        return table
 
 
 def _variant_text(label, overrides):

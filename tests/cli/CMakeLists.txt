@@ -7,6 +7,10 @@ set_tests_properties(sdk.out_of_tree PROPERTIES LABELS "sdk;conformance" TIMEOUT
 add_test(NAME sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh $<TARGET_FILE:ntrailer> ${PROJECT_SOURCE_DIR}
          ${PROJECT_BINARY_DIR}/test-fixtures)
 set_tests_properties(sweep PROPERTIES LABELS cli TIMEOUT 300)
+# Sweep files: zipped axes, gridded plugin blocks as numeric columns, per-grid-point statistics.
+add_test(NAME sweep.spec COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_spec_test.sh $<TARGET_FILE:ntrailer>
+         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-fixtures)
+set_tests_properties(sweep.spec PROPERTIES LABELS cli TIMEOUT 300)
 # The figure tool (tools/plot.py) on a short run: every subcommand writes its PNG and SVG.
 add_test(NAME plot COMMAND bash ${PROJECT_SOURCE_DIR}/tools/test_plot.sh $<TARGET_FILE:ntrailer>)
 set_tests_properties(plot PROPERTIES LABELS cli TIMEOUT 300 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -68,3 +68,43 @@ def test_compare_returns_the_table(tmp_path):
                              "k1 50": []}, set={"horizon": 2}, out=tmp_path, progress=False, as_pandas=False)
     assert table.rows == 2
     same_cells(table, read_csv(tmp_path / "table.csv"))
+
+
+def test_zipped_axes_and_a_gridded_plugin_block_give_numeric_columns(monkeypatch):
+    monkeypatch.chdir(ROOT)
+    table = ntrailer.sweep({"base": "configs/paper/sim2.yaml", "set": ["horizon=1"], "grid": {
+        "controller.tracker": [{"plugin": "vfo", "params": {"k_a": 2}}, {"plugin": "kanayama", "params": {"k_y": 3}}],
+        "k12": {"zip": {"controller.gains.0": [40, 60], "controller.gains.1": [16, 24]}}}},
+        jobs=2, progress=False, as_pandas=False)
+    assert table.rows == 4  # 2 trackers x 2 zipped gain pairs, not 2 x 2 x 2
+    assert table["controller.tracker.plugin"].tolist() == ["vfo", "vfo", "kanayama", "kanayama"]
+    assert table["controller.tracker.params.k_a"].dtype == np.float64
+    assert np.array_equal(table["controller.tracker.params.k_a"], [2, 2, np.nan, np.nan], equal_nan=True)
+    assert np.array_equal(table["controller.tracker.params.k_y"], [np.nan, np.nan, 3, 3], equal_nan=True)
+    assert table["controller.gains.0"].tolist() == [40, 60, 40, 60]
+    assert table["controller.gains.1"].tolist() == [16, 24, 16, 24]
+    assert table.points is None  # one run per grid point
+    with pytest.raises(ntrailer.InputError, match="zipped keys vary together"):
+        ntrailer.sweep({"base": "configs/paper/sim2.yaml", "grid": {
+            "k": {"zip": {"controller.gains.0": [40, 60], "controller.gains.1": [16]}}}}, progress=False)
+
+
+def test_per_grid_point_statistics_over_random_starts(monkeypatch):
+    monkeypatch.chdir(ROOT)
+    table = ntrailer.sweep({"base": "configs/paper/sim2.yaml", "set": ["horizon=8"], "seed": 3, "samples": 4,
+                            "grid": {"controller.gains.2": [5, 0.5]},
+                            "random": {"plant.initial.x": {"uniform": [-0.3, 0.3]}},
+                            "success": {"below": 0.2}}, jobs=2, progress=False, as_pandas=False)
+    points = table.points
+    assert points["controller.gains.2"].tolist() == [5, 0.5] and points["runs"].tolist() == [4, 4]
+    for i, k3 in enumerate([5, 0.5]):
+        mine = table["controller.gains.2"] == k3
+        ok = mine & (table["termination"] == "ok")
+        good = ok & (table["e_norm_tail_max"] < 0.2)
+        assert points["ok"][i] == ok.sum() and points["success"][i] == good.sum()
+        assert points["success_rate"][i] == good.sum() / 4
+        if ok.any():
+            assert points["e_norm_tail_max_p50"][i] == pytest.approx(np.median(table["e_norm_tail_max"][ok]), rel=1e-15)
+        else:  # no ok run: no quantiles
+            assert np.isnan(points["e_norm_tail_max_p50"][i])
+    assert points["success_rate"][0] == 1.0 > points["success_rate"][1]  # k_3 = 0.5 jack-knifes

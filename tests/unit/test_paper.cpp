@@ -5,6 +5,7 @@
 
 #include "config.hpp"
 #include "ntrailer/feasible_reference.hpp"
+#include "ntrailer/loop_observers.hpp"
 
 using namespace ntrailer;
 
@@ -47,6 +48,34 @@ TEST(Paper, Fig6LeftSimplifiedImplementationHasALargerEnvelope) {
   ASSERT_TRUE(full.e_norm_tail_max && simplified.e_norm_tail_max);
   EXPECT_GT(*simplified.e_norm_tail_max, 10.0 * *full.e_norm_tail_max);
   EXPECT_LT(*simplified.e_norm_tail_max, 1e-2);  // still stable (practical convergence)
+}
+
+TEST(Paper, ARunOneTurnOffConvergesInTheWrappedErrorAndCountsTheTurn) {
+  // Sim2 started at θ_N(0) = π + 2π: the vehicle tracks the circle at θ_t + 2π, so the unwrapped
+  // ‖ē‖ stays at 2π with status ok; the wrapped error converges and e_θ holds −1 whole turn.
+  const RunSummary off = run("sim2", {"plant.initial.theta=3*pi"}), on = run("sim2");
+  ASSERT_TRUE(off.ok());
+  ASSERT_TRUE(off.e_norm_tail_max && off.e_norm_wrapped_tail_max && off.e_theta_turns_final);
+  EXPECT_NEAR(*off.e_norm_tail_max, 2 * M_PI, 1e-6);
+  EXPECT_LT(*off.e_norm_wrapped_tail_max, 1e-8);
+  EXPECT_LT(off.e_norm_wrapped_final, 1e-8);
+  EXPECT_EQ(*off.e_theta_turns_final, -1);
+  // On the reference's branch the wrapped and the unwrapped error are the same numbers.
+  ASSERT_TRUE(on.e_theta_turns_final && on.e_norm_wrapped_tail_max);
+  EXPECT_EQ(*on.e_theta_turns_final, 0);
+  EXPECT_EQ(on.e_norm_wrapped_final, on.e_norm_final);
+  EXPECT_EQ(*on.e_norm_wrapped_tail_max, *on.e_norm_tail_max);
+}
+
+TEST(Paper, HeadingTurnsCountWholeTurnsOfTheHeadingError) {
+  EXPECT_EQ(*heading_turns(0.0), 0);
+  EXPECT_EQ(*heading_turns(M_PI), 0);            // wrap is onto (−π, π]
+  EXPECT_EQ(*heading_turns(-M_PI), -1);
+  EXPECT_EQ(*heading_turns(2 * M_PI + 0.1), 1);
+  EXPECT_EQ(*heading_turns(-4 * M_PI - 0.1), -2);
+  EXPECT_EQ(*heading_turns(40 * M_PI + 0.1), 20);
+  EXPECT_FALSE(heading_turns(NAN));
+  EXPECT_NEAR(wrapped_error_norm({2 * M_PI + 0.3, 0.4, 0.0}), 0.5, 1e-14);
 }
 
 TEST(Paper, AdaptiveIntegratorAgreesWithFixedStep) {

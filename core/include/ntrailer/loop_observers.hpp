@@ -56,6 +56,12 @@ class WallClockLimit final : public LoopObserver {
   std::chrono::steady_clock::time_point start_;
 };
 
+/// ‖ē‖ of (5) with e_θ wrapped to (−π, π]: the distance on SE(2) a run one whole turn off lacks.
+double wrapped_error_norm(const Posture<double>& e);
+/// The whole turns in e_θ: (e_θ − wrap(e_θ)) / 2π, e.g. −1 for a vehicle tracking at θ_t + 2π;
+/// none when e_θ is not finite.
+std::optional<long> heading_turns(double e_theta);
+
 /// Peaks, integral, tail maximum and settling of ‖ē‖, peaks of β and u_0, written into `out`
 /// (finish() adds the settling time once the run has ended).
 class RunMetrics final : public LoopObserver {

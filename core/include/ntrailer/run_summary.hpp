@@ -17,6 +17,11 @@ struct RunSummary {
   double t_end = 0.0;
   double e_norm_final = 0.0;
   std::optional<double> e_norm_tail_max;  // over [3/4 horizon, t_end]; none if the run ended before
+  // ‖ē‖ with e_θ wrapped to (−π, π] (a run one whole turn off scores as converged) and the whole
+  // turns e_θ − wrap(e_θ) = 2π·turns at t_end: docs/mathematics.md §10.
+  double e_norm_wrapped_final = 0.0;
+  std::optional<double> e_norm_wrapped_tail_max;  // over [3/4 horizon, t_end], as e_norm_tail_max
+  std::optional<long> e_theta_turns_final;  // none when e_θ(t_end) is not finite
   double e_beta_norm_final = 0.0;
   std::vector<double> beta_final;
   double max_abs_beta = 0.0;
