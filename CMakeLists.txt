@@ -36,6 +36,12 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Start-up (docs/performance.md, "End to end"): fewer libraries and symbol look-ups when a process
+# starts. --as-needed drops libraries nothing uses, -O1 optimises the symbol hash tables, and our two
+# shared libraries bind their own functions at link time (-Bsymbolic-functions: nothing interposes
+# them), so the dynamic loader resolves fewer symbols.
+add_link_options(LINKER:-O1 LINKER:--as-needed)
+set(NTRAILER_SHARED_LINK_OPTIONS LINKER:-Bsymbolic-functions)
 
 add_subdirectory(core)
 add_subdirectory(plugins)

@@ -14,6 +14,7 @@ add_library(ntrailer_core SHARED
   src/sampled_loop.cpp
   src/simulator.cpp)
 add_library(ntrailer::core ALIAS ntrailer_core)
+target_link_options(ntrailer_core PRIVATE ${NTRAILER_SHARED_LINK_OPTIONS})  # start-up: CMakeLists.txt
 target_include_directories(ntrailer_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

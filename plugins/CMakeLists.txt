@@ -1,6 +1,7 @@
 # libntrailer_plugins: finding, loading (Boost.DLL), handshake and instantiation of plugins.
 add_library(ntrailer_plugins SHARED src/plugin_registry.cpp src/elf_check.cpp)
 add_library(ntrailer::plugins ALIAS ntrailer_plugins)
+target_link_options(ntrailer_plugins PRIVATE ${NTRAILER_SHARED_LINK_OPTIONS})  # start-up: CMakeLists.txt
 target_include_directories(ntrailer_plugins PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

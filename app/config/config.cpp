@@ -1,7 +1,7 @@
 #include "config.hpp"
 
 #include <cmath>
-#include <regex>
+#include <algorithm>
 #include <sstream>
 
 #include "ntrailer/error.hpp"
@@ -13,8 +13,13 @@
 namespace ntrailer {
 
 std::string validate_run_name(std::string_view name) {
-  static const std::regex safe("[A-Za-z0-9_+][A-Za-z0-9._+-]{0,127}");
-  if (std::regex_match(name.begin(), name.end(), safe)) return "";
+  // [A-Za-z0-9_+][A-Za-z0-9._+-]{0,127}, checked without a std::regex (start-up: docs/performance.md)
+  const auto plain = [](char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '+';
+  };
+  if (!name.empty() && name.size() <= 128 && plain(name[0]) &&
+      std::all_of(name.begin(), name.end(), [&](char c) { return plain(c) || c == '.' || c == '-'; }))
+    return "";
   return "'" + std::string(name) + "' is not a plain file name (1-128 of A-Z a-z 0-9 . _ - +, not starting with . or -); "
          "use --out to choose the output folder";
 }

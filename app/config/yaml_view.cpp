@@ -52,10 +52,12 @@ class NoAliases : public YAML::EventHandler {
 /// `text` as YAML; errors name `where` (a file, or "--set KEY=VALUE").
 YAML::Node parse(const std::string& text, const std::string& where) {
   try {
-    std::istringstream events(text);
-    YAML::Parser parser(events);
-    NoAliases handler(where);
-    parser.HandleNextDocument(handler);
+    if (text.find_first_of("&*") != std::string::npos) {  // without '&' or '*' there is no anchor or alias
+      std::istringstream events(text);
+      YAML::Parser parser(events);
+      NoAliases handler(where);
+      parser.HandleNextDocument(handler);
+    }
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(where + ":" + position(e.mark) + ": YAML syntax error: " + e.msg);

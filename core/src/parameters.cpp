@@ -3,7 +3,6 @@
 #include <charconv>
 #include <cmath>
 #include <numbers>
-#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -137,27 +136,62 @@ std::optional<double> whole_double(const std::string& t) {
 }
 }  // namespace
 
+namespace {
+bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r'; }
+bool is_number_char(char c) { return (c >= '0' && c <= '9') || c == '.' || c == 'e' || c == 'E' || c == '+' || c == '-'; }
+
+/// An angle written as [+|-] [A *] pi [/ B], blanks allowed around each part; A and B are runs of
+/// [0-9.eE+-] that must read as whole doubles. Scanned by hand: a std::regex compile costs more
+/// than a whole short config's parse (docs/performance.md, "Start-up").
+std::optional<double> pi_expression(std::string_view s) {
+  std::size_t i = 0;
+  const auto blanks = [&] {
+    while (i < s.size() && is_blank(s[i])) ++i;
+  };
+  const auto number = [&] {  // the longest run of number characters (possibly empty)
+    const std::size_t from = i;
+    while (i < s.size() && is_number_char(s[i])) ++i;
+    return std::string(s.substr(from, i - from));
+  };
+  blanks();
+  const bool negative = i < s.size() && s[i] == '-';
+  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+  blanks();
+  double v = std::numbers::pi;
+  if (s.substr(i, 2) != "pi") {  // A *
+    const std::string a = number();
+    blanks();
+    if (a.empty() || i >= s.size() || s[i] != '*') return std::nullopt;
+    ++i;
+    blanks();
+    const auto x = whole_double(a);
+    if (!x) return std::nullopt;
+    v *= *x;
+  }
+  if (s.substr(i, 2) != "pi") return std::nullopt;
+  i += 2;
+  blanks();
+  if (i < s.size() && s[i] == '/') {  // / B
+    ++i;
+    blanks();
+    const std::string b = number();
+    if (b.empty()) return std::nullopt;
+    const auto x = whole_double(b);
+    if (!x) return std::nullopt;
+    v /= *x;
+    blanks();
+  }
+  if (i != s.size()) return std::nullopt;
+  if (negative) v = -v;
+  if (!std::isfinite(v)) return std::nullopt;
+  return v;
+}
+}  // namespace
+
 std::optional<double> parse_real(std::string_view text) {
   const std::string s(text);
   if (const auto v = whole_double(s); v && std::isfinite(*v)) return v;
-  // a·pi/b expressions for angles
-  static const std::regex expr(R"(^\s*([+-]?)\s*(?:([0-9.eE+-]+)\s*\*\s*)?pi\s*(?:/\s*([0-9.eE+-]+))?\s*$)");
-  std::smatch m;
-  if (!std::regex_match(s, m, expr)) return std::nullopt;
-  double v = std::numbers::pi;
-  if (m[2].matched) {
-    const auto a = whole_double(m[2].str());
-    if (!a) return std::nullopt;
-    v *= *a;
-  }
-  if (m[3].matched) {
-    const auto b = whole_double(m[3].str());
-    if (!b) return std::nullopt;
-    v /= *b;
-  }
-  if (m[1].str() == "-") v = -v;
-  if (!std::isfinite(v)) return std::nullopt;
-  return v;
+  return pi_expression(s);  // a·pi/b expressions for angles
 }
 
 std::optional<long> parse_integer(std::string_view text) {

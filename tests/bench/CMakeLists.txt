@@ -25,6 +25,11 @@ foreach(plugin ${_bench_trackers} ${_bench_estimators})
   endif()
 endforeach()
 
+# The plain Sim1 loop as a process of its own, without output: the floor of tests/bench/end_to_end.py.
+add_executable(sim1_bare sim1_bare.cpp)
+target_include_directories(sim1_bare PRIVATE ${PROJECT_SOURCE_DIR}/core/include)
+set_target_properties(sim1_bare PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
 add_custom_target(bench
   COMMAND $<TARGET_FILE:ntrailer_bench> --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
   DEPENDS ntrailer_bench

@@ -1,0 +1,94 @@
+#!/usr/bin/env python3
+"""Whole-process benchmark: `ntrailer run configs/paper/sim1.yaml` (default logging: the full
+timeseries.csv every 10 ms, config.yaml, summary.json) against the bare loop `sim1_bare` (the same
+equations hand-inlined, no output; tests/bench/sim1_bare.cpp), run alternately, one process at a time.
+
+For each command: the median wall time and CPU time (user + system of the child, from wait4) over
+--runs runs; the ratio of the medians, and the spread of the per-pair ratios (quartiles), which the
+machine's drift moves least. Before timing, the bare loop's outcome is checked against the
+framework's summary.json (final and tail-max ‖ē‖ within 1e-6 relative).
+
+usage: tests/bench/end_to_end.py [--runs 31] [--bare build/bin/sim1_bare] [NTRAILER ...]
+Several NTRAILER binaries (e.g. a build of main and one of a branch) are interleaved too, each
+against the same bare runs. docs/performance.md, "End to end".
+"""
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
+CONFIG = os.path.join(ROOT, "configs", "paper", "sim1.yaml")
+
+
+def timed(argv):
+    """Runs argv (stdout, stderr discarded): (wall s, CPU s of the child)."""
+    with open(os.devnull, "wb") as null:
+        t0 = time.perf_counter()
+        pid = os.posix_spawn(argv[0], argv, os.environ, file_actions=[
+            (os.POSIX_SPAWN_DUP2, null.fileno(), 1), (os.POSIX_SPAWN_DUP2, null.fileno(), 2)])
+        _, status, usage = os.wait4(pid, 0)
+        wall = time.perf_counter() - t0
+    if os.waitstatus_to_exitcode(status) != 0:
+        sys.exit(f"end_to_end: {' '.join(argv)} failed ({status})")
+    return wall, usage.ru_utime + usage.ru_stime
+
+
+def check(bare, ntrailer, out):
+    """The bare loop must reproduce the framework's run."""
+    subprocess.run([ntrailer, "run", CONFIG, "-o", out], check=True, capture_output=True)
+    with open(os.path.join(out, "summary.json")) as f:
+        s = json.load(f)
+    fields = subprocess.run([bare], check=True, capture_output=True, text=True).stdout.split()
+    for name, value in (("e_norm_final", float(fields[1])), ("e_norm_tail_max", float(fields[2]))):
+        rel = abs(value - s[name]) / abs(s[name])
+        if rel > 1e-6:
+            sys.exit(f"end_to_end: the bare loop's {name} {value} differs from {ntrailer}'s {s[name]} by {rel:.2e}")
+
+
+def quartiles(xs):
+    q = statistics.quantiles(xs, n=4)
+    return q[0], q[2]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("ntrailer", nargs="*", default=[os.path.join(ROOT, "build", "bin", "ntrailer")])
+    ap.add_argument("--bare", default=os.path.join(ROOT, "build", "bin", "sim1_bare"))
+    ap.add_argument("--runs", type=int, default=31)
+    ap.add_argument("--warmup", type=int, default=3)
+    a = ap.parse_args()
+    bins = [os.path.realpath(b) for b in a.ntrailer]
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "out")
+        for b in bins:
+            check(a.bare, b, out)
+        commands = [[a.bare]] + [[b, "run", CONFIG, "-o", out] for b in bins]
+        for _ in range(a.warmup):
+            for c in commands:
+                timed(c)
+        times = [[] for _ in commands]
+        for _ in range(a.runs):  # interleaved: bare, ntrailer 1, ntrailer 2, ...
+            for c, t in zip(commands, times):
+                t.append(timed(c))
+    bare_wall = [w for w, _ in times[0]]
+    bare_cpu = [c for _, c in times[0]]
+    print(f"Sim1 end to end, {a.runs} interleaved runs each (load average {os.getloadavg()[0]:.2f}, nproc {os.cpu_count()})")
+    print(f"  bare loop      wall {statistics.median(bare_wall) * 1e3:7.1f} ms   cpu {statistics.median(bare_cpu) * 1e3:7.1f} ms")
+    for b, t in zip(bins, times[1:]):
+        wall = [w for w, _ in t]
+        cpu = [c for _, c in t]
+        pair_wall = [x / y for x, y in zip(wall, bare_wall)]
+        pair_cpu = [x / y for x, y in zip(cpu, bare_cpu)]
+        print(f"  {b}\n                 wall {statistics.median(wall) * 1e3:7.1f} ms   cpu {statistics.median(cpu) * 1e3:7.1f} ms")
+        print("    ratio of medians: wall %.3f, cpu %.3f;  per-pair ratio quartiles: wall %.3f-%.3f, cpu %.3f-%.3f"
+              % (statistics.median(wall) / statistics.median(bare_wall), statistics.median(cpu) / statistics.median(bare_cpu),
+                 *quartiles(pair_wall), *quartiles(pair_cpu)))
+
+
+if __name__ == "__main__":
+    main()

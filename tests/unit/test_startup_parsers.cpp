@@ -1,0 +1,102 @@
+// The start-up path without std::regex (docs/performance.md, "End to end"): the hand-written
+// scanners of the a·pi/b angle expressions (parse_real) and of plain run names
+// (validate_run_name) accept exactly what the regular expressions they replaced accepted, with the
+// same values to the bit; and YAML without '&' or '*' skips the anchor pass without letting an
+// anchor or alias through.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <regex>
+
+#include "config.hpp"
+#include "config_test_support.hpp"
+#include "ntrailer/parameters.hpp"
+
+using namespace ntrailer;
+using namespace ntrailer::test;
+
+namespace {
+
+/// The former parse_real fallback, kept here as the reference.
+std::optional<double> regex_pi_expression(const std::string& s) {
+  static const std::regex expr(R"(^\s*([+-]?)\s*(?:([0-9.eE+-]+)\s*\*\s*)?pi\s*(?:/\s*([0-9.eE+-]+))?\s*$)");
+  std::smatch m;
+  if (!std::regex_match(s, m, expr)) return std::nullopt;
+  double v = std::numbers::pi;
+  for (int g : {2, 3})
+    if (m[g].matched) {
+      const std::string t = m[g].str();
+      std::size_t pos = 0;
+      double x = 0;
+      try {
+        x = std::stod(t, &pos);
+      } catch (const std::exception&) {
+        return std::nullopt;
+      }
+      if (pos != t.size()) return std::nullopt;
+      v = g == 2 ? v * x : v / x;
+    }
+  if (m[1].str() == "-") v = -v;
+  if (!std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+void expect_same(const std::string& s) {
+  const auto got = parse_real(s);
+  std::optional<double> want;
+  std::size_t pos = 0;
+  try {  // parse_real tries a whole finite double first
+    const double x = std::stod(s, &pos);
+    if (pos == s.size() && std::isfinite(x)) want = x;
+  } catch (const std::exception&) {
+  }
+  if (!want) want = regex_pi_expression(s);
+  ASSERT_EQ(got.has_value(), want.has_value()) << "'" << s << "'";
+  if (got) {
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(*got), std::bit_cast<std::uint64_t>(*want)) << "'" << s << "'";
+  }
+}
+
+}  // namespace
+
+TEST(StartupParsers, PiExpressionsAsTheRegexReadThem) {
+  for (const char* s : {"pi", "-pi", "+pi", "pi/2", " -pi / 2 ", "2*pi", "2 * pi / 3", "-2*pi", "--2*pi", "-*pi",
+                        "*pi", "pi/", "pi/0", "0*pi", "-0*pi", "2*pi/-4", "1e1*pi", "1e400*pi", "e*pi", "p i", "pi2",
+                        "2pi", "pi*2", "\tpi\n", "pi/2+0.05", "", " ", "+", "3", "1.5e-3", "inf", "nan", "pi/+2",
+                        "2.*pi/.5", "- pi", "+-pi", "2**pi", "pi//2"})
+    expect_same(s);
+  std::mt19937 gen(14);
+  const std::string alphabet = "pi2-+*/.e \t0";
+  for (int n = 0; n < 20000; ++n) {
+    std::string s;
+    const int len = static_cast<int>(gen() % 11);
+    for (int k = 0; k < len; ++k) s += alphabet[gen() % alphabet.size()];
+    if (gen() % 2) s.insert(gen() % (s.size() + 1), "pi");  // most strings near the accepted forms
+    expect_same(s);
+  }
+}
+
+TEST(StartupParsers, RunNamesAsTheRegexReadThem) {
+  const std::regex safe("[A-Za-z0-9_+][A-Za-z0-9._+-]{0,127}");
+  std::mt19937 gen(15);
+  const std::string alphabet = "aZ09._+-/ \"";
+  std::vector<std::string> names = {"", "sim1", ".hidden", "-x", "+x", "_x", "a.b-c+d_e", std::string(128, 'a'),
+                                    std::string(129, 'a'), "a b", "a/b", "é"};
+  for (int n = 0; n < 5000; ++n) {
+    std::string s;
+    for (int k = 0, len = static_cast<int>(gen() % 6); k < len; ++k) s += alphabet[gen() % alphabet.size()];
+    names.push_back(s);
+  }
+  for (const std::string& s : names)
+    EXPECT_EQ(validate_run_name(s).empty(), std::regex_match(s, safe)) << "'" << s << "'";
+}
+
+TEST(StartupParsers, AnchorsAndAliasesAreStillRefused) {
+  EXPECT_CONTAINS(error_of(std::string(kGood) + "noise: &a {seed: 1}\n", {}), "YAML anchors (&) and aliases (*) are not accepted");
+  EXPECT_CONTAINS(error_of(kGood, {"noise=*a"}), "--set noise=*a");
+  // a '*' in a comment or an expression is no alias: the config loads
+  EXPECT_NO_THROW(load_config(write(std::string(kGood) + "# 2*pi\n"), {"plant.initial.theta=2*pi/4"}, {}));
+}
