@@ -14,7 +14,8 @@ add_library(ntrailer_core SHARED
   src/reference.cpp
   src/sampled_loop.cpp
   src/scenario_metrics.cpp
-  src/simulator.cpp)
+  src/simulator.cpp
+  src/traced_path.cpp)
 add_library(ntrailer::core ALIAS ntrailer_core)
 target_include_directories(ntrailer_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

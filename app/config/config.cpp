@@ -68,7 +68,8 @@ void check_grid(Config& c, const YamlView& root, const ReadContext& ctx) {
     at_h.fail("the horizon (" + shortest(c.simulation.horizon) + " s) must be a positive multiple of the sample period (" +
               shortest(h) + " s)");
   const auto log_key = find(root, "simulation.log_period");
-  if (!log_key) c.simulation.log_period = std::max(1.0, std::round(0.01 / h)) * h;  // default: ~10 ms
+  if (!log_key)  // default: ~10 ms, at most the horizon
+    c.simulation.log_period = std::min(std::max(1.0, std::round(0.01 / h)), std::round(steps)) * h;
   const double ratio = c.simulation.log_period / h;
   if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6)
     (log_key ? *log_key : at_h).fail("log_period must be a positive multiple of controller.sample_period");

@@ -89,6 +89,22 @@ const std::vector<SummaryField>& summary_fields() {
       {"saturated_fraction", T::Real, "", "#{k : a bound of plant.actuator (magnitude or rate) cut the command at t_k} / K "
        "over the K control samples; 0 without plant.actuator", true, "%.3g", false,
        [](S s, N) { return real(s.saturated_fraction); }},
+      {"off_tracking_max", T::Real, "m", "max over t_k = j·log_period of the distance from the following end's "
+       "axle midpoint (the last trailer's when v_0 ≥ 0, else the tractor's) to the polyline traced by the leading "
+       "end's, counting only the samples where the follower is abreast of that path (its nearest point is neither "
+       "end of the polyline); null if never. On a steady circle: R_0 − R_N, R_{i−1}² = R_i² + L_i²", true, "%.3g", false,
+       [](S s, N) { return maybe(s.off_tracking_max); }},
+      {"cross_track_max", T::Real, "m", "max_k |d_k|, d_k = sin θ_t e_x − cos θ_t e_y: the last trailer's offset "
+       "along the normal of the reference at q̄_t(t_k)", true, "%.3g", false, [](S s, N) { return real(s.cross_track_max); }},
+      {"cross_track_rms", T::Real, "m", "sqrt(Σ_k d_k² / K) over the K samples (d_k as in cross_track_max)", true,
+       nullptr, false, [](S s, N) { return real(s.cross_track_rms); }},
+      {"jack_knife_margin", T::Real, "rad", "simulation.jackknife_limit − max_k max_i |β_i(t_k)|; < 0 when the run "
+       "ended by jack-knife", true, "%.3g", false, [](S s, N) { return real(s.jack_knife_margin); }},
+      {"completed", T::Integer, "", "1 if the run ended ok with the last trailer within 0.1·Σ L_i of the end of the "
+       "path, else 0; the unicycle reference is endless: its end is q̄_t(horizon)", true, "%.0f", false,
+       [](S s, N) { return json(s.completed ? 1 : 0); }},
+      {"time_lost", T::Real, "s", "how much the reference clock was slowed (the time-scaling governor); 0 without it",
+       true, nullptr, false, [](S s, N) { return real(s.time_lost); }},
       {"steps", T::Integer, "", "integrated sample intervals", true, nullptr, false, [](S s, N) { return json(s.steps); }},
       {"wall_s", T::Real, "s", "wall-clock time of the simulation (not a result: differs between identical runs)",
        true, "%.3f", false, [](S s, N) { return real(s.wall_s); }},

@@ -24,4 +24,38 @@ void InputMetrics::finish(RunSummary& out) const {
   out.saturated_fraction = static_cast<double>(saturated_) / n;
 }
 
+std::optional<LoopStop> PathMetrics::on_sample(const LoopState& s) {
+  const Posture<double>& e = s.error();
+  const double th = s.reference().q.theta;
+  const double d = std::sin(th) * e.x - std::cos(th) * e.y;
+  cross_max_ = std::max(cross_max_, std::abs(d));
+  cross_sq_ += d * d;
+  ++samples_;
+  end_distance_ = std::hypot(e.x, e.y);
+  return std::nullopt;
+}
+
+std::optional<LoopStop> PathMetrics::on_control(const LoopState& s) {
+  if (s.k() % every_ != 0) return std::nullopt;
+  const std::vector<Posture<double>> seg = plant_.segments(s.continuous());
+  const Posture<double>&tractor = seg.front(), &trailer = seg.back();
+  tractor_.append(tractor.x, tractor.y);
+  trailer_.append(trailer.x, trailer.y);
+  const std::optional<double> d = s.input().v0 >= 0.0 ? tractor_.abreast_distance(trailer.x, trailer.y)
+                                                      : trailer_.abreast_distance(tractor.x, tractor.y);
+  if (d) off_max_ = std::max(off_max_.value_or(0.0), *d);
+  return std::nullopt;
+}
+
+void PathMetrics::finish(RunSummary& out, double jackknife_limit) const {
+  out.cross_track_max = cross_max_;
+  out.cross_track_rms = std::sqrt(cross_sq_ / static_cast<double>(std::max(1L, samples_)));
+  out.off_tracking_max = off_max_;
+  out.jack_knife_margin = jackknife_limit - out.max_abs_beta;
+  double length = 0.0;
+  for (double L : plant_.lengths()) length += L;
+  out.completed = out.ok() && end_distance_ <= 0.1 * length;
+  out.time_lost = 0.0;
+}
+
 }  // namespace ntrailer

@@ -47,7 +47,8 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
   SampleLog logger(log, loop.controller, beta_t, std::max(1L, std::lround(o.log_period / h)), steps,
                    loop.actuator.has_value());
   InputMetrics inputs;
-  std::vector<LoopObserver*> observers{&finite, &metrics, &inputs, &jack_knife, &divergence};
+  PathMetrics path(loop.plant, std::max(1L, std::lround(o.log_period / h)));
+  std::vector<LoopObserver*> observers{&finite, &metrics, &inputs, &path, &jack_knife, &divergence};
   if (o.wall_time_limit > 0.0) observers.push_back(&wall);
   if (log) observers.push_back(&logger);
 
@@ -64,6 +65,7 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
   r.steps = s.k();
   metrics.finish(r.e_norm_final);
   inputs.finish(r);
+  path.finish(r, o.jackknife_limit);
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
 }

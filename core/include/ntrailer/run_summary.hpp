@@ -26,6 +26,11 @@ struct RunSummary {
   // The scenario metrics (scenario_metrics.hpp, docs/scenarios.md), over the control samples.
   double omega0_peak = 0.0, omega0_rms = 0.0, v0_peak = 0.0, v0_rms = 0.0;  // u_0 applied
   double saturated_fraction = 0.0;  // share of the samples at which an actuator bound cut the command
+  std::optional<double> off_tracking_max;  // none: the follower was never abreast of the leader's path
+  double cross_track_max = 0.0, cross_track_rms = 0.0;
+  double jack_knife_margin = 0.0;  // jackknife_limit − max |β_i|
+  bool completed = false;
+  double time_lost = 0.0;  // the governor's delay of the reference clock
   long steps = 0;
   double wall_s = 0.0;
   bool ok() const { return termination == Termination::Ok; }

@@ -3,8 +3,10 @@
 // writing its fields of RunSummary in finish().
 #pragma once
 
+#include "ntrailer/plant.hpp"
 #include "ntrailer/run_summary.hpp"
 #include "ntrailer/sampled_loop.hpp"
+#include "ntrailer/traced_path.hpp"
 
 namespace ntrailer {
 
@@ -18,6 +20,31 @@ class InputMetrics final : public LoopObserver {
  private:
   long samples_ = 0, saturated_ = 0;
   double omega_peak_ = 0.0, v_peak_ = 0.0, omega_sq_ = 0.0, v_sq_ = 0.0;
+};
+
+/// How the last trailer follows the tractor and the reference:
+///   cross-track  d_k = sin θ_t e_x − cos θ_t e_y, the last trailer's offset along the reference's
+///                left normal (−sin θ_t, cos θ_t) at q̄_t(t_k), every sample: max |d_k|, sqrt(Σ d_k²/K);
+///   off-tracking the distance from the following end's axle midpoint (the last trailer when the
+///                applied v_0 ≥ 0, else the tractor) to the polyline traced by the leading end's,
+///                every `every`-th sample, counted where the follower is abreast of that path;
+///   completed    an ok run whose last trailer ends within 10 % of Σ L_i of q̄_t(T) (the unicycle
+///                reference has no end: its end is the horizon's posture).
+class PathMetrics final : public LoopObserver {
+ public:
+  PathMetrics(const Plant& plant, long every) : plant_(plant), every_(every) {}
+  std::optional<LoopStop> on_sample(const LoopState& s) override;
+  std::optional<LoopStop> on_control(const LoopState& s) override;
+  /// jack_knife_margin = limit − out.max_abs_beta (RunMetrics); time_lost = 0 (no governor).
+  void finish(RunSummary& out, double jackknife_limit) const;
+
+ private:
+  const Plant& plant_;
+  long every_;
+  TracedPath tractor_, trailer_;
+  std::optional<double> off_max_;
+  long samples_ = 0;
+  double cross_max_ = 0.0, cross_sq_ = 0.0, end_distance_ = 0.0;
 };
 
 }  // namespace ntrailer
