@@ -14,7 +14,8 @@ add_library(ntrailer_core SHARED
   src/reference.cpp
   src/sampled_loop.cpp
   src/scenario_metrics.cpp
-  src/simulator.cpp)
+  src/simulator.cpp
+  src/traced_path.cpp)
 add_library(ntrailer::core ALIAS ntrailer_core)
 target_link_options(ntrailer_core PRIVATE ${NTRAILER_SHARED_LINK_OPTIONS})  # start-up: CMakeLists.txt
 target_include_directories(ntrailer_core PUBLIC
