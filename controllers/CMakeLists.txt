@@ -5,7 +5,6 @@
 #   tvlqr   time-varying LQR along q_t
 #   nmpc    multiple-shooting NMPC: real-time iteration with a dense interior-point QP; Ipopt path
 add_library(ntrailer_baselines STATIC
-  common/src/compute_time.cpp
   common/src/discretization.cpp
   common/src/full_model.cpp
   common/src/full_reference.cpp

@@ -1,6 +1,7 @@
 # libntrailer_core: the scalar types, plants, reference, SCM chain, controller and simulator.
 add_library(ntrailer_core SHARED
   src/cascade_controller.cpp
+  src/compute_time.cpp
   src/controller.cpp
   src/feasible_reference.cpp
   src/gain_design.cpp

@@ -79,6 +79,11 @@ const std::vector<SummaryField>& summary_fields() {
        [](S s, N) { return real(s.max_abs_omega0); }},
       {"max_abs_v0", T::Real, "m/s", "max |v_0| applied", true, "%.3g", false, [](S s, N) { return real(s.max_abs_v0); }},
       {"steps", T::Integer, "", "integrated sample intervals", true, nullptr, false, [](S s, N) { return json(s.steps); }},
+      {"controller_step_median_s", T::Real, "s", "median wall time of one controller step (the cascade's, or a "
+       "controller plugin's; a multi-rate controller's held samples included; not a result)", true, "%.3g", false,
+       [](S s, N) { return maybe(s.controller_step_median_s); }},
+      {"controller_step_max_s", T::Real, "s", "maximum wall time of one controller step (not a result)", true, "%.3g",
+       false, [](S s, N) { return maybe(s.controller_step_max_s); }},
       {"wall_s", T::Real, "s", "wall-clock time of the simulation (not a result: differs between identical runs)",
        true, "%.3f", false, [](S s, N) { return real(s.wall_s); }},
   };

@@ -5,7 +5,6 @@
 // wall time of every step kept for controller_step_median_s / controller_step_max_s.
 #pragma once
 
-#include <chrono>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -30,8 +29,7 @@ class BaselineController final : public Controller {
     State(typename Law::State s, int N) : ControllerState(0), law(std::move(s)), beta_t(N) {}
     std::unique_ptr<ControllerState> clone() const override { return std::make_unique<State>(*this); }
     typename Law::State law;
-    std::vector<double> beta_t;   // β_t at the last sample (the joint set-points)
-    std::vector<double> seconds;  // wall time of every step
+    std::vector<double> beta_t;  // β_t at the last sample (the joint set-points)
   };
 
   int trailers() const override { return law_.model().trailers(); }
@@ -43,14 +41,11 @@ class BaselineController final : public Controller {
   void reset(ControllerState& s) const override {
     auto& st = static_cast<State&>(s);
     law_.reset(st.law);
-    st.seconds.clear();
   }
   ControlOutput step(ControllerState& s, const ControllerInput& in) const override {
     auto& st = static_cast<State&>(s);
-    const auto t0 = std::chrono::steady_clock::now();
     const Vector q = Eigen::Map<const Vector>(in.q.data(), static_cast<Eigen::Index>(in.q.size()));
     const Input u = law_.step(st.law, in.t, q, ref_);
-    st.seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     const ReferencePoint r = ref_.at(in.t);
     for (int i = 0; i < trailers(); ++i) st.beta_t[i] = r.q[i];
     return {u[0], u[1]};
@@ -59,8 +54,6 @@ class BaselineController final : public Controller {
     return static_cast<const State&>(s).beta_t;
   }
 
-  /// Median and maximum of the step times of a run so far.
-  static ComputeTime compute_time(const ControllerState& s) { return ComputeTime::of(static_cast<const State&>(s).seconds); }
   const Law& law() const { return law_; }
 
  private:

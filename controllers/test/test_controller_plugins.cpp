@@ -5,8 +5,6 @@
 
 #include "config.hpp"
 #include "ntrailer/error.hpp"
-#include "plugin/baseline_controller.hpp"
-#include "tvlqr/tvlqr.hpp"
 
 namespace ntrailer {
 namespace {
@@ -54,21 +52,13 @@ TEST(ControllerPlugins, CascadeKeysAreRefusedBesideAPlugin) {
   EXPECT_THROW(load_config(kSim2Nmpc, {"controller.params={stages: 0}"}, {}), InputError);
 }
 
-TEST(ControllerPlugins, StepTimesAreKept) {
-  const Config c = load_config(kSim2Tvlqr, {"horizon=0.1"}, {});
-  const RunSetup s = instantiate(c);
-  using Adapter = baselines::BaselineController<baselines::TvlqrController>;
-  auto state = s.whole_vehicle->make_state();
-  EXPECT_EQ(Adapter::compute_time(*state).max_s, 0.0);  // none before the first step
-  for (int k = 0; k < 3; ++k) {
-    const ReferenceSample<double> ref = s.reference->sample(k * 1e-3);
-    s.whole_vehicle->step(*state, ControllerInput{k * 1e-3, s.q0, ref});
-  }
-  const baselines::ComputeTime t = Adapter::compute_time(*state);
-  EXPECT_GT(t.median_s, 0.0);
-  EXPECT_GE(t.max_s, t.median_s);
-  s.whole_vehicle->reset(*state);
-  EXPECT_EQ(Adapter::compute_time(*state).max_s, 0.0);
+TEST(ControllerPlugins, StepTimesAreInTheSummary) {
+  // The loop times every step of a plugin: an NMPC update (every 20 ms) costs more than a held sample.
+  const RunSetup s = instantiate(load_config(kSim2Nmpc, {"horizon=0.2"}, {}));
+  const RunSummary r = simulate(s.loop());
+  ASSERT_TRUE(r.controller_step_median_s && r.controller_step_max_s);
+  EXPECT_GT(*r.controller_step_median_s, 0.0);
+  EXPECT_GT(*r.controller_step_max_s, 10.0 * *r.controller_step_median_s);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include "ntrailer/error.hpp"
 #include "ntrailer/random.hpp"
+#include "ntrailer/step_clock.hpp"
 
 namespace ntrailer {
 namespace {
@@ -78,7 +79,9 @@ void SampledLoop::control(LoopState& s, bool signals) const {
   if (order) s.ref_jets_ = reference_.sample_jet(s.t_, order);
   const ControllerInput in{s.t_, m, s.ref_, order ? &s.ref_jets_ : nullptr,
                            signals ? std::span<double>(s.signals_) : std::span<double>()};
+  const std::uint64_t t0 = step_clock_ticks();
   s.u_ = controller_.step(*s.controller_, in);
+  s.step_ticks_ = step_clock_ticks() - t0;
 }
 
 void SampledLoop::hold(LoopState& s) const {

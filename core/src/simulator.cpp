@@ -44,7 +44,8 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
   WallClockLimit wall(o.wall_time_limit);
   const auto beta_t = [&](double t) { return feasible_configuration(loop.reference, loop.plant.lengths(), t).beta; };
   SampleLog logger(log, loop.controller, beta_t, std::max(1L, std::lround(o.log_period / h)), steps);
-  std::vector<LoopObserver*> observers{&finite, &metrics, &jack_knife, &divergence};
+  StepTimes step_times(steps + 1);
+  std::vector<LoopObserver*> observers{&step_times, &finite, &metrics, &jack_knife, &divergence};  // every step timed
   if (o.wall_time_limit > 0.0) observers.push_back(&wall);
   if (log) observers.push_back(&logger);
 
@@ -60,6 +61,11 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
   r.e_beta_norm_final = e_beta_norm(loop, s);
   r.steps = s.k();
   metrics.finish(r.e_norm_final);
+  if (step_times.count() > 0) {
+    const ComputeTime c = step_times.result();
+    r.controller_step_median_s = c.median_s;
+    r.controller_step_max_s = c.max_s;
+  }
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
 }

@@ -1,8 +1,9 @@
 # Shared by the batch tests (tests/cli/sweep_test.sh, tests/cluster/slurm_test.sh); needs $src.
-# strip FILE: runs.csv without the wall_s column (the only one that differs between identical runs)
+# strip FILE: runs.csv without the timing columns (the only ones that differ between identical runs)
 strip() { [ -f "$1" ] || { echo "MISSING $1"; return; }; /usr/bin/python3 -c 'import csv,sys
-r=list(csv.reader(open(sys.argv[1]))); i=r[0].index("wall_s")
-for row in r: print(",".join(c for j,c in enumerate(row) if j!=i))' "$1"; }
+r=list(csv.reader(open(sys.argv[1]))); t={"wall_s","controller_step_median_s","controller_step_max_s"}
+i={j for j,c in enumerate(r[0]) if c in t}
+for row in r: print(",".join(c for j,c in enumerate(row) if j not in i))' "$1"; }
 # sim2_sweep FILE NAME SEED SAMPLES SETS: Sim2 over two gains k_3 and random starts (x, theta)
 sim2_sweep() {
   cat > "$1" <<EOT

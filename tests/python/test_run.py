@@ -10,8 +10,11 @@ import ntrailer
 from conftest import config, read_csv, read_json
 
 
+TIMING = ("wall_s", "controller_step_median_s", "controller_step_max_s")
+
+
 def without_wall(summary):
-    return {k: v for k, v in summary.items() if k != "wall_s"}
+    return {k: v for k, v in summary.items() if k not in TIMING}
 
 
 def test_sim2_summary_equals_the_cli(sim2_cli):

@@ -11,10 +11,10 @@ SPEC = {"base": "configs/paper/sim2.yaml", "name": "py-sweep", "set": ["horizon=
 
 
 def same_cells(table, csv):
-    """Every cell of the table equals the CSV's text read back (wall_s aside)."""
+    """Every cell of the table equals the CSV's text read back (the timing fields aside)."""
     assert list(table) == list(csv)
     for name, text in csv.items():
-        if name == "wall_s":
+        if name in ("wall_s", "controller_step_median_s", "controller_step_max_s"):
             continue
         column = table[name]
         if column.dtype.kind == "f":

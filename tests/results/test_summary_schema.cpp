@@ -16,7 +16,8 @@ TEST(SummarySchema, FieldNamesAreUniqueAndTheTableFieldsHaveFormats) {
       EXPECT_FALSE(f.column) << f.name << ": a list is no column";
     }
   }
-  for (const char* n : {"status", "termination", "detail.time", "e_norm_tail_max", "steps", "wall_s"})
+  for (const char* n : {"status", "termination", "detail.time", "e_norm_tail_max", "steps", "controller_step_median_s",
+                        "controller_step_max_s", "wall_s"})
     EXPECT_TRUE(names.count(n)) << n;
 }
 

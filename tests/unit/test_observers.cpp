@@ -104,3 +104,30 @@ TEST(Observers, WallClockLimitKeyIsValidatedAndResolved) {
   const Config c = load_config(kSim2, {"simulation.wall_time_limit=30"}, {});
   EXPECT_NE(to_yaml(c).find("wall_time_limit: 30"), std::string::npos);
 }
+
+TEST(Observers, EveryCascadeStepIsTimed) {
+  Fixture f;
+  StepTimes times(10);
+  LoopState s = f.at(0);
+  EXPECT_GT(s.step_ticks(), 0u);  // the loop timed the step
+  for (int k = 0; k < 5; ++k) times.on_control(s);
+  EXPECT_EQ(times.count(), 5u);
+  const ComputeTime c = times.result();
+  EXPECT_GT(c.median_s, 0.0);
+  EXPECT_EQ(c.max_s, c.median_s);  // five equal steps
+  EXPECT_DOUBLE_EQ(c.total_s, 5 * c.median_s);
+  // simulate() reports them: one per controlled sample (the last sample is controlled, not held).
+  const RunSummary r = simulate(f.setup.loop());
+  ASSERT_TRUE(r.controller_step_median_s && r.controller_step_max_s);
+  EXPECT_GT(*r.controller_step_median_s, 0.0);
+  EXPECT_LT(*r.controller_step_median_s, 1e-3);  // a cascade step is microseconds
+  EXPECT_GE(*r.controller_step_max_s, *r.controller_step_median_s);
+}
+
+TEST(Observers, ComputeTimeIsTheUpperMedianAndTheMaximum) {
+  const ComputeTime c = ComputeTime::of({4.0, 1.0, 3.0, 2.0});
+  EXPECT_EQ(c.median_s, 3.0);
+  EXPECT_EQ(c.max_s, 4.0);
+  EXPECT_EQ(c.total_s, 10.0);
+  EXPECT_EQ(ComputeTime::of({}).max_s, 0.0);
+}

@@ -1,5 +1,6 @@
 // The observers simulate() puts on the sampled loop: the early ends (non-finite values, jack-knife,
-// divergence, the wall-clock limit), the run's metrics and the time-series log. Each is small and
+// divergence, the wall-clock limit), the run's metrics, the controller's step times and the
+// time-series log. Each is small and
 // keeps its own per-run values; the order in which they are given to SampledLoop::run is the order
 // in which a sample's checks happen (the first stop wins).
 #pragma once
@@ -10,9 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "ntrailer/compute_time.hpp"
 #include "ntrailer/posture.hpp"
 #include "ntrailer/run_summary.hpp"
 #include "ntrailer/sampled_loop.hpp"
+#include "ntrailer/step_clock.hpp"
 
 namespace ntrailer {
 
@@ -72,6 +75,20 @@ class RunMetrics final : public LoopObserver {
   int N_;
   double h_, tail_from_;
   double last_above_ = -1.0;  // last sample time with ‖ē‖ ≥ 1e-2
+};
+
+/// The time of every controller step (LoopState::step_ticks) from construction on, summarised in
+/// seconds by result().
+class StepTimes final : public LoopObserver {
+ public:
+  explicit StepTimes(long expected_steps) { ticks_.reserve(static_cast<std::size_t>(expected_steps)); }
+  std::optional<LoopStop> on_control(const LoopState& s) override;
+  ComputeTime result() const;
+  std::size_t count() const { return ticks_.size(); }
+
+ private:
+  TickRate rate_;
+  std::vector<double> ticks_;
 };
 
 /// One logged sample (true state, not the noisy measurement).

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <any>
+#include <cstdint>
 #include <memory>
 #include <random>
 #include <span>
@@ -50,6 +51,7 @@ class LoopState {
   const Posture<double>& error() const { return e_; }                // ē = q̄_t − q̄ (5) at t_k
   double error_norm() const { return e_norm_; }                      // ‖ē‖
   const ControlOutput& input() const { return u_; }                  // u_0 held on [t_k, t_{k+1})
+  std::uint64_t step_ticks() const { return step_ticks_; }            // the controller step's time (step_clock.hpp)
   /// The controller's signals at the last control phase that asked for them (names: signal_names()).
   std::span<const double> signals() const { return signals_; }
   const std::vector<std::string>& signal_names() const { return *signal_names_; }
@@ -65,6 +67,7 @@ class LoopState {
   const StateLayout* layout_ = nullptr;
   const std::vector<std::string>* signal_names_ = nullptr;
   ControlOutput u_;
+  std::uint64_t step_ticks_ = 0;
   ReferenceCursor cursor_;
   ReferenceSample<double> ref_;
   ReferenceSample<Jet> ref_jets_;

@@ -24,6 +24,8 @@ struct RunSummary {
   double e_norm_integral = 0.0;           // ∫‖ē‖ dτ
   double max_abs_omega0 = 0.0, max_abs_v0 = 0.0;
   long steps = 0;
+  // Median and maximum wall time of the controller's steps (none before the first step).
+  std::optional<double> controller_step_median_s, controller_step_max_s;
   double wall_s = 0.0;
   bool ok() const { return termination == Termination::Ok; }
 };

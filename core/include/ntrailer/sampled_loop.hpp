@@ -2,7 +2,7 @@
 // LoopState from t_k = k h to t_{k+1}:
 //   sample   the reference at t_k (forward from the previous sample's cursor, or afresh) and ē;
 //   control  the measurement (with the noise of Fig. 7), the reference jets when the controller
-//            asks, the controller's step → u_0;
+//            asks, the controller's step → u_0 (its time kept: LoopState::step_ticks);
 //   hold     the plant over [t_k, t_{k+1}] with u_0 held (RK4 with substeps, or adaptive dopri5).
 // simulate(), the linearisation of the sampled loop and the tracker conformance suite all drive
 // this one loop. What is computed about a run — metrics, early ends, logging — is not inside it:

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "ntrailer/baselines/full_reference.hpp"
+#include "ntrailer/compute_time.hpp"
 #include "ntrailer/plant.hpp"
 
 namespace ntrailer::baselines {
@@ -20,12 +21,6 @@ struct LoopOptions {
   double sample_period = 1e-3;
   int substeps = 4;
   double jackknife_limit = 2.8;
-};
-
-struct ComputeTime {
-  double median_s = 0.0, max_s = 0.0;  // controller_step_median_s, controller_step_max_s
-  double total_s = 0.0;                // summed over the calls
-  static ComputeTime of(std::vector<double> seconds);
 };
 
 struct LoopMetrics {

@@ -1,9 +1,8 @@
+#include "ntrailer/compute_time.hpp"
+
 #include <algorithm>
-#include <numeric>
 
-#include "ntrailer/baselines/local_loop.hpp"
-
-namespace ntrailer::baselines {
+namespace ntrailer {
 
 ComputeTime ComputeTime::of(std::vector<double> s) {
   if (s.empty()) return {};
@@ -14,4 +13,4 @@ ComputeTime ComputeTime::of(std::vector<double> s) {
   return {*mid, *std::max_element(s.begin(), s.end()), total};
 }
 
-}  // namespace ntrailer::baselines
+}  // namespace ntrailer
