@@ -2,6 +2,7 @@
 add_library(ntrailer_core SHARED
   src/cascade_controller.cpp
   src/actuator.cpp
+  src/compute_time.cpp
   src/controller.cpp
   src/feasible_reference.cpp
   src/gain_design.cpp

@@ -48,7 +48,9 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
                    loop.actuator.has_value());
   InputMetrics inputs;
   PathMetrics path(loop.plant, std::max(1L, std::lround(o.log_period / h)));
-  std::vector<LoopObserver*> observers{&finite, &metrics, &inputs, &path, &jack_knife, &divergence};
+  StepTimes step_times(steps + 1);
+  std::vector<LoopObserver*> observers{&step_times, &finite,     &metrics,    &inputs,  // every step timed
+                                       &path,        &jack_knife, &divergence};
   if (o.wall_time_limit > 0.0) observers.push_back(&wall);
   if (log) observers.push_back(&logger);
 
@@ -68,6 +70,11 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
   metrics.finish(r.e_norm_final);
   inputs.finish(r);
   path.finish(r, o.jackknife_limit);
+  if (step_times.count() > 0) {
+    const ComputeTime c = step_times.result();
+    r.controller_step_median_s = c.median_s;
+    r.controller_step_max_s = c.max_s;
+  }
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
 }

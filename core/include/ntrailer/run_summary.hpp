@@ -37,6 +37,8 @@ struct RunSummary {
   bool completed = false;
   double time_lost = 0.0;  // the governor's delay of the reference clock
   long steps = 0;
+  // Median and maximum wall time of the controller's steps (none before the first step).
+  std::optional<double> controller_step_median_s, controller_step_max_s;
   double wall_s = 0.0;
   bool ok() const { return termination == Termination::Ok; }
 };
