@@ -1,6 +1,7 @@
 #include "point_stats.hpp"
 
 #include <algorithm>
+#include <map>
 #include <sstream>
 
 #include "aggregate.hpp"
@@ -74,18 +75,20 @@ nlohmann::ordered_json point_statistics(const PointStats& p, ResultsDb& db) {
   for (const auto& f : m) metric_at.push_back(column_index(db, f));
   const std::size_t t = column_index(db, "termination"), s = column_index(db, p.success.field);
   std::vector<Point> points;
+  std::map<std::vector<Cell>, std::size_t> index;  // a point's place in `points`
   for (const auto& [id, row] : db.rows()) {
     std::vector<Cell> key;
     for (std::size_t c : key_at) key.push_back(row[c]);
-    auto it = std::find_if(points.begin(), points.end(), [&](const Point& x) { return x.key == key; });
-    if (it == points.end()) it = points.insert(points.end(), Point{key, 0, 0, 0, std::vector<std::vector<double>>(m.size())});
-    ++it->runs;
+    const auto [at, fresh] = index.emplace(key, points.size());
+    if (fresh) points.push_back(Point{key, 0, 0, 0, std::vector<std::vector<double>>(m.size())});
+    Point& pt = points[at->second];
+    ++pt.runs;
     if (cell_text(row[t]) != "ok") continue;
-    ++it->ok;
+    ++pt.ok;
     const auto v = number(row[s]);
-    it->success += v.has_value() && (!p.success.below || *v < *p.success.below);
+    pt.success += v.has_value() && (!p.success.below || *v < *p.success.below);
     for (std::size_t j = 0; j < m.size(); ++j)
-      if (const auto x = number(row[metric_at[j]])) it->values[j].push_back(*x);
+      if (const auto x = number(row[metric_at[j]])) pt.values[j].push_back(*x);
   }
   nlohmann::ordered_json o;
   o["columns"] = p.columns;
