@@ -4,6 +4,9 @@
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
+
+#include "ntrailer/rk4_kernel.hpp"
 
 namespace ntrailer {
 
@@ -49,8 +52,8 @@ std::vector<Posture<double>> Plant::segments(std::span<const double> q) const {
 }
 
 // RK4 between two controller samples, u_0 held (zero-order hold), by Boost.Odeint's classic
-// runge_kutta4. The generic plant integrates through derivative(); the standard N-trailer uses a
-// fixed-size state and an inlined right-hand side for the common small chains.
+// runge_kutta4. The generic plant integrates through derivative(); the standard N-trailer has its
+// own kernel (below).
 void Plant::rk4(std::span<double> q, double omega0, double v0, double dt, int substeps) const {
   std::vector<double> x(q.begin(), q.end());
   auto f = [&](const std::vector<double>& a, std::vector<double>& d, double) { derivative(a, omega0, v0, d); };
@@ -60,43 +63,22 @@ void Plant::rk4(std::span<double> q, double omega0, double v0, double dt, int su
 }
 
 namespace {
-/// Eqs. (2), (9), (1) inlined for a fixed N, integrated by odeint on a std::array state.
-template <int N>
-void rk4_fixed(std::span<double> q, const std::vector<double>& L, double omega0, double v0, double dt, int substeps) {
-  using State = std::array<double, N + 3>;
-  double invL[N];
-  for (int i = 0; i < N; ++i) invL[i] = 1.0 / L[i];
-  auto f = [&](const State& x, State& d, double) {
-    double w_prev = omega0, v_prev = v0;
-    for (int i = 1; i <= N; ++i) {
-      const double s = std::sin(x[i - 1]), c = std::cos(x[i - 1]);
-      const double w = v_prev * s * invL[i - 1];
-      v_prev = v_prev * c;
-      d[i - 1] = w_prev - w;
-      w_prev = w;
-    }
-    const double s = std::sin(x[N]), c = std::cos(x[N]);
-    d[N] = w_prev;
-    d[N + 1] = v_prev * c;
-    d[N + 2] = v_prev * s;
-  };
-  State x;
-  std::copy(q.begin(), q.end(), x.begin());
-  odeint::runge_kutta4<State> stepper;
-  for (int s = 0; s < substeps; ++s) stepper.do_step(f, x, s * dt, dt);
-  std::copy(x.begin(), x.end(), q.begin());
-}
+constexpr int kMaxTrailers = 64;  // plant.lengths accepts 1–64 (app/config/schema.cpp)
+using Kernel = void (*)(double*, const double*, const double&, const double&, double, int);
+
+/// kernel::rk4_standard<N, double> for N = 1 … kMaxTrailers, indexed by N − 1.
+constexpr auto kKernels = []<std::size_t... I>(std::index_sequence<I...>) {
+  return std::array<Kernel, sizeof...(I)>{&kernel::rk4_standard<static_cast<int>(I) + 1, double>...};
+}(std::make_index_sequence<kMaxTrailers>{});
 }  // namespace
 
+// The fixed-N kernel of rk4_kernel.hpp (one sincos per angle per substep) for every supported N.
 void StandardNTrailer::rk4(std::span<double> q, double omega0, double v0, double dt, int substeps) const {
-  switch (trailers()) {
-    case 1: return rk4_fixed<1>(q, lengths(), omega0, v0, dt, substeps);
-    case 2: return rk4_fixed<2>(q, lengths(), omega0, v0, dt, substeps);
-    case 3: return rk4_fixed<3>(q, lengths(), omega0, v0, dt, substeps);
-    case 4: return rk4_fixed<4>(q, lengths(), omega0, v0, dt, substeps);
-    case 5: return rk4_fixed<5>(q, lengths(), omega0, v0, dt, substeps);
-    default: return Plant::rk4(q, omega0, v0, dt, substeps);
-  }
+  const int N = trailers();
+  if (N > kMaxTrailers) return Plant::rk4(q, omega0, v0, dt, substeps);
+  double invL[kMaxTrailers];
+  for (int i = 0; i < N; ++i) invL[i] = 1.0 / lengths()[i];
+  kKernels[N - 1](q.data(), invL, omega0, v0, dt, substeps);
 }
 
 void StandardNTrailer::velocities(std::span<const double> q, double omega0, double v0,
