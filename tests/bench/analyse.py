@@ -103,16 +103,17 @@ def main(paths):
             print(f"Sim1/Ratio/{kind} (alternating runs): framework {r['framework_ms']:.1f} ms, plain {r['plain_ms']:.1f} ms, "
                   f"framework/plain = {r['framework_over_plain']:.3f}")
 
-    for family in ("BM_ControllerStep", "BM_PlantDerivative"):
+    for family, suffix in (("BM_ControllerStep", ""), ("BM_PlantDerivative", ""), ("BM_PlantRk4", "/generic:0"),
+                           ("BM_PlantRk4", "/generic:1")):
         pts = []
         for name, b in med.items():
-            m = re.fullmatch(family + r"/N:(\d+)", name)
+            m = re.fullmatch(family + r"/N:(\d+)" + suffix, name)
             if m:
                 pts.append((int(m.group(1)), to_ns(b, "cpu_time")))
         if len(pts) >= 3:
             pts.sort()
             a, b, r2, worst = fit(pts)
-            print(f"\n{family}: t(N) = {a:.1f} ns + {b:.2f} ns * N   (R^2 = {r2:.5f}, largest residual {100 * worst:.1f} %)")
+            print(f"\n{family}{suffix}: t(N) = {a:.1f} ns + {b:.2f} ns * N   (R^2 = {r2:.5f}, largest residual {100 * worst:.1f} %)")
             for x, y in pts:
                 print(f"  N = {x:3d}: {y:8.1f} ns  (fit {a + b * x:8.1f} ns, {y / x:6.1f} ns per trailer)")
 

@@ -251,4 +251,29 @@ void BM_PlantDerivative(benchmark::State& state) {
 }
 BENCHMARK(BM_PlantDerivative)->ArgName("N")->Arg(1)->Arg(3)->Arg(10)->Arg(30);
 
+// One controller period of the plant (h = 1 ms as in Sim1, 4 RK4 substeps, u_0 held): the standard
+// N-trailer's kernel (rk4_kernel.hpp), or with generic = 1 the odeint path through derivative().
+void BM_PlantRk4(benchmark::State& state) {
+  const int N = static_cast<int>(state.range(0));
+  const bool generic = state.range(1) != 0;
+  const StandardNTrailer plant(std::vector<double>(N, kL));
+  const std::vector<Sample> samples = ring(N);
+  std::vector<double> q(N + 3);
+  long k = 0;
+  for (auto _ : state) {
+    const std::vector<double>& from = samples[k % kRing].q;
+    std::copy(from.begin(), from.end(), q.begin());
+    if (generic)
+      plant.Plant::rk4(q, 0.2, -0.3, kH / 4, 4);
+    else
+      plant.rk4(q, 0.2, -0.3, kH / 4, 4);
+    benchmark::DoNotOptimize(q.data());
+    benchmark::ClobberMemory();
+    ++k;
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["N"] = N;
+}
+BENCHMARK(BM_PlantRk4)->ArgNames({"N", "generic"})->ArgsProduct({{1, 2, 3, 5, 8, 10, 16, 24, 32, 48, 64}, {0, 1}});
+
 }  // namespace

@@ -39,7 +39,7 @@ TEST(Rk4Kernel, EveryNMatchesTheClassicRk4OfTheDerivative) {
   for (int N = 1; N <= 64; ++N) {
     // Sim1's step (h = 0.01, 4 substeps): increments far inside the series' range.
     EXPECT_LT(kernel_vs_odeint(N, 0.8, 1.0, 0.0025, 4, g), 1e-14) << "N = " << N;
-    // A long step with a fast input: increments beyond kSmallAngle take the sin/cos fallback.
+    // A long step with a fast input: stages with increments beyond kSmallAngle use sin/cos.
     EXPECT_LT(kernel_vs_odeint(N, 6.0, -3.0, 0.2, 2, g), 1e-13) << "N = " << N;
   }
 }

@@ -7,8 +7,8 @@
 // A classic RK4 step evaluates it at a, a + (dt/2) k1, a + (dt/2) k2 and a + dt k3. Only the first
 // stage calls sin/cos (one sincos per angle per substep); the others rotate (sin a, cos a) by the
 // small stage increment δ:  sin(a+δ) = sin a cos δ + cos a sin δ,  cos(a+δ) = cos a cos δ − sin a sin δ,
-// with sin δ, cos δ from their Taylor series (exact to rounding for |δ| ≤ kSmallAngle; a larger δ
-// falls back to sin/cos of a + δ). The stage combination is Boost.Odeint's runge_kutta4 order:
+// with sin δ, cos δ from their Taylor series (exact to rounding for |δ| ≤ kSmallAngle; a stage
+// with a larger δ evaluates sin/cos of a + δ). The stage combination is Boost.Odeint's runge_kutta4 order:
 //   x ← x + (dt/6) k1 + (dt/3) k2 + (dt/3) k3 + (dt/6) k4.
 #pragma once
 
@@ -17,40 +17,25 @@
 namespace ntrailer::kernel {
 
 /// Beyond this |δ| the stage angles are evaluated by sin/cos directly (the series below then has
-/// a truncation error above 2^−53: δ^11/11! at 1/8 is 2.6e−18 relative to δ).
-inline constexpr double kSmallAngle = 0.125;
+/// a truncation error above 2^−53: δ^9/9! at 1/32 is 2.5e−18 relative to δ).
+inline constexpr double kSmallAngle = 1.0 / 32;
 
 /// Stage rotation on/off (off: every stage calls sin/cos, the bits of the odeint kernel before it).
-inline constexpr bool kRotateStages = false;
+inline constexpr bool kRotateStages = true;
 
-/// Scalar hooks on double; a lane type provides the same three (found by argument lookup).
+/// Scalar hooks on double; a lane type provides the same two (found by argument lookup).
 inline void sin_cos_of(double a, double& s, double& c) {
   s = std::sin(a);
   c = std::cos(a);
 }
 inline bool all_small(double d) { return kRotateStages && std::abs(d) <= kSmallAngle; }
 
-/// sin δ and cos δ for |δ| ≤ kSmallAngle: Taylor series to δ^9 and δ^10 (Horner in δ²).
+/// sin δ and cos δ for |δ| ≤ kSmallAngle: Taylor series to δ^7 and δ^8 (Horner in δ²).
 template <class T>
 inline void small_sin_cos(const T& d, T& s, T& c) {
   const T d2 = d * d;
-  s = d * (1.0 + d2 * (-1.0 / 6 + d2 * (1.0 / 120 + d2 * (-1.0 / 5040 + d2 * (1.0 / 362880)))));
-  c = 1.0 + d2 * (-0.5 + d2 * (1.0 / 24 + d2 * (-1.0 / 720 + d2 * (1.0 / 40320 + d2 * (-1.0 / 3628800)))));
-}
-
-/// sin/cos of a_j + δ from sin a_j, cos a_j (stage angles); `a_plus_d` is the stage state's angle.
-template <class T>
-inline void rotate(const T& s0, const T& c0, const T& d, const T& a_plus_d, T& s, T& c) {
-  using ntrailer::kernel::all_small;
-  using ntrailer::kernel::sin_cos_of;
-  if (all_small(d)) {
-    T sd, cd;
-    small_sin_cos(d, sd, cd);
-    s = s0 * cd + c0 * sd;
-    c = c0 * cd - s0 * sd;
-  } else {
-    sin_cos_of(a_plus_d, s, c);
-  }
+  s = d * (1.0 + d2 * (-1.0 / 6 + d2 * (1.0 / 120 + d2 * (-1.0 / 5040))));
+  c = 1.0 + d2 * (-0.5 + d2 * (1.0 / 24 + d2 * (-1.0 / 720 + d2 * (1.0 / 40320))));
 }
 
 /// q̇ from the angles' sin and cos (S[j], C[j], j = 0..N), 1/L_i and the held input.
@@ -68,14 +53,28 @@ inline void rhs(const T* S, const T* C, const double* invL, const T& omega0, con
   d[N + 2] = v_prev * S[N];
 }
 
-/// The stage at a + h k: sin/cos of every angle rotated from the substep's (S0, C0).
+/// The stage at a + h k: sin/cos of every angle rotated from the substep's (S0, C0) when every
+/// increment is small (one branch per stage, a loop the compiler vectorises), else by sin/cos.
 template <int N, class T>
 inline void stage(const T* x, const T* S0, const T* C0, const T* k, double h, const double* invL, const T& omega0,
                   const T& v0, T* d) {
-  T S[N + 1], C[N + 1];
+  using ntrailer::kernel::all_small;
+  using ntrailer::kernel::sin_cos_of;
+  T S[N + 1], C[N + 1], delta[N + 1];
+  bool small = true;
   for (int j = 0; j <= N; ++j) {
-    const T delta = h * k[j];
-    rotate(S0[j], C0[j], delta, x[j] + delta, S[j], C[j]);
+    delta[j] = h * k[j];
+    small = small && all_small(delta[j]);
+  }
+  if (small) {
+    for (int j = 0; j <= N; ++j) {
+      T sd, cd;
+      small_sin_cos(delta[j], sd, cd);
+      S[j] = S0[j] * cd + C0[j] * sd;
+      C[j] = C0[j] * cd - S0[j] * sd;
+    }
+  } else {
+    for (int j = 0; j <= N; ++j) sin_cos_of(x[j] + delta[j], S[j], C[j]);
   }
   rhs<N>(S, C, invL, omega0, v0, d);
 }
