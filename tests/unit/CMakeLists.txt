@@ -16,6 +16,7 @@ add_executable(ntrailer_unit_tests
   test_sampled_loop.cpp test_observers.cpp test_actuator.cpp
   test_startup_parsers.cpp
   test_scenario_metrics.cpp
+  test_rk4_kernel.cpp
   )
 target_link_libraries(ntrailer_unit_tests PRIVATE ntrailer_results GTest::gtest_main Threads::Threads)
 add_dependencies(ntrailer_unit_tests ntrailer_tracker_throwing fixture_bad_version fixture_not_a_plugin
