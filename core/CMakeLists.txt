@@ -2,6 +2,7 @@
 add_library(ntrailer_core SHARED
   src/cascade_controller.cpp
   src/controller.cpp
+  src/cubic_spline.cpp
   src/feasible_reference.cpp
   src/gain_design.cpp
   src/held_input_plant.cpp
@@ -10,9 +11,12 @@ add_library(ntrailer_core SHARED
   src/loop_state.cpp
   src/parameters.cpp
   src/plant.cpp
+  src/path_reference.cpp
   src/reference.cpp
+  src/unicycle_reference.cpp
   src/sampled_loop.cpp
-  src/simulator.cpp)
+  src/simulator.cpp
+  src/trace_reference.cpp)
 add_library(ntrailer::core ALIAS ntrailer_core)
 target_include_directories(ntrailer_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -59,6 +59,8 @@ int cmd_stability(const std::vector<std::string>& args) {
   const Config cfg = load_config(c->config, c->sets, {c->plugin_paths.begin(), c->plugin_paths.end()});
   const RunSetup setup = instantiate(cfg);
   if (!setup.controller) throw InputError(cfg.file.string() + ": controller: stability linearises the cascade; not a controller.plugin");
+  if (cfg.reference_plugin.plugin)
+    throw InputError(cfg.file.string() + ": reference.plugin: stability freezes the unicycle form's omega_t, v_t; not a reference plugin");
   const double h = setup.options.sample_period;
   std::printf("# %s: N = %d, h = %g s; rho = spectral radius of the one-sample map, rate = ln(rho)/h [1/s]\n",
               cfg.name.c_str(), cfg.trailers(), h);
@@ -196,6 +198,8 @@ int cmd_design(const std::vector<std::string>& args) {
   require_finite_positive("--q", q);
   require_finite_positive("--r", r);
   const Config cfg = load_config(c->config, c->sets, {c->plugin_paths.begin(), c->plugin_paths.end()});
+  if (cfg.reference_plugin.plugin)
+    throw InputError(cfg.file.string() + ": reference.plugin: design needs the unicycle form's constant v_t; not a reference plugin");
   if (cfg.v_t.a != 0.0 && cfg.v_t.b != 0.0)
     throw InputError(cfg.file.string() + ": reference.v: design needs a constant v_t");
   const double v = cfg.v_t(0.0);

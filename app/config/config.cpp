@@ -9,6 +9,7 @@
 #include "ntrailer/shortest.hpp"
 #include "schema.hpp"
 #include "yaml_view.hpp"
+#include "ntrailer/unicycle_reference.hpp"
 
 namespace ntrailer {
 
@@ -89,6 +90,41 @@ void check_controller_keys(Config& c, const YamlView& root, const ReadContext& c
                           "' does not take it");
 }
 
+/// The view at `key` ("points.3": a map key, then a sequence index) below `v`, as deep as it exists.
+YamlView locate(const YamlView& v, const std::string& key) {
+  const auto dot = key.find('.');
+  const std::string head = key.substr(0, dot), rest = dot == std::string::npos ? "" : key.substr(dot + 1);
+  const bool index = !head.empty() && head.find_first_not_of("0123456789") == std::string::npos;
+  if (v.node().IsMap() && v.has(head.c_str())) return rest.empty() ? v.at(head.c_str()) : locate(v.at(head.c_str()), rest);
+  if (v.node().IsSequence() && index && std::stoul(head) < v.size())
+    return rest.empty() ? v.item(std::stoul(head)) : locate(v.item(std::stoul(head)), rest);
+  return v;
+}
+
+/// reference.plugin's reference for this run (its horizon, the vehicle's lengths, the config's
+/// folder): built here, so bad input is an input error at its parameter's key.
+void build_reference(Config& c, const YamlView& root, const ReadContext& ctx) {
+  const std::string& name = c.reference_plugin.plugin->descriptor->name;
+  for (const char* k : {"reference.omega", "reference.v", "reference.initial"})
+    if (ctx.given.count(k))
+      find(root, k)->fail("a key of the unicycle form; reference.plugin '" + name + "' takes params instead");
+  const YamlView ref = *find(root, "reference");
+  if (!ctx.given.count("reference.params"))  // the plugin's defaults
+    c.reference_plugin.params = resolve_parameters(c.reference_plugin.plugin->descriptor->parameters, {}, ref.where());
+  try {
+    const auto factory = PluginRegistry::make<ReferenceFactory>(c.reference_plugin.plugin, c.reference_plugin.params);
+    std::unique_ptr<Reference> made = factory->make(ReferenceContext{c.simulation.horizon, c.lengths, c.file.parent_path()});
+    // The reference's code lives in the plugin's library: the factory (keeping it loaded) outlives it.
+    c.built_reference = std::shared_ptr<const Reference>(made.release(), [factory](const Reference* r) { delete r; });
+  } catch (const ReferenceInputError& e) {
+    const YamlView at = locate(find(root, "reference.params").value_or(ref), e.key);
+    at.fail((at.path() == "reference" || at.path() == "reference.params" ? e.key + ": " : "") +
+            (e.where.empty() ? "" : e.where + ": ") + e.what() + " (reference '" + name + "')");
+  } catch (const std::invalid_argument& e) {
+    ref.fail(std::string(e.what()) + " (reference '" + name + "')");
+  }
+}
+
 /// What the keys imply together: the alternatives resolved, cross-key rules checked.
 void resolve(Config& c, const YamlView& root, const ReadContext& ctx) {
   const std::size_t N = c.lengths.size();
@@ -98,15 +134,18 @@ void resolve(Config& c, const YamlView& root, const ReadContext& ctx) {
   check_controller_keys(c, root, ctx);
   check_grid(c, root, ctx);
   const YamlView ref = *find(root, "reference");
-  if (const std::string why = UnicycleReference::infeasible(c.omega_t, c.v_t, c.simulation.horizon); !why.empty())
+  if (c.reference_plugin.plugin) build_reference(c, root, ctx);
+  else if (const std::string why = UnicycleReference::infeasible(c.omega_t, c.v_t, c.simulation.horizon); !why.empty())
     ref.fail(why);
   if (c.near_reference) {  // β = β_t(0) (flatness), q̄ = q̄_t(0) + offset
-    const UnicycleReference r(c.omega_t, c.v_t, c.ref_start, 0.0);
-    const auto beta_t = feasible_configuration(r, c.lengths, 0.0).beta;
+    std::shared_ptr<const Reference> r = c.built_reference;
+    if (!r) r = std::make_shared<const UnicycleReference>(c.omega_t, c.v_t, c.ref_start, 0.0);
+    const auto beta_t = feasible_configuration(*r, c.lengths, 0.0).beta;
+    const Posture<double> start = r->posture(0.0);
     std::copy(beta_t.begin(), beta_t.end(), c.q0.begin());
-    c.q0[N] = c.ref_start.theta + c.near_reference->theta;
-    c.q0[N + 1] = c.ref_start.x + c.near_reference->x;
-    c.q0[N + 2] = c.ref_start.y + c.near_reference->y;
+    c.q0[N] = start.theta + c.near_reference->theta;
+    c.q0[N + 1] = start.x + c.near_reference->x;
+    c.q0[N + 2] = start.y + c.near_reference->y;
   }
 }
 
@@ -194,7 +233,8 @@ RunSetup instantiate(const Config& c) {
   RunSetup r;
   if (c.plant_model == "off_axle") r.plant = std::make_unique<OffAxleNTrailer>(c.lengths, c.hitch_offsets);
   else r.plant = std::make_unique<StandardNTrailer>(c.lengths);
-  r.reference = std::make_unique<UnicycleReference>(c.omega_t, c.v_t, c.ref_start, c.simulation.horizon);
+  r.reference = c.built_reference ? c.built_reference
+                                  : std::make_shared<const UnicycleReference>(c.omega_t, c.v_t, c.ref_start, c.simulation.horizon);
   r.q0 = c.q0;
   r.options = c.simulation;
   r.noise = c.noise;
@@ -205,7 +245,7 @@ RunSetup instantiate(const Config& c) {
   ControllerModel m;
   for (int i = 0; i < c.trailers(); ++i) m.modules.push_back({c.model_lengths[i], c.gains[i]});
   m.folding_avoidance = c.folding_avoidance;
-  m.sigma = r.reference->sigma();
+  m.sigma = r.reference->sigma(0.0);
   m.sample_period = c.simulation.sample_period;
   m.tracker_name = c.tracker.plugin->descriptor->name;
   for (const auto& e : c.estimators) m.estimator_names.push_back(e.plugin->descriptor->name);

@@ -11,6 +11,7 @@
 
 #include "ntrailer/cascade_controller.hpp"
 #include "ntrailer/kinds/controller.hpp"
+#include "ntrailer/kinds/reference.hpp"
 #include "ntrailer/plant.hpp"
 #include "ntrailer/plugin_registry.hpp"
 #include "ntrailer/profile.hpp"
@@ -49,6 +50,11 @@ struct Config {
   /// controller.plugin: a whole-vehicle controller (kind `controller`, docs/baselines.md) instead of
   /// the cascade; empty (no plugin) for the built-in cascade of the keys above.
   PluginChoice controller_plugin;
+  /// reference.plugin: a reference generator (kind `reference`, docs/references.md); empty for the
+  /// unicycle form (reference.omega, .v, .initial: the `unicycle` plugin's parameters as keys).
+  PluginChoice reference_plugin;
+  /// reference.plugin's reference, built once the horizon is known (load_config checks it there).
+  std::shared_ptr<const Reference> built_reference;
 
   SimulationOptions simulation;
   MeasurementNoise noise;
@@ -74,7 +80,7 @@ std::string to_yaml(const Config& c);
 /// Everything a run needs, instantiated from a config (plugins kept loaded by the objects).
 struct RunSetup {
   std::unique_ptr<Plant> plant;
-  std::unique_ptr<UnicycleReference> reference;
+  std::shared_ptr<const Reference> reference;
   std::unique_ptr<CascadeController> controller;   // the built-in cascade (none with controller.plugin)
   std::shared_ptr<const ControllerFactory> factory;  // controller.plugin: keeps its library loaded
   std::unique_ptr<Controller> whole_vehicle;        // controller.plugin's controller

@@ -8,6 +8,23 @@
 namespace ntrailer {
 namespace {
 
+/// A table parameter: a list of rows, each a list of reals (each read at its own position).
+ParameterValue read_table(const YamlView& v, const ParameterSpec& spec) {
+  if (!v.node().IsSequence()) v.fail("expected a list of rows, e.g. [[0, 0], [1, 2]] (" + spec.describe() + ")");
+  std::vector<std::vector<double>> rows;
+  for (std::size_t r = 0; r < v.size(); ++r) {
+    const YamlView row = v.item(r);
+    if (!row.node().IsSequence()) row.fail("expected a row [" + std::to_string(spec.columns) + " reals]");
+    rows.emplace_back();
+    for (std::size_t j = 0; j < row.size(); ++j) rows.back().push_back(row.item(j).real());
+  }
+  ParameterTable t;
+  std::size_t bad = 0;
+  if (const std::string why = table_from_rows(spec, rows, t, &bad); !why.empty())
+    v.item(bad).fail(why + " (" + spec.describe() + ")");
+  return t;
+}
+
 /// The given parameters of a plugin block, typed and checked by their declarations.
 std::map<std::string, ParameterValue> read_params(const YamlView& params, const std::vector<ParameterSpec>& specs,
                                                   const PluginKindId& kind, const std::string& plugin) {
@@ -22,6 +39,10 @@ std::map<std::string, ParameterValue> read_params(const YamlView& params, const 
       for (const auto& s : specs) msg += " " + s.name;
       if (specs.empty()) msg += " (none)";
       located.fail(msg);
+    }
+    if (spec->type == ParameterType::Table) {
+      given[key] = read_table(located, *spec);
+      continue;
     }
     if (!located.node().IsScalar()) located.fail("a plugin parameter must be a scalar");
     try {
@@ -80,8 +101,20 @@ void emit_params(YAML::Emitter& e, const ParameterValues& params) {
   for (const auto& [k, v] : params.all()) {
     e << YAML::Key << k << YAML::Value;
     std::visit([&](const auto& x) {
-      if constexpr (std::is_same_v<std::decay_t<decltype(x)>, double>) e << shortest(x);
-      else e << x;
+      using X = std::decay_t<decltype(x)>;
+      if constexpr (std::is_same_v<X, double>) {
+        e << shortest(x);
+      } else if constexpr (std::is_same_v<X, ParameterTable>) {  // one flow row per line
+        e << YAML::BeginSeq;
+        for (std::size_t r = 0; r < x.rows(); ++r) {
+          e << YAML::Flow << YAML::BeginSeq;
+          for (std::size_t c = 0; c < x.columns; ++c) e << shortest(x(r, c));
+          e << YAML::EndSeq;
+        }
+        e << YAML::EndSeq;
+      } else {
+        e << x;
+      }
     }, v);
   }
   e << YAML::EndMap;

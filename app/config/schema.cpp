@@ -234,20 +234,43 @@ std::vector<K> plant_keys() {
 
 std::vector<K> reference_keys() {
   std::vector<K> v;
-  v.push_back(map("reference", "the last-trailer reference q̄_t").required());
+  v.push_back(map("reference", "the last-trailer reference q̄_t: the unicycle form (`omega`, `v`, `initial`), or a "
+                                "reference generator `plugin` (docs/references.md)").required());
+  const auto unicycle = [](const Config& c) { return !c.reference_plugin.plugin; };
+  const auto plugin = [](const Config& c) { return c.reference_plugin.plugin != nullptr; };
   v.push_back(profile("reference.omega", [](auto& c) -> auto& { return c.omega_t; }, "ω_t(τ) of the last trailer")
-                  .unit("rad/s").def("0"));
+                  .unit("rad/s").def("0").when(unicycle));
   v.push_back(profile("reference.v", [](auto& c) -> auto& { return c.v_t; },
                       "v_t(τ). It must keep one sign and never vanish, i.e. offset − \\|amplitude\\| and offset + "
                       "\\|amplitude\\| must have the same strict sign. σ = sgn v_t")
-                  .unit("m/s").required());
+                  .unit("m/s").required().unless("reference.plugin").when(unicycle));
   v.back().on_read([read = v.back().k.read](const YamlView& x, ReadContext& c) {
     read(x, c);
     if (c.config.v_t.min() * c.config.v_t.max() <= 0.0)
       x.fail("the reference velocity v_t must keep one sign and never vanish (assumption A1, sigma = sgn v_t)");
   });
-  v.push_back(map("reference.initial", "q̄_t(0) = (θ_t, x_t, y_t)(0)").flow().def("all 0"));
+  v.push_back(map("reference.initial", "q̄_t(0) = (θ_t, x_t, y_t)(0)").flow().def("all 0").when(unicycle));
   for (K& k : posture("reference.initial", [](auto& c) -> auto& { return c.ref_start; }, "q̄_t(0)")) v.push_back(k);
+  v.push_back(plain("reference.plugin", KeyKind::Text,
+                    "a reference generator of plugin kind `reference` (`unicycle`, `waypoints`, `csv`: "
+                    "docs/references.md) instead of the unicycle form; then `omega`, `v`, `initial` are refused")
+                  .def("– (the unicycle form)").when(plugin));
+  v.back().on_read([](const YamlView& x, ReadContext& c) { c.config.reference_plugin = load_plugin(x, kind_of<ReferenceFactory>(), *c.plugins); });
+  v.back().emit([](YAML::Emitter& e, const Config& c) { e << c.reference_plugin.plugin->descriptor->name; });
+  v.push_back(plain("reference.params", KeyKind::Parameters, "the parameters of `reference.plugin` (`ntrailer plugins`)")
+                  .def("the plugin's defaults").when(plugin));
+  v.back().on_read([](const YamlView& x, ReadContext& c) {
+    if (!c.config.reference_plugin.plugin) x.fail("params belong to reference.plugin");
+    read_plugin_params(x, c.config.reference_plugin, kind_of<ReferenceFactory>());
+  });
+  v.back().emit([](YAML::Emitter& e, const Config& c) { emit_params(e, c.reference_plugin.params); });
+  v.push_back(plain("reference.version", KeyKind::Text, "the version of `reference.plugin` a resolved config ran with")
+                  .def("–").when(plugin));
+  v.back().on_read([](const YamlView& x, ReadContext& c) {
+    if (!c.config.reference_plugin.plugin) x.fail("version belongs to reference.plugin");
+    check_plugin_version(x, c.config.reference_plugin);
+  });
+  v.back().emit([](YAML::Emitter& e, const Config& c) { e << c.reference_plugin.plugin->descriptor->version; });
   return v;
 }
 

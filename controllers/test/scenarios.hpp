@@ -9,7 +9,7 @@
 
 #include "ntrailer/baselines/local_loop.hpp"
 #include "ntrailer/plant.hpp"
-#include "ntrailer/reference.hpp"
+#include "ntrailer/unicycle_reference.hpp"
 
 namespace ntrailer::baselines::test {
 

@@ -6,6 +6,7 @@
 #include "ntrailer/baselines/full_reference.hpp"
 #include "ntrailer/plant.hpp"
 #include "scenarios.hpp"
+#include "ntrailer/unicycle_reference.hpp"
 
 namespace ntrailer::baselines {
 namespace {

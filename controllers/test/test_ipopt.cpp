@@ -9,6 +9,7 @@
 #include "nmpc/ipopt_ocp.hpp"
 #include "ntrailer/baselines/discretization.hpp"
 #include "scenarios.hpp"
+#include "ntrailer/unicycle_reference.hpp"
 
 namespace ntrailer::baselines {
 namespace {

@@ -6,6 +6,7 @@
 #include "nmpc/nmpc.hpp"
 #include "ntrailer/baselines/local_loop.hpp"
 #include "scenarios.hpp"
+#include "ntrailer/unicycle_reference.hpp"
 
 namespace ntrailer::baselines {
 namespace {

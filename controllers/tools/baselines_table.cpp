@@ -11,6 +11,7 @@
 #include "nmpc/nmpc.hpp"
 #include "ntrailer/baselines/local_loop.hpp"
 #include "tvlqr/tvlqr.hpp"
+#include "ntrailer/unicycle_reference.hpp"
 
 using namespace ntrailer;
 using namespace ntrailer::baselines;

@@ -1,7 +1,6 @@
 #include "ntrailer/feasible_reference.hpp"
 
 #include <cmath>
-#include <numbers>
 
 namespace ntrailer {
 namespace {
@@ -72,15 +71,11 @@ class Series {
   std::vector<double> c_;
 };
 
-/// The profile's Taylor series at t (Profile::jet, to any order).
-Series series(const Profile& p, double t, int order) {
-  Series s(p(t), order);
-  double bk = 1.0, fact = 1.0;
-  for (int k = 1; k <= order; ++k) {
-    bk *= p.b;
-    fact *= k;
-    s[k] = p.a * bk * std::sin(p.b * t + p.phi + k * std::numbers::pi / 2) / fact;
-  }
+/// A series (Jet or Series) of the given order from its coefficients.
+template <class S>
+S from_coefficients(const std::vector<double>& c, int order) {
+  S s(c[0], order);
+  for (int k = 1; k <= order; ++k) s[k] = c[k];
   return s;
 }
 
@@ -110,11 +105,14 @@ FeasibleConfiguration chain(S omega, S v, const std::vector<double>& L, double s
 
 }  // namespace
 
-FeasibleConfiguration feasible_configuration(const UnicycleReference& ref, const std::vector<double>& L, double t) {
+FeasibleConfiguration feasible_configuration(const Reference& ref, const std::vector<double>& L, double t) {
   const int N = static_cast<int>(L.size());
-  // Only ω_t and v_t are needed: their series come from the profiles (no posture quadrature).
-  if (N <= Jet::kMaxOrder) return chain(ref.omega_profile().jet(t, N), ref.v_profile().jet(t, N), L, ref.sigma());
-  return chain(series(ref.omega_profile(), t, N), series(ref.v_profile(), t, N), L, ref.sigma());
+  // Only ω_t and v_t are needed: the reference's motion series (no posture quadrature).
+  std::vector<double> omega(N + 1), v(N + 1);
+  ref.motion(t, N, omega, v);
+  if (N <= Jet::kMaxOrder)
+    return chain(from_coefficients<Jet>(omega, N), from_coefficients<Jet>(v, N), L, ref.sigma(t));
+  return chain(from_coefficients<Series>(omega, N), from_coefficients<Series>(v, N), L, ref.sigma(t));
 }
 
 }  // namespace ntrailer

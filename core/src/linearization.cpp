@@ -6,6 +6,7 @@
 
 #include "ntrailer/feasible_reference.hpp"
 #include "ntrailer/sampled_loop.hpp"
+#include "ntrailer/unicycle_reference.hpp"
 
 namespace ntrailer {
 namespace {
@@ -13,7 +14,7 @@ namespace {
 /// The one-sample map of the sampled loop in the coordinates of the deviation from steady motion.
 class SampledMap {
  public:
-  SampledMap(const SampledLoop& loop, const UnicycleReference& ref, std::vector<double> beta_t, int trailers)
+  SampledMap(const SampledLoop& loop, const Reference& ref, std::vector<double> beta_t, int trailers)
       : loop_(loop), ref_(ref), beta_t_(std::move(beta_t)), N_(trailers) {}
 
   /// Deviations from the steady motion at t: β − β_t, θ − θ_t, (x, y) − (x_t, y_t) in the
@@ -62,7 +63,7 @@ class SampledMap {
 
  private:
   const SampledLoop& loop_;
-  const UnicycleReference& ref_;
+  const Reference& ref_;
   std::vector<double> beta_t_;
   int N_;
 };

@@ -18,6 +18,7 @@ const char* to_string(ParameterType t) {
     case ParameterType::Integer: return "integer";
     case ParameterType::Boolean: return "boolean";
     case ParameterType::Text: return "text";
+    case ParameterType::Table: return "table";
   }
   return "?";
 }
@@ -30,6 +31,14 @@ std::string to_string(const ParameterValue& v) {
       os << (x ? "true" : "false");
     } else if constexpr (std::is_same_v<X, double>) {
       os << shortest(x);
+    } else if constexpr (std::is_same_v<X, ParameterTable>) {  // [[x, y], …]
+      os << "[";
+      for (std::size_t r = 0; r < x.rows(); ++r) {
+        os << (r ? ", [" : "[");
+        for (std::size_t c = 0; c < x.columns; ++c) os << (c ? ", " : "") << shortest(x(r, c));
+        os << "]";
+      }
+      os << "]";
     } else {
       os << x;
     }
@@ -73,9 +82,42 @@ ParameterSpec ParameterSpec::text(std::string name, std::string def, std::vector
   return s;
 }
 
+ParameterSpec ParameterSpec::table(std::string name, std::size_t columns, std::string description, std::string unit,
+                                   std::size_t optional_columns) {
+  ParameterSpec s;
+  s.name = std::move(name);
+  s.type = ParameterType::Table;
+  s.default_value = ParameterTable{columns, {}};
+  s.columns = columns;
+  s.min_columns = columns - optional_columns;
+  s.description = std::move(description);
+  s.unit = std::move(unit);
+  return s;
+}
+
+std::string table_from_rows(const ParameterSpec& spec, const std::vector<std::vector<double>>& rows,
+                            ParameterTable& out, std::size_t* bad_row) {
+  out = ParameterTable{rows.empty() ? spec.columns : rows[0].size(), {}};
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    if (bad_row) *bad_row = r;
+    if (rows[r].size() < spec.min_columns || rows[r].size() > spec.columns || rows[r].size() != out.columns)
+      return "row " + std::to_string(r) + " has " + std::to_string(rows[r].size()) + " entries; every row needs the same " +
+             (spec.min_columns == spec.columns ? std::to_string(spec.columns)
+                                               : std::to_string(spec.min_columns) + " to " + std::to_string(spec.columns));
+    for (double x : rows[r]) {
+      if (!std::isfinite(x)) return "row " + std::to_string(r) + " has an entry that is not finite";
+      out.values.push_back(x);
+    }
+  }
+  return "";
+}
+
 std::string ParameterSpec::describe() const {
   std::ostringstream os;
   os << name << ": " << to_string(type);
+  if (type == ParameterType::Table)
+    os << " of rows [" << (min_columns == columns ? std::to_string(columns) : std::to_string(min_columns) + "-" + std::to_string(columns))
+       << " reals]";
   if (min && max)
     os << " in " << (min_exclusive ? "(" : "[") << to_string(*min) << ", " << to_string(*max) << (max_exclusive ? ")" : "]");
   else if (min) os << (min_exclusive ? " > " : " >= ") << to_string(*min);
@@ -107,6 +149,12 @@ std::string ParameterSpec::violation(const ParameterValue& v) const {
       break;
     case ParameterType::Boolean:
       return std::holds_alternative<bool>(v) ? "" : "must be true or false";
+    case ParameterType::Table: {
+      const ParameterTable* t = std::get_if<ParameterTable>(&v);
+      if (!t) return "must be a list of rows of reals, e.g. [[0, 0], [1, 2]]";
+      if (t->rows() && (t->columns < min_columns || t->columns > columns)) return "has rows of the wrong width";
+      return "";
+    }
     case ParameterType::Text: {
       const std::string* s = std::get_if<std::string>(&v);
       if (!s) return "must be a string";
@@ -179,6 +227,8 @@ ParameterValue parse_parameter(const ParameterSpec& spec, std::string_view text,
   const auto fail = [&](const std::string& why) -> ParameterValue {
     throw std::invalid_argument(why + " (" + spec.describe() + ")");
   };
+  if (spec.type == ParameterType::Table)
+    return fail("a table is given in YAML as a list of rows, e.g. [[0, 0], [1, 2]], not as text '" + std::string(text) + "'");
   ParameterValue value = std::string(text);
   if (spec.type != ParameterType::Text) {
     const std::string got = quoted ? ", got the string '" + std::string(text) + "'" : ", got '" + std::string(text) + "'";
@@ -212,6 +262,7 @@ double ParameterValues::real(const std::string& name) const {
 long ParameterValues::integer(const std::string& name) const { return std::get<long>(at(name)); }
 bool ParameterValues::boolean(const std::string& name) const { return std::get<bool>(at(name)); }
 const std::string& ParameterValues::text(const std::string& name) const { return std::get<std::string>(at(name)); }
+const ParameterTable& ParameterValues::table(const std::string& name) const { return std::get<ParameterTable>(at(name)); }
 
 ParameterValues resolve_parameters(const std::vector<ParameterSpec>& specs,
                                    const std::map<std::string, ParameterValue>& given, const std::string& where) {

@@ -24,7 +24,7 @@ LoopStop plugin_error(const std::string& what, double t) {
 
 LoopObserver::~LoopObserver() = default;
 
-SampledLoop::SampledLoop(const HeldInputPlant& plant, const UnicycleReference& reference, const Controller& controller,
+SampledLoop::SampledLoop(const HeldInputPlant& plant, const Reference& reference, const Controller& controller,
                          LoopOptions options)
     : plant_(plant),
       reference_(reference),

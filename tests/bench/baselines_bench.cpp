@@ -9,6 +9,7 @@
 #include "nmpc/nmpc.hpp"
 #include "ntrailer/baselines/discretization.hpp"
 #include "tvlqr/tvlqr.hpp"
+#include "ntrailer/unicycle_reference.hpp"
 
 namespace {
 

@@ -26,7 +26,7 @@
 #include "ntrailer/cascade_controller.hpp"
 #include "ntrailer/plant.hpp"
 #include "ntrailer/plugin_registry.hpp"
-#include "ntrailer/reference.hpp"
+#include "ntrailer/unicycle_reference.hpp"
 
 namespace {
 

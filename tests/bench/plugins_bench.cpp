@@ -6,6 +6,7 @@
 
 #include "ntrailer/cascade_controller.hpp"
 #include "ntrailer/plugin_registry.hpp"
+#include "ntrailer/unicycle_reference.hpp"
 
 namespace {
 

@@ -49,6 +49,7 @@
 #include "run_output.hpp"
 #include "ntrailer/feasible_reference.hpp"
 #include "ntrailer/simulator.hpp"
+#include "ntrailer/unicycle_reference.hpp"
 
 #ifndef NTRAILER_SIM1_CONFIG
 #error "NTRAILER_SIM1_CONFIG must name configs/paper/sim1.yaml"
@@ -560,7 +561,7 @@ BENCHMARK(BM_Sim1_Setup)->Name("Sim1/Setup")->Unit(benchmark::kMicrosecond);
 
 // Per-sample and per-row pieces of simulate() (Sim1 reference, N = 3), for the profile.
 
-const UnicycleReference& sim1_reference() {
+const Reference& sim1_reference() {
   static const RunSetup* setup = [] {
     static const Config cfg = load_config(NTRAILER_SIM1_CONFIG, {}, {});
     static const RunSetup s = instantiate(cfg);
@@ -572,7 +573,7 @@ const UnicycleReference& sim1_reference() {
 // Once per controller sample: at an arbitrary time (from the checkpoint), and forward in time with a
 // cursor as the simulator samples (from the previous sample).
 void BM_ReferenceSample(benchmark::State& state) {
-  const UnicycleReference& ref = sim1_reference();
+  const Reference& ref = sim1_reference();
   const bool forward = state.range(0) != 0;
   ReferenceCursor cursor;
   double t = 0.0;
@@ -587,7 +588,7 @@ void BM_ReferenceSample(benchmark::State& state) {
 BENCHMARK(BM_ReferenceSample)->Name("Component/ReferenceSample")->ArgName("forward")->Arg(0)->Arg(1);
 
 void BM_FeasibleConfiguration(benchmark::State& state) {  // once per logged row
-  const UnicycleReference& ref = sim1_reference();
+  const Reference& ref = sim1_reference();
   const std::vector<double> L(N, 0.25);
   double t = 0.0;
   for (auto _ : state) {

@@ -20,3 +20,6 @@ set_tests_properties(cli.plugin_files PROPERTIES LABELS cli TIMEOUT 120)
 # The key reference of docs/configuration.md is generated from the config schema (app/config/schema.cpp).
 add_test(NAME docs.schema COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/schema_doc_test.sh $<TARGET_FILE:ntrailer> ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.schema PROPERTIES LABELS "cli;docs")
+# Reference plugins: unicycle keys = plugin bits, a waypoint path tracked, bad paths at their key.
+add_test(NAME cli.reference COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reference_test.sh $<TARGET_FILE:ntrailer> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.reference PROPERTIES LABELS cli TIMEOUT 120)

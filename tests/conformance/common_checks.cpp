@@ -295,6 +295,7 @@ TEST(Parameters, UnknownNamesWrongTypesAndNonFiniteRejected) {
       case ParameterType::Integer: wrong = {1.5, std::string("1"), true}; break;
       case ParameterType::Boolean: wrong = {1.0, 1L, std::string("true")}; break;
       case ParameterType::Text: wrong = {1.0, 1L, true}; break;
+      case ParameterType::Table: wrong = {1.0, 1L, true, std::string("[[0, 0]]")}; break;
     }
     for (const ParameterValue& v : wrong) EXPECT_TRUE(rejected(with(given(), s.name, v)));
   }

@@ -54,7 +54,7 @@
 #include "ntrailer/held_input_plant.hpp"
 #include "ntrailer/plugin_registry.hpp"
 #include "ntrailer/profile.hpp"
-#include "ntrailer/reference.hpp"
+#include "ntrailer/unicycle_reference.hpp"
 #include "ntrailer/sampled_loop.hpp"
 
 namespace {

@@ -7,6 +7,7 @@
 #include "ntrailer/feasible_reference.hpp"
 #include "ntrailer/parameters.hpp"
 #include "schema.hpp"
+#include "ntrailer/unicycle_reference.hpp"
 
 using namespace ntrailer;
 using namespace ntrailer::test;

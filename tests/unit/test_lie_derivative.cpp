@@ -7,6 +7,7 @@
 #include "ntrailer/cascade_controller.hpp"
 #include "ntrailer/plant.hpp"
 #include "ntrailer/plugin_registry.hpp"
+#include "ntrailer/unicycle_reference.hpp"
 
 using namespace ntrailer;
 

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "ntrailer/feasible_reference.hpp"
-#include "ntrailer/reference.hpp"
+#include "ntrailer/unicycle_reference.hpp"
 
 using namespace ntrailer;
 

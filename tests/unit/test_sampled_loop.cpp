@@ -16,6 +16,7 @@
 #include "ntrailer/plugin_registry.hpp"
 #include "ntrailer/sampled_loop.hpp"
 #include "ntrailer/simulator.hpp"
+#include "ntrailer/unicycle_reference.hpp"
 
 using namespace ntrailer;
 

@@ -4,12 +4,12 @@
 
 namespace ntrailer::baselines {
 
-FullReference::FullReference(const UnicycleReference& reference, std::vector<double> lengths)
+FullReference::FullReference(const Reference& reference, std::vector<double> lengths)
     : ref_(&reference), L_(std::move(lengths)) {}
 
-FullReference FullReference::extended(const UnicycleReference& reference, std::vector<double> lengths, double horizon) {
-  auto own = std::make_shared<const UnicycleReference>(reference.omega_profile(), reference.v_profile(),
-                                                       reference.posture(0.0), horizon);
+FullReference FullReference::extended(const Reference& reference, std::vector<double> lengths, double horizon) {
+  std::shared_ptr<const Reference> own = reference.extended(horizon);
+  if (!own) return FullReference(reference, std::move(lengths));  // valid for all τ already
   FullReference r(*own, std::move(lengths));
   r.own_ = std::move(own);
   return r;

@@ -16,7 +16,7 @@ struct FeasibleConfiguration {
   std::vector<double> v;      // v_t0 … v_tN
 };
 
-FeasibleConfiguration feasible_configuration(const UnicycleReference& ref, const std::vector<double>& lengths,
+FeasibleConfiguration feasible_configuration(const Reference& ref, const std::vector<double>& lengths,
                                              double t);
 
 }  // namespace ntrailer

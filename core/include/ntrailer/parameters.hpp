@@ -12,10 +12,19 @@
 
 namespace ntrailer {
 
-enum class ParameterType { Real, Integer, Boolean, Text };
+enum class ParameterType { Real, Integer, Boolean, Text, Table };
 const char* to_string(ParameterType t);
 
-using ParameterValue = std::variant<double, long, bool, std::string>;
+/// A table parameter's value: rows of reals of one width (a list of points, a polyline), row-major.
+struct ParameterTable {
+  std::size_t columns = 0;
+  std::vector<double> values;
+  std::size_t rows() const { return columns ? values.size() / columns : 0; }
+  double operator()(std::size_t row, std::size_t column) const { return values[row * columns + column]; }
+  bool operator==(const ParameterTable&) const = default;
+};
+
+using ParameterValue = std::variant<double, long, bool, std::string, ParameterTable>;
 std::string to_string(const ParameterValue& v);
 
 struct ParameterSpec {
@@ -25,6 +34,7 @@ struct ParameterSpec {
   std::optional<double> min, max;               // bounds for Real / Integer
   bool min_exclusive = false, max_exclusive = false;
   std::vector<std::string> choices;             // allowed values for Text
+  std::size_t min_columns = 0, columns = 0;     // Table: the row width, from min_columns to columns
   std::string description;
   std::string unit;
 
@@ -34,6 +44,10 @@ struct ParameterSpec {
   static ParameterSpec boolean(std::string name, bool def, std::string description);
   static ParameterSpec text(std::string name, std::string def, std::vector<std::string> choices,
                             std::string description);
+  /// A table of rows of `columns` reals (given in YAML as a list of lists); `optional_columns` of
+  /// them may be left off the end of every row. Default: no rows.
+  static ParameterSpec table(std::string name, std::size_t columns, std::string description, std::string unit = "",
+                             std::size_t optional_columns = 0);
   ParameterSpec& positive() { min = 0.0; min_exclusive = true; return *this; }
   ParameterSpec& at_least(double v) { min = v; min_exclusive = false; return *this; }
   ParameterSpec& at_most(double v) { max = v; max_exclusive = false; return *this; }
@@ -54,6 +68,12 @@ std::optional<long> parse_integer(std::string_view text);
 /// true/True/TRUE or false/False/FALSE; nullopt otherwise (`yes`, `on`).
 std::optional<bool> parse_boolean(std::string_view text);
 
+/// A table's value from rows read elsewhere (a YAML list of lists): empty if the rows fit `spec`
+/// (all of one width within its columns), else the reason naming the row ("row 3 has 1 entries"),
+/// whose index goes to `bad_row`.
+std::string table_from_rows(const ParameterSpec& spec, const std::vector<std::vector<double>>& rows,
+                            ParameterTable& out, std::size_t* bad_row = nullptr);
+
 /// The one parser and check of a plugin parameter given as text (a config file, --set, the
 /// conformance suites' --param): the value of `text` typed by `spec` (an integer is accepted where a
 /// real is declared; a real also as a `pi` expression), checked against its type, bounds and
@@ -71,6 +91,7 @@ class ParameterValues {
   long integer(const std::string& name) const;
   bool boolean(const std::string& name) const;
   const std::string& text(const std::string& name) const;
+  const ParameterTable& table(const std::string& name) const;
   const std::map<std::string, ParameterValue>& all() const { return v_; }
   void set(const std::string& name, ParameterValue v) { v_[name] = std::move(v); }
 

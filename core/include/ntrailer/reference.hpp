@@ -1,17 +1,18 @@
-// The last-trailer posture reference q̄_t(τ) = [θ_tN, x_tN, y_tN], generated as in Section 4 by the
-// unicycle (1) driven by ω_t(τ), v_t(τ). θ_t has a closed form; x_t, y_t are integrated by
-// Gauss–Legendre quadrature from precomputed checkpoints (to round-off); their Taylor series of
-// any order follow exactly from ẋ = v cos θ, ẏ = v sin θ.
-// Immutable after construction, so one reference can be shared by threads.
+// The last-trailer posture reference q̄_t(τ) = [θ_tN, x_tN, y_tN] (Section 3) behind one interface:
+// a generator (the paper's unicycle profiles, a waypoint path, a CSV trace — plugin kind
+// "reference") gives the posture, its exact Taylor series to the order the tracker and the exact
+// β̇ ask, the motion (ω_t, v_t) the flatness chain (A1) consumes, σ(τ) and where the path ends.
+// Every reference is immutable after construction (one can be shared by threads); what a caller
+// sampling forward keeps between samples is a ReferenceCursor it owns.
 #pragma once
 
 #include <cstddef>
-#include <string>
-#include <vector>
+#include <limits>
+#include <memory>
+#include <span>
 
 #include "ntrailer/jet.hpp"
 #include "ntrailer/posture.hpp"
-#include "ntrailer/profile.hpp"
 
 namespace ntrailer {
 
@@ -30,56 +31,46 @@ struct ReferenceJets {
   Jet theta, x, y, v, omega;
 };
 
-/// Where a sequence of samples left the reference: the next sample integrates from here instead
-/// of from the checkpoint (a short interval, two nodes). Kept by the caller — one per simulation —
-/// so the reference itself stays immutable.
+/// Where a sequence of samples left the reference, kept by the caller — one per simulation — so
+/// the reference itself stays immutable. Its meaning is the reference's own (the unicycle: the
+/// position integrated so far and its checkpoint interval; a piecewise path: the piece).
 struct ReferenceCursor {
   double t = -1.0;          // time of the last sample (< 0: none)
   double x = 0.0, y = 0.0;  // its position
-  std::size_t k = 0;        // its checkpoint interval
+  std::size_t k = 0;        // its interval (checkpoint, segment)
 };
 
-class UnicycleReference {
+class Reference {
  public:
-  /// Quadrature pieces the construction may integrate (about a second of work) and checkpoints it
-  /// keeps (16 MB): beyond kMaxCheckpoints, checkpoints are spaced several pieces apart, so the
-  /// memory does not grow with the horizon.
-  static constexpr double kMaxPieces = 2e7;
-  static constexpr std::size_t kMaxCheckpoints = std::size_t{1} << 20;
-  /// Empty if the profiles can be integrated over [0, horizon] within kMaxPieces, else the reason.
-  static std::string infeasible(const Profile& omega, const Profile& v, double horizon);
+  virtual ~Reference() = default;
 
-  /// Throws std::invalid_argument if v_t changes sign or the reference is infeasible().
-  UnicycleReference(Profile omega, Profile v, Posture<double> start, double horizon);
+  virtual Posture<double> posture(double t) const = 0;
+  /// Taylor series (order ≤ Jet::kMaxOrder) of θ_t, x_t, y_t, v_t, ω_t at t.
+  virtual ReferenceJets jets(double t, int order) const = 0;
+  /// The Taylor coefficients 0..order of ω_t and v_t at t, any order (the flatness chain of N
+  /// trailers needs order N, beyond Jet::kMaxOrder too); omega, v hold order + 1 entries.
+  virtual void motion(double t, int order, std::span<double> omega, std::span<double> v) const = 0;
+  virtual ReferenceSample<double> sample(double t) const = 0;
+  /// The same for a caller sampling forward in time (the simulator), which may reuse the work of
+  /// the previous sample kept in the cursor (agrees with sample(t) to round-off); updates it.
+  virtual ReferenceSample<double> sample(double t, ReferenceCursor& cursor) const {
+    cursor.t = t;
+    return sample(t);
+  }
+  /// A sample whose entries are Taylor series (order ≥ 0) in s = τ − t (from jets(t, order + 2)).
+  virtual ReferenceSample<Jet> sample_jet(double t, int order) const;
 
-  Posture<double> posture(double t) const;
-  ReferenceJets jets(double t, int order) const;
-  ReferenceSample<double> sample(double t) const;
-  /// The same for a caller sampling forward in time (the simulator): the position integrated from
-  /// the cursor when t lies after it in the same checkpoint interval (agrees with sample(t) to
-  /// round-off); updates the cursor.
-  ReferenceSample<double> sample(double t, ReferenceCursor& cursor) const;
-  /// A sample whose entries are Taylor series (order ≥ 0) in s = τ − t.
-  ReferenceSample<Jet> sample_jet(double t, int order) const;
-
-  /// σ = sgn(v_t) (Section 3.2): −1 for backward motion.
-  double sigma() const { return v_.c < 0.0 ? -1.0 : 1.0; }
-  const Profile& omega_profile() const { return omega_; }
-  const Profile& v_profile() const { return v_; }
-
- private:
-  double theta(double t) const { return start_.theta + omega_.integral(t); }
-  std::size_t interval(double t) const;                         // checkpoint interval of t
-  void advance(double t, ReferenceCursor& cursor) const;          // the cursor to the position at t
-  ReferenceSample<double> sample_at(double t, double x, double y) const;  // the sample, given the position
-  /// ∫_{t0}^{t1} (v cos θ, v sin θ) dτ by composite 8-point Gauss–Legendre.
-  void integrate(double t0, double t1, double& dx, double& dy) const;
-
-  Profile omega_, v_;
-  Posture<double> start_;
-  double piece_;                                 // quadrature piece: small against the fastest oscillation
-  double step_;                                  // checkpoint spacing: a whole number of pieces
-  std::vector<double> cx_, cy_;                  // positions at k·step_
+  /// σ(τ) = sgn(v_t) (Section 3.2): −1 for backward motion. Piecewise constant; at a cusp (v_t = 0)
+  /// the sign of the segment that starts there.
+  virtual double sigma(double t) const = 0;
+  /// The time the path ends (the reference holds its last posture after it); +∞ for none.
+  virtual double duration() const { return std::numeric_limits<double>::infinity(); }
+  /// The same reference valid over [0, horizon] (a previewing controller's own copy beyond the
+  /// run's horizon); null when this one already is (a path defined for all τ).
+  virtual std::shared_ptr<const Reference> extended(double horizon) const {
+    (void)horizon;
+    return nullptr;
+  }
 };
 
 }  // namespace ntrailer

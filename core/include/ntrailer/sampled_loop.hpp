@@ -37,7 +37,7 @@ struct LoopOptions {
   int substeps = 4;                         // RK4 steps per sample (dopri5: initial step h/substeps)
   double abs_tol = 1e-10, rel_tol = 1e-10;  // dopri5 only
   /// Sample the reference forward from the previous sample (a run); false: every sample afresh
-  /// (UnicycleReference::sample(t), for maps evaluated from copies of one state).
+  /// (Reference::sample(t), for maps evaluated from copies of one state).
   bool reference_cursor = true;
   MeasurementNoise noise;
 };
@@ -65,7 +65,7 @@ class SampledLoop {
  public:
   /// The objects must outlive the loop. Throws std::invalid_argument when the controller's N does
   /// not fit the plant's state.
-  SampledLoop(const HeldInputPlant& plant, const UnicycleReference& reference, const Controller& controller,
+  SampledLoop(const HeldInputPlant& plant, const Reference& reference, const Controller& controller,
               LoopOptions options = {});
 
   /// The state at t_0 = 0 with configuration q0 and the controller before its first sample.
@@ -84,11 +84,11 @@ class SampledLoop {
   std::optional<LoopStop> run(LoopState& s, long last, std::span<LoopObserver* const> observers) const;
 
   const Controller& controller() const { return controller_; }
-  const UnicycleReference& reference() const { return reference_; }
+  const Reference& reference() const { return reference_; }
 
  private:
   const HeldInputPlant& plant_;
-  const UnicycleReference& reference_;
+  const Reference& reference_;
   const Controller& controller_;
   LoopOptions o_;
   double h_;

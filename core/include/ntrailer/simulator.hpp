@@ -32,7 +32,7 @@ struct SimulationOptions {
 
 struct ClosedLoop {
   const Plant& plant;
-  const UnicycleReference& reference;
+  const Reference& reference;
   const Controller& controller;
   std::vector<double> q0;
   SimulationOptions options;

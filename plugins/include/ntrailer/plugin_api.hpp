@@ -19,9 +19,10 @@
 
 namespace ntrailer {
 
-/// Bumped whenever PluginDescriptor or Capability change layout (not when a kind changes: a kind
-/// has its own version in its interface name and its own layout handshake).
-inline constexpr std::uint32_t kPluginApiVersion = 2;
+/// Bumped whenever PluginDescriptor, ParameterSpec or Capability change layout (3: table parameters),
+/// not when a kind changes: a kind has its own version in its interface name and its own layout
+/// handshake.
+inline constexpr std::uint32_t kPluginApiVersion = 3;
 
 struct PluginAbi {
   std::uint32_t api_version;

@@ -21,17 +21,17 @@ struct ReferencePoint {
 class FullReference {
  public:
   /// `lengths`: the controller's model lengths L_i. The reference must outlive this object.
-  FullReference(const UnicycleReference& reference, std::vector<double> lengths);
-  /// The same reference (profiles and start) rebuilt over [0, horizon], owned: a controller that
+  FullReference(const Reference& reference, std::vector<double> lengths);
+  /// The same reference valid over [0, horizon] (Reference::extended), owned: a controller that
   /// previews beyond a run's horizon queries its own copy, the run's reference stays as it is.
-  static FullReference extended(const UnicycleReference& reference, std::vector<double> lengths, double horizon);
+  static FullReference extended(const Reference& reference, std::vector<double> lengths, double horizon);
 
   ReferencePoint at(double t) const;
-  const UnicycleReference& last_trailer() const { return *ref_; }
+  const Reference& last_trailer() const { return *ref_; }
 
  private:
-  std::shared_ptr<const UnicycleReference> own_;
-  const UnicycleReference* ref_;
+  std::shared_ptr<const Reference> own_;
+  const Reference* ref_;
   std::vector<double> L_;
 };
 

@@ -27,7 +27,7 @@ namespace ntrailer {
 struct ControllerContext {
   std::vector<double> lengths;                  // L_i of the controller's model (N = size)
   double sample_period = 1e-3;                  // h of the loop
-  const UnicycleReference* reference = nullptr; // the run's last-trailer reference (outlives the controller)
+  const Reference* reference = nullptr; // the run's last-trailer reference (outlives the controller)
   double horizon = 0.0;                         // the run's horizon T
 };
 

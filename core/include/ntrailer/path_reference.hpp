@@ -1,0 +1,109 @@
+// A reference along a geometric path (docs/references.md): waypoints joined by a C² cubic spline
+// (chord-length parameter, natural ends), so the curvature κ is continuous: β_tN = atan2(σ L ω, σ v)
+// stays bounded (the feed-forward ω_t0, which reads κ^(N), for N = 1; κ' jumps at the knots, so for
+// N ≥ 2 the chain's β_t,N−1 jumps there: docs/references.md); a speed profile along the arc
+// length s: per segment a cosine ramp from rest, a cruise, a cosine ramp to rest,
+//   ṡ = V/2 (1 − cos(π τ/T_a)),  T_a = π V / (2 a_max)   (peak acceleration a_max),
+// with V the cruise speed lowered to the lateral-acceleration limit V² κ_max ≤ a_lat and to what
+// the segment's length allows. A path is one or more segments, each driven forward or backward
+// (σ = ±1); consecutive segments meet at a cusp where the vehicle is at rest and the tangent is
+// continued (θ continuous), so the gear changes there.
+// The posture is exact to round-off (arc length inverted by Newton on Gauss–Legendre quadrature);
+// its Taylor series of any order up to Jet::kMaxOrder follow from the spline's polynomial pieces
+// composed with the jet of the spline parameter w(τ), ẇ = ṡ / |r'(w)|. Within a spline piece and a
+// ramp every derivative exists; at a knot the third derivative of r (so κ') jumps, at a ramp's
+// ends ṡ's second derivative jumps; the jets there are those of the piece that starts.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "ntrailer/cubic_spline.hpp"
+#include "ntrailer/profile.hpp"
+#include "ntrailer/reference.hpp"
+
+namespace ntrailer {
+
+struct PathPoint {
+  double x = 0.0, y = 0.0;
+};
+
+/// One segment of a path: its waypoints and its gear.
+struct PathSegment {
+  std::vector<PathPoint> points;  // at least 2, consecutive ones distinct
+  bool reverse = false;           // driven backward (σ = −1)
+};
+
+struct SpeedLimits {
+  double speed = 1.0;                 // cruise speed V [m/s]
+  double acceleration = 0.5;          // a_max [m/s²]
+  double lateral_acceleration = 1.0;  // a_lat [m/s²]
+  /// The speed the path starts with [m/s] (0: from rest); a segment after a cusp starts at rest.
+  /// Negative: the cruise speed (the default: the reference starts moving, v_t ≠ 0 as A1 asks).
+  double start_speed = -1.0;
+};
+
+class PathReference final : public Reference {
+ public:
+  /// Throws std::invalid_argument (naming the segment and point) on a path it cannot build.
+  PathReference(const std::vector<PathSegment>& segments, const SpeedLimits& limits);
+
+  Posture<double> posture(double t) const override;
+  ReferenceJets jets(double t, int order) const override;
+  /// Up to Jet::kMaxOrder (std::invalid_argument beyond: a path serves N ≤ 24 trailers).
+  void motion(double t, int order, std::span<double> omega, std::span<double> v) const override;
+  ReferenceSample<double> sample(double t) const override;
+  double sigma(double t) const override;
+  double duration() const override { return end_; }
+
+  /// The largest |κ| over the path (sampled densely per piece) [1/m].
+  double max_curvature() const { return kappa_max_; }
+  /// The signed curvature at arc length s of segment `segment` [1/m] (for tests of continuity).
+  double curvature(std::size_t segment, double s) const;
+  double length(std::size_t segment) const { return segments_[segment].length; }
+  std::size_t segments() const { return segments_.size(); }
+  /// The cruise speed of a segment after the limits [m/s].
+  double cruise(std::size_t segment) const { return segments_[segment].cruise; }
+
+  static constexpr int kSub = 16;  // Gauss–Legendre sub-intervals per piece (arc length, θ unwrapping)
+
+ private:
+  struct Piece {
+    double h = 0.0;                            // parameter length (the chord)
+    CubicPiece cx{}, cy{};                     // X(w) = Σ cx[k] w^k, w ∈ [0, h]
+    double s0 = 0.0;                           // arc length at w = 0 (from the segment's start)
+    std::array<double, kSub + 1> s_sub{}, theta_sub{};  // arc length and θ at w = j h / kSub
+  };
+  struct Phase {
+    double t0 = 0.0, s0 = 0.0;  // start time and arc length
+    Profile sdot;               // ṡ(t0 + τ)
+  };
+  struct Segment {
+    std::vector<Piece> pieces;
+    double length = 0.0, sigma = 1.0, cruise = 0.0, t0 = 0.0, t1 = 0.0;
+    std::array<Phase, 3> phases;  // ramp up, cruise, ramp down
+  };
+  struct Where {
+    const Segment* seg;
+    const Piece* piece;
+    double w;      // spline parameter in the piece
+    Jet sdot;      // ṡ(t + s) of the order asked (zero after the end)
+    double theta;  // unwrapped θ at w
+  };
+
+  Segment build(const PathSegment& s, std::size_t index, const double* start_tangent) const;
+  /// The segment's speed phases from time t on; returns the time it ends.
+  double profile(Segment& seg, double kmax, const SpeedLimits& limits, double v0, double t) const;
+  void fit(Segment& seg, const std::vector<PathPoint>& p, const double* start_tangent) const;
+  void unwrap(Segment& seg, double& theta) const;
+  double arc(const Piece& p, double w) const;                     // arc length from the piece start
+  double parameter(const Piece& p, double ds) const;              // w with arc(w) = ds
+  Where locate(double t, int order) const;
+  ReferenceJets series(const Where& at, int order) const;
+
+  std::vector<Segment> segments_;
+  double end_ = 0.0, kappa_max_ = 0.0;
+};
+
+}  // namespace ntrailer
