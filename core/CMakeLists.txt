@@ -4,6 +4,7 @@ add_library(ntrailer_core SHARED
   src/actuator.cpp
   src/compute_time.cpp
   src/controller.cpp
+  src/cubic_spline.cpp
   src/feasible_reference.cpp
   src/gain_design.cpp
   src/held_input_plant.cpp
@@ -12,10 +13,13 @@ add_library(ntrailer_core SHARED
   src/loop_state.cpp
   src/parameters.cpp
   src/plant.cpp
+  src/path_reference.cpp
   src/reference.cpp
+  src/unicycle_reference.cpp
   src/sampled_loop.cpp
   src/scenario_metrics.cpp
   src/simulator.cpp
+  src/trace_reference.cpp
   src/traced_path.cpp)
 add_library(ntrailer::core ALIAS ntrailer_core)
 target_link_options(ntrailer_core PRIVATE ${NTRAILER_SHARED_LINK_OPTIONS})  # start-up: CMakeLists.txt
