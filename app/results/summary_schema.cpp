@@ -62,6 +62,15 @@ const std::vector<SummaryField>& summary_fields() {
       {"e_norm_final", T::Real, "", "‖ē(t_end)‖", true, nullptr, false, [](S s, N) { return real(s.e_norm_final); }},
       {"e_norm_tail_max", T::Real, "", "max ‖ē‖ over the control samples in [¾·horizon, t_end]; null if the "
        "run ended before ¾·horizon", true, "%.3g", true, [](S s, N) { return maybe(s.e_norm_tail_max); }},
+      {"e_norm_wrapped_final", T::Real, "", "‖ē(t_end)‖ with e_θ wrapped to (−π, π]: small for a run that converged "
+       "whole turns off (see e_theta_turns_final)", true, nullptr, false,
+       [](S s, N) { return real(s.e_norm_wrapped_final); }},
+      {"e_norm_wrapped_tail_max", T::Real, "", "max over the control samples in [¾·horizon, t_end] of ‖ē‖ with e_θ "
+       "wrapped to (−π, π]; null if the run ended before ¾·horizon", true, "%.3g", true,
+       [](S s, N) { return maybe(s.e_norm_wrapped_tail_max); }},
+      {"e_theta_turns_final", T::Integer, "", "whole turns of e_θ at t_end, (e_θ − wrap(e_θ))/2π: 0 on the "
+       "reference's branch, −1 for a vehicle tracking at θ_t + 2π; null if e_θ is not finite", true, "%.0f", false,
+       [](S s, N) { return maybe(s.e_theta_turns_final); }},
       {"e_beta_norm_final", T::Real, "rad", "‖β_t − β‖ at t_end", true, nullptr, false,
        [](S s, N) { return real(s.e_beta_norm_final); }},
       {"beta_final", T::RealList, "rad", "β_1 … β_N at t_end", false, nullptr, false, [](S s, N) {
@@ -78,6 +87,17 @@ const std::vector<SummaryField>& summary_fields() {
       {"max_abs_omega0", T::Real, "rad/s", "max |ω_0| applied", true, "%.3g", false,
        [](S s, N) { return real(s.max_abs_omega0); }},
       {"max_abs_v0", T::Real, "m/s", "max |v_0| applied", true, "%.3g", false, [](S s, N) { return real(s.max_abs_v0); }},
+      {"omega0_peak", T::Real, "rad/s", "max_k |ω_0,k| of the applied ω_0 over the control samples k",
+       true, "%.3g", false, [](S s, N) { return real(s.omega0_peak); }},
+      {"omega0_rms", T::Real, "rad/s", "sqrt(Σ_k ω_0,k² / K) of the applied ω_0 over the K control samples", true,
+       nullptr, false, [](S s, N) { return real(s.omega0_rms); }},
+      {"v0_peak", T::Real, "m/s", "max_k |v_0,k| of the applied v_0 over the control samples k", true, nullptr,
+       false, [](S s, N) { return real(s.v0_peak); }},
+      {"v0_rms", T::Real, "m/s", "sqrt(Σ_k v_0,k² / K) of the applied v_0 over the K control samples", true, nullptr,
+       false, [](S s, N) { return real(s.v0_rms); }},
+      {"saturated_fraction", T::Real, "", "#{k : a bound of plant.actuator (magnitude or rate) cut the command at t_k} / K "
+       "over the K control samples; 0 without plant.actuator", true, "%.3g", false,
+       [](S s, N) { return real(s.saturated_fraction); }},
       {"steps", T::Integer, "", "integrated sample intervals", true, nullptr, false, [](S s, N) { return json(s.steps); }},
       {"wall_s", T::Real, "s", "wall-clock time of the simulation (not a result: differs between identical runs)",
        true, "%.3f", false, [](S s, N) { return real(s.wall_s); }},

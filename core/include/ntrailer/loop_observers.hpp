@@ -56,6 +56,12 @@ class WallClockLimit final : public LoopObserver {
   std::chrono::steady_clock::time_point start_;
 };
 
+/// ‖ē‖ of (5) with e_θ wrapped to (−π, π]: the distance on SE(2) a run one whole turn off lacks.
+double wrapped_error_norm(const Posture<double>& e);
+/// The whole turns in e_θ: (e_θ − wrap(e_θ)) / 2π, e.g. −1 for a vehicle tracking at θ_t + 2π;
+/// none when e_θ is not finite.
+std::optional<long> heading_turns(double e_theta);
+
 /// Peaks, integral, tail maximum and settling of ‖ē‖, peaks of β and u_0, written into `out`
 /// (finish() adds the settling time once the run has ended).
 class RunMetrics final : public LoopObserver {
@@ -81,11 +87,13 @@ struct LogRecord {
   Posture<double> ref;                  // q̄_t
   std::span<const double> beta_t;       // β_t1..β_tN (flatness)
   Posture<double> e;                    // ē = q̄_t − q̄ (5)
-  double omega0, v0;
+  double omega0, v0;                    // u_0 applied
   std::span<const double> beta_d;       // β_d1..β_dN
   /// The controller's signals (Controller::signal_names(), e.g. tracker.theta_a), in that order.
   std::span<const std::string> signal_names = {};
   std::span<const double> signals = {};
+  /// The controller's command when an actuator stands between it and the plant (else none).
+  std::optional<ControlOutput> commanded = {};
 };
 
 using LogSink = std::function<void(const LogRecord&)>;
@@ -93,10 +101,11 @@ using LogSink = std::function<void(const LogRecord&)>;
 /// Every `every`-th sample and the last one to `sink`, with the controller's signals.
 class SampleLog final : public LoopObserver {
  public:
-  /// `beta_t`: β_t1..β_tN of the reference at t (flatness).
+  /// `beta_t`: β_t1..β_tN of the reference at t (flatness). `commanded`: log the command too.
   SampleLog(LogSink sink, const Controller& controller, std::function<std::vector<double>(double)> beta_t,
-            long every, long last)
-      : sink_(std::move(sink)), controller_(controller), beta_t_(std::move(beta_t)), every_(every), last_(last) {}
+            long every, long last, bool commanded = false)
+      : sink_(std::move(sink)), controller_(controller), beta_t_(std::move(beta_t)), every_(every), last_(last),
+        commanded_(commanded) {}
   bool wants_signals(long k) const override { return k % every_ == 0 || k == last_; }
   std::optional<LoopStop> on_control(const LoopState& s) override;
 
@@ -105,6 +114,7 @@ class SampleLog final : public LoopObserver {
   const Controller& controller_;
   std::function<std::vector<double>(double)> beta_t_;
   long every_, last_;
+  bool commanded_;
   std::vector<double> nan_beta_d_;
 };
 
