@@ -11,6 +11,7 @@ add_library(ntrailer_core SHARED
   src/loop_state.cpp
   src/parameters.cpp
   src/plant.cpp
+  src/plant_lanes.cpp
   src/reference.cpp
   src/sampled_loop.cpp
   src/scenario_metrics.cpp
@@ -22,6 +23,12 @@ target_include_directories(ntrailer_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ntrailer_core PUBLIC Boost::headers Eigen3::Eigen)
 set_target_properties(ntrailer_core PROPERTIES EXPORT_NAME core)
+# The SIMD-lane kernels (lane_scalar.hpp): AVX2 code behind a CPU check, sin/cos from libmvec. No
+# -mfma: products and sums stay separately rounded as in the scalar kernel.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set_source_files_properties(src/plant_lanes.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
+  target_link_libraries(ntrailer_core PRIVATE mvec)
+endif()
 install(TARGETS ntrailer_core EXPORT ntrailerTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -24,7 +24,9 @@
 #include <vector>
 
 #include "ntrailer/cascade_controller.hpp"
+#include "ntrailer/lane_scalar.hpp"
 #include "ntrailer/plant.hpp"
+#include "ntrailer/plant_lanes.hpp"
 #include "ntrailer/plugin_registry.hpp"
 #include "ntrailer/reference.hpp"
 
@@ -275,5 +277,28 @@ void BM_PlantRk4(benchmark::State& state) {
   state.counters["N"] = N;
 }
 BENCHMARK(BM_PlantRk4)->ArgNames({"N", "generic"})->ArgsProduct({{1, 2, 3, 5, 8, 10, 16, 24, 32, 48, 64}, {0, 1}});
+
+// The same period for kLaneWidth plants at once (plant_lanes.hpp); items = plant periods, so
+// items/s compares with BM_PlantRk4/generic:0 directly.
+void BM_PlantRk4Lanes(benchmark::State& state) {
+  if (!lanes::available()) return state.SkipWithError("no AVX2 lane kernels");
+  const int N = static_cast<int>(state.range(0));
+  const StandardNTrailer plant(std::vector<double>(N, kL));
+  const std::vector<Sample> samples = ring(N);
+  std::vector<double> q((N + 3) * kLaneWidth);
+  const std::vector<double> w0{0.2, 0.1, -0.2, 0.3}, v0{-0.3, -0.2, -0.3, -0.25};
+  long k = 0;
+  for (auto _ : state) {
+    for (int l = 0; l < kLaneWidth; ++l)
+      for (int j = 0; j < N + 3; ++j) q[j * kLaneWidth + l] = samples[(k + l) % kRing].q[j];
+    lanes::rk4(plant, q, w0, v0, kH / 4, 4);
+    benchmark::DoNotOptimize(q.data());
+    benchmark::ClobberMemory();
+    ++k;
+  }
+  state.SetItemsProcessed(state.iterations() * kLaneWidth);
+  state.counters["N"] = N;
+}
+BENCHMARK(BM_PlantRk4Lanes)->ArgName("N")->Arg(1)->Arg(3)->Arg(10)->Arg(32)->Arg(64);
 
 }  // namespace

@@ -13,7 +13,8 @@ endforeach()
 add_executable(ntrailer_unit_tests
   test_atan2c.cpp test_config.cpp test_faults.cpp test_jet.cpp test_kinematics.cpp test_paper.cpp
   test_config_schema.cpp test_lie_derivative.cpp test_linear.cpp test_plugins.cpp test_reference.cpp
-  test_sampled_loop.cpp test_observers.cpp test_actuator.cpp test_startup_parsers.cpp test_rk4_kernel.cpp)
+  test_sampled_loop.cpp test_observers.cpp test_actuator.cpp test_startup_parsers.cpp test_rk4_kernel.cpp
+  test_plant_lanes.cpp)
 target_link_libraries(ntrailer_unit_tests PRIVATE ntrailer_results GTest::gtest_main Threads::Threads)
 add_dependencies(ntrailer_unit_tests ntrailer_tracker_throwing fixture_bad_version fixture_not_a_plugin
                  ntrailer_tracker_negative_state)

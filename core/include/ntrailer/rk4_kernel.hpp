@@ -23,12 +23,16 @@ inline constexpr double kSmallAngle = 1.0 / 32;
 /// Stage rotation on/off (off: every stage calls sin/cos, the bits of the odeint kernel before it).
 inline constexpr bool kRotateStages = true;
 
-/// Scalar hooks on double; a lane type provides the same two (found by argument lookup).
-inline void sin_cos_of(double a, double& s, double& c) {
-  s = std::sin(a);
-  c = std::cos(a);
-}
-inline bool all_small(double d) { return kRotateStages && std::abs(d) <= kSmallAngle; }
+/// What the kernel needs beyond + − ×, on double; a lane type specialises it (lane_scalar.hpp).
+template <class T>
+struct KernelOps {
+  static void sin_cos(const T& a, T& s, T& c) {
+    s = std::sin(a);
+    c = std::cos(a);
+  }
+  /// True when the stage may rotate by d (every lane's |d| ≤ kSmallAngle).
+  static bool small(const T& d) { return kRotateStages && std::abs(d) <= kSmallAngle; }
+};
 
 /// sin δ and cos δ for |δ| ≤ kSmallAngle: Taylor series to δ^7 and δ^8 (Horner in δ²).
 template <class T>
@@ -58,13 +62,11 @@ inline void rhs(const T* S, const T* C, const double* invL, const T& omega0, con
 template <int N, class T>
 inline void stage(const T* x, const T* S0, const T* C0, const T* k, double h, const double* invL, const T& omega0,
                   const T& v0, T* d) {
-  using ntrailer::kernel::all_small;
-  using ntrailer::kernel::sin_cos_of;
   T S[N + 1], C[N + 1], delta[N + 1];
   bool small = true;
   for (int j = 0; j <= N; ++j) {
     delta[j] = h * k[j];
-    small = small && all_small(delta[j]);
+    small = small && KernelOps<T>::small(delta[j]);
   }
   if (small) {
     for (int j = 0; j <= N; ++j) {
@@ -74,7 +76,7 @@ inline void stage(const T* x, const T* S0, const T* C0, const T* k, double h, co
       C[j] = C0[j] * cd - S0[j] * sd;
     }
   } else {
-    for (int j = 0; j <= N; ++j) sin_cos_of(x[j] + delta[j], S[j], C[j]);
+    for (int j = 0; j <= N; ++j) KernelOps<T>::sin_cos(x[j] + delta[j], S[j], C[j]);
   }
   rhs<N>(S, C, invL, omega0, v0, d);
 }
@@ -82,12 +84,11 @@ inline void stage(const T* x, const T* S0, const T* C0, const T* k, double h, co
 /// `substeps` classic RK4 steps of length dt on q = [β_1 … β_N, θ_N, x_N, y_N] (N + 3 entries).
 template <int N, class T>
 void rk4_standard(T* q, const double* invL, const T& omega0, const T& v0, double dt, int substeps) {
-  using ntrailer::kernel::sin_cos_of;
   constexpr int n = N + 3;
   const double dh = dt / 2.0, dt6 = dt / 6.0, dt3 = dt / 3.0;
   for (int step = 0; step < substeps; ++step) {
     T S0[N + 1], C0[N + 1], k1[n], k2[n], k3[n], k4[n];
-    for (int j = 0; j <= N; ++j) sin_cos_of(q[j], S0[j], C0[j]);
+    for (int j = 0; j <= N; ++j) KernelOps<T>::sin_cos(q[j], S0[j], C0[j]);
     rhs<N>(S0, C0, invL, omega0, v0, k1);
     stage<N>(q, S0, C0, k1, dh, invL, omega0, v0, k2);
     stage<N>(q, S0, C0, k2, dh, invL, omega0, v0, k3);
