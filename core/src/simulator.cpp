@@ -47,7 +47,10 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
   SampleLog logger(log, loop.controller, beta_t, std::max(1L, std::lround(o.log_period / h)), steps,
                    loop.actuator.has_value());
   InputMetrics inputs;
-  std::vector<LoopObserver*> observers{&finite, &metrics, &inputs, &jack_knife, &divergence};
+  PathMetrics path(loop.plant, std::max(1L, std::lround(o.log_period / h)));
+  StepTimes step_times(steps + 1);
+  std::vector<LoopObserver*> observers{&step_times, &finite,     &metrics,    &inputs,  // every step timed
+                                       &path,        &jack_knife, &divergence};
   if (o.wall_time_limit > 0.0) observers.push_back(&wall);
   if (log) observers.push_back(&logger);
 
@@ -66,6 +69,12 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
   r.steps = s.k();
   metrics.finish(r.e_norm_final);
   inputs.finish(r);
+  path.finish(r, o.jackknife_limit);
+  if (step_times.count() > 0) {
+    const ComputeTime c = step_times.result();
+    r.controller_step_median_s = c.median_s;
+    r.controller_step_max_s = c.max_s;
+  }
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
 }

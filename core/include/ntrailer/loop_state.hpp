@@ -9,6 +9,7 @@
 #pragma once
 
 #include <any>
+#include <cstdint>
 #include <memory>
 #include <random>
 #include <span>
@@ -52,6 +53,7 @@ class LoopState {
   const ControlOutput& input() const { return u_; }                  // u_0 held on [t_k, t_{k+1})
   const ControlOutput& commanded() const { return commanded_; }      // the controller's u_0 (= input() without actuator)
   bool saturated() const { return saturated_; }                      // an actuator bound cut the command at t_k
+  std::uint64_t step_ticks() const { return step_ticks_; }            // the controller step's time (step_clock.hpp)
   /// The controller's signals at the last control phase that asked for them (names: signal_names()).
   std::span<const double> signals() const { return signals_; }
   const std::vector<std::string>& signal_names() const { return *signal_names_; }
@@ -67,6 +69,7 @@ class LoopState {
   const StateLayout* layout_ = nullptr;
   const std::vector<std::string>* signal_names_ = nullptr;
   ControlOutput u_, commanded_;
+  std::uint64_t step_ticks_ = 0;
   bool saturated_ = false;
   ReferenceCursor cursor_;
   ReferenceSample<double> ref_;
