@@ -15,6 +15,7 @@
 #include "resume_key.hpp"
 #include "run_output.hpp"
 #include "summary_schema.hpp"
+#include "yaml_view.hpp"
 
 namespace ntrailer {
 
@@ -110,16 +111,31 @@ nlohmann::ordered_json simulate_run(const Config& c, const BatchRun& r, const Ba
   }
 }
 
+/// What a worker keeps between its runs: the plugins, loaded once, and the last config file it
+/// read, parsed once (a sweep's runs all override the same base; parsed again after 10,000 runs
+/// that added keys to it, to bound its memory).
+struct Kept {
+  PluginRegistry registry;
+  std::unique_ptr<ParsedYaml> base;
+
+  const ParsedYaml& parsed(const std::filesystem::path& file) {
+    if (!base || base->file() != file.string() || base->added() > 10000) {
+      base.reset();
+      base = std::make_unique<ParsedYaml>(file.string());
+    }
+    return *base;
+  }
+};
+
 /// One run inside the worker, answered on `up`.
-void run_one(long index, const BatchRun& r, const BatchOptions& o, PluginRegistry& registry, const std::string& stored,
-             int up) {
+void run_one(long index, const BatchRun& r, const BatchOptions& o, Kept& kept, const std::string& stored, int up) {
   if (o.keep_runs) std::filesystem::create_directories(r.out);
   redirect_stderr(o.keep_runs ? r.out / "stderr.log" : worker_log(o, ::getpid()));
   std::optional<Config> c;
   nlohmann::ordered_json result;
   std::string key;
   try {
-    c.emplace(load_config(r.config, r.sets, {o.plugin_paths.begin(), o.plugin_paths.end()}, &registry));
+    c.emplace(load_config(kept.parsed(r.config), r.sets, {o.plugin_paths.begin(), o.plugin_paths.end()}, &kept.registry));
     key = resume_key(*c);
   } catch (const InputError& e) {
     result = refused(e);
@@ -165,11 +181,11 @@ Worker start_worker(const std::vector<BatchRun>& runs, const BatchOptions& o) {
     ::dup2(devnull, STDIN_FILENO);
     ::dup2(devnull, STDOUT_FILENO);
     FILE* in = ::fdopen(down[0], "r");
-    PluginRegistry registry({o.plugin_paths.begin(), o.plugin_paths.end()});  // plugins stay loaded across runs
+    Kept kept{PluginRegistry({o.plugin_paths.begin(), o.plugin_paths.end()}), nullptr};
     long index;
     char stored[80];
     while (std::fscanf(in, "%ld %79s", &index, stored) == 2)
-      run_one(index, runs[index], o, registry, stored[0] == '-' ? std::string() : std::string(stored), up[1]);
+      run_one(index, runs[index], o, kept, stored[0] == '-' ? std::string() : std::string(stored), up[1]);
     ::_exit(0);
   }
   ::close(down[0]);

@@ -133,10 +133,12 @@ void emit_map(YAML::Emitter& e, const Config& c, const std::string& parent) {
 
 }  // namespace
 
-Config load_config(const std::filesystem::path& file, const std::vector<std::string>& overrides,
-                   const std::vector<std::filesystem::path>& extra_plugin_paths, PluginRegistry* reuse) {
-  auto src = std::make_shared<YamlSource>();
-  YAML::Node root_node = load_yaml(file.string(), overrides, *src);
+namespace {
+
+/// A config from its tree (overrides applied; `src` names the file and the overridden keys).
+Config read_config(const YAML::Node& root_node, const std::shared_ptr<const YamlSource>& src,
+                   const std::filesystem::path& file, const std::vector<std::filesystem::path>& extra_plugin_paths,
+                   PluginRegistry* reuse) {
   const YamlView root(root_node, "", src);
   Config c;
   c.file = file;
@@ -159,6 +161,22 @@ Config load_config(const std::filesystem::path& file, const std::vector<std::str
   }
   resolve(c, root, ctx);
   return c;
+}
+
+}  // namespace
+
+Config load_config(const std::filesystem::path& file, const std::vector<std::string>& overrides,
+                   const std::vector<std::filesystem::path>& extra_plugin_paths, PluginRegistry* reuse) {
+  auto src = std::make_shared<YamlSource>();
+  const YAML::Node root = load_yaml(file.string(), overrides, *src);
+  return read_config(root, src, file, extra_plugin_paths, reuse);
+}
+
+Config load_config(const ParsedYaml& base, const std::vector<std::string>& overrides,
+                   const std::vector<std::filesystem::path>& extra_plugin_paths, PluginRegistry* reuse) {
+  auto src = std::make_shared<YamlSource>();
+  const ParsedYaml::Overridden tree(base, overrides, *src);
+  return read_config(tree.root(), src, base.file(), extra_plugin_paths, reuse);
 }
 
 std::string to_yaml(const Config& c) {

@@ -68,6 +68,11 @@ Config load_config(const std::filesystem::path& file, const std::vector<std::str
                    const std::vector<std::filesystem::path>& extra_plugin_paths,
                    PluginRegistry* reuse = nullptr);  // a registry to reuse when its search path matches
 
+/// The same from a file parsed once (yaml_view.hpp): what a sweep's worker does at every run.
+class ParsedYaml;
+Config load_config(const ParsedYaml& base, const std::vector<std::string>& overrides,
+                   const std::vector<std::filesystem::path>& extra_plugin_paths, PluginRegistry* reuse = nullptr);
+
 /// The fully resolved config (defaults, plugin versions and files included) as YAML text.
 std::string to_yaml(const Config& c);
 

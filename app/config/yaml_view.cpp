@@ -99,20 +99,33 @@ std::string read_text(const std::string& file) {
   return text.str();
 }
 
-/// Applies one KEY.PATH=VALUE to `root`; returns KEY.PATH.
-std::string apply_override(YAML::Node& root, const std::string& o) {
+/// One KEY.PATH=VALUE, checked and its value parsed.
+struct Override {
+  std::string key;
+  std::vector<std::string> parts;
+  YAML::Node value;
+};
+
+Override parse_override(const std::string& o) {
   const auto eq = o.find('=');
   if (eq == std::string::npos || eq == 0) throw InputError("--set " + o + ": expected KEY.PATH=VALUE");
-  const std::string key = o.substr(0, eq), text = o.substr(eq + 1);
-  std::vector<std::string> parts;
-  std::stringstream ss(key);
+  Override r{o.substr(0, eq), {}, {}};
+  const std::string text = o.substr(eq + 1);
+  std::stringstream ss(r.key);
   for (std::string p; std::getline(ss, p, '.');) {
     if (p.empty()) throw InputError("--set " + o + ": empty key in path");
-    parts.push_back(p);
+    r.parts.push_back(p);
   }
-  if (key.back() == '.') throw InputError("--set " + o + ": empty key in path");
-  const YAML::Node value = parse(text, "--set " + o);
-  check_keys(value, [&](const YAML::Mark&) { return "--set " + key; }, key);
+  if (r.key.back() == '.') throw InputError("--set " + o + ": empty key in path");
+  r.value = parse(text, "--set " + o);
+  check_keys(r.value, [&](const YAML::Mark&) { return "--set " + r.key; }, r.key);
+  return r;
+}
+
+/// Applies one KEY.PATH=VALUE to `root`; returns KEY.PATH.
+std::string apply_override(YAML::Node& root, const std::string& o) {
+  const Override ov = parse_override(o);
+  const std::vector<std::string>& parts = ov.parts;
   YAML::Node cur = root;
   std::string walked;
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
@@ -132,15 +145,98 @@ std::string apply_override(YAML::Node& root, const std::string& o) {
   }
   if (cur.IsSequence()) {
     if (!is_index(parts.back()) || std::stoul(parts.back()) >= cur.size())
-      throw InputError("--set " + o + ": " + key + " is not an index of the list");
-    cur[std::stoul(parts.back())] = value;
+      throw InputError("--set " + o + ": " + ov.key + " is not an index of the list");
+    cur[std::stoul(parts.back())] = ov.value;
   } else {
-    cur[parts.back()] = value;
+    cur[parts.back()] = ov.value;
   }
-  return key;
+  return ov.key;
+}
+
+/// The scalar an override replaces, if the whole path exists and ends at a scalar (found without
+/// creating anything); else an undefined node.
+YAML::Node existing_scalar(const YAML::Node& root, const std::vector<std::string>& parts) {
+  YAML::Node cur = root;
+  for (const std::string& p : parts) {
+    const YAML::Node& at = cur;  // const: a missing key gives an invalid node instead of a new entry
+    const YAML::Node next = cur.IsSequence() && is_index(p) && std::stoul(p) < cur.size() ? at[std::stoul(p)]
+                            : cur.IsMap()                                               ? at[p]
+                                                                                        : YAML::Node(YAML::NodeType::Undefined);
+    if (!next.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
+    cur.reset(next);
+  }
+  return cur.IsScalar() ? cur : YAML::Node(YAML::NodeType::Undefined);
+}
+
+/// Where an override adds a scalar under keys that are missing: the map that gets the first new
+/// key, and that key's depth in `parts`; nullopt unless every existing step is a map or a valid list
+/// index and the last key is missing from its map (found without creating anything).
+std::optional<std::pair<YAML::Node, std::size_t>> missing_key(const YAML::Node& root, const std::vector<std::string>& parts) {
+  YAML::Node cur = root;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const YAML::Node& at = cur;
+    if (cur.IsSequence() && i + 1 < parts.size() && is_index(parts[i]) && std::stoul(parts[i]) < cur.size()) {
+      cur.reset(at[std::stoul(parts[i])]);
+      continue;
+    }
+    if (!cur.IsMap()) return std::nullopt;
+    const YAML::Node next = at[parts[i]];
+    if (!next.IsDefined()) return std::make_pair(cur, i);
+    if (i + 1 == parts.size() || (!next.IsMap() && !next.IsSequence())) return std::nullopt;
+    cur.reset(next);
+  }
+  return std::nullopt;
 }
 
 }  // namespace
+
+ParsedYaml::ParsedYaml(const std::string& file) : file_(file), text_(read_text(file)), root_(parse(text_, file)) {
+  if (!root_.IsMap()) throw InputError(file + ": the config must be a YAML map");
+  check_keys(root_, [&](const YAML::Mark& m) { return file + ":" + position(m); }, "");
+}
+
+ParsedYaml::Overridden::Overridden(const ParsedYaml& base, const std::vector<std::string>& overrides, YamlSource& source)
+    : root_(base.root_) {
+  source.file = base.file_;
+  for (const std::string& o : overrides) {  // in order, as load_yaml: the first bad one is reported
+    const Override ov = parse_override(o);
+    YAML::Node target = existing_scalar(root_, ov.parts);
+    const auto missing = ov.value.IsScalar() && !target.IsDefined() ? missing_key(root_, ov.parts) : std::nullopt;
+    if (!ov.value.IsScalar() || (!target.IsDefined() && !missing)) {  // a map, a list, null: a tree of its own
+      restore();
+      root_.reset(parse(base.text_, base.file_));  // reset, not =: assigning would overwrite the parsed tree
+      for (const std::string& o : overrides) source.overridden.insert(apply_override(root_, o));
+      return;
+    }
+    if (missing) {  // new keys, as apply_override adds them; removed at the end
+      auto [map, depth] = *missing;
+      saved_.push_back({map, "", "", ov.parts[depth]});
+      for (std::size_t i = depth; i + 1 < ov.parts.size(); ++i) {
+        map[ov.parts[i]] = YAML::Node(YAML::NodeType::Map);
+        map.reset(map[ov.parts[i]]);
+      }
+      target.reset(map[ov.parts.back()]);
+      ++base.added_;
+    } else {
+      saved_.push_back({target, target.Scalar(), target.Tag(), ""});
+    }
+    target = ov.value.Scalar();  // std::string assignment: in place, the node (and its position) kept
+    target.SetTag(ov.value.Tag());
+    source.overridden.insert(ov.key);
+  }
+}
+
+void ParsedYaml::Overridden::restore() {
+  for (auto it = saved_.rbegin(); it != saved_.rend(); ++it) {
+    if (!it->added.empty()) {
+      it->node.remove(it->added);
+      continue;
+    }
+    it->node = it->scalar;
+    it->node.SetTag(it->tag);
+  }
+  saved_.clear();
+}
 
 YAML::Node load_yaml(const std::string& file, const std::vector<std::string>& overrides, YamlSource& source) {
   source.file = file;

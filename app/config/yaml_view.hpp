@@ -24,6 +24,47 @@ struct YamlSource {
 /// Parses `file`, rejects duplicate keys, applies KEY.PATH=VALUE overrides.
 YAML::Node load_yaml(const std::string& file, const std::vector<std::string>& overrides, YamlSource& source);
 
+/// A config file read and parsed once (anchors refused, keys checked, as load_yaml does), for
+/// loading it many times with different overrides: a sweep's worker parses its base once
+/// (docs/performance.md, "Sweep overhead").
+class ParsedYaml {
+ public:
+  explicit ParsedYaml(const std::string& file);  // throws InputError as load_yaml does
+  const std::string& file() const { return file_; }
+  /// Keys added in place so far: their nodes stay in the tree's memory until it is freed, so a
+  /// long-lived user parses the file anew after many (a sweep's worker: every 10,000).
+  std::size_t added() const { return added_; }
+
+  /// The tree with KEY.PATH=VALUE overrides applied, while this object lives. An override by a
+  /// scalar of an existing scalar, or of keys that are missing, is written into the parsed tree in
+  /// place and undone at the end (a ParsedYaml serves one Overridden at a time); any other override
+  /// gets a fresh parse of the text. Either way the tree's values and `source` are those load_yaml
+  /// gives (positions differ only below overridden keys, which errors name as "--set KEY").
+  class Overridden {
+   public:
+    Overridden(const ParsedYaml& base, const std::vector<std::string>& overrides, YamlSource& source);
+    ~Overridden() { restore(); }
+    Overridden(const Overridden&) = delete;
+    Overridden& operator=(const Overridden&) = delete;
+    const YAML::Node& root() const { return root_; }
+
+   private:
+    struct Saved {
+      YAML::Node node;            // the scalar replaced, or the map a key was added to
+      std::string scalar, tag;    // its former text and tag
+      std::string added;          // the key added to `node` ("" for a replaced scalar)
+    };
+    void restore();
+    YAML::Node root_;
+    std::vector<Saved> saved_;  // the replaced scalars, in order
+  };
+
+ private:
+  std::string file_, text_;
+  YAML::Node root_;
+  mutable std::size_t added_ = 0;
+};
+
 class YamlView {
  public:
   YamlView(YAML::Node node, std::string path, std::shared_ptr<const YamlSource> source)

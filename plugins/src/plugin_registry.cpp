@@ -120,6 +120,10 @@ std::shared_ptr<const LoadedPlugin> PluginRegistry::load(const PluginKindId& kin
   if (!valid_plugin_name(name))
     throw PluginError(kind.kind + " plugin name '" + name + "': a plugin name is non-empty and of [a-z0-9_]");
   const std::string file = plugin_file_name(kind, name);
+  {  // found before: no second search (a sweep's worker asks for the same plugins at every run)
+    std::lock_guard lock(mutex_);
+    if (const auto it = found_.find(file); it != found_.end()) return it->second;
+  }
   std::string tried;
   for (const auto& dir : path_) {
     const auto candidate = dir / file;
@@ -137,6 +141,8 @@ std::shared_ptr<const LoadedPlugin> PluginRegistry::load(const PluginKindId& kin
       throw PluginError(candidate.string() + " declares " + p->descriptor->kind + " '" + p->descriptor->name +
                         "', expected " + kind.kind + " '" + name + "'");
     check_kind(*p, kind, p->descriptor->interface_layout);  // the interface; layouts at make<I>()
+    std::lock_guard lock(mutex_);
+    found_.emplace(file, p);
     return p;
   }
   throw PluginError("no " + kind.kind + " plugin '" + name + "' (" + file + "); searched:" + tried +

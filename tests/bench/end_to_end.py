@@ -8,9 +8,12 @@ For each command: the median wall time and CPU time (user + system of the child,
 machine's drift moves least. Before timing, the bare loop's outcome is checked against the
 framework's summary.json (final and tail-max ‖ē‖ within 1e-6 relative).
 
-usage: tests/bench/end_to_end.py [--runs 31] [--bare build/bin/sim1_bare] [NTRAILER ...]
+usage: tests/bench/end_to_end.py [--runs 31] [--bare build/bin/sim1_bare] [--breakdown] [NTRAILER ...]
 Several NTRAILER binaries (e.g. a build of main and one of a branch) are interleaved too, each
-against the same bare runs. docs/performance.md, "End to end".
+against the same bare runs. --breakdown adds, per binary, the same run with one logged row per
+60 s (`simulation.log_period=60`: start-up and loop, no output) and a 10-ms run (start-up only), and
+the bare loop's own start-up (`sim1_bare 0`: a 0-s horizon), so that the gap splits into start-up,
+simulation loop and output. docs/performance.md, "End to end".
 """
 import argparse
 import json
@@ -61,6 +64,7 @@ def main():
     ap.add_argument("--bare", default=os.path.join(ROOT, "build", "bin", "sim1_bare"))
     ap.add_argument("--runs", type=int, default=31)
     ap.add_argument("--warmup", type=int, default=3)
+    ap.add_argument("--breakdown", action="store_true")
     a = ap.parse_args()
     bins = [os.path.realpath(b) for b in a.ntrailer]
     with tempfile.TemporaryDirectory() as tmp:
@@ -68,6 +72,15 @@ def main():
         for b in bins:
             check(a.bare, b, out)
         commands = [[a.bare]] + [[b, "run", CONFIG, "-o", out] for b in bins]
+        labels = ["bare loop"] + bins
+        if a.breakdown:
+            commands.append([a.bare, "0"])
+            labels.append("bare loop, start-up only (0-s horizon)")
+            for b in bins:
+                commands.append([b, "run", CONFIG, "-o", out, "--set", "simulation.log_period=60"])
+                labels.append(b + ", no output (log_period=60)")
+                commands.append([b, "run", CONFIG, "-o", out, "--set", "horizon=0.01"])
+                labels.append(b + ", start-up only (horizon=0.01)")
         for _ in range(a.warmup):
             for c in commands:
                 timed(c)
@@ -78,17 +91,17 @@ def main():
     bare_wall = [w for w, _ in times[0]]
     bare_cpu = [c for _, c in times[0]]
     print(f"Sim1 end to end, {a.runs} interleaved runs each (load average {os.getloadavg()[0]:.2f}, nproc {os.cpu_count()})")
-    print(f"  bare loop      wall {statistics.median(bare_wall) * 1e3:7.1f} ms   cpu {statistics.median(bare_cpu) * 1e3:7.1f} ms")
-    for b, t in zip(bins, times[1:]):
+    for label, t in zip(labels, times):
         wall = [w for w, _ in t]
         cpu = [c for _, c in t]
+        print(f"  {label}\n      wall {statistics.median(wall) * 1e3:7.1f} ms   cpu {statistics.median(cpu) * 1e3:7.1f} ms")
+        if t is times[0]:
+            continue
         pair_wall = [x / y for x, y in zip(wall, bare_wall)]
         pair_cpu = [x / y for x, y in zip(cpu, bare_cpu)]
-        print(f"  {b}\n                 wall {statistics.median(wall) * 1e3:7.1f} ms   cpu {statistics.median(cpu) * 1e3:7.1f} ms")
-        print("    ratio of medians: wall %.3f, cpu %.3f;  per-pair ratio quartiles: wall %.3f-%.3f, cpu %.3f-%.3f"
+        print("      / bare loop: ratio of medians wall %.3f, cpu %.3f;  per-pair ratio quartiles wall %.3f-%.3f, cpu %.3f-%.3f"
               % (statistics.median(wall) / statistics.median(bare_wall), statistics.median(cpu) / statistics.median(bare_cpu),
                  *quartiles(pair_wall), *quartiles(pair_cpu)))
-
 
 if __name__ == "__main__":
     main()

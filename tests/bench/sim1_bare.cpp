@@ -1,14 +1,16 @@
 // The floor for `ntrailer run configs/paper/sim1.yaml`: the plain Sim1 loop (plain_sim1.hpp) as a
 // process of its own, with the config's values written in, no YAML, no plugins, no output files.
+// `sim1_bare 0` simulates a 0-s horizon (the process's own start-up and exit only).
 // Prints the run's outcome on one line (so the work cannot be optimised away, and
 // tests/bench/end_to_end.py can check it against the framework's summary.json):
 //   status e_norm_final e_norm_tail_max e_beta_norm_final max_abs_beta steps
 #include <cstdio>
+#include <cstdlib>
 #include <numbers>
 
 #include "plain_sim1.hpp"
 
-int main() {
+int main(int argc, char** argv) {
   using namespace ntrailer::plain;
   PlainParams p{};
   // configs/paper/sim1.yaml: L_i = 0.25 m, k = (50, 20, 5), VFO k_a = 2, k_p = 1, T_F = 0.05 s;
@@ -21,6 +23,7 @@ int main() {
   p.q0[N] = std::numbers::pi / 2;
   // simulation: h = 1 ms, 4 RK4 substeps, 60 s, the default jack-knife (2.8 rad) and divergence limits.
   p.h = 0.001, p.substeps = 4, p.horizon = 60, p.log_period = 0.01, p.jackknife = 2.8, p.divergence = 100;
+  if (argc > 1) p.horizon = std::strtod(argv[1], nullptr);
   const Outcome o = plain_loop(p, NoRows{});
   std::printf("%s %.17g %.17g %.17g %.17g %ld\n", o.status.c_str(), o.e_norm_final, o.e_norm_tail_max,
               o.e_beta_norm_final, o.max_abs_beta, o.steps);

@@ -47,7 +47,7 @@ fi
 sweep_file 200
 timed() {  # timed NAME CMD... -> appends "wall cpu" to $tmp/NAME
   /usr/bin/time -o "$tmp/t" -f '%e %U %S' "$@" > /dev/null 2>&1
-  awk '{ print $1, $2 + $3 }' "$tmp/t" >> "$tmp/$name"
+  awk '{ print $1, $2 + $3 }' "$tmp/t" >> "$tmp/times.$name"
 }
 for ((i = 0; i < reps; i++)); do
   rm -rf "$tmp/run" "$tmp/s1" "$tmp/s2"
@@ -55,7 +55,7 @@ for ((i = 0; i < reps; i++)); do
   name=j1 timed "$bin" sweep "$tmp/sweep.yaml" --out "$tmp/s1" --jobs 1 --quiet
   name=j2 timed "$bin" sweep "$tmp/sweep.yaml" --out "$tmp/s2" --jobs 2 --quiet
 done
-col() { awk -v c="$2" '{ print $c }' "$tmp/$1" | median; }
+col() { awk -v c="$2" '{ print $c }' "$tmp/times.$1" | median; }
 rw=$(col run 1); rc=$(col run 2)
 printf 'sweep overhead, %s interleaved repetitions (medians; load average %s, nproc %s)\n' "$reps" \
   "$(cut -d' ' -f1 /proc/loadavg)" "$(nproc)"

@@ -12,6 +12,7 @@
 #include <regex>
 
 #include "config.hpp"
+#include "yaml_view.hpp"
 #include "config_test_support.hpp"
 #include "ntrailer/parameters.hpp"
 
@@ -99,4 +100,45 @@ TEST(StartupParsers, AnchorsAndAliasesAreStillRefused) {
   EXPECT_CONTAINS(error_of(kGood, {"noise=*a"}), "--set noise=*a");
   // a '*' in a comment or an expression is no alias: the config loads
   EXPECT_NO_THROW(load_config(write(std::string(kGood) + "# 2*pi\n"), {"plant.initial.theta=2*pi/4"}, {}));
+}
+
+// A sweep's worker parses its base once (ParsedYaml) and loads every run from that tree: each run
+// must resolve exactly as a fresh load_config of the file with the same overrides, errors included,
+// and leave the parsed tree as it was for the next run.
+TEST(ParsedBase, EveryRunResolvesAsAFreshLoad) {
+  const std::string f = write(kGood);
+  const ParsedYaml base(f);
+  const std::vector<std::vector<std::string>> runs = {
+      {},
+      {"horizon=7", "plant.initial.x=0.05"},
+      {"name='q1'", "plant.initial.theta=pi/3"},            // a quoted scalar: its tag is carried
+      {"controller.gains.1=30", "controller.gains.1=31"},  // the same scalar twice
+      {"plant.initial.x=0.05", "noise.seed=3"},             // new keys (noise, noise.seed): added, then removed
+      {"plant.model=standard", "noise.seed=4"},             // a new key in an existing map
+      {"noise={seed: 5}"},                                  // a map: a fresh tree
+      {"controller.gains=[40, 10]"},                        // a list: a fresh tree
+      {"controller.tracker.params.k_a=3"},
+      {}};
+  for (const auto& sets : runs)
+    EXPECT_EQ(to_yaml(load_config(base, sets, {})), to_yaml(load_config(f, sets, {}))) << testing::PrintToString(sets);
+  for (const std::vector<std::string> sets : {std::vector<std::string>{"horizon=-1"}, {"horizon=x"}, {"plant.initial.x"},
+                                              {"controller.gains.5=1"}, {"horizon.x=1"}, {"horizon=[1"}, {"plant.initial.theta='pi/3'"}, {"noise.seed=-1"},
+                                              {"noise.x.y=1"}, {"controller.gains.0.x=1"},
+                                              {"plant.initial.x=0.1", "controller.tracker.params.k_a=-2"}}) {
+    std::string fresh, parsed;
+    try {
+      load_config(f, sets, {});
+    } catch (const InputError& e) {
+      fresh = e.what();
+    }
+    try {
+      load_config(base, sets, {});
+    } catch (const InputError& e) {
+      parsed = e.what();
+    }
+    EXPECT_FALSE(fresh.empty()) << sets[0];
+    EXPECT_EQ(parsed, fresh);
+  }
+  EXPECT_EQ(to_yaml(load_config(base, {}, {})), to_yaml(load_config(f, {}, {})));  // the tree is restored
+  EXPECT_GE(base.added(), 3u);  // the new keys went into the parsed tree, not into a fresh one
 }

@@ -57,6 +57,7 @@ class PluginRegistry {
   static std::filesystem::path builtin_folder();
 
   /// Loads (once) the plugin of kind I named `name`; throws PluginError listing every path tried.
+  /// The search path is searched once per kind and name: later calls return the same plugin.
   template <class I>
   std::shared_ptr<const LoadedPlugin> load(const std::string& name) {
     return load(kind_of<I>(), name);
@@ -95,6 +96,7 @@ class PluginRegistry {
   Warn warn_;
   std::mutex mutex_;
   std::map<std::string, std::shared_ptr<const LoadedPlugin>> loaded_;  // by canonical file
+  std::map<std::string, std::shared_ptr<const LoadedPlugin>> found_;   // by plugin file name: load()'s result
 };
 
 }  // namespace ntrailer
