@@ -62,6 +62,15 @@ const std::vector<SummaryField>& summary_fields() {
       {"e_norm_final", T::Real, "", "‖ē(t_end)‖", true, nullptr, false, [](S s, N) { return real(s.e_norm_final); }},
       {"e_norm_tail_max", T::Real, "", "max ‖ē‖ over the control samples in [¾·horizon, t_end]; null if the "
        "run ended before ¾·horizon", true, "%.3g", true, [](S s, N) { return maybe(s.e_norm_tail_max); }},
+      {"e_norm_wrapped_final", T::Real, "", "‖ē(t_end)‖ with e_θ wrapped to (−π, π]: small for a run that converged "
+       "whole turns off (see e_theta_turns_final)", true, nullptr, false,
+       [](S s, N) { return real(s.e_norm_wrapped_final); }},
+      {"e_norm_wrapped_tail_max", T::Real, "", "max over the control samples in [¾·horizon, t_end] of ‖ē‖ with e_θ "
+       "wrapped to (−π, π]; null if the run ended before ¾·horizon", true, "%.3g", true,
+       [](S s, N) { return maybe(s.e_norm_wrapped_tail_max); }},
+      {"e_theta_turns_final", T::Integer, "", "whole turns of e_θ at t_end, (e_θ − wrap(e_θ))/2π: 0 on the "
+       "reference's branch, −1 for a vehicle tracking at θ_t + 2π; null if e_θ is not finite", true, "%.0f", false,
+       [](S s, N) { return maybe(s.e_theta_turns_final); }},
       {"e_beta_norm_final", T::Real, "rad", "‖β_t − β‖ at t_end", true, nullptr, false,
        [](S s, N) { return real(s.e_beta_norm_final); }},
       {"beta_final", T::RealList, "rad", "β_1 … β_N at t_end", false, nullptr, false, [](S s, N) {
@@ -78,7 +87,39 @@ const std::vector<SummaryField>& summary_fields() {
       {"max_abs_omega0", T::Real, "rad/s", "max |ω_0| applied", true, "%.3g", false,
        [](S s, N) { return real(s.max_abs_omega0); }},
       {"max_abs_v0", T::Real, "m/s", "max |v_0| applied", true, "%.3g", false, [](S s, N) { return real(s.max_abs_v0); }},
+      {"omega0_peak", T::Real, "rad/s", "max_k |ω_0,k| of the applied ω_0 over the control samples k",
+       true, "%.3g", false, [](S s, N) { return real(s.omega0_peak); }},
+      {"omega0_rms", T::Real, "rad/s", "sqrt(Σ_k ω_0,k² / K) of the applied ω_0 over the K control samples", true,
+       nullptr, false, [](S s, N) { return real(s.omega0_rms); }},
+      {"v0_peak", T::Real, "m/s", "max_k |v_0,k| of the applied v_0 over the control samples k", true, nullptr,
+       false, [](S s, N) { return real(s.v0_peak); }},
+      {"v0_rms", T::Real, "m/s", "sqrt(Σ_k v_0,k² / K) of the applied v_0 over the K control samples", true, nullptr,
+       false, [](S s, N) { return real(s.v0_rms); }},
+      {"saturated_fraction", T::Real, "", "#{k : a bound of plant.actuator (magnitude or rate) cut the command at t_k} / K "
+       "over the K control samples; 0 without plant.actuator", true, "%.3g", false,
+       [](S s, N) { return real(s.saturated_fraction); }},
+      {"off_tracking_max", T::Real, "m", "max over t_k = j·log_period of the distance from the following end's "
+       "axle midpoint (the last trailer's when v_0 ≥ 0, else the tractor's) to the polyline traced by the leading "
+       "end's, counting only the samples where the follower is abreast of that path (its nearest point is neither "
+       "end of the polyline); null if never. On a steady circle: R_0 − R_N, R_{i−1}² = R_i² + L_i²", true, "%.3g", false,
+       [](S s, N) { return maybe(s.off_tracking_max); }},
+      {"cross_track_max", T::Real, "m", "max_k |d_k|, d_k = sin θ_t e_x − cos θ_t e_y: the last trailer's offset "
+       "along the normal of the reference at q̄_t(t_k)", true, "%.3g", false, [](S s, N) { return real(s.cross_track_max); }},
+      {"cross_track_rms", T::Real, "m", "sqrt(Σ_k d_k² / K) over the K samples (d_k as in cross_track_max)", true,
+       nullptr, false, [](S s, N) { return real(s.cross_track_rms); }},
+      {"jack_knife_margin", T::Real, "rad", "simulation.jackknife_limit − max_k max_i |β_i(t_k)|; < 0 when the run "
+       "ended by jack-knife", true, "%.3g", false, [](S s, N) { return real(s.jack_knife_margin); }},
+      {"completed", T::Integer, "", "1 if the run ended ok with the last trailer within 0.1·Σ L_i of the end of the "
+       "path, else 0; the unicycle reference is endless: its end is q̄_t(horizon)", true, "%.0f", false,
+       [](S s, N) { return json(s.completed ? 1 : 0); }},
+      {"time_lost", T::Real, "s", "how much the reference clock was slowed (the time-scaling governor); 0 without it",
+       true, nullptr, false, [](S s, N) { return real(s.time_lost); }},
       {"steps", T::Integer, "", "integrated sample intervals", true, nullptr, false, [](S s, N) { return json(s.steps); }},
+      {"controller_step_median_s", T::Real, "s", "median wall time of one controller step (the cascade's, or a "
+       "controller plugin's; a multi-rate controller's held samples included; not a result)", true, "%.3g", false,
+       [](S s, N) { return maybe(s.controller_step_median_s); }},
+      {"controller_step_max_s", T::Real, "s", "maximum wall time of one controller step (not a result)", true, "%.3g",
+       false, [](S s, N) { return maybe(s.controller_step_max_s); }},
       {"wall_s", T::Real, "s", "wall-clock time of the simulation (not a result: differs between identical runs)",
        true, "%.3f", false, [](S s, N) { return real(s.wall_s); }},
   };
