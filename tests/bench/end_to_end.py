@@ -54,6 +54,8 @@ def check(bare, ntrailer, out):
 
 
 def quartiles(xs):
+    if len(xs) < 2:
+        return xs[0], xs[0]
     q = statistics.quantiles(xs, n=4)
     return q[0], q[2]
 
