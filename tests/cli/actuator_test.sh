@@ -28,7 +28,8 @@ def table(run):
     return rows[0], rows[1:]
 def summary(run):
     s = json.load(open(f"{tmp}/{run}/summary.json"))
-    s.pop("wall_s")
+    for timing in ("wall_s", "controller_step_median_s", "controller_step_max_s"):  # measured, not simulated
+        s.pop(timing, None)
     return s
 bad = 0
 h, rows = table("bounded")
