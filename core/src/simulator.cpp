@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "ntrailer/feasible_reference.hpp"
+#include "ntrailer/scenario_metrics.hpp"
 
 namespace ntrailer {
 namespace {
@@ -32,7 +33,7 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
 
   const NTrailerDynamics plant(loop.plant);
   const SampledLoop sampled(plant, loop.reference, loop.controller,
-                            LoopOptions{o.integrator, o.substeps, o.abs_tol, o.rel_tol, true, loop.noise});
+                            LoopOptions{o.integrator, o.substeps, o.abs_tol, o.rel_tol, true, loop.noise, loop.actuator});
   const double h = sampled.period();
   const long steps = std::lround(o.horizon / h);
 
@@ -43,9 +44,11 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
   DivergenceGuard divergence(o.divergence_limit);
   WallClockLimit wall(o.wall_time_limit);
   const auto beta_t = [&](double t) { return feasible_configuration(loop.reference, loop.plant.lengths(), t).beta; };
-  SampleLog logger(log, loop.controller, beta_t, std::max(1L, std::lround(o.log_period / h)), steps);
+  SampleLog logger(log, loop.controller, beta_t, std::max(1L, std::lround(o.log_period / h)), steps,
+                   loop.actuator.has_value());
+  InputMetrics inputs;
   StepTimes step_times(steps + 1);
-  std::vector<LoopObserver*> observers{&step_times, &finite, &metrics, &jack_knife, &divergence};  // every step timed
+  std::vector<LoopObserver*> observers{&step_times, &finite, &metrics, &inputs, &jack_knife, &divergence};  // every step timed
   if (o.wall_time_limit > 0.0) observers.push_back(&wall);
   if (log) observers.push_back(&logger);
 
@@ -57,10 +60,13 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
   }
   r.t_end = s.t();
   r.e_norm_final = s.error_norm();
+  r.e_norm_wrapped_final = wrapped_error_norm(s.error());
+  r.e_theta_turns_final = heading_turns(s.error().theta);
   r.beta_final.assign(s.continuous().begin(), s.continuous().begin() + N);
   r.e_beta_norm_final = e_beta_norm(loop, s);
   r.steps = s.k();
   metrics.finish(r.e_norm_final);
+  inputs.finish(r);
   if (step_times.count() > 0) {
     const ComputeTime c = step_times.result();
     r.controller_step_median_s = c.median_s;

@@ -17,12 +17,20 @@ struct RunSummary {
   double t_end = 0.0;
   double e_norm_final = 0.0;
   std::optional<double> e_norm_tail_max;  // over [3/4 horizon, t_end]; none if the run ended before
+  // ‖ē‖ with e_θ wrapped to (−π, π] (a run one whole turn off scores as converged) and the whole
+  // turns e_θ − wrap(e_θ) = 2π·turns at t_end: docs/mathematics.md §10.
+  double e_norm_wrapped_final = 0.0;
+  std::optional<double> e_norm_wrapped_tail_max;  // over [3/4 horizon, t_end], as e_norm_tail_max
+  std::optional<long> e_theta_turns_final;  // none when e_θ(t_end) is not finite
   double e_beta_norm_final = 0.0;
   std::vector<double> beta_final;
   double max_abs_beta = 0.0;
   std::optional<double> settle_time_1e2;  // first τ after which ‖ē‖ < 1e-2 until the end
   double e_norm_integral = 0.0;           // ∫‖ē‖ dτ
   double max_abs_omega0 = 0.0, max_abs_v0 = 0.0;
+  // The scenario metrics (scenario_metrics.hpp, docs/scenarios.md), over the control samples.
+  double omega0_peak = 0.0, omega0_rms = 0.0, v0_peak = 0.0, v0_rms = 0.0;  // u_0 applied
+  double saturated_fraction = 0.0;  // share of the samples at which an actuator bound cut the command
   long steps = 0;
   // Median and maximum wall time of the controller's steps (none before the first step).
   std::optional<double> controller_step_median_s, controller_step_max_s;
