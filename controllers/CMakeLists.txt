@@ -55,6 +55,19 @@ if(NTRAILER_BUILD_TESTS)
   target_link_libraries(ntrailer_baselines_tests PRIVATE ntrailer_baselines_ipopt GTest::gtest_main)
   gtest_discover_tests(ntrailer_baselines_tests PROPERTIES LABELS "unit;baselines" DISCOVERY_TIMEOUT 30)
 
+  # Controller conformance (tests/conformance/controller_conformance.cpp): one binary run against
+  # every controller plugin (targets collected by ntrailer_add_plugin) as conformance.controller.<name>.
+  add_executable(controller_conformance ${PROJECT_SOURCE_DIR}/tests/conformance/controller_conformance.cpp)
+  target_link_libraries(controller_conformance PRIVATE ntrailer_conformance_common ntrailer_plugins ntrailer_controller_sdk
+                        GTest::gtest Threads::Threads)
+  get_property(_ctl_conformance_targets GLOBAL PROPERTY NTRAILER_controller_PLUGINS)
+  foreach(_ctl_target IN LISTS _ctl_conformance_targets)
+    string(REGEX REPLACE "^ntrailer_controller_" "" _ctl_name "${_ctl_target}")
+    add_test(NAME conformance.controller.${_ctl_name} COMMAND controller_conformance --plugin $<TARGET_FILE:${_ctl_target}>)
+    set_tests_properties(conformance.controller.${_ctl_name} PROPERTIES LABELS "conformance;baselines" TIMEOUT 120)
+    add_dependencies(controller_conformance ${_ctl_target})
+  endforeach()
+
   if(TARGET ntrailer_controller_nmpc)
     add_executable(ntrailer_controller_plugin_tests test/test_controller_plugins.cpp)
     target_link_libraries(ntrailer_controller_plugin_tests PRIVATE ntrailer_config ntrailer_baselines ntrailer_controller_sdk GTest::gtest_main)

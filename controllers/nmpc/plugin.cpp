@@ -68,7 +68,7 @@ class NmpcPlugin final : public ControllerFactory {
       throw std::invalid_argument("nmpc: update_period must be a multiple of the sample period");
     const OcpParameters& o = p_.ocp;
     return std::make_unique<BaselineController<NmpcController>>(
-        NmpcController(c.lengths, p_), c, (o.stages + o.terminal_stages + 1) * o.stage_dt + p_.update_period);
+        kName, NmpcController(c.lengths, p_), c, (o.stages + o.terminal_stages + 1) * o.stage_dt + p_.update_period);
   }
 
  private:

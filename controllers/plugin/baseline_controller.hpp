@@ -12,6 +12,7 @@
 #include "ntrailer/baselines/full_reference.hpp"
 #include "ntrailer/baselines/local_loop.hpp"
 #include "ntrailer/controller.hpp"
+#include "ntrailer/error.hpp"
 #include "ntrailer/kinds/controller.hpp"
 
 namespace ntrailer::baselines {
@@ -19,9 +20,11 @@ namespace ntrailer::baselines {
 template <class Law>
 class BaselineController final : public Controller {
  public:
-  /// `lookahead`: how far beyond t the law queries the reference [s].
-  BaselineController(Law law, const ControllerContext& c, double lookahead)
-      : law_(std::move(law)),
+  /// `name`: the plugin's (named by its failures); `lookahead`: how far beyond t the law queries
+  /// the reference [s].
+  BaselineController(const char* name, Law law, const ControllerContext& c, double lookahead)
+      : name_(name),
+        law_(std::move(law)),
         h_(c.sample_period),
         ref_(FullReference::extended(*c.reference, c.lengths, c.horizon + lookahead + 1.0)) {}
 
@@ -42,10 +45,18 @@ class BaselineController final : public Controller {
     auto& st = static_cast<State&>(s);
     law_.reset(st.law);
   }
+  /// Throws PluginFailure (the plugin's name, the reason) on a measurement of the wrong size or
+  /// with a non-finite entry, and when the law throws.
   ControlOutput step(ControllerState& s, const ControllerInput& in) const override {
     auto& st = static_cast<State&>(s);
-    const Vector q = Eigen::Map<const Vector>(in.q.data(), static_cast<Eigen::Index>(in.q.size()));
-    const Input u = law_.step(st.law, in.t, q, ref_);
+    const Input u = call_plugin(name_, 0, [&] {
+      if (static_cast<int>(in.q.size()) != trailers() + 3)
+        throw std::invalid_argument("the measurement has " + std::to_string(in.q.size()) + " entries, not N + 3 = " +
+                                    std::to_string(trailers() + 3));
+      const Vector q = Eigen::Map<const Vector>(in.q.data(), static_cast<Eigen::Index>(in.q.size()));
+      if (!q.allFinite()) throw std::invalid_argument("the measurement is not finite");
+      return law_.step(st.law, in.t, q, ref_);
+    });
     const ReferencePoint r = ref_.at(in.t);
     for (int i = 0; i < trailers(); ++i) st.beta_t[i] = r.q[i];
     return {u[0], u[1]};
@@ -57,6 +68,7 @@ class BaselineController final : public Controller {
   const Law& law() const { return law_; }
 
  private:
+  std::string name_;
   Law law_;
   double h_;
   FullReference ref_;

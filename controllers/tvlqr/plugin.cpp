@@ -38,7 +38,7 @@ class TvlqrPlugin final : public ControllerFactory {
     check_context(c, kName);
     TvlqrParameters p = p_;
     p.sample_period = c.sample_period;
-    return std::make_unique<BaselineController<TvlqrController>>(TvlqrController(c.lengths, p), c,
+    return std::make_unique<BaselineController<TvlqrController>>(kName, TvlqrController(c.lengths, p), c,
                                                                  p.stages * p.stage_dt + p.gain_period);
   }
 

@@ -28,7 +28,8 @@ def table(run):
     return rows[0], rows[1:]
 def summary(run):
     s = json.load(open(f"{tmp}/{run}/summary.json"))
-    s.pop("wall_s")
+    for k in ("wall_s", "controller_step_median_s", "controller_step_max_s"):  # timing: not results
+        s.pop(k)
     return s
 bad = 0
 h, rows = table("bounded")

@@ -21,7 +21,8 @@
 // and, for the kind's suite to call with its own loop, expect_deterministic() (below).
 // All parameter checks start from the values under test (--param, else the defaults).
 //
-// A kind's suite calls, in main: parse_common_argument() for each argument, then load_subject().
+// A kind's suite calls, in main: parse_common_argument() for each argument, then load_subject()
+// (suite_main() does both when there are no other arguments).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -65,6 +66,10 @@ bool parse_common_argument(const std::string& arg, const std::function<std::stri
 /// Loads the --plugin file for `s` and types the --param values; returns false (with a usage
 /// message printed) if no --plugin was given. A load failure is reported by the tests.
 bool load_subject(Subject s, const char* program);
+
+/// The whole main() of a suite whose only arguments are the common ones: gtest's flags,
+/// parse_common_argument, load_subject, RUN_ALL_TESTS (2 on a bad argument or no --plugin).
+int suite_main(int argc, char** argv, Subject s);
 
 const std::filesystem::path& file();
 const std::shared_ptr<const LoadedPlugin>& plugin();  // null if it did not load

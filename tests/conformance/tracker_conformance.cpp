@@ -540,18 +540,5 @@ INSTANTIATE_TEST_SUITE_P(LoneUnicycle, SampledDataSim1,
 }  // namespace
 
 int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);  // removes the gtest flags
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const auto next = [&]() -> std::string {
-      if (i + 1 >= argc) std::exit((std::fprintf(stderr, "%s needs a value\n", a.c_str()), 2));
-      return argv[++i];
-    };
-    if (!ntrailer::conformance::parse_common_argument(a, next)) {
-      std::fprintf(stderr, "tracker_conformance: unknown argument '%s'\n", a.c_str());
-      return 2;
-    }
-  }
-  if (!ntrailer::conformance::load_subject(ntrailer::conformance::subject_of<ntrailer::Tracker>(), argv[0])) return 2;
-  return RUN_ALL_TESTS();
+  return ntrailer::conformance::suite_main(argc, argv, ntrailer::conformance::subject_of<ntrailer::Tracker>());
 }
