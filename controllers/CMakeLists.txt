@@ -67,6 +67,7 @@ if(NTRAILER_BUILD_TESTS)
     set_tests_properties(conformance.controller.${_ctl_name} PROPERTIES LABELS "conformance;baselines" TIMEOUT 120)
     add_dependencies(controller_conformance ${_ctl_target})
   endforeach()
+  install(TARGETS controller_conformance RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})  # for out-of-tree authors
 
   if(TARGET ntrailer_controller_nmpc)
     add_executable(ntrailer_controller_plugin_tests test/test_controller_plugins.cpp)
