@@ -47,8 +47,10 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
   SampleLog logger(log, loop.controller, beta_t, std::max(1L, std::lround(o.log_period / h)), steps,
                    loop.actuator.has_value());
   InputMetrics inputs;
+  PathMetrics path(loop.plant, std::max(1L, std::lround(o.log_period / h)));
   StepTimes step_times(steps + 1);
-  std::vector<LoopObserver*> observers{&step_times, &finite, &metrics, &inputs, &jack_knife, &divergence};  // every step timed
+  std::vector<LoopObserver*> observers{&step_times, &finite,     &metrics,    &inputs,  // every step timed
+                                       &path,        &jack_knife, &divergence};
   if (o.wall_time_limit > 0.0) observers.push_back(&wall);
   if (log) observers.push_back(&logger);
 
@@ -67,6 +69,7 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
   r.steps = s.k();
   metrics.finish(r.e_norm_final);
   inputs.finish(r);
+  path.finish(r, o.jackknife_limit);
   if (step_times.count() > 0) {
     const ComputeTime c = step_times.result();
     r.controller_step_median_s = c.median_s;

@@ -27,3 +27,6 @@ set_tests_properties(docs.schema PROPERTIES LABELS "cli;docs")
 # plant.actuator: bounds never exceeded, far bounds bit-identical to none, bad bounds refused (issue 11).
 add_test(NAME cli.actuator COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/actuator_test.sh $<TARGET_FILE:ntrailer> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.actuator PROPERTIES LABELS cli TIMEOUT 120)
+# Reference plugins: unicycle keys = plugin bits, a waypoint path tracked, bad paths at their key.
+add_test(NAME cli.reference COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reference_test.sh $<TARGET_FILE:ntrailer> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.reference PROPERTIES LABELS cli TIMEOUT 120)

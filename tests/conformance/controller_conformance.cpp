@@ -42,6 +42,7 @@
 #include "ntrailer/plant.hpp"
 #include "ntrailer/plugin_registry.hpp"
 #include "ntrailer/reference.hpp"
+#include "ntrailer/unicycle_reference.hpp"
 
 namespace {
 

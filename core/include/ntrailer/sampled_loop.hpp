@@ -2,8 +2,8 @@
 // LoopState from t_k = k h to t_{k+1}:
 //   sample   the reference at t_k (forward from the previous sample's cursor, or afresh) and ē;
 //   control  the measurement (with the noise of Fig. 7), the reference jets when the controller
-//            asks, the controller's step → the command, through the actuator (if any) → u_0 (the
-//            step's time kept: LoopState::step_ticks);
+//            asks, the controller's step (its time kept: LoopState::step_ticks) → the command,
+//            through the actuator (if any) → u_0;
 //   hold     the plant over [t_k, t_{k+1}] with u_0 held (RK4 with substeps, or adaptive dopri5).
 // simulate(), the linearisation of the sampled loop and the tracker conformance suite all drive
 // this one loop. What is computed about a run — metrics, early ends, logging — is not inside it:
@@ -39,7 +39,7 @@ struct LoopOptions {
   int substeps = 4;                         // RK4 steps per sample (dopri5: initial step h/substeps)
   double abs_tol = 1e-10, rel_tol = 1e-10;  // dopri5 only
   /// Sample the reference forward from the previous sample (a run); false: every sample afresh
-  /// (UnicycleReference::sample(t), for maps evaluated from copies of one state).
+  /// (Reference::sample(t), for maps evaluated from copies of one state).
   bool reference_cursor = true;
   MeasurementNoise noise;
   /// The tractor's actuators between the controller's command and the plant; none: u_0 = command.
@@ -69,7 +69,7 @@ class SampledLoop {
  public:
   /// The objects must outlive the loop. Throws std::invalid_argument when the controller's N does
   /// not fit the plant's state.
-  SampledLoop(const HeldInputPlant& plant, const UnicycleReference& reference, const Controller& controller,
+  SampledLoop(const HeldInputPlant& plant, const Reference& reference, const Controller& controller,
               LoopOptions options = {});
 
   /// The state at t_0 = 0 with configuration q0 and the controller before its first sample.
@@ -88,11 +88,11 @@ class SampledLoop {
   std::optional<LoopStop> run(LoopState& s, long last, std::span<LoopObserver* const> observers) const;
 
   const Controller& controller() const { return controller_; }
-  const UnicycleReference& reference() const { return reference_; }
+  const Reference& reference() const { return reference_; }
 
  private:
   const HeldInputPlant& plant_;
-  const UnicycleReference& reference_;
+  const Reference& reference_;
   const Controller& controller_;
   LoopOptions o_;
   double h_;

@@ -43,7 +43,7 @@ class FeedForwardController final : public Controller {
  private:
   std::vector<double> lengths_;
   double h_;
-  const UnicycleReference& ref_;
+  const Reference& ref_;
   StateLayout layout_;
 };
 
