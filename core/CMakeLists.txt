@@ -4,6 +4,7 @@ add_library(ntrailer_core SHARED
   src/actuator.cpp
   src/controller.cpp
   src/feasible_reference.cpp
+  src/footprint.cpp
   src/gain_design.cpp
   src/held_input_plant.cpp
   src/linearization.cpp
@@ -15,6 +16,7 @@ add_library(ntrailer_core SHARED
   src/sampled_loop.cpp
   src/scenario_metrics.cpp
   src/simulator.cpp
+  src/swept_path.cpp
   src/traced_path.cpp)
 add_library(ntrailer::core ALIAS ntrailer_core)
 target_include_directories(ntrailer_core PUBLIC

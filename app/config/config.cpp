@@ -172,7 +172,7 @@ const Controller& RunSetup::active() const {
   return *controller;
 }
 
-ClosedLoop RunSetup::loop() const { return ClosedLoop{*plant, *reference, active(), q0, options, noise, actuator}; }
+ClosedLoop RunSetup::loop() const { return ClosedLoop{*plant, *reference, active(), q0, options, noise, actuator, footprint}; }
 
 namespace {
 /// controller.plugin's Controller, built for this run's lengths, period and reference.
@@ -200,6 +200,7 @@ RunSetup instantiate(const Config& c) {
   r.options = c.simulation;
   r.noise = c.noise;
   r.actuator = c.actuator;
+  r.footprint = c.footprint;
   if (c.controller_plugin.plugin) {
     instantiate_plugin_controller(c, r);
     return r;

@@ -36,6 +36,7 @@ struct Config {
   std::vector<double> q0;                // [β_1..β_N, θ_N, x_N, y_N]
   std::optional<Posture<double>> near_reference;  // plant.initial.near_reference: q̄(0) − q̄_t(0), β(0) = β_t(0)
   std::optional<ActuatorLimits> actuator;         // plant.actuator: bounds and lag of the tractor's inputs
+  std::optional<Footprint> footprint;             // plant.footprint: the segments' outlines (swept path)
 
   // reference (last trailer)
   Profile omega_t, v_t;
@@ -85,6 +86,7 @@ struct RunSetup {
   SimulationOptions options;
   MeasurementNoise noise;
   std::optional<ActuatorLimits> actuator;
+  std::optional<Footprint> footprint;
 };
 RunSetup instantiate(const Config& c);
 

@@ -214,6 +214,32 @@ std::vector<K> actuator_keys() {
   return v;
 }
 
+/// plant.footprint (core/include/ntrailer/footprint.hpp): three lists of N + 1 sizes, tractor first.
+std::vector<K> footprint_keys() {
+  std::vector<K> v;
+  v.push_back(map("plant.footprint",
+                  "the outline of every segment, for the swept path (`swept_area`, `swept_width_max`) and the "
+                  "figures; all three lists are required")
+                  .def("– (no swept path)").when([](const Config& c) { return c.footprint.has_value(); }));
+  v.back().on_read([](const YamlView&, ReadContext& c) { c.config.footprint.emplace(); });
+  const auto sizes = [](std::string name, std::vector<double> Footprint::*field, std::string doc) {
+    K k = reals("plant.footprint." + name, [field](auto& c) -> auto& { return (*c.footprint).*field; }, "N + 1",
+                std::move(doc));
+    k.unit("m").required().when([](const Config& c) { return c.footprint.has_value(); });
+    k.on_read([read = k.k.read](const YamlView& x, ReadContext& c) {
+      if (x.size() != c.config.lengths.size() + 1)
+        x.fail("needs N + 1 = " + std::to_string(c.config.lengths.size() + 1) + " entries (tractor first), got " +
+               std::to_string(x.size()));
+      read(x, c);
+    });
+    return k;
+  };
+  v.push_back(sizes("width", &Footprint::width, "w_0 … w_N, the width of each segment (tractor first)").positive());
+  v.push_back(sizes("front", &Footprint::front, "f_0 … f_N, how far each segment reaches ahead of its axle").nonnegative());
+  v.push_back(sizes("rear", &Footprint::rear, "r_0 … r_N, how far each segment reaches behind its axle").nonnegative());
+  return v;
+}
+
 std::vector<K> plant_keys() {
   std::vector<K> v;
   v.push_back(map("plant", "the vehicle").required());
@@ -260,6 +286,7 @@ std::vector<K> plant_keys() {
                       "the offset q̄(0) − q̄_t(0)"))
     v.push_back(k);
   for (K& k : actuator_keys()) v.push_back(std::move(k));
+  for (K& k : footprint_keys()) v.push_back(std::move(k));
   return v;
 }
 

@@ -7,6 +7,7 @@
 
 #include "ntrailer/feasible_reference.hpp"
 #include "ntrailer/scenario_metrics.hpp"
+#include "ntrailer/swept_path.hpp"
 
 namespace ntrailer {
 namespace {
@@ -43,14 +44,17 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
   JackKnifeGuard jack_knife(N, o.jackknife_limit);
   DivergenceGuard divergence(o.divergence_limit);
   WallClockLimit wall(o.wall_time_limit);
+  const long every = std::max(1L, std::lround(o.log_period / h));  // the log's and the metrics' decimation
   const auto beta_t = [&](double t) { return feasible_configuration(loop.reference, loop.plant.lengths(), t).beta; };
-  SampleLog logger(log, loop.controller, beta_t, std::max(1L, std::lround(o.log_period / h)), steps,
+  SampleLog logger(log, loop.controller, beta_t, every, steps,
                    loop.actuator.has_value());
   InputMetrics inputs;
-  PathMetrics path(loop.plant, std::max(1L, std::lround(o.log_period / h)));
+  PathMetrics path(loop.plant, every);
   std::vector<LoopObserver*> observers{&finite, &metrics, &inputs, &path, &jack_knife, &divergence};
   if (o.wall_time_limit > 0.0) observers.push_back(&wall);
   if (log) observers.push_back(&logger);
+  std::optional<SweptPath> swept;
+  if (loop.footprint) observers.push_back(&swept.emplace(loop.plant, *loop.footprint, every));
 
   LoopState s = sampled.make_state(loop.q0);
   if (const auto stop = sampled.run(s, steps, observers)) {
@@ -66,6 +70,7 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
   metrics.finish(r.e_norm_final);
   inputs.finish(r);
   path.finish(r, o.jackknife_limit);
+  if (swept) swept->finish(r);
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
 }

@@ -67,5 +67,14 @@ out=$("$bin" validate "$tmp/bad.yaml" --set plant.actuator.v_rate_max=1 --set pl
 out=$("$bin" validate "$tmp/bad.yaml" --set 'plant.actuator={omega_max: 1, lag: 2}' 2>&1); rc=$?
 [ "$rc" -eq 2 ] && grep -q "plant.actuator.lag: unknown key 'lag'" <<<"$out" || fail "unknown actuator key: exit $rc: $out"
 
+# plant.footprint: sizes refused below their bounds, lists of N + 1 entries.
+out=$("$bin" validate "$tmp/bad.yaml" --set plant.actuator.v_rate_max=1 --set 'plant.footprint={width: [1, 1], front: [0, 0.5], rear: [-0.2, 0]}' 2>&1); rc=$?
+[ "$rc" -eq 2 ] && grep -q "plant.footprint.rear.0: must be >= 0, got -0.2" <<<"$out" || fail "negative rear overhang: exit $rc: $out"
+printf 'horizon: 1\nplant:\n  lengths: [0.25]\n  footprint:\n    width: [0.2, 0]\n    front: [0, 0]\n    rear: [0, 0]\nreference: {v: -0.2}\ncontroller: {gains: [5], tracker: {plugin: vfo}, estimators: {plugin: zero}}\n' > "$tmp/fp.yaml"
+out=$("$bin" validate "$tmp/fp.yaml" 2>&1); rc=$?
+[ "$rc" -eq 2 ] && grep -q "fp.yaml:5:18: plant.footprint.width.1: must be > 0, got 0" <<<"$out" || fail "zero width: exit $rc: $out"
+out=$("$bin" validate "$tmp/fp.yaml" --set 'plant.footprint.width=[0.2]' 2>&1); rc=$?
+[ "$rc" -eq 2 ] && grep -q "plant.footprint.width: needs N + 1 = 2 entries (tractor first), got 1" <<<"$out" || fail "short width list: exit $rc: $out"
+
 if [ "$fails" -eq 0 ]; then echo "actuator: all passed"; else echo "actuator: $fails failed"; fi
 exit "$fails"

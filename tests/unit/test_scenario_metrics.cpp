@@ -82,3 +82,31 @@ TEST(TracedPath, DistanceOnlyWhereAbreast) {
   p.append(3.0, 3.0);                           // a corner: the nearest segment is the new one
   EXPECT_DOUBLE_EQ(*p.abreast_distance(3.5, 2.0), 0.5);
 }
+
+TEST(SweptPath, SteadyCircleSweepsTheAnnulusOfTheOuterCornerAndTheInnerEdge) {
+  // Tractor and one trailer (L = 0.25 m), both 0.2 m wide, 0.1 m ahead of and behind the axle, one full
+  // turn of radius R_1 = v/ω = 1 m (R_0 = sqrt(R_1² + L²)). A rectangle whose axle moves on radius R
+  // sweeps the annulus from R − w/2 (its inner edge) to sqrt((R + w/2)² + f²) (its outer corners).
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "swept_annulus.yaml";
+  std::ofstream(file) << "horizon: 23\nplant: {lengths: [0.25], initial: {near_reference: {theta: 0, x: 0, y: 0}},\n"
+                         "  footprint: {width: [0.2, 0.2], front: [0.1, 0.1], rear: [0.1, 0.1]}}\n"
+                         "reference: {omega: 0.3, v: 0.3}\nsimulation: {log_period: 0.005}\n"
+                         "controller: {gains: [2], sample_period: 0.001, tracker: {plugin: vfo, params: {k_a: 0.5, "
+                         "k_p: 0.3}}, estimators: {plugin: filtered, params: {T_F: 0.5}}}\n";
+  const Config c = load_config(file, {}, {});
+  std::filesystem::remove(file);
+  const RunSummary r = simulate(instantiate(c).loop());
+  ASSERT_TRUE(r.ok()) << r.status;
+  const double R1 = 1.0, R0 = std::hypot(R1, 0.25), w = 0.2, f = 0.1;
+  const double inner = std::min(R0, R1) - w / 2, outer = std::max(std::hypot(R0 + w / 2, f), std::hypot(R1 + w / 2, f));
+  ASSERT_TRUE(r.swept_area && r.swept_width_max);
+  EXPECT_NEAR(*r.swept_area / (M_PI * (outer * outer - inner * inner)), 1.0, 1e-3);
+  EXPECT_NEAR(*r.swept_width_max / (outer - inner), 1.0, 1e-3);
+  EXPECT_LE(*r.swept_area, M_PI * (outer * outer - inner * inner));  // sampled footprints: never more
+}
+
+TEST(SweptPath, AbsentWithoutAFootprint) {
+  const RunSummary r = circle(1, 0.15, 0.2, "{theta: 0, x: 0, y: 0}", 1.0);
+  EXPECT_FALSE(r.swept_area);
+  EXPECT_FALSE(r.swept_width_max);
+}

@@ -31,6 +31,7 @@ struct RunSummary {
   double jack_knife_margin = 0.0;  // jackknife_limit − max |β_i|
   bool completed = false;
   double time_lost = 0.0;  // the governor's delay of the reference clock
+  std::optional<double> swept_area, swept_width_max;  // plant.footprint only (swept_path.hpp)
   long steps = 0;
   double wall_s = 0.0;
   bool ok() const { return termination == Termination::Ok; }

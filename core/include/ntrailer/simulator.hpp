@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ntrailer/cascade_controller.hpp"
+#include "ntrailer/footprint.hpp"
 #include "ntrailer/loop_observers.hpp"
 #include "ntrailer/plant.hpp"
 #include "ntrailer/reference.hpp"
@@ -39,6 +40,7 @@ struct ClosedLoop {
   SimulationOptions options;
   MeasurementNoise noise;
   std::optional<ActuatorLimits> actuator = {};  // plant.actuator; none: the command is applied
+  std::optional<Footprint> footprint = {};      // plant.footprint; none: no swept path
 };
 
 /// Throws std::invalid_argument when the parts do not fit (q0's size, N, the sample period).

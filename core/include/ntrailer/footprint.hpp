@@ -1,0 +1,21 @@
+// The vehicle's outline (plant.footprint): per segment i = 0 (tractor) … N (last trailer) a
+// rectangle of width w_i about the axle midpoint, from r_i behind the axle to f_i ahead of it,
+// along the segment's heading θ_i.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "ntrailer/posture.hpp"
+
+namespace ntrailer {
+
+struct Footprint {
+  std::vector<double> width, front, rear;  // w_i, f_i, r_i [m], N + 1 entries, tractor first
+  int segments() const { return static_cast<int>(width.size()); }
+};
+
+/// The corners of segment i's rectangle at posture p, counter-clockwise from the rear right.
+std::array<std::array<double, 2>, 4> footprint_corners(const Footprint& f, int i, const Posture<double>& p);
+
+}  // namespace ntrailer
