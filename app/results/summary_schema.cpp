@@ -94,9 +94,9 @@ const std::vector<SummaryField>& summary_fields() {
        "end's, counting only the samples where the follower is abreast of that path (its nearest point is neither "
        "end of the polyline); null if never. On a steady circle: R_0 − R_N, R_{i−1}² = R_i² + L_i²", true, "%.3g", false,
        [](S s, N) { return maybe(s.off_tracking_max); }},
-      {"cross_track_max", T::Real, "m", "max_k |d_k|, d_k = sin θ_t e_x − cos θ_t e_y: the last trailer's offset "
-       "along the normal of the reference at q̄_t(t_k)", true, "%.3g", false, [](S s, N) { return real(s.cross_track_max); }},
-      {"cross_track_rms", T::Real, "m", "sqrt(Σ_k d_k² / K) over the K samples (d_k as in cross_track_max)", true,
+      {"cross_track_max", T::Real, "m", "max_j |d_j|, d_j = sin θ_t e_x − cos θ_t e_y: the last trailer's offset "
+       "along the normal of the reference at q̄_t(t_j), t_j = j·log_period", true, "%.3g", false, [](S s, N) { return real(s.cross_track_max); }},
+      {"cross_track_rms", T::Real, "m", "sqrt(Σ_j d_j² / J) over the J samples t_j = j·log_period (d_j as in cross_track_max)", true,
        nullptr, false, [](S s, N) { return real(s.cross_track_rms); }},
       {"jack_knife_margin", T::Real, "rad", "simulation.jackknife_limit − max_k max_i |β_i(t_k)|; < 0 when the run "
        "ended by jack-knife", true, "%.3g", false, [](S s, N) { return real(s.jack_knife_margin); }},

@@ -25,13 +25,13 @@ void InputMetrics::finish(RunSummary& out) const {
 }
 
 std::optional<LoopStop> PathMetrics::on_sample(const LoopState& s) {
+  if (s.k() % every_ != 0) return std::nullopt;
   const Posture<double>& e = s.error();
   const double th = s.reference().q.theta;
   const double d = std::sin(th) * e.x - std::cos(th) * e.y;
   cross_max_ = std::max(cross_max_, std::abs(d));
   cross_sq_ += d * d;
   ++samples_;
-  end_distance_ = std::hypot(e.x, e.y);
   return std::nullopt;
 }
 
@@ -47,14 +47,14 @@ std::optional<LoopStop> PathMetrics::on_control(const LoopState& s) {
   return std::nullopt;
 }
 
-void PathMetrics::finish(RunSummary& out, double jackknife_limit) const {
+void PathMetrics::finish(RunSummary& out, double jackknife_limit, const Posture<double>& e_end) const {
   out.cross_track_max = cross_max_;
   out.cross_track_rms = std::sqrt(cross_sq_ / static_cast<double>(std::max(1L, samples_)));
   out.off_tracking_max = off_max_;
   out.jack_knife_margin = jackknife_limit - out.max_abs_beta;
   double length = 0.0;
   for (double L : plant_.lengths()) length += L;
-  out.completed = out.ok() && end_distance_ <= 0.1 * length;
+  out.completed = out.ok() && std::hypot(e_end.x, e_end.y) <= 0.1 * length;
   out.time_lost = 0.0;
 }
 

@@ -69,7 +69,7 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
   r.steps = s.k();
   metrics.finish(r.e_norm_final);
   inputs.finish(r);
-  path.finish(r, o.jackknife_limit);
+  path.finish(r, o.jackknife_limit, s.error());
   if (swept) swept->finish(r);
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;

@@ -16,7 +16,7 @@ using Value = std::pair<Segment, long>;  // a segment and its index along the po
 }  // namespace
 
 struct TracedPath::Index {
-  bgi::rtree<Value, bgi::quadratic<16>> tree;
+  bgi::rtree<Value, bgi::linear<16>> tree;
   std::optional<Point> last;
   long segments = 0;
 };

@@ -23,8 +23,9 @@ class InputMetrics final : public LoopObserver {
 };
 
 /// How the last trailer follows the tractor and the reference:
-///   cross-track  d_k = sin θ_t e_x − cos θ_t e_y, the last trailer's offset along the reference's
-///                left normal (−sin θ_t, cos θ_t) at q̄_t(t_k), every sample: max |d_k|, sqrt(Σ d_k²/K);
+///   cross-track  d_j = sin θ_t e_x − cos θ_t e_y, the last trailer's offset along the reference's
+///                left normal (−sin θ_t, cos θ_t) at q̄_t(t_j), every `every`-th sample t_j: max |d_j|,
+///                sqrt(Σ d_j²/J);
 ///   off-tracking the distance from the following end's axle midpoint (the last trailer when the
 ///                applied v_0 ≥ 0, else the tractor) to the polyline traced by the leading end's,
 ///                every `every`-th sample, counted where the follower is abreast of that path;
@@ -35,8 +36,9 @@ class PathMetrics final : public LoopObserver {
   PathMetrics(const Plant& plant, long every) : plant_(plant), every_(every) {}
   std::optional<LoopStop> on_sample(const LoopState& s) override;
   std::optional<LoopStop> on_control(const LoopState& s) override;
-  /// jack_knife_margin = limit − out.max_abs_beta (RunMetrics); time_lost = 0 (no governor).
-  void finish(RunSummary& out, double jackknife_limit) const;
+  /// jack_knife_margin = limit − out.max_abs_beta (RunMetrics); time_lost = 0 (no governor);
+  /// `e_end`: ē at the last sample.
+  void finish(RunSummary& out, double jackknife_limit, const Posture<double>& e_end) const;
 
  private:
   const Plant& plant_;
@@ -44,7 +46,7 @@ class PathMetrics final : public LoopObserver {
   TracedPath tractor_, trailer_;
   std::optional<double> off_max_;
   long samples_ = 0;
-  double cross_max_ = 0.0, cross_sq_ = 0.0, end_distance_ = 0.0;
+  double cross_max_ = 0.0, cross_sq_ = 0.0;
 };
 
 }  // namespace ntrailer
