@@ -6,6 +6,7 @@ add_library(ntrailer_core SHARED
   src/controller.cpp
   src/cubic_spline.cpp
   src/feasible_reference.cpp
+  src/footprint.cpp
   src/gain_design.cpp
   src/held_input_plant.cpp
   src/linearization.cpp
@@ -20,6 +21,7 @@ add_library(ntrailer_core SHARED
   src/sampled_loop.cpp
   src/scenario_metrics.cpp
   src/simulator.cpp
+  src/swept_path.cpp
   src/trace_reference.cpp
   src/traced_path.cpp)
 add_library(ntrailer::core ALIAS ntrailer_core)
