@@ -1,0 +1,28 @@
+# Reverse docking into a bay with one cusp: forward past the bay, stop, then backward into it (the
+# bay is 0.5 m deep, at right angles to the approach). The paper's robot at 0.15 m/s. The cascade does
+# not pass a cusp yet (docs/references.md, Status): the horizon ends before the stop.
+name: reverse-docking
+description: "Reverse docking into a bay with one cusp, paper's robot"
+horizon: 20
+plant:
+  model: standard
+  lengths: [0.25, 0.25, 0.25]
+  initial: {near_reference: {x: 0}}
+reference:
+  plugin: waypoints
+  params:
+    points: [[-1.5, 0], [-0.75, 0], [0, 0], [0.75, 0.1], [1.5, 0.6], [0.75, 0.1], [0.2, -0.3], [0, -0.8], [0, -1.3]]
+    cusps: [[4]]
+    speed: 0.15
+    acceleration: 0.1
+    lateral_acceleration: 0.1
+controller:
+  gains: [50, 20, 5]
+  folding_avoidance: true
+  sample_period: 0.001
+  tracker: {plugin: vfo, params: {k_a: 2, k_p: 1}}
+  estimators: {plugin: filtered, params: {T_F: 0.05}}
+simulation:
+  integrator: rk4
+  substeps: 4
+  log_period: 0.01
