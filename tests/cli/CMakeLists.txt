@@ -23,3 +23,13 @@ set_tests_properties(docs.schema PROPERTIES LABELS "cli;docs")
 # Reference plugins: unicycle keys = plugin bits, a waypoint path tracked, bad paths at their key.
 add_test(NAME cli.reference COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reference_test.sh $<TARGET_FILE:ntrailer> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.reference PROPERTIES LABELS cli TIMEOUT 120)
+
+# The scenario suite (docs/scenarios.md): every scenario to its stated termination, with its check
+# (swept ring of the EU turning circle, off-tracking of the 90° turn, ...). Needs Debian's numpy and
+# matplotlib (tools/scenario_swept.py), hence /usr/bin/python3.
+find_program(NTRAILER_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NTRAILER_SYSTEM_PYTHON3)
+  add_test(NAME scenarios COMMAND ${NTRAILER_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scenarios_test.py
+           $<TARGET_FILE:ntrailer> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scenarios PROPERTIES LABELS scenarios TIMEOUT 180)
+endif()

@@ -1,0 +1,93 @@
+#!/usr/bin/env python3
+"""The scenario suite (configs/scenarios/, docs/scenarios.md): every scenario runs with its default
+tracker (VFO) to its stated termination, and its manoeuvre's check holds.
+
+usage: scenarios_test.py /path/to/ntrailer /path/to/source   (needs numpy and matplotlib: run it
+with /usr/bin/python3)
+"""
+
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+BIN, SRC = sys.argv[1], sys.argv[2]
+sys.path.insert(0, os.path.join(SRC, "tools"))
+import scenario_swept  # noqa: E402
+
+fails = []
+
+
+def check(cond, what):
+    if not cond:
+        fails.append(what)
+        print("FAIL", what)
+
+
+def run(tmp, name, *sets):
+    out = os.path.join(tmp, name + "".join(s.replace("=", "_") for s in sets))
+    args = [BIN, "run", os.path.join(SRC, "configs/scenarios", name + ".yaml"), "--out", out]
+    for s in sets:
+        args += ["--set", s]
+    rc = subprocess.run(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    check(rc.returncode == 0, f"{name}: exit {rc.returncode}: {rc.stderr.strip()}")
+    with open(os.path.join(out, "summary.json")) as f:
+        return out, json.load(f)
+
+
+def ends_ok(name, s, horizon):
+    check(s["termination"] == "ok" and abs(s["t_end"] - horizon) < 1e-9,
+          f"{name}: termination {s['termination']} at t = {s['t_end']} (want ok at {horizon}): {s['status']}")
+
+
+def main():
+    with tempfile.TemporaryDirectory() as tmp:
+        # EU turning circle: one full turn; the swept ring of the footprints lies inside the
+        # 12.50 m / 5.30 m ring, and the off-tracking is the steady R_0 - R_2 = sqrt(7^2 + 50) - 7.
+        out, s = run(tmp, "eu-turning-circle")
+        ends_ok("eu-turning-circle", s, 31.7)
+        m = scenario_swept.metrics(out)
+        check(m["swept_radius_max"] <= 12.50, f"turning circle: outer radius {m['swept_radius_max']} > 12.50 m")
+        check(m["swept_radius_min"] >= 5.30, f"turning circle: inner radius {m['swept_radius_min']} < 5.30 m")
+        steady = math.sqrt(49 + 50) - 7
+        check(abs(m["off_tracking_max"] - steady) < 1e-3 * steady,
+              f"turning circle: off-tracking {m['off_tracking_max']} != R_0 - R_2 = {steady}")
+
+        # Low-speed 90° turn: tracked (cross-track below 5 mm); the last trailer's path given, the
+        # tractor swings out beyond the steady off-tracking of the 41 ft arc, R_0 - R_2.
+        out, s = run(tmp, "low-speed-90-turn")
+        ends_ok("low-speed-90-turn", s, 30)
+        m = scenario_swept.metrics(out)
+        r2 = 41 * 0.3048
+        check(m["cross_track_max"] < 5e-3, f"90° turn: cross-track {m['cross_track_max']} m")
+        check(math.sqrt(r2 * r2 + 50) - r2 < m["off_tracking_max"] < 3.0,
+              f"90° turn: off-tracking {m['off_tracking_max']} m")
+
+        # The robot's paths end before the reference's stop (v_t = 0: Remark 1's singularity).
+        for name, horizon, e_final in (("lane-change", 20, 1e-3), ("figure-eight", 38, 1e-2),
+                                       ("s-turn", 26, 1e-3), ("headland-turn", 40, 5e-2),
+                                       ("reverse-docking", 20, 1e-2)):
+            _, s = run(tmp, name)
+            ends_ok(name, s, horizon)
+            check(s["e_norm_final"] < e_final, f"{name}: final ||e|| {s['e_norm_final']} >= {e_final}")
+
+        # Backward from a folded joint: the chain unfolds onto the line.
+        _, s = run(tmp, "backward-folded")
+        ends_ok("backward-folded", s, 30)
+        check(s["e_norm_final"] < 1e-6 and s["e_beta_norm_final"] < 1e-3,
+              f"backward-folded: ||e|| {s['e_norm_final']}, ||e_beta|| {s['e_beta_norm_final']}")
+
+        # Reverse docking through its cusp: the cascade does not pass a cusp yet
+        # (docs/references.md, Status), and the run ends by jack-knife at the stop. When the cusp
+        # is passed, this check fails: replace it by "completes the docking".
+        _, s = run(tmp, "reverse-docking", "horizon=40")
+        check(s["termination"] == "jack_knife" and 21 < s["t_end"] < 24,
+              f"reverse-docking through the cusp: {s['termination']} at {s['t_end']}")
+    print(f"{len(fails)} failure(s)")
+    return 1 if fails else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
