@@ -40,6 +40,12 @@ CLAIMS = [("README.md", cfg, [], t) for cfg, t in README_ROWS] + [
     ("README.md", None, None, "| sim1-L105 / L095 | ok | {a.e_norm_tail_max:.1e} / {b.e_norm_tail_max:.1e} | "
                               "{a.max_abs_beta:.2f} / {b.max_abs_beta:.2f} |"),
     ("docs/scale.md", "scale/n10", [], "max |β| = {max_abs_beta:.3f} rad"),
+] + [  # the VFO rows of the scenario suite's table (tools/scenario_table.py's row format)
+    ("docs/scenarios.md", "scenarios/" + name, [],
+     "| {name} | vfo | {termination} | {t_end:.4g} | {e_norm_tail_max:.3g} | {max_abs_beta:.3g} | "
+     "{max_abs_omega0:.3g} | {max_abs_v0:.3g} |")
+    for name in ("eu-turning-circle", "low-speed-90-turn", "lane-change", "figure-eight", "s-turn",
+                 "headland-turn", "backward-folded", "reverse-docking")
 ]
 
 
