@@ -41,6 +41,7 @@ def make_animation(plt, run, indices, fps, show_reference=True):
     """The matplotlib FuncAnimation of the vehicle at the given samples."""
     from matplotlib.animation import FuncAnimation
     lengths, offsets = run.plant_geometry()
+    footprint = run.footprint()  # plant.footprint, or None
     scale = sum(lengths) / len(lengths)
     fig, ax = plt.subplots(figsize=(7.0, 5.6))
     if show_reference:
@@ -68,7 +69,10 @@ def make_animation(plt, run, indices, fps, show_reference=True):
             plot.draw_vehicle(ax, plot.vehicle_at(run, k, lengths, offsets, reference=True), scale,
                               color="green", lw=0.8, zorder=4, trailer_color="green", tractor_color="green",
                               alpha=0.6)
-        plot.draw_vehicle(ax, plot.vehicle_at(run, k, lengths, offsets), scale, color="0.2", lw=1.1, zorder=5)
+        vehicle = plot.vehicle_at(run, k, lengths, offsets)
+        if footprint:
+            plot.draw_footprints(ax, vehicle, footprint, color="tab:orange", zorder=4.5)
+        plot.draw_vehicle(ax, vehicle, scale, color="0.2", lw=1.1, zorder=5)
         drawn[:] = list(ax.lines[before_lines:]) + list(ax.patches[before_patches:])
         trace.set_data(run.col("x_N")[:k + 1], run.col("y_N")[:k + 1])
         e = run.cols.get("e_norm")

@@ -228,6 +228,21 @@ class Run:
                             f"{self.n} entries (the number of beta columns)")
         return lengths, offsets
 
+    def footprint(self):
+        """plant.footprint as one (front, rear, width) per segment, tractor first; None without it."""
+        plant = self.config.get("plant")
+        given = plant.get("footprint") if isinstance(plant, dict) else None
+        if given is None:
+            return None
+        if not isinstance(given, dict):
+            raise PlotError(f"{self.cfg_path}: plant.footprint is not a map")
+        lists = [as_floats(given.get(k, []), f"plant.footprint.{k}", self.cfg_path)
+                 for k in ("front", "rear", "width")]
+        if any(len(v) != self.n + 1 for v in lists):
+            raise PlotError(f"{self.cfg_path}: plant.footprint.front/rear/width do not have "
+                            f"{self.n + 1} entries (tractor and {self.n} trailers)")
+        return list(zip(*lists))
+
     def index_at(self, time):
         """Index of the logged sample nearest to `time`."""
         t = self.t
@@ -308,6 +323,22 @@ def draw_vehicle(ax, postures, scale, color, lw, zorder, trailer_color="red",
                          zorder=zorder + 0.1, alpha=alpha))
 
 
+def footprint_corners(postures, footprint):
+    """The outline (4 corners) of every segment's body: from −rear to +front along its axis around
+    the axle midpoint, ±width/2 across (plant.footprint; docs/scenarios.md)."""
+    thetas, axles, _ = postures
+    return [rotated([(front, -width / 2), (front, width / 2), (-rear, width / 2), (-rear, -width / 2)],
+                    theta, axle)
+            for (front, rear, width), theta, axle in zip(footprint, thetas, axles)]
+
+
+def draw_footprints(ax, postures, footprint, color, zorder, alpha=0.25):
+    """The bodies of plant.footprint, filled, beneath the segment lines."""
+    from matplotlib.patches import Polygon
+    for corners in footprint_corners(postures, footprint):
+        ax.add_patch(Polygon(corners, closed=True, fc=color, ec=color, lw=0.6, alpha=alpha, zorder=zorder))
+
+
 def vehicle_at(run, k, lengths, offsets, reference=False):
     """Segment postures of the vehicle (or of the reference vehicle) at sample k."""
     if reference:
@@ -343,6 +374,7 @@ def mark_reference(ax, run, period):
 
 def fig4(run, times=None, mark_period=1.0):
     lengths, offsets = run.plant_geometry()
+    footprint = run.footprint()  # plant.footprint: the bodies drawn beneath the segments
     scale = sum(lengths) / len(lengths)  # drawing scale ~ one segment length
     fig, ax = plt.subplots(figsize=(8.6, 6.0))
     ax.plot(run.col("x_t"), run.col("y_t"), color="green", lw=0.8, ls="--", zorder=1,
@@ -354,7 +386,11 @@ def fig4(run, times=None, mark_period=1.0):
     for time in times:
         k = run.index_at(time)
         first = k == 0
-        draw_vehicle(ax, vehicle_at(run, k, lengths, offsets), scale,
+        vehicle = vehicle_at(run, k, lengths, offsets)
+        if footprint:
+            draw_footprints(ax, vehicle, footprint, color="magenta" if first else "tab:orange",
+                            zorder=3.5)
+        draw_vehicle(ax, vehicle, scale,
                      color="magenta" if first else "0.35", lw=1.3 if first else 0.9,
                      zorder=6 if first else 4)
         ax_n = (run.col("x_N")[k], run.col("y_N")[k])

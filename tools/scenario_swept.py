@@ -41,13 +41,8 @@ def footprint_of(lengths):
 
 def rectangles(postures, table):
     """Corner arrays (4 x 2) of every body at one instant, tractor first."""
-    thetas, axles, _ = postures
-    out = []
-    for i, (theta, axle) in enumerate(zip(thetas, axles)):
-        front, rear, width = table["tractor" if i == 0 else "trailer"]
-        body = [(front, -width / 2), (front, width / 2), (-rear, width / 2), (-rear, -width / 2)]
-        out.append(np.array(plot.rotated(body, theta, axle)))
-    return out
+    footprint = [table["tractor" if i == 0 else "trailer"] for i in range(len(postures[0]))]
+    return [np.array(c) for c in plot.footprint_corners(postures, footprint)]
 
 
 def chain(run, k, lengths):

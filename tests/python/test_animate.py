@@ -31,3 +31,24 @@ def test_a_bad_output_name_is_an_error(tmp_path):
     p = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "animate.py"), str(tmp_path / "run"),
                         "-o", str(tmp_path / "x.avi")], capture_output=True, text=True)
     assert p.returncode == 2 and "expected a .mp4 or .gif" in p.stderr
+
+
+FOOTPRINT = "plant.footprint={width: [0.15, 0.15, 0.15, 0.15], front: [0.2, 0.2, 0.2, 0.2], rear: [0.05, 0.05, 0.05, 0.05]}"
+
+
+def test_footprints_are_drawn_when_the_config_has_them(tmp_path):
+    """A run with plant.footprint: the frames differ from the same run without it (the bodies are
+    drawn), and the swept area is in the summary."""
+    frames = {}
+    for name, sets in (("bare", []), ("bodies", [FOOTPRINT])):
+        r = ntrailer.run(config("paper/sim2"), set=["horizon=1"] + sets, out=tmp_path / name)
+        gif = tmp_path / f"{name}.gif"
+        p = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "animate.py"), str(tmp_path / name),
+                            "-o", str(gif), "--fps", "2", "--speed", "1", "--dpi", "40"],
+                           capture_output=True, text=True)
+        assert p.returncode == 0, p.stderr
+        with Image.open(gif) as im:
+            frames[name] = im.convert("RGB").tobytes()
+        if sets:
+            assert r.summary["swept_area"] > 0
+    assert frames["bare"] != frames["bodies"]
