@@ -2,6 +2,7 @@
 // every update_period with the input held in between (nmpc.hpp, docs/baselines.md), or with
 // solver: ipopt the horizon solved to convergence at every update (the accuracy reference, slow).
 // Rate bounds of 0 mean "none". The only plugin linking Ipopt.
+#include <algorithm>
 #include <limits>
 #include <ntrailer/sdk.hpp>
 
@@ -61,14 +62,28 @@ class NmpcPlugin final : public ControllerFactory {
       p_.solver = std::make_shared<IpoptHorizonSolver>();
     }
   }
+  /// The plan never asks more than the tractor can do: each input bound is the smaller of the
+  /// parameter and plant.actuator's (a constraint of the QP, not a clip afterwards). The actuator's
+  /// lag is not in the model.
+  static NmpcParameters within_actuator(NmpcParameters p, const ActuatorLimits& a) {
+    OcpParameters& o = p.ocp;
+    o.omega_max = std::min(o.omega_max, a.omega_max);
+    o.v_max = std::min(o.v_max, a.v_max);
+    o.omega_rate_max = std::min(o.omega_rate_max, a.omega_rate_max);
+    o.v_rate_max = std::min(o.v_rate_max, a.v_rate_max);
+    if (p.solver && (std::isfinite(o.omega_rate_max) || std::isfinite(o.v_rate_max)))
+      throw std::invalid_argument("nmpc: solver ipopt does not take rate bounds (plant.actuator has them)");
+    return p;
+  }
   std::unique_ptr<Controller> make(const ControllerContext& c) const override {
     check_context(c, kName);
     const double ratio = p_.update_period / c.sample_period;
     if (std::abs(ratio - std::round(ratio)) > 1e-6 || ratio < 0.5)
       throw std::invalid_argument("nmpc: update_period must be a multiple of the sample period");
-    const OcpParameters& o = p_.ocp;
+    const NmpcParameters p = within_actuator(p_, c.actuator);
+    const OcpParameters& o = p.ocp;
     return std::make_unique<BaselineController<NmpcController>>(
-        kName, NmpcController(c.lengths, p_), c, (o.stages + o.terminal_stages + 1) * o.stage_dt + p_.update_period);
+        kName, NmpcController(c.lengths, p), c, (o.stages + o.terminal_stages + 1) * o.stage_dt + p.update_period);
   }
 
  private:

@@ -77,5 +77,21 @@ out=$("$bin" validate "$tmp/fp.yaml" 2>&1); rc=$?
 out=$("$bin" validate "$tmp/fp.yaml" --set 'plant.footprint.width=[0.2]' 2>&1); rc=$?
 [ "$rc" -eq 2 ] && grep -q "plant.footprint.width: needs N + 1 = 2 entries (tractor first), got 1" <<<"$out" || fail "short width list: exit $rc: $out"
 
+# The NMPC plans within plant.actuator's bounds (the smaller of its own and the plant's): its commands
+# never exceed them, so the actuator never has to cut one (saturated_fraction 0; with the NMPC's own
+# wider bounds, the actuator would clip every sample).
+"$bin" run configs/baselines/sim2-nmpc.yaml --set horizon=3 --set 'plant.actuator={omega_max: 0.5, v_max: 0.3}' \
+  --out "$tmp/nmpc" > /dev/null || fail "nmpc run with plant.actuator"
+"$py" - "$tmp/nmpc" <<'PY' || fail "nmpc within the actuator bounds"
+import csv, json, sys
+s = json.load(open(f"{sys.argv[1]}/summary.json"))
+rows = list(csv.DictReader(open(f"{sys.argv[1]}/timeseries.csv")))
+w = max(abs(float(r["omega_0_cmd"])) for r in rows)
+v = max(abs(float(r["v_0_cmd"])) for r in rows)
+ok = s["termination"] == "ok" and s["saturated_fraction"] == 0 and w <= 0.5 and v <= 0.3 and w > 0.49
+print(f"nmpc: |omega_0_cmd| max {w}, |v_0_cmd| max {v}, saturated_fraction {s['saturated_fraction']}")
+sys.exit(0 if ok else 1)
+PY
+
 if [ "$fails" -eq 0 ]; then echo "actuator: all passed"; else echo "actuator: $fails failed"; fi
 exit "$fails"

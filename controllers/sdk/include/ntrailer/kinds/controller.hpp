@@ -1,4 +1,4 @@
-// Plugin kind "controller" (interface "ntrailer.controller/1"): a whole-vehicle controller
+// Plugin kind "controller" (interface "ntrailer.controller/2"): a whole-vehicle controller
 // (ntrailer/controller.hpp) beside the built-in SCM cascade. A plugin object is made from its
 // parameters alone, so the plugin is a factory: make() builds the Controller for one run's
 // context — the controller's model of the lengths, the loop's sample period and the run's
@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "ntrailer/actuator.hpp"
 #include "ntrailer/controller.hpp"
 #include "ntrailer/error.hpp"
 #include "ntrailer/plugin_sdk.hpp"
@@ -29,6 +30,8 @@ struct ControllerContext {
   double sample_period = 1e-3;                  // h of the loop
   const Reference* reference = nullptr; // the run's last-trailer reference (outlives the controller)
   double horizon = 0.0;                         // the run's horizon T
+  ActuatorLimits actuator{};                    // plant.actuator's bounds (all ∞ without it): a
+                                                // controller that plans may respect them
 };
 
 class BOOST_SYMBOL_VISIBLE ControllerFactory {
@@ -42,7 +45,7 @@ template <>
 struct PluginKindTraits<ControllerFactory> {
   static constexpr const char* kKind = "controller";
   /// Bump the number when ControllerFactory, Controller or what they pass change.
-  static constexpr const char* kInterface = "ntrailer.controller/1";
+  static constexpr const char* kInterface = "ntrailer.controller/2";
   static InterfaceLayout layout() {
     return {sizeof(ControllerContext), sizeof(ControllerInput), sizeof(ControlOutput), sizeof(ReferenceSample<double>),
             sizeof(Jet), static_cast<std::uint32_t>(Jet::kMaxOrder)};
