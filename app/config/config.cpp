@@ -182,7 +182,7 @@ Config read_config(const YAML::Node& root_node, const std::shared_ptr<const Yaml
   const YamlView root(root_node, "", src);
   Config c;
   c.file = file;
-  ReadContext ctx{c};
+  ReadContext ctx{c, nullptr, {}};
   // plugin_path first: it decides where the plugins below are found.
   for (const SchemaKey& k : config_schema())
     if (k.read_first)

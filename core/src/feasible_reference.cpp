@@ -53,17 +53,7 @@ class Series {
     const int n = std::min(y.order(), x.order());
     Series r(std::atan2(y[0], x[0]), n);
     std::vector<double> den(n), d(n);
-    for (int k = 0; k < n; ++k) {
-      double num = 0.0, dk = 0.0;
-      for (int j = 0; j <= k; ++j) {
-        num += (k - j + 1) * (x[j] * y[k - j + 1] - y[j] * x[k - j + 1]);
-        dk += x[j] * x[k - j] + y[j] * y[k - j];
-      }
-      den[k] = dk;
-      for (int j = 1; j <= k; ++j) num -= den[j] * d[k - j];
-      d[k] = num / den[0];
-      r[k + 1] = d[k] / (k + 1);
-    }
+    atan2_coefficients(y, x, r, n, den.data(), d.data());
     return r;
   }
 

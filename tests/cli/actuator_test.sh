@@ -4,15 +4,8 @@
 # without wall_s, timeseries.csv without the command columns, which equal the applied ones); bad
 # bounds exit 2 with file:line:col: key.path.
 # usage: actuator_test.sh /path/to/ntrailer /path/to/source
-set -u
-bin=$1
-src=$2
+source "$(dirname "$0")/../lib/cli_test.sh" "$@"
 py=/usr/bin/python3
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-cd "$src" || exit 1
-fails=0
-fail() { echo "FAIL $*"; fails=$((fails + 1)); }
 
 run() { "$bin" run configs/paper/sim2.yaml --set horizon=3 --set simulation.log_period=0.001 "$@" > /dev/null || fail "run $*"; }
 run --out "$tmp/free"
@@ -93,5 +86,4 @@ print(f"nmpc: |omega_0_cmd| max {w}, |v_0_cmd| max {v}, saturated_fraction {s['s
 sys.exit(0 if ok else 1)
 PY
 
-if [ "$fails" -eq 0 ]; then echo "actuator: all passed"; else echo "actuator: $fails failed"; fi
-exit "$fails"
+finish actuator

@@ -2,14 +2,7 @@
 # Reference plugins (docs/references.md): the unicycle form and reference.plugin unicycle give the
 # same bits; a waypoint path runs and is tracked; bad paths and misplaced keys exit 2 at their key.
 # usage: reference_test.sh /path/to/ntrailer /path/to/source
-set -u
-bin=$1
-src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-cd "$src" || exit 1
-fails=0
-fail() { echo "FAIL $*"; fails=$((fails + 1)); }
+source "$(dirname "$0")/../lib/cli_test.sh" "$@"
 
 # Sim1 as `reference: {plugin: unicycle}`: the same time series, bit for bit.
 "$bin" run configs/paper/sim1.yaml --set horizon=2 --out "$tmp/keys" > /dev/null 2>&1 || fail "sim1 keys run"
@@ -91,5 +84,4 @@ echo "$plugins" | grep -q "points: table of rows \[2 reals\]" || fail "plugins l
 echo "$plugins" | grep -q "^reference unicycle" || fail "plugins lacks reference unicycle"
 echo "$plugins" | grep -q "^reference csv" || fail "plugins lacks reference csv"
 
-if [ "$fails" -eq 0 ]; then echo "reference: all passed"; else echo "reference: $fails failed"; fi
-exit "$fails"
+finish reference

@@ -2,14 +2,7 @@
 # The controller's signals in timeseries.csv: appended after the existing columns, named
 # omega_d_N, v_d_N, beta_dot_d_<i>, tracker.<name>, estimator<i>.<name>, one value per row.
 # usage: signals_test.sh /path/to/ntrailer /path/to/source
-set -u
-bin=$1
-src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-cd "$src" || exit 1
-fails=0
-fail() { echo "FAIL $*"; fails=$((fails + 1)); }
+source "$(dirname "$0")/../lib/cli_test.sh" "$@"
 
 existing="t,beta_1,beta_2,beta_3,theta_N,x_N,y_N,theta_t,x_t,y_t,beta_t_1,beta_t_2,beta_t_3,e_theta,e_x,e_y,e_norm,omega_0,v_0,beta_d_1,beta_d_2,beta_d_3"
 "$bin" run configs/paper/sim2.yaml --set horizon=0.5 --out "$tmp/sim2" > /dev/null || fail "sim2 run"
@@ -29,5 +22,4 @@ header=$(head -1 "$tmp/est/timeseries.csv")
 want="$existing,omega_d_N,v_d_N,beta_dot_d_1,beta_dot_d_2,beta_dot_d_3,tracker.theta_a,tracker.e_a,estimator1.lie_derivative,estimator2.z0,estimator2.raw,estimator3.difference_quotient,estimator3.first_stage"
 [ "$header" = "$want" ] || fail "estimators header: $header"
 
-if [ "$fails" -eq 0 ]; then echo "signals: all passed"; else echo "signals: $fails failed"; fi
-exit "$fails"
+finish signals

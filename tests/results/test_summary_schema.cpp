@@ -36,7 +36,7 @@ TEST(SummarySchema, TerminationAndDetailAreStructured) {
   RunSummary s;
   s.status = "jack-knife: |beta_2| = 1.6 > 1.5 at t = 3 s";
   s.termination = Termination::JackKnife;
-  s.detail = {3.0, 2, std::nullopt, 1.6};
+  s.detail = {3.0, 2, std::nullopt, 1.6, std::nullopt};
   s.steps = 3000;
   const auto j = nlohmann::json::parse(summary_json(s, "x"));
   EXPECT_EQ(j["termination"], "jack_knife");

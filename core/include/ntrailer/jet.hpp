@@ -206,14 +206,11 @@ inline Jet sinc(const Jet& a) {
   return sum;
 }
 
-/// The series of atan2(y, x) with the given constant term (a branch of it, see Atan2c), through the
-/// derivative θ' = (x y' − y x') / (x² + y²), coefficient by coefficient.
-inline Jet atan2_with_value(const Jet& y, const Jet& x, double value) {
-  const int n = y.order() < x.order() ? y.order() : x.order();
-  Jet r(Jet::Uninitialized{}, n);
-  r[0] = value;
-  if (n == 0) return r;
-  std::array<double, Jet::kMaxOrder> den, d;  // x² + y² and θ' up to order n − 1
+/// The coefficients 1 … n of θ = atan2(y, x) into r (any series types with operator[]) through the
+/// derivative θ' = (x y' − y x') / (x² + y²), coefficient by coefficient; den and d are scratch for
+/// n values each (x² + y² and θ' up to order n − 1). Shared by Jet and the chain's long series.
+template <class Y, class X, class R>
+void atan2_coefficients(const Y& y, const X& x, R& r, int n, double* den, double* d) {
   for (int k = 0; k < n; ++k) {
     double num = 0.0, dk = 0.0;
     for (int j = 0; j <= k; ++j) {
@@ -225,6 +222,16 @@ inline Jet atan2_with_value(const Jet& y, const Jet& x, double value) {
     d[k] = num / den[0];
     r[k + 1] = d[k] / (k + 1);
   }
+}
+
+/// The series of atan2(y, x) with the given constant term (a branch of it, see Atan2c), through the
+/// derivative θ' = (x y' − y x') / (x² + y²), coefficient by coefficient.
+inline Jet atan2_with_value(const Jet& y, const Jet& x, double value) {
+  const int n = y.order() < x.order() ? y.order() : x.order();
+  Jet r(Jet::Uninitialized{}, n);
+  r[0] = value;
+  std::array<double, Jet::kMaxOrder> den, d;
+  atan2_coefficients(y, x, r, n, den.data(), d.data());
   return r;
 }
 inline Jet atan2(const Jet& y, const Jet& x) { return atan2_with_value(y, x, std::atan2(y[0], x[0])); }
