@@ -8,6 +8,9 @@ add_library(ntrailer_core SHARED
   src/feasible_reference.cpp
   src/footprint.cpp
   src/gain_design.cpp
+  src/lane_cascade.cpp
+  src/lane_math.cpp
+  src/lane_simulation.cpp
   src/held_input_plant.cpp
   src/linearization.cpp
   src/loop_observers.cpp
@@ -34,7 +37,7 @@ set_target_properties(ntrailer_core PROPERTIES EXPORT_NAME core)
 # The SIMD-lane kernels (lane_scalar.hpp): AVX2 code behind a CPU check, sin/cos from libmvec. No
 # -mfma: products and sums stay separately rounded as in the scalar kernel.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  set_source_files_properties(src/plant_lanes.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
+  set_source_files_properties(src/plant_lanes.cpp src/lane_math.cpp src/lane_cascade.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
   target_link_libraries(ntrailer_core PRIVATE mvec)
 endif()
 install(TARGETS ntrailer_core EXPORT ntrailerTargets

@@ -16,6 +16,9 @@ target_include_directories(ntrailer_sdk INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ntrailer_sdk INTERFACE ntrailer_core)
 set_target_properties(ntrailer_sdk PROPERTIES EXPORT_NAME sdk)
+# Lane laws (LaneTrackerPlugin, LaneEstimatorPlugin) return Lane4 from always-inlined helpers in
+# plugins built without AVX: GCC's note that such a return would change the ABI does not apply.
+target_compile_options(ntrailer_sdk INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
 
 install(TARGETS ntrailer_plugins ntrailer_sdk EXPORT ntrailerTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -59,14 +59,18 @@ LoopState SampledLoop::make_state(std::vector<double> q0) const {
 }
 
 void SampledLoop::sample(LoopState& s) const {
+  sample(s, o_.reference_cursor ? reference_.sample(s.t_, s.cursor_) : reference_.sample(s.t_));
+}
+
+void SampledLoop::sample(LoopState& s, const ReferenceSample<double>& ref) const {
   const int N = controller_.trailers();
-  s.ref_ = o_.reference_cursor ? reference_.sample(s.t_, s.cursor_) : reference_.sample(s.t_);
+  s.ref_ = ref;
   const std::vector<double>& q = s.q_;
   s.e_ = {s.ref_.q.theta - q[N], s.ref_.q.x - q[N + 1], s.ref_.q.y - q[N + 2]};  // (5)
   s.e_norm_ = std::sqrt(s.e_.theta * s.e_.theta + s.e_.x * s.e_.x + s.e_.y * s.e_.y);
 }
 
-void SampledLoop::control(LoopState& s, bool signals) const {
+std::span<const double> SampledLoop::measure(LoopState& s) const {
   const int N = controller_.trailers();
   std::vector<double>& m = s.measured_;
   for (int i = 0; i < N + 3; ++i) m[i] = s.q_[i];
@@ -76,6 +80,11 @@ void SampledLoop::control(LoopState& s, bool signals) const {
     m[N + 1] += sd_x_ * standard_normal(s.rng_);
     m[N + 2] += sd_y_ * standard_normal(s.rng_);
   }
+  return m;
+}
+
+void SampledLoop::control(LoopState& s, bool signals) const {
+  const std::span<const double> m = measure(s);
   const int order = controller_.jet_order();
   if (order) s.ref_jets_ = reference_.sample_jet(s.t_, order);
   const ControllerInput in{s.t_, m, s.ref_, order ? &s.ref_jets_ : nullptr,

@@ -6,8 +6,6 @@
 #include <stdexcept>
 
 #include "ntrailer/feasible_reference.hpp"
-#include "ntrailer/scenario_metrics.hpp"
-#include "ntrailer/swept_path.hpp"
 
 namespace ntrailer {
 namespace {
@@ -23,8 +21,55 @@ double e_beta_norm(const ClosedLoop& loop, const LoopState& s) {
 
 }  // namespace
 
+RunRecorder::RunRecorder(const ClosedLoop& loop, const LogSink& log, double h, long steps)
+    : loop_(loop),
+      wall0_(std::chrono::steady_clock::now()),
+      metrics_(r_, loop.plant.trailers(), h, 0.75 * loop.options.horizon),
+      jack_knife_(loop.plant.trailers(), loop.options.jackknife_limit),
+      divergence_(loop.options.divergence_limit),
+      wall_(loop.options.wall_time_limit),
+      every_(std::max(1L, std::lround(loop.options.log_period / h))),  // the log's and the metrics' decimation
+      logger_(log, loop.controller,
+              [&loop](double t) { return feasible_configuration(loop.reference, loop.plant.lengths(), t).beta; },
+              every_, steps, loop.actuator.has_value()),
+      path_(loop.plant, every_),
+      step_times_(steps + 1) {
+  observers_ = {&step_times_, &finite_, &metrics_, &inputs_,  // every step timed
+                &path_,       &jack_knife_, &divergence_};
+  if (loop.options.wall_time_limit > 0.0) observers_.push_back(&wall_);
+  if (log) observers_.push_back(&logger_);
+  if (loop.footprint) observers_.push_back(&swept_.emplace(loop.plant, *loop.footprint, every_));
+}
+
+RunSummary RunRecorder::finish(const LoopState& s, const std::optional<LoopStop>& stop) {
+  const SimulationOptions& o = loop_.options;
+  const int N = loop_.plant.trailers();
+  if (stop) {
+    r_.status = stop->status;
+    r_.termination = stop->termination;
+    r_.detail = stop->detail;
+  }
+  r_.t_end = s.t();
+  r_.e_norm_final = s.error_norm();
+  r_.e_norm_wrapped_final = wrapped_error_norm(s.error());
+  r_.e_theta_turns_final = heading_turns(s.error().theta);
+  r_.beta_final.assign(s.continuous().begin(), s.continuous().begin() + N);
+  r_.e_beta_norm_final = e_beta_norm(loop_, s);
+  r_.steps = s.k();
+  metrics_.finish(r_.e_norm_final);
+  inputs_.finish(r_);
+  path_.finish(r_, o.jackknife_limit, s.error());
+  if (swept_) swept_->finish(r_);
+  if (step_times_.count() > 0) {
+    const ComputeTime c = step_times_.result();
+    r_.controller_step_median_s = c.median_s;
+    r_.controller_step_max_s = c.max_s;
+  }
+  r_.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
+  return r_;
+}
+
 RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
-  const auto wall0 = std::chrono::steady_clock::now();
   const SimulationOptions& o = loop.options;
   const int N = loop.plant.trailers();
   if (static_cast<int>(loop.q0.size()) != N + 3) throw std::invalid_argument("simulate: q0 must have N+3 entries");
@@ -37,51 +82,10 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
                             LoopOptions{o.integrator, o.substeps, o.abs_tol, o.rel_tol, true, loop.noise, loop.actuator});
   const double h = sampled.period();
   const long steps = std::lround(o.horizon / h);
-
-  RunSummary r;
-  NonFiniteGuard finite;
-  RunMetrics metrics(r, N, h, 0.75 * o.horizon);
-  JackKnifeGuard jack_knife(N, o.jackknife_limit);
-  DivergenceGuard divergence(o.divergence_limit);
-  WallClockLimit wall(o.wall_time_limit);
-  const long every = std::max(1L, std::lround(o.log_period / h));  // the log's and the metrics' decimation
-  const auto beta_t = [&](double t) { return feasible_configuration(loop.reference, loop.plant.lengths(), t).beta; };
-  SampleLog logger(log, loop.controller, beta_t, every, steps,
-                   loop.actuator.has_value());
-  InputMetrics inputs;
-  PathMetrics path(loop.plant, every);
-  StepTimes step_times(steps + 1);
-  std::vector<LoopObserver*> observers{&step_times, &finite,     &metrics,    &inputs,  // every step timed
-                                       &path,        &jack_knife, &divergence};
-  if (o.wall_time_limit > 0.0) observers.push_back(&wall);
-  if (log) observers.push_back(&logger);
-  std::optional<SweptPath> swept;
-  if (loop.footprint) observers.push_back(&swept.emplace(loop.plant, *loop.footprint, every));
-
+  RunRecorder recorder(loop, log, h, steps);
   LoopState s = sampled.make_state(loop.q0);
-  if (const auto stop = sampled.run(s, steps, observers)) {
-    r.status = stop->status;
-    r.termination = stop->termination;
-    r.detail = stop->detail;
-  }
-  r.t_end = s.t();
-  r.e_norm_final = s.error_norm();
-  r.e_norm_wrapped_final = wrapped_error_norm(s.error());
-  r.e_theta_turns_final = heading_turns(s.error().theta);
-  r.beta_final.assign(s.continuous().begin(), s.continuous().begin() + N);
-  r.e_beta_norm_final = e_beta_norm(loop, s);
-  r.steps = s.k();
-  metrics.finish(r.e_norm_final);
-  inputs.finish(r);
-  path.finish(r, o.jackknife_limit, s.error());
-  if (swept) swept->finish(r);
-  if (step_times.count() > 0) {
-    const ComputeTime c = step_times.result();
-    r.controller_step_median_s = c.median_s;
-    r.controller_step_max_s = c.max_s;
-  }
-  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  return r;
+  const std::optional<LoopStop> stop = sampled.run(s, steps, recorder.observers());
+  return recorder.finish(s, stop);
 }
 
 }  // namespace ntrailer

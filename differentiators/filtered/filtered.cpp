@@ -19,6 +19,9 @@
 // equivalents, which are products over the cascade. The first sample after reset returns 0 and
 // sets x = y = 0. order = 1 is computed exactly as before (bit-identical outputs).
 //
+// The filter is written once over the scalar (start<T>, step<T>): double, and Lane4 for runs in SIMD
+// lanes (LaneEstimatorPlugin, sweeps with --lanes).
+//
 // Signals: difference_quotient (u_k − u_{k−1})/h, the unfiltered derivative (0 on the first sample),
 // and for order 2 first_stage x_k.
 #include <cmath>
@@ -26,7 +29,7 @@
 
 namespace ntrailer {
 
-class Filtered final : public EstimatorPlugin<Filtered> {
+class Filtered final : public LaneEstimatorPlugin<Filtered> {
  public:
   static constexpr const char* kName = "filtered";
   static constexpr const char* kVersion = "1.1.0";
@@ -43,27 +46,36 @@ class Filtered final : public EstimatorPlugin<Filtered> {
       : T_(p.real("T_F")), method_(method_of(p.text("discretisation"))), order_(static_cast<int>(p.integer("order"))) {}
 
   int state_size() const override { return order_ == 1 ? 2 : 3; }  // [y_{k−1}, u_{k−1}] (+ x_{k−1})
-  void reset(std::span<double> s, double beta_d0, double) const override {
-    s[0] = 0.0;
-    s[1] = beta_d0;
-    if (order_ == 2) s[2] = 0.0;
-  }
+  void reset(std::span<double> s, double beta_d0, double) const override { start(s, beta_d0); }
   std::vector<std::string> signal_names() const override {
     if (order_ == 2) return {"difference_quotient", "first_stage"};
     return {"difference_quotient"};
   }
   EstimatorOutput estimate(std::span<double> s, const EstimatorInput& in) const override {
     if (!in.signals.empty()) in.signals[0] = in.h > 0.0 ? (in.beta_d - s[1]) / in.h : 0.0;
-    const double y = order_ == 2 ? estimate2(s, in) : estimate1(s, in);
+    const double y = step(s, in.beta_d, in.h);
     if (order_ == 2 && !in.signals.empty()) in.signals[1] = s[2];
     return {y, false};
   }
 
+  template <class T>
+  void start(std::span<T> s, const T& beta_d0) const {
+    s[0] = T{};
+    s[1] = beta_d0;
+    if (order_ == 2) s[2] = T{};
+  }
+  /// The filter's sample: β_d(t_k) = u, h = t_k − t_{k−1} (0 on the first sample).
+  template <class T>
+  T step(std::span<T> s, const T& u, double h) const {
+    return order_ == 2 ? estimate2(s, u, h) : estimate1(s, u, h);
+  }
+
  private:
   /// order 1: s[0] = y_{k−1}, s[1] = u_{k−1}.
-  double estimate1(std::span<double> s, const EstimatorInput& in) const {
-    const double h = in.h, du = in.beta_d - s[1];
-    double y = 0.0;
+  template <class T>
+  T estimate1(std::span<T> s, const T& u, double h) const {
+    const T du = u - s[1];
+    T y{};
     if (h > 0.0) {
       switch (method_) {
         case Method::Exact: {
@@ -76,14 +88,15 @@ class Filtered final : public EstimatorPlugin<Filtered> {
       }
     }
     s[0] = y;
-    s[1] = in.beta_d;
+    s[1] = u;
     return y;
   }
 
   /// order 2: s[0] = y_{k−1}, s[1] = u_{k−1}, s[2] = x_{k−1} (the first-order filtered derivative).
-  double estimate2(std::span<double> s, const EstimatorInput& in) const {
-    const double h = in.h, du = in.beta_d - s[1], x0 = s[2], y0 = s[0];
-    double x = 0.0, y = 0.0;
+  template <class T>
+  T estimate2(std::span<T> s, const T& u, double h) const {
+    const T du = u - s[1], x0 = s[2], y0 = s[0];
+    T x{}, y{};
     if (h > 0.0) {
       switch (method_) {
         case Method::Exact: {
@@ -105,7 +118,7 @@ class Filtered final : public EstimatorPlugin<Filtered> {
       }
     }
     s[0] = y;
-    s[1] = in.beta_d;
+    s[1] = u;
     s[2] = x;
     return y;
   }

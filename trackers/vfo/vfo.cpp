@@ -3,12 +3,13 @@
 //   h = k_p [e_x, e_y] + [ẋ_t, ẏ_t],   e_a = θ_a − θ_N                             (25)
 //   θ_a = Atan2c(σ h_y, σ h_x),   θ̇_a = (ḣ_y h_x − h_y ḣ_x)/(h_x² + h_y²)         (26)
 // ḣ = k_p ė + q̈_t with ė = q̇_t − q̇ and q̇ from the unicycle with v_N := Φ_v (no algebraic loop).
+// The law also runs in SIMD lanes (LaneTrackerPlugin: Monte Carlo sweeps with --lanes).
 #include <cmath>
 #include <ntrailer/sdk.hpp>
 
 namespace ntrailer {
 
-class Vfo final : public TrackerPlugin<Vfo> {
+class Vfo final : public LaneTrackerPlugin<Vfo> {
  public:
   static constexpr const char* kName = "vfo";
   static constexpr const char* kVersion = "1.0.0";

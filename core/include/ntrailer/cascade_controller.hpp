@@ -62,6 +62,8 @@ class CascadeController final : public Controller {
   const ControllerModel& model() const { return model_; }
   int lie_order() const { return lie_order_; }
   const Tracker& tracker() const { return *tracker_; }
+  /// Module i's β̇ estimator (1-based).
+  const BetaDotEstimator& estimator(int module) const { return *estimators_[module - 1]; }
 
  private:
   class State;

@@ -60,6 +60,7 @@ class LoopState {
 
  private:
   friend class SampledLoop;
+  friend class LaneLoop;  // runs in SIMD lanes (lane_simulation.cpp) move kLaneWidth states together
   LoopState() = default;
 
   long k_ = 0;

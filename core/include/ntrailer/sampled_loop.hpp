@@ -77,6 +77,10 @@ class SampledLoop {
   double period() const { return h_; }
 
   void sample(LoopState& s) const;
+  /// `sample` with the reference sample at t_k given (runs in lanes share one: lane_simulation.hpp).
+  void sample(LoopState& s, const ReferenceSample<double>& ref) const;
+  /// The measurement of `control`: the configuration with the noise of Fig. 7 (advances its generator).
+  std::span<const double> measure(LoopState& s) const;
   /// Throws PluginFailure (or what the controller throws) when the controller fails.
   void control(LoopState& s, bool signals = false) const;
   void hold(LoopState& s) const;

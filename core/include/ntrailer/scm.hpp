@@ -4,7 +4,7 @@
 //   v_d,i−1 = σ |L_i ω_di sin β_i + v_di cos β_i|                   (23, folding avoidance)
 //   β_di    = Atan2c(L_i ω_di · v_d,i−1, v_di · v_d,i−1)             (8)
 //   ω_d,i−1 = k_i (β_di − β_i) + β̇_di + ω_di                        (11)
-// Written once over the scalar type (double or Jet).
+// Written once over the scalar type (double, Jet, or Lane4 for runs in SIMD lanes: lane_cascade.hpp).
 #pragma once
 
 #include <cmath>
@@ -32,6 +32,7 @@ template <class T, class B>
 T scm_v_prev(const ScmParameters& p, double sigma, bool folding_avoidance, const T& omega_d, const T& v_d,
              const B& beta) {
   using std::abs;
+  using ntrailer::abs;  // Jet, Lane4 (lane_scalar.hpp, when included before this header)
   const auto [s, c] = sin_cos(beta);
   T v_prev = p.L * omega_d * s + v_d * c;  // (7)
   if (folding_avoidance) v_prev = sigma * abs(v_prev);    // (23)

@@ -4,7 +4,9 @@
 // divergence, non-finite values, a plugin's exception, the wall-clock limit) and the log.
 #pragma once
 
+#include <chrono>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "ntrailer/cascade_controller.hpp"
@@ -14,6 +16,8 @@
 #include "ntrailer/reference.hpp"
 #include "ntrailer/run_summary.hpp"
 #include "ntrailer/sampled_loop.hpp"
+#include "ntrailer/scenario_metrics.hpp"
+#include "ntrailer/swept_path.hpp"
 #include "ntrailer/termination.hpp"
 
 namespace ntrailer {
@@ -41,6 +45,36 @@ struct ClosedLoop {
   MeasurementNoise noise;
   std::optional<ActuatorLimits> actuator = {};  // plant.actuator; none: the command is applied
   std::optional<Footprint> footprint = {};      // plant.footprint; none: no swept path
+};
+
+/// The observers of one run of `loop` (early ends, metrics, step times, the log) and the summary
+/// they make: simulate() hands observers() to SampledLoop::run; runs in lanes call them per lane.
+/// Keeps references to `loop` and into itself (neither copied nor moved).
+class RunRecorder {
+ public:
+  RunRecorder(const ClosedLoop& loop, const LogSink& log, double h, long steps);
+  RunRecorder(const RunRecorder&) = delete;
+  RunRecorder& operator=(const RunRecorder&) = delete;
+  std::span<LoopObserver* const> observers() const { return observers_; }
+  /// The summary of the run that ended at s (`stop`: why it ended early; none: at the horizon).
+  RunSummary finish(const LoopState& s, const std::optional<LoopStop>& stop);
+
+ private:
+  const ClosedLoop& loop_;
+  std::chrono::steady_clock::time_point wall0_;
+  RunSummary r_;
+  NonFiniteGuard finite_;
+  RunMetrics metrics_;
+  JackKnifeGuard jack_knife_;
+  DivergenceGuard divergence_;
+  WallClockLimit wall_;
+  long every_;
+  SampleLog logger_;
+  InputMetrics inputs_;
+  PathMetrics path_;
+  StepTimes step_times_;
+  std::optional<SweptPath> swept_;
+  std::vector<LoopObserver*> observers_;
 };
 
 /// Throws std::invalid_argument when the parts do not fit (q0's size, N, the sample period).

@@ -10,6 +10,7 @@
 
 #include "ntrailer/error.hpp"
 #include "ntrailer/estimator.hpp"
+#include "ntrailer/lane_estimator.hpp"
 #include "ntrailer/plugin_sdk.hpp"
 
 namespace ntrailer {
@@ -29,6 +30,18 @@ struct PluginKindTraits<BetaDotEstimator> {
 
 template <class Derived>
 class EstimatorPlugin : public BetaDotEstimator {};
+
+/// EstimatorPlugin with the lane step (lane_estimator.hpp) from the plugin's start<T>/step<T>.
+template <class Derived>
+class LaneEstimatorPlugin : public EstimatorPlugin<Derived>, public LaneEstimator {
+ public:
+  void reset_lanes(std::span<Lane4> state, const Lane4& beta_d0) const final {
+    static_cast<const Derived&>(*this).start(state, beta_d0);
+  }
+  void estimate_lanes(std::span<Lane4> state, const Lane4& beta_d, double h, Lane4& out) const final {
+    out = static_cast<const Derived&>(*this).step(state, beta_d, h);
+  }
+};
 
 }  // namespace ntrailer
 

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "ntrailer/error.hpp"
+#include "ntrailer/lane_tracker.hpp"
 #include "ntrailer/plugin_sdk.hpp"
 #include "ntrailer/tracker.hpp"
 
@@ -43,6 +44,15 @@ class TrackerPlugin : public Tracker {
   }
   TrackerOutput<Jet> evaluate(const TrackerInput<Jet>& in, TrackerContext<Jet>& ctx) const final {
     return static_cast<const Derived&>(*this).law(in, ctx);
+  }
+};
+
+/// TrackerPlugin with the lane evaluation (lane_tracker.hpp): for a law that compiles on Lane4.
+template <class Derived>
+class LaneTrackerPlugin : public TrackerPlugin<Derived>, public LaneTracker {
+ public:
+  void evaluate_lanes(const TrackerInput<Lane4>& in, TrackerContext<Lane4>& ctx, TrackerOutput<Lane4>& out) const final {
+    out = static_cast<const Derived&>(*this).law(in, ctx);
   }
 };
 
