@@ -3,16 +3,20 @@
 #   common  the full N-trailer model with exact Jacobians, RK4 sensitivities, the feasible full
 #           reference (q_t, u_t) by flatness, the discrete Riccati recursion, a local test loop
 #   tvlqr   time-varying LQR along q_t
-#   nmpc    multiple-shooting NMPC: real-time iteration with a dense interior-point QP; Ipopt path
+#   nmpc    multiple-shooting NMPC: real-time iteration with an interior-point QP (condensed dense, or
+#           stage-wise by a Riccati recursion); Ipopt path
 add_library(ntrailer_baselines STATIC
   common/src/discretization.cpp
   common/src/full_model.cpp
   common/src/full_reference.cpp
   common/src/reference_lq.cpp
   common/src/riccati.cpp
+  nmpc/interior_point.cpp
   nmpc/nmpc.cpp
   nmpc/ocp.cpp
+  nmpc/ocp_qp.cpp
   nmpc/qp.cpp
+  nmpc/stage_qp.cpp
   tvlqr/tvlqr.cpp)
 target_include_directories(ntrailer_baselines PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ntrailer_baselines PUBLIC ntrailer::core)
@@ -51,6 +55,7 @@ if(NTRAILER_BUILD_TESTS)
     test/test_nmpc.cpp
     test/test_ipopt.cpp
     test/test_qp.cpp
+    test/test_stage_qp.cpp
     test/test_tvlqr.cpp)
   target_link_libraries(ntrailer_baselines_tests PRIVATE ntrailer_baselines_ipopt GTest::gtest_main)
   gtest_discover_tests(ntrailer_baselines_tests PROPERTIES LABELS "unit;baselines" DISCOVERY_TIMEOUT 30)

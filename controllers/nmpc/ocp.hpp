@@ -8,9 +8,13 @@
 // terminal weight P is the cost-to-go of the LQ problem along the reference beyond the horizon
 // (reference_lq.hpp: the Riccati recursion over `terminal_stages` more stages from τ_H), so that a
 // short horizon behaves like a long one; with terminal_stages = 0, P = terminal · Q.
-// One Gauss–Newton SQP iteration (the real-time iteration) linearises the shooting gaps, condenses
-// the states out (δS = G δU + g) and solves the box- and inequality-constrained QP in δU by the
-// interior-point method of qp.hpp; the cost is quadratic, so Gauss–Newton is its exact Hessian.
+// One Gauss–Newton SQP iteration (the real-time iteration) linearises the shooting gaps and solves
+// the box- and inequality-constrained QP of the step by the interior-point method, in one of two
+// forms (QpForm): condensed — the states eliminated (δS = G δU + g), a dense QP in δU (qp.hpp),
+// O(H³) — or stage-wise — states and inputs kept, the Newton systems by a Riccati recursion
+// (stage_qp.hpp), O(H). The two give the same interior-point iterates up to round-off: inputs
+// within the QP's tolerance of each other (measured ≤ 2e-8). The cost is quadratic, so
+// Gauss–Newton is its exact Hessian.
 #pragma once
 
 #include <limits>
@@ -19,6 +23,19 @@
 #include "nmpc/qp.hpp"
 
 namespace ntrailer::baselines {
+
+namespace rti {  // the pieces of one real-time iteration (ocp_qp.cpp)
+struct Linearization;
+struct InputBounds;
+struct Step;
+}  // namespace rti
+
+/// How the RTI's QP is formed and solved (ocp_qp.cpp). With rate bounds the RTI uses the condensed
+/// form whatever this says: in the stage-wise form the rate rows δu_k − δu_{k−1} need the previous
+/// input in the state, and that augmented recursion converged less reliably than the condensed form
+/// once the rows' barrier weights grew past 1e20 (Sim2, 30 stages, 3 rad/s², 1 m/s²: 1 of 151
+/// updates at the iteration limit where the condensed form converged).
+enum class QpForm { condensed, riccati };
 
 struct OcpParameters {
   TrackingWeights weights;
@@ -31,6 +48,7 @@ struct OcpParameters {
   double omega_rate_max = std::numeric_limits<double>::infinity(),
          v_rate_max = std::numeric_limits<double>::infinity();  // [rad/s², m/s²]
   double beta_max = 2.6;  // jack-knife limit 2.8 − margin 0.2 [rad]
+  QpForm qp_form = QpForm::condensed;
 };
 
 /// The shooting nodes and controls of one horizon starting at t0, with the reference on its grid.
@@ -76,6 +94,11 @@ class Ocp {
  private:
   void fill_reference(Trajectory& z, const FullReference& ref, StageCache& cache) const;
   Input project(const Input& u) const;
+  rti::InputBounds input_bounds(const Trajectory& z, const Input& u_prev, double dt_prev) const;
+  rti::Step solve_condensed(const Trajectory& z, const rti::Linearization& lin, const rti::InputBounds& b,
+                            const QpOptions& qo) const;
+  rti::Step solve_stagewise(const Trajectory& z, const rti::Linearization& lin, const rti::InputBounds& b,
+                            const QpOptions& qo) const;
 
   FullModel model_;
   OcpParameters p_;

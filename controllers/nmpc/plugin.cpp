@@ -37,6 +37,9 @@ class NmpcPlugin final : public ControllerFactory {
     v.push_back(ParameterSpec::real("v_rate_max", 0.0, "|v̇_0| bound (0: none)", "m/s^2").at_least(0.0));
     v.push_back(ParameterSpec::text("solver", "rti", {"rti", "ipopt"},
                                     "rti: one Gauss-Newton SQP step per update; ipopt: converged by Ipopt"));
+    v.push_back(ParameterSpec::text("qp", "condensed", {"condensed", "riccati"},
+                                    "RTI QP form: condensed (dense, O(H^3)) or riccati (stage-wise, O(H)); "
+                                    "same steps to the QP tolerance; with rate bounds condensed"));
     v.push_back(ParameterSpec::real("beta_max", d.ocp.beta_max, "|β_i| bound: the jack-knife limit less a margin", "rad")
                     .positive());
     return v;
@@ -55,6 +58,7 @@ class NmpcPlugin final : public ControllerFactory {
     o.omega_rate_max = v.real("omega_rate_max") > 0 ? v.real("omega_rate_max") : kNone;
     o.v_rate_max = v.real("v_rate_max") > 0 ? v.real("v_rate_max") : kNone;
     o.beta_max = v.real("beta_max");
+    o.qp_form = v.text("qp") == "riccati" ? QpForm::riccati : QpForm::condensed;
     p_.update_period = v.real("update_period");
     if (v.text("solver") == "ipopt") {
       if (std::isfinite(o.omega_rate_max) || std::isfinite(o.v_rate_max))

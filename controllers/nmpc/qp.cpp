@@ -1,8 +1,5 @@
-#include "qp.hpp"
+#include "nmpc/qp.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
 #include <stdexcept>
 
 namespace ntrailer::baselines {
@@ -12,54 +9,43 @@ using Eigen::ArrayXd;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-/// The rows y = J x = [x; C x] and Jᵀ w for w = [w_box; w_C].
-struct Rows {
-  const MatrixXd& C;
-  int n;
-  VectorXd apply(const VectorXd& x) const {
-    VectorXd y(n + C.rows());
-    y.head(n) = x;
-    y.tail(C.rows()) = C * x;
+/// The dense form: the rows y = J x = [x; C x], the reduced Newton matrix by one Cholesky.
+class DenseKkt final : public KktSystem {
+ public:
+  explicit DenseKkt(const Qp& qp) : qp_(qp), n_(static_cast<int>(qp.H.rows())), mc_(static_cast<int>(qp.C.rows())) {}
+
+  int variables() const override { return n_; }
+  int rows() const override { return n_ + mc_; }
+  int box_rows() const override { return n_; }
+  VectorXd start(const VectorXd& box) const override { return box; }
+  VectorXd apply(const VectorXd& x) const override {
+    VectorXd y(n_ + mc_);
+    y.head(n_) = x;
+    y.tail(mc_) = qp_.C * x;
     return y;
   }
-  VectorXd transpose_apply(const VectorXd& w) const {
-    VectorXd r = w.head(n);
-    if (C.rows() > 0) r += C.transpose() * w.tail(C.rows());
+  VectorXd transpose_apply(const VectorXd& w) const override {
+    VectorXd r = w.head(n_);
+    if (mc_ > 0) r += qp_.C.transpose() * w.tail(mc_);
     return r;
   }
-};
-
-/// The largest α ∈ (0, 1] keeping v + α dv ≥ 0 where mask is set.
-double max_step(const ArrayXd& v, const ArrayXd& dv, const ArrayXd& mask) {
-  double a = 1.0;
-  for (Eigen::Index i = 0; i < v.size(); ++i)
-    if (mask[i] > 0 && dv[i] < 0) a = std::min(a, -v[i] / dv[i]);
-  return a;
-}
-
-/// The interior-point iterate: slacks and multipliers of the lower and upper side of every row.
-struct Iterate {
-  VectorXd x;
-  ArrayXd sl, su, zl, zu;
-};
-
-struct Direction {
-  VectorXd dx;
-  ArrayXd dsl, dsu, dzl, dzu;
-};
-
-/// Cholesky of H + JᵀDJ; near convergence D spans many decades and round-off can cost the
-/// factorisation its definiteness: a diagonal shift of 1e-14…1e-8 of the largest entry then restores it.
-Eigen::LLT<MatrixXd> factorize(MatrixXd& M) {
-  Eigen::LLT<MatrixXd> llt(M);
-  const double big = M.diagonal().cwiseAbs().maxCoeff();
-  for (double shift = 1e-14; llt.info() != Eigen::Success && shift <= 1e-8; shift *= 100) {
-    M.diagonal().array() += shift * big;
-    llt.compute(M);
+  VectorXd gradient(const VectorXd& x) const override { return qp_.H * x + qp_.g; }
+  double dual_norm(const VectorXd& v) const override { return v.cwiseAbs().maxCoeff(); }
+  double gradient_scale() const override { return qp_.g.cwiseAbs().maxCoeff(); }
+  void factorize(const ArrayXd& D) override {
+    MatrixXd M = qp_.H;
+    M.diagonal() += D.head(n_).matrix();
+    if (mc_ > 0) M.noalias() += qp_.C.transpose() * D.tail(mc_).matrix().asDiagonal() * qp_.C;
+    llt_ = shifted_cholesky(M, "solve_qp: reduced KKT matrix");
   }
-  if (llt.info() != Eigen::Success) throw std::runtime_error("solve_qp: reduced KKT matrix not positive definite");
-  return llt;
-}
+  VectorXd solve(const VectorXd& rhs) const override { return llt_.solve(rhs); }
+  double objective(const VectorXd& x) const override { return 0.5 * x.dot(qp_.H * x) + qp_.g.dot(x); }
+
+ private:
+  const Qp& qp_;
+  int n_, mc_;
+  Eigen::LLT<MatrixXd> llt_;
+};
 
 }  // namespace
 
@@ -68,87 +54,12 @@ QpResult solve_qp(const Qp& qp, const QpOptions& opt) {
   if (qp.H.cols() != n || qp.g.size() != n || qp.lb.size() != n || qp.ub.size() != n ||
       (mc > 0 && qp.C.cols() != n) || qp.cl.size() != mc || qp.cu.size() != mc)
     throw std::invalid_argument("solve_qp: inconsistent sizes");
-  const Rows J{qp.C, n};
-  const int m = n + mc;
-  ArrayXd lo(m), hi(m);
+  ArrayXd lo(n + mc), hi(n + mc);
   lo << qp.lb.array(), qp.cl.array();
   hi << qp.ub.array(), qp.cu.array();
   if ((lo > hi).any()) throw std::invalid_argument("solve_qp: a lower bound above its upper bound");
-  const ArrayXd ml = lo.isFinite().cast<double>(), mu = hi.isFinite().cast<double>();
-  const ArrayXd lo0 = (ml > 0).select(lo, 0.0), hi0 = (mu > 0).select(hi, 0.0);
-  const double sides = std::max(1.0, ml.sum() + mu.sum());
-
-  // Start strictly inside the box (its slacks exact), elsewhere slacks of at least 1.
-  Iterate it;
-  it.x = VectorXd::Zero(n);
-  for (int i = 0; i < n; ++i) {
-    const double a = ml[i] > 0 ? lo[i] : -std::numeric_limits<double>::infinity();
-    const double b = mu[i] > 0 ? hi[i] : std::numeric_limits<double>::infinity();
-    if (std::isfinite(a) && std::isfinite(b)) it.x[i] = std::clamp(0.0, a + 0.01 * (b - a), b - 0.01 * (b - a));
-    else if (std::isfinite(a)) it.x[i] = std::max(0.0, a + 1.0);
-    else if (std::isfinite(b)) it.x[i] = std::min(0.0, b - 1.0);
-  }
-  const ArrayXd y0 = J.apply(it.x).array();
-  it.sl = (y0 - lo0).max(1.0);
-  it.su = (hi0 - y0).max(1.0);
-  it.sl.head(n) = (ml.head(n) > 0).select(y0.head(n) - lo0.head(n), 1.0);
-  it.su.head(n) = (mu.head(n) > 0).select(hi0.head(n) - y0.head(n), 1.0);
-  it.zl = ml;
-  it.zu = mu;
-
-  const double scale = 1.0 + qp.g.cwiseAbs().maxCoeff();
-  QpResult res;
-  for (res.iterations = 0; res.iterations < opt.max_iterations; ++res.iterations) {
-    const ArrayXd y = J.apply(it.x).array();
-    const VectorXd rd = qp.H * it.x + qp.g + J.transpose_apply((it.zu * mu - it.zl * ml).matrix());
-    const ArrayXd rpl = (y - lo0 - it.sl) * ml, rpu = (hi0 - y - it.su) * mu;
-    const double mu_now = ((it.sl * it.zl * ml).sum() + (it.su * it.zu * mu).sum()) / sides;
-    const double rp = std::max(rpl.abs().maxCoeff(), rpu.abs().maxCoeff());
-    if (rd.cwiseAbs().maxCoeff() <= opt.tolerance * scale && rp <= opt.tolerance * (1.0 + hi0.abs().maxCoeff()) &&
-        mu_now <= opt.tolerance) {
-      res.converged = true;
-      break;
-    }
-    const ArrayXd D = it.zl / it.sl * ml + it.zu / it.su * mu;
-    MatrixXd M = qp.H;
-    M.diagonal() += D.head(n).matrix();
-    if (mc > 0) M.noalias() += qp.C.transpose() * D.tail(mc).matrix().asDiagonal() * qp.C;
-    const Eigen::LLT<MatrixXd> llt = factorize(M);
-
-    auto direction = [&](const ArrayXd& rcl, const ArrayXd& rcu) {
-      const ArrayXd al = (-rcl - it.zl * rpl) / it.sl * ml, au = (-rcu - it.zu * rpu) / it.su * mu;
-      Direction d;
-      d.dx = llt.solve(-rd + J.transpose_apply((al - au).matrix()));
-      const ArrayXd Jdx = J.apply(d.dx).array();
-      d.dsl = (Jdx + rpl) * ml;
-      d.dsu = (-Jdx + rpu) * mu;
-      d.dzl = (-rcl - it.zl * d.dsl) / it.sl * ml;
-      d.dzu = (-rcu - it.zu * d.dsu) / it.su * mu;
-      return d;
-    };
-    auto step_length = [&](const Direction& d) {
-      return std::min({max_step(it.sl, d.dsl, ml), max_step(it.su, d.dsu, mu), max_step(it.zl, d.dzl, ml),
-                       max_step(it.zu, d.dzu, mu)});
-    };
-    // Predictor (affine scaling), then Mehrotra's centring σ = (μ_aff/μ)³ with the second-order term.
-    const Direction aff = direction(it.sl * it.zl * ml, it.su * it.zu * mu);
-    const double a_aff = step_length(aff);
-    const double mu_aff = (((it.sl + a_aff * aff.dsl) * (it.zl + a_aff * aff.dzl) * ml).sum() +
-                           ((it.su + a_aff * aff.dsu) * (it.zu + a_aff * aff.dzu) * mu).sum()) / sides;
-    const double sigma = std::pow(mu_aff / std::max(mu_now, 1e-300), 3);
-    const Direction d = direction((it.sl * it.zl + aff.dsl * aff.dzl - sigma * mu_now) * ml,
-                                  (it.su * it.zu + aff.dsu * aff.dzu - sigma * mu_now) * mu);
-    const double a = std::min(1.0, 0.995 * step_length(d));
-    it.x += a * d.dx;
-    it.sl = (it.sl + a * d.dsl) * ml + (1.0 - ml);
-    it.su = (it.su + a * d.dsu) * mu + (1.0 - mu);
-    it.zl += a * d.dzl;
-    it.zu += a * d.dzu;
-  }
-  res.x = it.x;
-  res.objective = 0.5 * it.x.dot(qp.H * it.x) + qp.g.dot(it.x);
-  res.multipliers = (it.zu * mu - it.zl * ml).matrix();
-  return res;
+  DenseKkt kkt(qp);
+  return interior_point(kkt, lo, hi, opt);
 }
 
 }  // namespace ntrailer::baselines

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "nmpc/nmpc.hpp"
+#include "ntrailer/baselines/discretization.hpp"
 #include "ntrailer/baselines/local_loop.hpp"
 #include "scenarios.hpp"
 #include "ntrailer/unicycle_reference.hpp"
@@ -76,6 +77,63 @@ TEST(Nmpc, InputBoundsHoldInTheQp) {
   EXPECT_LE(r.m.max_abs_omega0, 0.4 * (1 + 1e-12));
   EXPECT_LE(r.m.max_abs_v0, 0.25 * (1 + 1e-12));
   EXPECT_GT(r.m.max_abs_omega0, 0.4 * (1 - 1e-6));  // the bound was active
+}
+
+/// The stage-wise (Riccati) form of the QP against the condensed one along one closed loop: Sim2
+/// from the paper's start on the nominal model with the condensed controller's inputs; at every
+/// update the Riccati form starts from a copy of the condensed controller's state (the same
+/// horizon, measurement and held input), so each update compares one QP solved both ways.
+struct FormComparison {
+  double max_input_difference = 0.0;  // max |u_riccati − u_condensed| over the updates
+  int differing_iteration_counts = 0;
+  int updates = 0, unconverged = 0;
+};
+
+FormComparison riccati_against_condensed(NmpcParameters p, double horizon) {
+  const std::vector<double> L(3, 0.25);
+  const UnicycleReference ref = test::sim_reference(false, horizon + 20.0);
+  const FullReference full(ref, L);
+  p.ocp.qp_form = QpForm::condensed;
+  const NmpcController dense(L, p);
+  p.ocp.qp_form = QpForm::riccati;
+  const NmpcController stage(L, p);
+  NmpcController::State sd = dense.make_state();
+  const std::vector<double> q0 = test::sim_start(false, 3);
+  Vector q = Eigen::Map<const Vector>(q0.data(), 5);
+  FormComparison f;
+  for (double t = 0.0; t < horizon; t += p.update_period) {
+    NmpcController::State ss = sd;
+    const Input ud = dense.step(sd, t, q, full), us = stage.step(ss, t, q, full);
+    f.max_input_difference = std::max(f.max_input_difference, (ud - us).cwiseAbs().maxCoeff());
+    f.differing_iteration_counts += sd.last.qp_iterations != ss.last.qp_iterations;
+    f.unconverged += !sd.last.qp_converged + !ss.last.qp_converged;
+    ++f.updates;
+    q = rk4_step(dense.model(), q, ud, p.update_period, 4);
+  }
+  std::printf("[riccati vs condensed] %d updates: max |du| %.3g, %d differing iteration counts, %d unconverged\n",
+              f.updates, f.max_input_difference, f.differing_iteration_counts, f.unconverged);
+  return f;
+}
+
+/// The two forms take the same steps (the same interior-point iterates up to round-off): from the
+/// paper's Sim2 start with the input bounds active at first, 151 updates. Both converge to the QP
+/// tolerance 1e-10 on the scaled KKT residuals, i.e. to about 1e-7 in the inputs (the dual residual
+/// ≤ 1e-10 · (1 + max|g|), max|g| up to ~1e3, the reduced Hessian's curvature ≥ 2 r = 2): measured
+/// 2.0e-8, one update one iteration apart.
+TEST(Nmpc, RiccatiFormTakesTheCondensedFormsSteps) {
+  const FormComparison f = riccati_against_condensed(every_stage(), 15.0);
+  EXPECT_LT(f.max_input_difference, 1e-7);
+  EXPECT_LE(f.differing_iteration_counts, 3);
+  EXPECT_EQ(f.unconverged, 0);
+}
+
+/// With rate bounds the RTI forms the condensed QP whatever qp_form says (ocp.hpp): bit-identical.
+TEST(Nmpc, RateBoundsTakeTheCondensedForm) {
+  NmpcParameters p = every_stage();
+  p.ocp.omega_rate_max = 3.0;
+  p.ocp.v_rate_max = 1.0;
+  const FormComparison f = riccati_against_condensed(p, 5.0);
+  EXPECT_EQ(f.max_input_difference, 0.0);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // The whole-vehicle baselines (controllers/, docs/baselines.md): one NMPC real-time iteration at
-// N = 1, 3, 5 trailers and H = 20, 40, 80 stages (Δ = 0.1 s; shift, linearisation, condensing,
-// interior-point QP and the terminal LQ recursion — what one 20 ms update costs), the TV-LQR gain
+// N = 1, 3, 5 trailers and H = 20, 40, 80 stages (Δ = 0.1 s; shift, linearisation, the
+// interior-point QP in its condensed (third argument 0) or stage-wise Riccati form (1), and the
+// terminal LQ recursion — what one 20 ms update costs), the TV-LQR gain
 // update and its per-sample law, and Ipopt's converged solve of a short horizon. The closed loop
 // runs on the nominal model along the Sim1 reference from 2 cm beside it (typical QP work).
 #include <benchmark/benchmark.h>
@@ -35,6 +36,7 @@ void BM_NmpcRtiStep(benchmark::State& state) {
   const FullReference full(ref, L);
   NmpcParameters p;
   p.ocp.stages = static_cast<int>(state.range(1));
+  p.ocp.qp_form = state.range(2) ? QpForm::riccati : QpForm::condensed;
   p.update_period = p.ocp.stage_dt;
   const NmpcController c(L, p);
   NmpcController::State s = c.make_state();
@@ -50,7 +52,7 @@ void BM_NmpcRtiStep(benchmark::State& state) {
   }
   state.counters["qp_iterations"] = benchmark::Counter(double(s.qp_iterations) / double(s.updates));
 }
-BENCHMARK(BM_NmpcRtiStep)->ArgsProduct({{1, 3, 5}, {20, 40, 80}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_NmpcRtiStep)->ArgsProduct({{1, 3, 5}, {20, 40, 80}, {0, 1}})->Unit(benchmark::kMicrosecond);
 
 void BM_TvlqrGainUpdate(benchmark::State& state) {
   const int N = static_cast<int>(state.range(0));

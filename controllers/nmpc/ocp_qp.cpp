@@ -1,0 +1,190 @@
+// The real-time iteration's QP (ocp.hpp): the shooting gaps linearised at the current horizon,
+//   δs_{k+1} = A_k δs_k + B_k δu_k + (F(s_k, u_k) − s_{k+1}),   δs_0 = q − s_0,
+// the cost Σ ‖s + δs − q_t‖²_Q + ‖u + δu − u_t‖²_R (+ the terminal ‖·‖²_P), the input box
+// (the first input's rate against the input applied before intersected into it), |β_i(s_k + δs_k)| ≤ β_max
+// for k = 1..H and the rates between consecutive stages — in the condensed or the stage-wise form.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "nmpc/ocp.hpp"
+#include "nmpc/stage_qp.hpp"
+#include "ntrailer/baselines/discretization.hpp"
+
+namespace ntrailer::baselines {
+
+namespace rti {
+
+struct Linearization {
+  std::vector<DiscreteStep> steps;  // F and its sensitivities at (s_k, u_k)
+  std::vector<Vector> gaps;         // F(s_k, u_k) − s_{k+1}
+  Vector x0;                        // δs_0 = q − s_0: the measurement enters here
+  double gap = 0.0;                 // max |·| of x0 and the gaps
+};
+
+struct InputBounds {
+  Vector lb, ub;  // on δU (2H)
+  bool rates = false;
+  Eigen::Vector2d rate;  // [rad/s², m/s²]
+};
+
+struct Step {
+  Vector du, ds;  // δU (2H), δS (n(H+1))
+  int iterations = 0;
+  bool converged = false;
+};
+
+}  // namespace rti
+
+namespace {
+
+rti::Linearization linearize(const FullModel& m, const Trajectory& z, const Vector& q, double dt, int substeps) {
+  const int H = static_cast<int>(z.u.cols());
+  rti::Linearization lin;
+  lin.x0 = q - z.s.col(0);
+  lin.gap = lin.x0.cwiseAbs().maxCoeff();
+  for (int k = 0; k < H; ++k) {
+    lin.steps.push_back(rk4_step_sensitivity(m, z.s.col(k), z.u.col(k), dt, substeps));
+    lin.gaps.push_back(lin.steps[k].x - z.s.col(k + 1));
+    lin.gap = std::max(lin.gap, lin.gaps[k].cwiseAbs().maxCoeff());
+  }
+  return lin;
+}
+
+/// The condensed linearisation δS = G δU + g (block k of δS: δs_k; G block lower triangular).
+struct Condensed {
+  Matrix G;
+  Vector g;
+};
+
+Condensed condense(const rti::Linearization& lin, int n) {
+  const int H = static_cast<int>(lin.steps.size());
+  Condensed c{Matrix::Zero(n * (H + 1), 2 * H), Vector(n * (H + 1))};
+  c.g.head(n) = lin.x0;
+  for (int k = 0; k < H; ++k) {
+    const DiscreteStep& d = lin.steps[k];
+    c.g.segment(n * (k + 1), n) = d.A * c.g.segment(n * k, n) + lin.gaps[k];
+    if (k > 0) c.G.block(n * (k + 1), 0, n, 2 * k).noalias() = d.A * c.G.block(n * k, 0, n, 2 * k);
+    c.G.block(n * (k + 1), 2 * k, n, 2) = d.B;
+  }
+  return c;
+}
+
+}  // namespace
+
+IterationStats Ocp::iterate(Trajectory& z, const Vector& q, const Input& u_prev, double dt_prev,
+                            const QpOptions& qo) const {
+  const int n = state_size(), H = p_.stages;
+  const rti::Linearization lin = linearize(model_, z, q, p_.stage_dt, p_.substeps);
+  const rti::InputBounds b = input_bounds(z, u_prev, dt_prev);
+  // Rate bounds couple consecutive stages: the condensed form takes them (ocp.hpp, QpForm).
+  const bool stagewise = p_.qp_form == QpForm::riccati && !b.rates;
+  const rti::Step st = stagewise ? solve_stagewise(z, lin, b, qo) : solve_condensed(z, lin, b, qo);
+  Eigen::Map<Vector>(z.u.data(), 2 * H) += st.du;
+  Eigen::Map<Vector>(z.s.data(), n * (H + 1)) += st.ds;
+  return {st.iterations, st.converged, lin.gap, st.du.cwiseAbs().maxCoeff()};
+}
+
+rti::InputBounds Ocp::input_bounds(const Trajectory& z, const Input& u_prev, double dt_prev) const {
+  const int H = p_.stages;
+  const Eigen::Map<const Vector> u(z.u.data(), 2 * H);
+  const Vector umax = Eigen::Vector2d(p_.omega_max, p_.v_max).replicate(H, 1);
+  rti::InputBounds b;
+  b.rate = Eigen::Vector2d(p_.omega_rate_max, p_.v_rate_max);
+  b.lb = -umax - u;
+  b.ub = umax - u;
+  b.rates = std::isfinite(b.rate[0]) || std::isfinite(b.rate[1]);
+  if (b.rates) {
+    b.lb.head(2) = b.lb.head(2).cwiseMax(u_prev - b.rate * dt_prev - u.head(2));
+    b.ub.head(2) = b.ub.head(2).cwiseMin(u_prev + b.rate * dt_prev - u.head(2));
+    for (int j = 0; j < 2; ++j)  // an input applied outside today's bounds: the bounds win
+      if (b.lb[j] > b.ub[j]) b.lb[j] = b.ub[j] = std::clamp(u_prev[j], -umax[j], umax[j]) - u[j];
+  }
+  return b;
+}
+
+rti::Step Ocp::solve_condensed(const Trajectory& z, const rti::Linearization& lin, const rti::InputBounds& b,
+                               const QpOptions& qo) const {
+  const int n = state_size(), N = model_.trailers(), H = p_.stages, nu = 2 * H;
+  const Condensed c = condense(lin, n);
+  const Eigen::Map<const Vector> s(z.s.data(), n * (H + 1)), xr(z.xr.data(), n * (H + 1));
+  const Eigen::Map<const Vector> u(z.u.data(), nu), ur(z.ur.data(), nu);
+
+  // Cost Σ ‖s + δs − xr‖²_W + ‖u + δu − ur‖²_R as ½ δUᵀ H δU + hᵀ δU.
+  Vector w(n * (H + 1)), wr(nu);
+  for (int k = 0; k < H; ++k) w.segment(n * k, n) = qdiag_;
+  w.tail(n).setZero();  // the terminal node's weight P is a full matrix, added below
+  for (int k = 0; k < H; ++k) wr.segment(2 * k, 2) = rdiag_;
+  const Vector rs = s + c.g - xr;
+  const Matrix WG = w.cwiseSqrt().asDiagonal() * c.G;
+  Qp qp;
+  qp.H = 2.0 * WG.transpose() * WG;
+  qp.H.diagonal() += 2.0 * wr;
+  qp.g = 2.0 * (c.G.transpose() * w.cwiseProduct(rs) + wr.cwiseProduct(u - ur));
+  const auto GH = c.G.bottomRows(n);
+  qp.H.noalias() += 2.0 * GH.transpose() * z.P * GH;
+  qp.g.noalias() += 2.0 * GH.transpose() * (z.P * rs.tail(n));
+  qp.lb = b.lb;
+  qp.ub = b.ub;
+
+  // General rows: β_i at stages 1..H, then the rates between consecutive stages.
+  const int nr = b.rates ? 2 * (H - 1) : 0;
+  qp.C.setZero(N * H + nr, nu);
+  qp.cl.resize(N * H + nr);
+  qp.cu.resize(N * H + nr);
+  for (int k = 1; k <= H; ++k)
+    for (int i = 0; i < N; ++i) {
+      const int r = N * (k - 1) + i, row = n * k + i;
+      qp.C.row(r) = c.G.row(row);
+      qp.cl[r] = -p_.beta_max - (s[row] + c.g[row]);
+      qp.cu[r] = p_.beta_max - (s[row] + c.g[row]);
+    }
+  for (int k = 1; k < H && b.rates; ++k)
+    for (int j = 0; j < 2; ++j) {
+      const int r = N * H + 2 * (k - 1) + j;
+      qp.C(r, 2 * k + j) = 1.0;
+      qp.C(r, 2 * (k - 1) + j) = -1.0;
+      const double du = u[2 * k + j] - u[2 * (k - 1) + j];
+      qp.cl[r] = -b.rate[j] * p_.stage_dt - du;
+      qp.cu[r] = b.rate[j] * p_.stage_dt - du;
+    }
+
+  const QpResult res = solve_qp(qp, qo);
+  return {res.x, c.G * res.x + c.g, res.iterations, res.converged};
+}
+
+/// The stage-wise form: stage k holds δu_k and δs_{k+1}. Without rate bounds only (iterate()).
+rti::Step Ocp::solve_stagewise(const Trajectory& z, const rti::Linearization& lin, const rti::InputBounds& b,
+                               const QpOptions& qo) const {
+  const int n = state_size(), N = model_.trailers(), H = p_.stages;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  StageQp qp;
+  qp.x0 = lin.x0;
+  qp.stages.resize(H);
+  for (int k = 0; k < H; ++k) {
+    QpStage& st = qp.stages[k];
+    st.A = lin.steps[k].A;
+    st.B = lin.steps[k].B;
+    st.c = lin.gaps[k];
+    st.R = (2.0 * rdiag_).asDiagonal();
+    st.r = 2.0 * rdiag_.cwiseProduct(z.u.col(k) - z.ur.col(k));
+    const Vector e = z.s.col(k + 1) - z.xr.col(k + 1);
+    st.Q = k + 1 < H ? Matrix((2.0 * qdiag_).asDiagonal()) : Matrix(2.0 * z.P);
+    st.q = k + 1 < H ? Vector(2.0 * qdiag_.cwiseProduct(e)) : Vector(2.0 * (z.P * e));
+    st.lbu = b.lb.segment(2 * k, 2);
+    st.ubu = b.ub.segment(2 * k, 2);
+    st.lbx = Vector::Constant(n, -kInf);
+    st.ubx = Vector::Constant(n, kInf);
+    st.lbx.head(N) = -p_.beta_max - z.s.col(k + 1).head(N).array();
+    st.ubx.head(N) = p_.beta_max - z.s.col(k + 1).head(N).array();
+    st.Cg.resize(0, n);
+    st.Dg.resize(0, 2);
+  }
+  const QpResult res = solve_stage_qp(qp, qo);
+  rti::Step step{res.x.head(2 * H), Vector(n * (H + 1)), res.iterations, res.converged};
+  step.ds.head(n) = lin.x0;
+  step.ds.tail(n * H) = res.x.tail(n * H);
+  return step;
+}
+
+}  // namespace ntrailer::baselines
