@@ -35,8 +35,47 @@ std::string binary_identity() {
 }
 }  // namespace
 
-std::string resume_key(const Config& c) {
-  std::string s = to_yaml(c) + "\n" + binary_identity() + identity(c.tracker.plugin->file);
+namespace {
+/// Appends `n` to `out`: scalars length-prefixed (so no text can imitate structure), with their tag.
+void append_tree(const YAML::Node& n, std::string& out) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map:
+      out += '{';
+      for (const auto& kv : n) {
+        append_tree(kv.first, out);
+        append_tree(kv.second, out);
+      }
+      out += '}';
+      return;
+    case YAML::NodeType::Sequence:
+      out += '[';
+      for (const auto& item : n) append_tree(item, out);
+      out += ']';
+      return;
+    case YAML::NodeType::Scalar:
+      out += n.Tag() + ' ' + std::to_string(n.Scalar().size()) + ':' + n.Scalar();
+      return;
+    case YAML::NodeType::Null:
+      out += n.Tag() + '~';
+      return;
+    case YAML::NodeType::Undefined:
+      out += '?';
+      return;
+  }
+}
+}  // namespace
+
+std::string tree_text(const YAML::Node& root) {
+  std::string out;
+  append_tree(root, out);
+  return out;
+}
+
+std::string resume_key(const Config& c, const std::string& tree, const BatchRun& r, const BatchOptions& o) {
+  std::string s = "config " + std::filesystem::absolute(r.config).string() + "\n" + tree + "\n" + binary_identity();
+  for (const auto& p : o.plugin_paths) s += "plugin-path " + p + "\n";
+  for (const PluginChoice* p : {&c.tracker, &c.controller_plugin, &c.reference_plugin})
+    if (p->plugin) s += identity(p->plugin->file);
   for (const PluginChoice& e : c.estimators) s += identity(e.plugin->file);
   return fnv1a(s);
 }

@@ -135,8 +135,10 @@ void run_one(long index, const BatchRun& r, const BatchOptions& o, Kept& kept, c
   nlohmann::ordered_json result;
   std::string key;
   try {
-    c.emplace(load_config(kept.parsed(r.config), r.sets, {o.plugin_paths.begin(), o.plugin_paths.end()}, &kept.registry));
-    key = resume_key(*c);
+    std::string tree;
+    c.emplace(load_config(kept.parsed(r.config), r.sets, {o.plugin_paths.begin(), o.plugin_paths.end()}, &kept.registry,
+                          [&](const YAML::Node& root) { tree = tree_text(root); }));
+    key = resume_key(*c, tree, r, o);
   } catch (const InputError& e) {
     result = refused(e);
   } catch (const std::exception& e) {

@@ -213,9 +213,11 @@ Config load_config(const std::filesystem::path& file, const std::vector<std::str
 }
 
 Config load_config(const ParsedYaml& base, const std::vector<std::string>& overrides,
-                   const std::vector<std::filesystem::path>& extra_plugin_paths, PluginRegistry* reuse) {
+                   const std::vector<std::filesystem::path>& extra_plugin_paths, PluginRegistry* reuse,
+                   const std::function<void(const YAML::Node&)>& read) {
   auto src = std::make_shared<YamlSource>();
   const ParsedYaml::Overridden tree(base, overrides, *src);
+  if (read) read(tree.root());
   return read_config(tree.root(), src, base.file(), extra_plugin_paths, reuse);
 }
 

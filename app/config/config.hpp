@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,6 +18,10 @@
 #include "ntrailer/profile.hpp"
 #include "ntrailer/reference.hpp"
 #include "ntrailer/simulator.hpp"
+
+namespace YAML {
+class Node;
+}
 
 namespace ntrailer {
 
@@ -77,9 +82,12 @@ Config load_config(const std::filesystem::path& file, const std::vector<std::str
                    PluginRegistry* reuse = nullptr);  // a registry to reuse when its search path matches
 
 /// The same from a file parsed once (yaml_view.hpp): what a sweep's worker does at every run.
+/// `read`, when given, is shown the tree the config is read from (its overrides applied) before
+/// it is read: the worker's resume key hashes it (app/batch/resume_key.hpp).
 class ParsedYaml;
 Config load_config(const ParsedYaml& base, const std::vector<std::string>& overrides,
-                   const std::vector<std::filesystem::path>& extra_plugin_paths, PluginRegistry* reuse = nullptr);
+                   const std::vector<std::filesystem::path>& extra_plugin_paths, PluginRegistry* reuse = nullptr,
+                   const std::function<void(const YAML::Node&)>& read = {});
 
 /// The fully resolved config (defaults, plugin versions and files included) as YAML text.
 std::string to_yaml(const Config& c);

@@ -38,6 +38,11 @@ touch -d "+1 minute" "$tmp/plugins/libntrailer_tracker_throwing.so"
 grep -q "2 runs: 1 kept, 1 changed and rerun, 0 new" <<<"$(sw)" && ok "resume: a rebuilt plugin reruns its run" || bad "resume rebuilt plugin"
 sed -i 's/gains: \[50, 20, 5\]/gains: [50, 20, 6]/' "$tmp/base.yaml"
 grep -q "2 runs: 0 kept, 2 changed and rerun, 0 new" <<<"$(sw)" && ok "resume: an edited base config reruns" || bad "resume edited base: $(sw)"
+# The key hashes the base's tree with the overrides applied: comments, and a value that every run
+# overrides (horizon), are not part of what the runs read.
+printf '# a comment\n' >> "$tmp/base.yaml"
+sed -i 's/^horizon: .*/horizon: 99  # overridden by set: [horizon=1.5]/' "$tmp/base.yaml"
+grep -q "2 runs: 2 kept, 0 changed and rerun, 0 new" <<<"$(sw)" && ok "resume: a comment or an overridden value keeps the runs" || bad "resume comment: $(sw)"
 
 # --- #7 a hanging plugin: --run-timeout ends the run (time_limit), runs.csv appears while it hangs,
 # and a resumed sweep keeps the timed-out run instead of hanging again.
