@@ -23,8 +23,10 @@ std::string quoted(const std::string& name) {
   return o + "\"";
 }
 
+}  // namespace
+
 /// A prepared statement, finalized on scope exit.
-class Statement {
+class ResultsDb::Statement {
  public:
   Statement(sqlite3* db, const std::string& sql) : db_(db) {
     if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s_, nullptr) != SQLITE_OK)
@@ -40,6 +42,11 @@ class Statement {
     else if (const auto* t = std::get_if<std::string>(&c)) rc = sqlite3_bind_text(s_, i, t->data(), static_cast<int>(t->size()), SQLITE_TRANSIENT);
     else rc = sqlite3_bind_null(s_, i);
     if (rc != SQLITE_OK) throw std::runtime_error(std::string("results database: ") + sqlite3_errmsg(db_));
+  }
+  /// Ready to run again: bindings cleared.
+  void reset() {
+    sqlite3_reset(s_);
+    sqlite3_clear_bindings(s_);
   }
   /// Steps once: true while a row is available.
   bool step() {
@@ -62,7 +69,6 @@ class Statement {
   sqlite3* db_;
   sqlite3_stmt* s_ = nullptr;
 };
-}  // namespace
 
 std::string cell_text(const Cell& c) {
   if (const auto* v = std::get_if<long long>(&c)) return std::to_string(*v);
@@ -140,6 +146,7 @@ ResultsDb::~ResultsDb() {
     commit();
   } catch (...) {  // a destructor does not throw; the rows since the last commit are rerun on resume
   }
+  prepared_.clear();  // finalized before the connection closes
   sqlite3_close(db_);
 }
 
@@ -170,12 +177,18 @@ bool ResultsDb::write_row(const char* verb, const std::string& id, const std::ve
     throw std::runtime_error(file_.string() + ": a row of " + std::to_string(values.size()) + " values for " +
                              std::to_string(columns_.size()) + " columns");
   begin_if_needed();
-  std::string sql = std::string(verb) + " INTO runs VALUES (?";
-  for (std::size_t i = 0; i < columns_.size(); ++i) sql += ", ?";
-  Statement s(db_, sql + ")");
+  std::unique_ptr<Statement>& prepared = prepared_[verb];
+  if (!prepared) {
+    std::string sql = std::string(verb) + " INTO runs VALUES (?";
+    for (std::size_t i = 0; i < columns_.size(); ++i) sql += ", ?";
+    prepared = std::make_unique<Statement>(db_, sql + ")");
+  }
+  Statement& s = *prepared;
+  s.reset();
   s.bind(1, id);
   for (std::size_t i = 0; i < values.size(); ++i) s.bind(static_cast<int>(i) + 2, values[i]);
   s.step();
+  s.reset();  // not left pending on the connection (COMMIT)
   return sqlite3_changes(db_) == 1;
 }
 

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -73,6 +74,7 @@ class ResultsDb {
   void exec(const std::string& sql);
   bool write_row(const char* verb, const std::string& id, const std::vector<Cell>& values);
   void begin_if_needed();
+  class Statement;  // a prepared statement (results_db.cpp)
 
   std::filesystem::path file_;
   std::vector<Column> columns_;
@@ -80,6 +82,7 @@ class ResultsDb {
   sqlite3* db_ = nullptr;
   bool in_transaction_ = false;
   double transaction_start_ = 0;  // steady clock, s
+  std::map<std::string, std::unique_ptr<Statement>> prepared_;  // write_row's, by verb: prepared once
 };
 
 }  // namespace ntrailer
