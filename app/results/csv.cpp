@@ -14,6 +14,7 @@ namespace ntrailer {
 
 namespace {
 constexpr std::size_t kFlushAt = 1 << 16;  // bytes buffered before a write(2)
+constexpr std::size_t kLongestNumber = 26;  // ',' and std::to_chars's longest double (24: -2.2250738585072014e-308)
 }
 
 void append_shortest(std::string& out, double x) {
@@ -61,6 +62,20 @@ CsvWriter& CsvWriter::text(std::string_view v) {
 CsvWriter& CsvWriter::number(double x) {
   separator();
   append_shortest(buffer_, x);
+  return *this;
+}
+
+CsvWriter& CsvWriter::numbers(std::span<const double> xs) {
+  if (error_) fail(error_);
+  const std::size_t at = buffer_.size();
+  buffer_.resize(at + xs.size() * kLongestNumber);  // room for the longest, cut back below
+  char* p = buffer_.data() + at;
+  for (double x : xs) {
+    if (row_started_) *p++ = ',';
+    row_started_ = true;
+    p = std::to_chars(p, p + kLongestNumber - 1, x).ptr;
+  }
+  buffer_.resize(static_cast<std::size_t>(p - buffer_.data()));
   return *this;
 }
 

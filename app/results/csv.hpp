@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,6 +27,7 @@ class CsvWriter {
 
   CsvWriter& text(std::string_view field);  // quoted when needed
   CsvWriter& number(double x);              // shortest round trip ("nan", "inf" when not finite)
+  CsvWriter& numbers(std::span<const double> xs);  // the same for each, formatted in place
   CsvWriter& integer(long long x);
   CsvWriter& empty();                       // an empty field
   void end_row();

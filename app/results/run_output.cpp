@@ -17,16 +17,12 @@ std::vector<std::string> timeseries_columns(int N, const std::vector<std::string
 }
 
 void write_timeseries_row(CsvWriter& f, const LogRecord& r) {
-  f.number(r.t);
-  for (double x : r.q) f.number(x);
-  f.number(r.ref.theta).number(r.ref.x).number(r.ref.y);
-  for (double x : r.beta_t) f.number(x);
   const double en = std::sqrt(r.e.theta * r.e.theta + r.e.x * r.e.x + r.e.y * r.e.y);
-  f.number(r.e.theta).number(r.e.x).number(r.e.y).number(en).number(r.omega0).number(r.v0);
-  for (double x : r.beta_d) f.number(x);
+  const double ref[3] = {r.ref.theta, r.ref.x, r.ref.y};
+  const double errors[6] = {r.e.theta, r.e.x, r.e.y, en, r.omega0, r.v0};
+  f.number(r.t).numbers(r.q).numbers(ref).numbers(r.beta_t).numbers(errors).numbers(r.beta_d);
   if (r.commanded) f.number(r.commanded->omega0).number(r.commanded->v0);
-  for (double x : r.signals) f.number(x);
-  f.end_row();
+  f.numbers(r.signals).end_row();
 }
 
 RunOutput::RunOutput(std::filesystem::path dir, int trailers, const std::string& resolved_config,

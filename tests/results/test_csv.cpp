@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 
 #include "atomic_file.hpp"
 #include "csv.hpp"
@@ -119,4 +120,18 @@ TEST(FolderLock, SecondHolderIsRefused) {
     }
   }
   EXPECT_NO_THROW(FolderLock again(d));  // released with the first
+}
+
+TEST(Csv, NumbersInPlaceWriteWhatNumberWrites) {
+  const std::vector<double> xs{-2.2250738585072014e-308, -1.7976931348623157e308, 0.1, -0.0, 1.0 / 3, 5e-324,
+                               std::nan(""), -std::numeric_limits<double>::infinity(), 1e21, -1.2345678901234567e-100};
+  CsvWriter one, many;
+  one.text("a");
+  for (double x : xs) one.number(x);
+  one.end_row();
+  many.text("a").numbers(xs).numbers({}).end_row();
+  EXPECT_EQ(many.str(), one.str());
+  CsvWriter first;
+  first.numbers(std::span(xs).first(2)).end_row();  // no separator before a row's first field
+  EXPECT_EQ(first.str(), "-2.2250738585072014e-308,-1.7976931348623157e+308\n");
 }
