@@ -15,6 +15,7 @@ add_library(ntrailer_core SHARED
   src/parameters.cpp
   src/plant.cpp
   src/path_reference.cpp
+  src/path_clock.cpp
   src/plant_lanes.cpp
   src/reference.cpp
   src/unicycle_reference.cpp

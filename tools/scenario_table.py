@@ -6,6 +6,7 @@
   python3 tools/scenario_table.py DIR
 
 Table 1 (every tracker): summary.json fields. Table 2 (VFO): tools/scenario_swept.py's metrics.
+Table 3 (the runs labelled SCENARIO-limits, with plant.actuator): a cell per tracker.
 The row formats are those tests/docs/check_numbers.py fills from fresh runs.
 """
 
@@ -28,14 +29,42 @@ def row(name, tracker, s):
                       max_abs_v0=s["max_abs_v0"])
 
 
+TRACKERS = ("vfo", "kanayama", "samson", "morin_samson", "dfl", "tangent")
+
+
+def limits_cell(s):
+    """ok, tail ‖ē‖ max, saturated_fraction (and 'not completed'); or the early termination."""
+    if s["termination"] != "ok":
+        return f"**{s['termination']}**, sat {s['saturated_fraction']:.2f}"
+    tail = s["e_norm_tail_max"]
+    cell = f"ok, tail {'–' if tail is None else format(tail, '.3g')}, sat {s['saturated_fraction']:.2f}"
+    return cell if s["completed"] else cell + ", not completed"
+
+
+def limits_table(runs, order):
+    print("| scenario (limits on) | " + " | ".join(TRACKERS) + " |")
+    print("|---" * (len(TRACKERS) + 1) + "|")
+    for name in order:
+        cells = []
+        for tracker in TRACKERS:
+            with open(os.path.join(runs, f"{name}-limits__{tracker}", "summary.json")) as f:
+                cells.append(limits_cell(json.load(f)))
+        print(f"| {name} | " + " | ".join(cells) + " |")
+
+
 def main(folder):
     runs = os.path.join(folder, "runs")
     print("| scenario | tracker | termination | t_end [s] | ‖ē‖ tail max [m] | max \\|β\\| [rad] | "
           "ω_0 peak [rad/s] | v_0 peak [m/s] | jack-knife margin [rad] |")
     print("|---|---|---|---|---|---|---|---|---|")
     geometry = []
+    limited = []
     for d in sorted(os.listdir(runs)):
         name, tracker = d.split("__")
+        if name.endswith("-limits"):
+            if tracker == TRACKERS[0]:
+                limited.append(name[: -len("-limits")])
+            continue
         with open(os.path.join(runs, d, "summary.json")) as f:
             print(row(name, tracker, json.load(f)))
         swept = os.path.join(runs, d, "swept.json")
@@ -47,6 +76,9 @@ def main(folder):
           "swept_area [m²] | swept radius max [m] | swept radius min [m] |")
     print("|---|---|---|---|---|---|---|")
     print("\n".join(geometry))
+    if limited:
+        print()
+        limits_table(runs, limited)
 
 
 if __name__ == "__main__":

@@ -273,6 +273,7 @@ RunSetup instantiate(const Config& c) {
   for (int i = 0; i < c.trailers(); ++i) m.modules.push_back({c.model_lengths[i], c.gains[i]});
   m.folding_avoidance = c.folding_avoidance;
   m.sigma = r.reference->sigma(0.0);
+  m.path_speed = r.reference->path_speed();
   m.sample_period = c.simulation.sample_period;
   m.tracker_name = c.tracker.plugin->descriptor->name;
   for (const auto& e : c.estimators) m.estimator_names.push_back(e.plugin->descriptor->name);

@@ -2,7 +2,7 @@
 # at the tips), 40 waypoints from the crossing point, once round; the paper's robot at 0.2 m/s.
 name: figure-eight
 description: "Lemniscate of Bernoulli a = 1.5 m, paper's robot"
-horizon: 38
+horizon: 42
 plant:
   model: standard
   lengths: [0.25, 0.25, 0.25]

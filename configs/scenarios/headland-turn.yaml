@@ -3,7 +3,7 @@
 # The paper's robot at 0.2 m/s.
 name: headland-turn
 description: "Headland omega turn into the adjacent pass, paper's robot"
-horizon: 40
+horizon: 53
 plant:
   model: standard
   lengths: [0.25, 0.25, 0.25]

@@ -2,7 +2,7 @@
 # scale 1/20 of the full-size vehicle (L = 5 m -> 0.25 m): 0.175 m over 1.5 m, at 0.2 m/s.
 name: lane-change
 description: "Single lane change (3.5 m over 30 m, scaled 1/20), paper's robot"
-horizon: 20
+horizon: 25
 plant:
   model: standard
   lengths: [0.25, 0.25, 0.25]

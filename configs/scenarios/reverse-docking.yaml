@@ -1,9 +1,10 @@
-# Reverse docking into a bay with one cusp: forward past the bay, stop, then backward into it (the
-# bay is 0.5 m deep, at right angles to the approach). The paper's robot at 0.15 m/s. The cascade does
-# not pass a cusp yet (docs/references.md, Status): the horizon ends before the stop.
+# Reverse docking into a bay with one cusp: forward past the bay on a straight line, stop with the
+# chain straight, then backward into it (the bay is 0.5 m deep, at right angles to the approach).
+# The paper's robot at 0.15 m/s. The cascade passes the cusp on the path clock (docs/references.md,
+# "Gear changes"): the cusp at 26.2 s, the final stop in the bay at 49.0 s.
 name: reverse-docking
 description: "Reverse docking into a bay with one cusp, paper's robot"
-horizon: 20
+horizon: 50
 plant:
   model: standard
   lengths: [0.25, 0.25, 0.25]
@@ -11,8 +12,8 @@ plant:
 reference:
   plugin: waypoints
   params:
-    points: [[-1.5, 0], [-0.75, 0], [0, 0], [0.75, 0.1], [1.5, 0.6], [0.75, 0.1], [0.2, -0.3], [0, -0.8], [0, -1.3]]
-    cusps: [[4]]
+    points: [[-1.5, 0], [-0.75, 0], [0, 0], [0.75, 0], [1.5, 0], [2.25, 0], [1.5, 0], [0.8, -0.05], [0.3, -0.35], [0.05, -0.8], [0, -1.3]]
+    cusps: [[5]]
     speed: 0.15
     acceleration: 0.1
     lateral_acceleration: 0.1

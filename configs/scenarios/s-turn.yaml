@@ -2,7 +2,7 @@
 # 3 m), the paper's robot at 0.2 m/s.
 name: s-turn
 description: "S-turn through waypoints, paper's robot"
-horizon: 26
+horizon: 29
 plant:
   model: standard
   lengths: [0.25, 0.25, 0.25]

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "ntrailer/error.hpp"
+#include "ntrailer/path_clock.hpp"
 
 namespace ntrailer {
 
@@ -36,7 +37,9 @@ class CascadeController::State final : public ControllerState {
   std::span<double> estimator(int begin, int end) { return {discrete_.data() + 2 * nx_ + begin, std::size_t(end - begin)}; }
 
   std::size_t nx_;
-  long samples = 0;  // k: samples taken since reset
+  long samples = 0;  // k: samples taken since reset (or since the gear changed)
+  double sigma = 0.0;   // σ of the last sample (0: none yet)
+  double lambda = 0.0;  // λ of the last sample on the path clock
   std::vector<Atan2cMemory> tracker_memory;
   std::vector<Atan2cMemory> chain_memory;  // one Atan2c per SCM_i
   // Outputs of the last sample (index i = segment i): ω_di, v_di for i = 0..N, β_di, β̇_di for i = 1..N.
@@ -98,6 +101,7 @@ CascadeController::CascadeController(ControllerModel model, std::shared_ptr<cons
       signal_names_.push_back("estimator" + std::to_string(i) + "." + n);
   }
   signal_offset_.push_back(static_cast<int>(signal_names_.size()));
+  path_clock_ = model_.path_speed > 0.0 && lie_order_ == 0;
 }
 
 const std::string& CascadeController::estimator_name(int module) const { return model_.estimator_names[module - 1]; }
@@ -125,7 +129,8 @@ std::span<const Atan2cMemory> CascadeController::tracker_memory(const Controller
 // Returns (ω_dN, v_dN) to lie_order_.
 CascadeController::TrackerFlow CascadeController::tracker_flow(State& s, double t, std::span<const double> q,
                                                                const ReferenceSample<Jet>& rj,
-                                                               const TrackerOutput<double>& phi0) const {
+                                                               const TrackerOutput<double>& phi0,
+                                                               double sigma) const {
   const int N = trailers(), K = lie_order_, nx = tracker_->state_size();
   const std::span<double> xc = s.tracker_x(), xcdot = s.tracker_xdot();
   Jet th(q[N], K), x(q[N + 1], K), y(q[N + 2], K);
@@ -142,7 +147,7 @@ CascadeController::TrackerFlow CascadeController::tracker_flow(State& s, double 
     advance(0, phi0.omega, Jet(phi0.v * c, 0), Jet(phi0.v * sn, 0));
   }
   TrackerFlow out;
-  TrackerInput<Jet> in{rj, {}, {}, model_.sigma};
+  TrackerInput<Jet> in{rj, {}, {}, sigma};
   for (int m = 1; m <= K; ++m) {
     in.q = {th.truncated(m), x.truncated(m), y.truncated(m)};
     in.t = Jet::variable(t, m);
@@ -163,14 +168,61 @@ CascadeController::TrackerFlow CascadeController::tracker_flow(State& s, double 
 
 ControlOutput CascadeController::step(ControllerState& base, const ControllerInput& in) const {
   State& s = state_of(base);
+  const double sigma = in.sigma != 0.0 ? in.sigma : model_.sigma;
+  if (s.sigma != 0.0 && sigma != s.sigma) reset(s);  // a gear change: re-seeded as before a first sample
+  s.sigma = sigma;
+  if (path_clock_) {
+    path_step(s, in, sigma);
+  } else {
+    // h_k = t_k − t_{k−1} on the controller's own clock t_k = k h (as doubles: the held states stay
+    // on the sample times to round-off); 0 on the first sample.
+    const double h =
+        s.samples == 0 ? 0.0 : double(s.samples) * model_.sample_period - double(s.samples - 1) * model_.sample_period;
+    cascade(s, in, in.ref, sigma, h);
+    ++s.samples;
+  }
+  publish(s, in);
+  return {s.omega_d[0], s.v_d[0]};
+}
+
+void CascadeController::path_step(State& s, const ControllerInput& in, double sigma) const {
+  const int N = trailers();
+  const double lambda = path_clock_rate(in.ref, model_.path_speed);
+  if (lambda <= kHaltRatio) {  // at rest: hold the vehicle, the controller's state untouched
+    s.lambda = 0.0;
+    std::fill(s.omega_d.begin(), s.omega_d.end(), 0.0);
+    std::fill(s.v_d.begin(), s.v_d.end(), 0.0);
+    std::fill(s.beta_dot_d.begin(), s.beta_dot_d.end(), 0.0);
+    return;
+  }
+  // τ' advanced by ∫ λ dτ over [t_{k−1}, t_k] (trapezoid); 0 on a first sample.
+  const double h = s.samples == 0 ? 0.0 : 0.5 * (s.lambda + lambda) * model_.sample_period;
+  s.lambda = lambda;
+  if (lambda == 1.0) cascade(s, in, in.ref, sigma, h);  // cruising: the reference's own sample
+  else cascade(s, in, on_path_clock(in.ref, lambda, model_.path_speed), sigma, h);
+  ++s.samples;
+  for (int i = 0; i <= N; ++i) {  // back to the real clock: u = λ u'
+    s.omega_d[i] *= lambda;
+    s.v_d[i] *= lambda;
+    s.beta_dot_d[i] *= lambda;
+  }
+}
+
+void CascadeController::publish(const State& s, const ControllerInput& in) const {
+  if (in.signals.empty()) return;
+  const int N = trailers();
+  in.signals[0] = s.omega_d[N];
+  in.signals[1] = s.v_d[N];
+  for (int i = 1; i <= N; ++i) in.signals[1 + i] = s.beta_dot_d[i];
+}
+
+void CascadeController::cascade(State& s, const ControllerInput& in, const ReferenceSample<double>& ref, double sigma,
+                                double h) const {
   const int N = trailers();
   const std::span<const double> q = in.q;
   const double t = in.t;
-  TrackerInput<double> tin{in.ref, {q[N], q[N + 1], q[N + 2]}, t, model_.sigma};
+  TrackerInput<double> tin{ref, {q[N], q[N + 1], q[N + 2]}, t, sigma};
   const bool first = s.samples == 0;
-  // h_k = t_k − t_{k−1} on the controller's own clock t_k = k h (as doubles: the held states stay
-  // on the sample times to round-off); 0 on the first sample.
-  const double h = first ? 0.0 : double(s.samples) * model_.sample_period - double(s.samples - 1) * model_.sample_period;
   const std::span<double> xc = s.tracker_x(), xcdot = s.tracker_xdot();
   if (first) {
     call_plugin(model_.tracker_name, 0, [&] { tracker_->initial_state(tin, xc); });
@@ -191,26 +243,20 @@ ControlOutput CascadeController::step(ControllerState& base, const ControllerInp
     if (!in.ref_jets || in.ref_jets->q.x.order() < lie_order_)
       throw std::invalid_argument("controller: the exact beta_dot needs reference jets of order " +
                                   std::to_string(lie_order_));
-    flow = tracker_flow(s, t, q, *in.ref_jets, phi);
+    flow = tracker_flow(s, t, q, *in.ref_jets, phi, sigma);
   }
-  chain(s, in, lie_order_ ? &flow : nullptr, first, h);
-  if (!in.signals.empty()) {
-    in.signals[0] = s.omega_d[N];
-    in.signals[1] = s.v_d[N];
-    for (int i = 1; i <= N; ++i) in.signals[1 + i] = s.beta_dot_d[i];
-  }
-  ++s.samples;
-  return {s.omega_d[0], s.v_d[0]};
+  chain(s, in, lie_order_ ? &flow : nullptr, first, h, sigma);
 }
 
-void CascadeController::chain(State& s, const ControllerInput& in, TrackerFlow* flow, bool first, double h) const {
+void CascadeController::chain(State& s, const ControllerInput& in, TrackerFlow* flow, bool first, double h,
+                              double sigma) const {
   const int N = trailers();
   const double t = in.t;
   for (int i = N; i >= 1; --i) {  // SCM_N … SCM_1
     const ScmParameters& p = model_.modules[i - 1];
     const double beta = in.q[i - 1];
     const ScmDesired<double> d =
-        scm_desired(p, model_.sigma, model_.folding_avoidance, s.omega_d[i], s.v_d[i], beta, s.chain_memory[i - 1]);
+        scm_desired(p, sigma, model_.folding_avoidance, s.omega_d[i], s.v_d[i], beta, s.chain_memory[i - 1]);
     const BetaDotEstimator& est = *estimators_[i - 1];
     const std::span<double> es = s.estimator(estimator_offset_[i - 1], estimator_offset_[i]);
     const bool jets = flow && i >= lie_lowest_;
@@ -219,7 +265,7 @@ void CascadeController::chain(State& s, const ControllerInput& in, TrackerFlow* 
     if (!in.signals.empty()) ein.signals = in.signals.subspan(signal_offset_[i], signal_offset_[i + 1] - signal_offset_[i]);
     if (jets) {
       // β_di does not depend on β_i (the common factor of (8) cancels), so β_i enters as a constant.
-      beta_d_j = scm_desired(p, model_.sigma, model_.folding_avoidance, flow->omega, flow->v, beta, s.chain_memory[i - 1]).beta_d;
+      beta_d_j = scm_desired(p, sigma, model_.folding_avoidance, flow->omega, flow->v, beta, s.chain_memory[i - 1]).beta_d;
       ein.lie_derivative = beta_d_j[1];
     }
     if (first) call_plugin(estimator_name(i), i, [&] { est.reset(es, d.beta_d, t); });
@@ -236,7 +282,7 @@ void CascadeController::chain(State& s, const ControllerInput& in, TrackerFlow* 
       Jet e(d.beta_d - beta, n);
       for (int m = 0; m < n; ++m) e[m + 1] = (-p.k * e[m] + g[m]) / (m + 1);
       const Jet beta_j = beta_d_j - e;
-      const Jet v_prev = scm_v_prev(p, model_.sigma, model_.folding_avoidance, flow->omega, flow->v, beta_j);
+      const Jet v_prev = scm_v_prev(p, sigma, model_.folding_avoidance, flow->omega, flow->v, beta_j);
       flow->omega = p.k * e.truncated(n - 1) + eps + flow->omega.truncated(n - 1);  // (11)
       flow->v = v_prev.truncated(n - 1);
     }

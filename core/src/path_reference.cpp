@@ -68,6 +68,7 @@ PathReference::PathReference(const std::vector<PathSegment>& segments, const Spe
     seg.t0 = t;
     t = profile(seg, kmax, limits, i == 0 ? limits.start_speed : 0.0, t);
     seg.t1 = t;
+    speed_max_ = std::max(speed_max_, seg.cruise);
     segments_.push_back(std::move(seg));
   }
   end_ = t;

@@ -79,7 +79,7 @@ void SampledLoop::control(LoopState& s, bool signals) const {
   const int order = controller_.jet_order();
   if (order) s.ref_jets_ = reference_.sample_jet(s.t_, order);
   const ControllerInput in{s.t_, m, s.ref_, order ? &s.ref_jets_ : nullptr,
-                           signals ? std::span<double>(s.signals_) : std::span<double>()};
+                           signals ? std::span<double>(s.signals_) : std::span<double>(), reference_.sigma(s.t_)};
   const std::uint64_t t0 = step_clock_ticks();
   s.commanded_ = controller_.step(*s.controller_, in);
   s.step_ticks_ = step_clock_ticks() - t0;

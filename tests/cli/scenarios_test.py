@@ -6,6 +6,7 @@ usage: scenarios_test.py /path/to/ntrailer /path/to/source   (needs numpy and ma
 with /usr/bin/python3)
 """
 
+import csv
 import json
 import math
 import os
@@ -42,6 +43,15 @@ def ends_ok(name, s, horizon):
           f"{name}: termination {s['termination']} at t = {s['t_end']} (want ok at {horizon}): {s['status']}")
 
 
+def halted_at_end(name, out):
+    """The last logged sample (after the path's end) commands u_0 = 0: the vehicle stands."""
+    with open(os.path.join(out, "timeseries.csv")) as f:
+        rows = list(csv.DictReader(f))
+    last = rows[-1]
+    check(float(last["v_0"]) == 0.0 and float(last["omega_0"]) == 0.0,
+          f"{name}: u_0 = ({last['omega_0']}, {last['v_0']}) at t = {last['t']}, not at rest")
+
+
 def main():
     with tempfile.TemporaryDirectory() as tmp:
         # EU turning circle: one full turn; the swept ring of the footprints lies inside the
@@ -65,13 +75,15 @@ def main():
         check(math.sqrt(r2 * r2 + 50) - r2 < m["off_tracking_max"] < 3.0,
               f"90° turn: off-tracking {m['off_tracking_max']} m")
 
-        # The robot's paths end before the reference's stop (v_t = 0: Remark 1's singularity).
-        for name, horizon, e_final in (("lane-change", 20, 1e-3), ("figure-eight", 38, 1e-2),
-                                       ("s-turn", 26, 1e-3), ("headland-turn", 40, 5e-2),
-                                       ("reverse-docking", 20, 1e-2)):
-            _, s = run(tmp, name)
+        # The robot's paths run to their final stop (the cascade on the path clock halts there,
+        # docs/references.md "Gear changes") and complete it: within 0.1 sum(L_i) of the path's end.
+        for name, horizon, e_final in (("lane-change", 25, 1e-3), ("figure-eight", 42, 1e-3),
+                                       ("s-turn", 29, 1e-3), ("headland-turn", 53, 1e-3)):
+            out, s = run(tmp, name)
             ends_ok(name, s, horizon)
+            check(s["completed"] == 1, f"{name}: not completed")
             check(s["e_norm_final"] < e_final, f"{name}: final ||e|| {s['e_norm_final']} >= {e_final}")
+            halted_at_end(name, out)
 
         # Backward from a folded joint: the chain unfolds onto the line.
         _, s = run(tmp, "backward-folded")
@@ -79,12 +91,15 @@ def main():
         check(s["e_norm_final"] < 1e-6 and s["e_beta_norm_final"] < 1e-3,
               f"backward-folded: ||e|| {s['e_norm_final']}, ||e_beta|| {s['e_beta_norm_final']}")
 
-        # Reverse docking through its cusp: the cascade does not pass a cusp yet
-        # (docs/references.md, Status), and the run ends by jack-knife at the stop. When the cusp
-        # is passed, this check fails: replace it by "completes the docking".
-        _, s = run(tmp, "reverse-docking", "horizon=40")
-        check(s["termination"] == "jack_knife" and 21 < s["t_end"] < 24,
-              f"reverse-docking through the cusp: {s['termination']} at {s['t_end']}")
+        # Reverse docking: forward, the cusp at 26.2 s (the gear changes), backward into the bay,
+        # at rest from 49.0 s. The run passes the cusp and completes the docking with the default
+        # tracker (VFO), the chain away from the jack-knife limit, the last trailer in the bay.
+        out, s = run(tmp, "reverse-docking")
+        ends_ok("reverse-docking", s, 50)
+        halted_at_end("reverse-docking", out)
+        check(s["completed"] == 1, "reverse-docking: not completed")
+        check(s["jack_knife_margin"] > 0.5, f"reverse-docking: jack-knife margin {s['jack_knife_margin']}")
+        check(s["e_norm_final"] < 1e-2, f"reverse-docking: final ||e|| {s['e_norm_final']}")
     print(f"{len(fails)} failure(s)")
     return 1 if fails else 0
 

@@ -8,6 +8,13 @@
 // the Atan2c memories, the last sample's outputs and the jet workspaces are private to it.
 // With N = 0 modules the LTPT alone drives the vehicle (a lone unicycle, the tracker conformance suite).
 //
+// Gear changes (docs/references.md, "Gear changes (cusps)"): σ is read per sample
+// (ControllerInput::sigma); when it switches, the state is re-seeded as before a first sample (the
+// Atan2c memories take the branch nearest θ_N and β_i again, the estimators restart at the new β_d,
+// the tracker's x_c from its initial_state). With ControllerModel::path_speed > 0 the cascade runs
+// on the path clock (path_clock.hpp) and halts where the reference rests. The exact β̇ (jets) keeps
+// the real clock.
+//
 // Signals (ControllerInput::signals), in this order: omega_d_N, v_d_N (the LTPT's output),
 // beta_dot_d_1 … beta_dot_d_N (each module's β̇ estimate), tracker.<name> for the tracker's, then
 // estimator<i>.<name> for module i's.
@@ -29,7 +36,10 @@ namespace ntrailer {
 struct ControllerModel {
   std::vector<ScmParameters> modules;  // SCM_1 … SCM_N (index 0 = module 1)
   bool folding_avoidance = true;       // (23) instead of (7)
-  double sigma = 1.0;                  // σ = sgn(v_tN)
+  double sigma = 1.0;                  // σ = sgn(v_tN) when the input carries none (ControllerInput::sigma)
+  /// V of the path clock (Reference::path_speed()): > 0 for a reference that comes to rest, whose
+  /// slowing the cascade takes out (λ = |v_t| / V, u_0 = λ u_0'; it halts at λ = 0). 0: the real clock.
+  double path_speed = 0.0;
   double sample_period = 1e-3;         // h [s]
   /// The plugins' names, for errors (PluginFailure, TerminationDetail); empty: "tracker", "estimator".
   std::string tracker_name;
@@ -83,9 +93,17 @@ class CascadeController final : public Controller {
     Jet omega, v;  // ω_dN, v_dN along the desired flow
   };
   TrackerFlow tracker_flow(State& s, double t, std::span<const double> q, const ReferenceSample<Jet>& rj,
-                           const TrackerOutput<double>& phi0) const;
+                           const TrackerOutput<double>& phi0, double sigma) const;
+  /// The LTPT and the SCMs at one sample, on the reference `ref` (in.ref, or it on the path clock)
+  /// with the controller's time step h (0 on a first sample).
+  void cascade(State& s, const ControllerInput& in, const ReferenceSample<double>& ref, double sigma, double h) const;
   /// SCM_N … SCM_1 from (ω_dN, v_dN) in s; along the desired flow too when `flow` is given.
-  void chain(State& s, const ControllerInput& in, TrackerFlow* flow, bool first, double h) const;
+  void chain(State& s, const ControllerInput& in, TrackerFlow* flow, bool first, double h, double sigma) const;
+  /// One sample on the path clock: the cascade at rate λ, or the halt (u_0 = 0) at λ ≤ kHaltRatio.
+  void path_step(State& s, const ControllerInput& in, double sigma) const;
+  /// Writes this sample's omega_d_N, v_d_N, β̇_d1 … β̇_dN (in.signals).
+  void publish(const State& s, const ControllerInput& in) const;
+  bool path_clock_ = false;  // model_.path_speed > 0 and no exact β̇ (jets)
 };
 
 }  // namespace ntrailer

@@ -53,6 +53,9 @@ struct ControllerInput {
   const ReferenceSample<Jet>* ref_jets = nullptr;  // Taylor series in τ − t_k, order jet_order() (> 0 only)
   /// Where to write the values of signal_names() at this sample; empty when nobody logs them.
   std::span<double> signals = {};
+  /// σ(t_k) = sgn v_t of the reference at this sample (Reference::sigma: it switches at a gear
+  /// change); 0: the controller's own (the cascade's ControllerModel::sigma).
+  double sigma = 0.0;
 };
 
 /// The tractor's inputs, held over [t_k, t_{k+1}).

@@ -56,6 +56,8 @@ class PathReference final : public Reference {
   ReferenceSample<double> sample(double t) const override;
   double sigma(double t) const override;
   double duration() const override { return end_; }
+  /// The largest cruise speed of its segments: it stops at every cusp and at its end.
+  double path_speed() const override { return speed_max_; }
 
   /// The largest |κ| over the path (sampled densely per piece) [1/m].
   double max_curvature() const { return kappa_max_; }
@@ -103,7 +105,7 @@ class PathReference final : public Reference {
   ReferenceJets series(const Where& at, int order) const;
 
   std::vector<Segment> segments_;
-  double end_ = 0.0, kappa_max_ = 0.0;
+  double end_ = 0.0, kappa_max_ = 0.0, speed_max_ = 0.0;
 };
 
 }  // namespace ntrailer

@@ -65,6 +65,10 @@ class Reference {
   virtual double sigma(double t) const = 0;
   /// The time the path ends (the reference holds its last posture after it); +∞ for none.
   virtual double duration() const { return std::numeric_limits<double>::infinity(); }
+  /// V of the path clock: > 0 for a reference that comes to rest (a cusp, the end of a path), its
+  /// fastest cruise speed; the cascade then runs on the path clock dτ' = λ dτ, λ = |v_t| / V
+  /// (docs/references.md, "Gear changes"). 0 for a reference that never stops (v_t ≠ 0, A1).
+  virtual double path_speed() const { return 0.0; }
   /// The same reference valid over [0, horizon] (a previewing controller's own copy beyond the
   /// run's horizon); null when this one already is (a path defined for all τ).
   virtual std::shared_ptr<const Reference> extended(double horizon) const {

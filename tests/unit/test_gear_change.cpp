@@ -1,0 +1,181 @@
+// Gear changes in the cascade (docs/references.md, "Gear changes (cusps)"): the reference on the
+// path clock, σ read per sample and the re-seeding when it switches, the halt at rest, and
+// straight-line forward → backward cusps with N = 1 and N = 3 that end on the reference.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "config.hpp"
+#include "ntrailer/cascade_controller.hpp"
+#include "ntrailer/path_clock.hpp"
+#include "ntrailer/path_reference.hpp"
+#include "ntrailer/simulator.hpp"
+
+using namespace ntrailer;
+
+namespace {
+
+/// ω_N = ω_t + (θ_t − θ_N), v_N = v_t: enough to see which σ and reference the controller used. One
+/// Atan2c slot (of the heading θ_N itself), so its re-seeding shows.
+class EchoTracker final : public Tracker {
+ public:
+  int memory_size() const override { return 1; }
+  TrackerOutput<double> evaluate(const TrackerInput<double>& in, TrackerContext<double>& ctx) const override {
+    seen_sigma = in.sigma;
+    seen_v = in.ref.v;
+    ctx.atan2c(0, std::sin(in.q.theta), std::cos(in.q.theta), in.q.theta);
+    return {in.ref.omega + (in.ref.q.theta - in.q.theta), in.ref.v};
+  }
+  TrackerOutput<Jet> evaluate(const TrackerInput<Jet>& in, TrackerContext<Jet>&) const override {
+    return {in.ref.omega, in.ref.v};
+  }
+  mutable double seen_sigma = 0.0, seen_v = 0.0;  // test-only (one controller at a time)
+};
+
+/// Returns 0 and records its resets and the time steps it was given.
+class RecordingEstimator final : public BetaDotEstimator {
+ public:
+  void reset(std::span<double>, double beta_d0, double) const override { resets.push_back(beta_d0); }
+  EstimatorOutput estimate(std::span<double>, const EstimatorInput& in) const override {
+    steps.push_back(in.h);
+    return {0.0, false};
+  }
+  mutable std::vector<double> resets, steps;
+};
+
+struct Rig {
+  std::shared_ptr<EchoTracker> tracker = std::make_shared<EchoTracker>();
+  std::shared_ptr<RecordingEstimator> estimator = std::make_shared<RecordingEstimator>();
+  CascadeController controller;
+  explicit Rig(double path_speed)
+      : controller(
+            [&] {
+              ControllerModel m;
+              m.modules = {{0.25, 5.0}};
+              m.sigma = 1.0;
+              m.path_speed = path_speed;
+              return m;
+            }(),
+            tracker, {estimator}) {}
+  /// One sample at time t with the reference moving straight along x at v (σ given).
+  ControlOutput step(ControllerState& s, double t, double v, double sigma, double theta = 0.0) const {
+    ReferenceSample<double> r;
+    r.v = v;
+    r.dq.x = v;
+    const std::vector<double> q = {0.1, theta, 0.0, 0.0};
+    return controller.step(s, ControllerInput{t, q, r, nullptr, {}, sigma});
+  }
+};
+
+/// A run of the paper's robot (N trailers, L_i = 0.25 m, VFO, filtered β̇) on a straight line, 1 m
+/// forward, a cusp, and back to x = 0.2 m, started 2 cm beside the path.
+RunSummary straight_cusp(int N, double horizon) {
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / ("gear_change_" + std::to_string(N) + ".yaml");
+  const double gains[] = {50, 20, 5};
+  std::ostringstream y;
+  y << "horizon: " << horizon << "\nplant: {lengths: [";
+  for (int i = 0; i < N; ++i) y << (i ? ", " : "") << 0.25;
+  y << "], initial: {near_reference: {y: 0.02}}}\n"
+       "reference: {plugin: waypoints, params: {points: [[0, 0], [0.5, 0], [1, 0], [0.6, 0], [0.2, 0]], "
+       "cusps: [[2]], speed: 0.15, acceleration: 0.1}}\ncontroller: {gains: [";
+  for (int i = 0; i < N; ++i) y << (i ? ", " : "") << gains[3 - N + i];
+  y << "], sample_period: 0.001, tracker: {plugin: vfo, params: {k_a: 2, k_p: 1}}, "
+       "estimators: {plugin: filtered, params: {T_F: 0.05}}}\n";
+  std::ofstream(file) << y.str();
+  const Config c = load_config(file, {}, {});
+  std::filesystem::remove(file);
+  return simulate(instantiate(c).loop());
+}
+
+}  // namespace
+
+TEST(PathClock, TheReferenceIsDrivenAtTheCruiseSpeedOnThePathClock) {
+  // An S-path from rest: in its ramps (λ < 1) the path-clock sample moves at σ V along the same
+  // tangent, its ω' is κ V, and its second derivatives are the unicycle's at constant speed.
+  const std::vector<PathPoint> p = {{0, 0}, {1, 0.3}, {2, -0.2}, {3, 0.4}};
+  for (bool reverse : {false, true}) {
+    const PathReference r({{p, reverse}}, {0.3, 0.2, 0.5, 0.0});
+    const double V = r.path_speed();
+    EXPECT_DOUBLE_EQ(V, r.cruise(0));
+    for (double t : {0.3, 1.1, r.duration() - 0.4}) {
+      const ReferenceSample<double> s = r.sample(t);
+      const double lambda = path_clock_rate(s, V);
+      ASSERT_GT(lambda, 0.0);
+      ASSERT_LT(lambda, 1.0) << t;
+      const ReferenceSample<double> n = on_path_clock(s, lambda, V);
+      EXPECT_NEAR(n.v, reverse ? -V : V, 1e-12);
+      EXPECT_NEAR(std::hypot(n.dq.x, n.dq.y), V, 1e-12);
+      EXPECT_NEAR(std::atan2(n.dq.y, n.dq.x), std::atan2(s.dq.y, s.dq.x), 1e-12);
+      // θ̈' = dω'/dτ' = κ'(s) V²: the curvature's slope from finite differences of ω/ṡ over the path.
+      const double dt = 1e-4;
+      const auto kappa = [&](double tt) { const ReferenceSample<double> a = r.sample(tt); return a.omega / std::abs(a.v); };
+      const double ds = std::abs(s.v) * 2 * dt;
+      EXPECT_NEAR(n.ddq.theta, (kappa(t + dt) - kappa(t - dt)) / ds * V * V, 1e-5) << t;
+      EXPECT_NEAR(n.ddq.x, -n.v * n.omega * std::sin(s.q.theta), 1e-15);
+      EXPECT_NEAR(n.omega, kappa(t) * V, 1e-9);
+    }
+  }
+}
+
+TEST(GearChange, SigmaIsReadPerSampleAndItsSwitchReseedsTheController) {
+  const Rig rig(0.0);  // the real clock
+  auto s = rig.controller.make_state();
+  rig.step(*s, 0.000, 0.2, 1.0);
+  rig.step(*s, 0.001, 0.2, 1.0, 0.05);
+  EXPECT_EQ(rig.tracker->seen_sigma, 1.0);
+  EXPECT_DOUBLE_EQ(rig.controller.tracker_memory(*s)[0].last, 0.05);
+  EXPECT_EQ(rig.estimator->resets.size(), 1u);
+  // The gear changes: the tracker sees σ = −1 and its Atan2c takes the branch nearest θ_N again (the
+  // memory kept from before would return 0.05 for the heading 2π + 0.05; re-seeded it returns the
+  // heading itself), and the estimator restarts with a first step of 0.
+  const double turned = 2 * M_PI + 0.05;
+  rig.step(*s, 0.002, -0.2, -1.0, turned);
+  EXPECT_EQ(rig.tracker->seen_sigma, -1.0);
+  EXPECT_DOUBLE_EQ(rig.controller.tracker_memory(*s)[0].last, turned);
+  ASSERT_EQ(rig.estimator->resets.size(), 2u);
+  EXPECT_EQ(rig.estimator->steps.back(), 0.0);
+  // Without σ in the input the model's σ is used.
+  auto s2 = rig.controller.make_state();
+  rig.step(*s2, 0.0, 0.2, 0.0);
+  EXPECT_EQ(rig.tracker->seen_sigma, 1.0);
+}
+
+TEST(GearChange, OnThePathClockTheCommandScalesWithTheReferenceAndHaltsAtRest) {
+  const Rig rig(0.2);  // V = 0.2 m/s
+  auto s = rig.controller.make_state();
+  const ControlOutput cruise = rig.step(*s, 0.000, 0.2, 1.0);
+  const ControlOutput slow = rig.step(*s, 0.001, 0.05, 1.0);  // λ = 1/4
+  EXPECT_NEAR(rig.tracker->seen_v, 0.2, 1e-15);                // the tracker sees the cruise speed
+  EXPECT_NEAR(slow.v0, cruise.v0 / 4, 1e-12);
+  EXPECT_NEAR(rig.estimator->steps.back(), 0.5 * (1.0 + 0.25) * 0.001, 1e-18);  // τ' advanced by ∫λ dτ
+  // At rest: u_0 = 0 and the controller's state is left as it was (no tracker call, no estimate).
+  const std::size_t estimates = rig.estimator->steps.size();
+  const Atan2cMemory before = rig.controller.tracker_memory(*s)[0];
+  const ControlOutput rest = rig.step(*s, 0.002, 0.0, 1.0, 0.3);
+  EXPECT_EQ(rest.omega0, 0.0);
+  EXPECT_EQ(rest.v0, 0.0);
+  EXPECT_EQ(rig.estimator->steps.size(), estimates);
+  EXPECT_EQ(rig.controller.tracker_memory(*s)[0].last, before.last);
+  // Moving again at λ = 1/2: τ' advanced over the last interval only, from λ = 0.
+  rig.step(*s, 0.003, 0.1, 1.0);
+  EXPECT_NEAR(rig.estimator->steps.back(), 0.5 * 0.5 * 0.001, 1e-18);
+}
+
+TEST(GearChange, AStraightForwardBackwardCuspEndsOnTheReference) {
+  // 1 m forward, the cusp at 7.9 s, 0.8 m backward, at rest from 15.5 s; the run continues 2.5 s
+  // past the end. Started 2 cm beside the path (N = 3: max |β| 2.1 rad in that first transient),
+  // each chain passes the cusp, stops at the end within 1 mm of it and with its joints straight
+  // within 1e-2 rad. On the real clock the N = 1 run ends turned round (‖ē‖ = 3.1, θ off by
+  // nearly π) and the N = 3 run jack-knifes at 7.83 s, at the cusp.
+  for (int N : {1, 3}) {
+    const RunSummary r = straight_cusp(N, 18.0);
+    ASSERT_TRUE(r.ok()) << "N = " << N << ": " << r.status;
+    EXPECT_EQ(r.completed, true) << N;
+    EXPECT_LT(r.e_norm_final, 1e-3) << N;
+    for (double b : r.beta_final) EXPECT_LT(std::abs(b), 1e-2) << N;
+    EXPECT_GT(r.jack_knife_margin, 0.5) << N;
+  }
+}
