@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "batch.hpp"
@@ -25,6 +26,15 @@ std::string identity(const std::filesystem::path& file) {
   if (::stat(file.c_str(), &st) != 0) return file.string() + " missing\n";
   return file.string() + " " + std::to_string(st.st_size) + " " + std::to_string(st.st_mtim.tv_sec) + "." +
          std::to_string(st.st_mtim.tv_nsec) + "\n";
+}
+/// identity() of a plugin file, taken the first time this process asks: a worker loads each plugin
+/// once and keeps it (PluginRegistry), so that is the file its runs use (and a stat per plugin per
+/// run was 1.5 % of a sweep of short runs).
+const std::string& plugin_identity(const std::filesystem::path& file) {
+  static std::map<std::filesystem::path, std::string> taken;
+  auto it = taken.find(file);
+  if (it == taken.end()) it = taken.emplace(file, identity(file)).first;
+  return it->second;
 }
 std::string binary_identity() {
   static const std::string id = [] {
@@ -75,8 +85,8 @@ std::string resume_key(const Config& c, const std::string& tree, const BatchRun&
   std::string s = "config " + std::filesystem::absolute(r.config).string() + "\n" + tree + "\n" + binary_identity();
   for (const auto& p : o.plugin_paths) s += "plugin-path " + p + "\n";
   for (const PluginChoice* p : {&c.tracker, &c.controller_plugin, &c.reference_plugin})
-    if (p->plugin) s += identity(p->plugin->file);
-  for (const PluginChoice& e : c.estimators) s += identity(e.plugin->file);
+    if (p->plugin) s += plugin_identity(p->plugin->file);
+  for (const PluginChoice& e : c.estimators) s += plugin_identity(e.plugin->file);
   return fnv1a(s);
 }
 

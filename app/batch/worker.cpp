@@ -89,6 +89,19 @@ void redirect_stderr(const std::filesystem::path& file) {
   ::close(fd);
 }
 
+/// The run's stderr in the worker's log, emptied for each run (opened once, then cut back only
+/// when the previous run wrote something: most runs write nothing, and an open with O_TRUNC per
+/// run was 2 % of a sweep of short runs).
+void restart_worker_log(const std::filesystem::path& file, bool& opened) {
+  std::fflush(stderr);
+  if (!opened) {
+    redirect_stderr(file);
+    opened = true;
+    return;
+  }
+  if (::lseek(STDERR_FILENO, 0, SEEK_CUR) > 0 && ::ftruncate(STDERR_FILENO, 0) == 0) ::lseek(STDERR_FILENO, 0, SEEK_SET);
+}
+
 nlohmann::ordered_json refused(const InputError& e) {
   std::fprintf(stderr, "error: %s\n", e.what());
   return failure_object(std::string("invalid input: error: ") + e.what(), kInvalidInput);
@@ -117,6 +130,7 @@ nlohmann::ordered_json simulate_run(const Config& c, const BatchRun& r, const Ba
 struct Kept {
   PluginRegistry registry;
   std::unique_ptr<ParsedYaml> base;
+  bool log_opened = false;  // stderr points at the worker's log (runs without a folder)
 
   const ParsedYaml& parsed(const std::filesystem::path& file) {
     if (!base || base->file() != file.string() || base->added() > 10000) {
@@ -130,7 +144,8 @@ struct Kept {
 /// One run inside the worker, answered on `up`.
 void run_one(long index, const BatchRun& r, const BatchOptions& o, Kept& kept, const std::string& stored, int up) {
   if (o.keep_runs) std::filesystem::create_directories(r.out);
-  redirect_stderr(o.keep_runs ? r.out / "stderr.log" : worker_log(o, ::getpid()));
+  if (o.keep_runs) redirect_stderr(r.out / "stderr.log");
+  else restart_worker_log(worker_log(o, ::getpid()), kept.log_opened);
   std::optional<Config> c;
   nlohmann::ordered_json result;
   std::string key;
@@ -183,7 +198,7 @@ Worker start_worker(const std::vector<BatchRun>& runs, const BatchOptions& o) {
     ::dup2(devnull, STDIN_FILENO);
     ::dup2(devnull, STDOUT_FILENO);
     FILE* in = ::fdopen(down[0], "r");
-    Kept kept{PluginRegistry({o.plugin_paths.begin(), o.plugin_paths.end()}), nullptr};
+    Kept kept{PluginRegistry({o.plugin_paths.begin(), o.plugin_paths.end()}), nullptr, false};
     long index;
     char stored[80];
     while (std::fscanf(in, "%ld %79s", &index, stored) == 2)
