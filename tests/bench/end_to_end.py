@@ -11,7 +11,8 @@ framework's summary.json (final and tail-max ‖ē‖ within 1e-6 relative).
 usage: tests/bench/end_to_end.py [--runs 31] [--bare build/bin/sim1_bare] [--breakdown] [NTRAILER ...]
 Several NTRAILER binaries (e.g. a build of main and one of a branch) are interleaved too, each
 against the same bare runs. --breakdown adds, per binary, the same run with one logged row per
-60 s (`simulation.log_period=60`: start-up and loop, no output) and a 10-ms run (start-up only), and
+60 s (`simulation.log_period=60`: start-up and loop, no output; log_period is also the scenario
+metrics' off-tracking decimation, so that work drops out with the rows) and a 10-ms run (start-up only), and
 the bare loop's own start-up (`sim1_bare 0`: a 0-s horizon), so that the gap splits into start-up,
 simulation loop and output. docs/performance.md, "End to end".
 """
