@@ -4,7 +4,8 @@ add_library(ntrailer_tracker_hanging MODULE hanging_tracker.cpp)
 target_link_libraries(ntrailer_tracker_hanging PRIVATE ntrailer::sdk)
 set_target_properties(ntrailer_tracker_hanging PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${fixture_dir} CXX_VISIBILITY_PRESET hidden)
 
-add_executable(ntrailer_results_tests test_csv.cpp test_summary_schema.cpp test_results_db.cpp)
+add_executable(ntrailer_results_tests test_csv.cpp test_summary_schema.cpp test_results_db.cpp
+                                      test_resume_key.cpp)
 target_link_libraries(ntrailer_results_tests PRIVATE ntrailer_batch GTest::gtest_main)
 gtest_discover_tests(ntrailer_results_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 
