@@ -9,10 +9,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <set>
 #include <thread>
 
 #include "ntrailer/shortest.hpp"
 #include "atomic_file.hpp"
+#include "lane_groups.hpp"
 #include "progress.hpp"
 #include "summary_schema.hpp"
 #include "worker.hpp"
@@ -47,6 +49,7 @@ class Pool {
     stored_.resize(runs.size());
     for (std::size_t i = 0; i < runs.size(); ++i)
       if (const auto it = stored.find(runs[i].id); it != stored.end()) stored_[i] = it->second;
+    groups_ = lane_groups(runs, o.lanes, o.lane_keys);
   }
   BatchCount run();
 
@@ -64,23 +67,25 @@ class Pool {
   const BatchOptions& o_;
   ResultsDb& db_;
   std::vector<std::string> stored_;  // resume key per run ("" when none)
+  std::vector<std::vector<long>> groups_;  // what one worker is handed at once (lane_groups)
   std::vector<Worker> workers_;
-  std::size_t next_ = 0, done_ = 0;
+  std::size_t next_ = 0, done_ = 0;  // next_: the next group
   BatchCount count_;
   Progress progress_;
   double last_export_ = now_s(), export_cost_ = 0;
+  std::set<std::string> notices_;  // printed once each
   bool unexported_ = false;
 };
 
 void Pool::assign(Worker& w) {
-  w.current = -1;
-  w.key.clear();
-  if (next_ >= runs_.size()) return;
-  w.current = static_cast<long>(next_++);
+  w.current.clear();
+  w.keys.clear();
+  if (next_ >= groups_.size()) return;
+  w.current = groups_[next_++];
   w.started = now_s();
-  const std::string& stored = stored_[w.current];
-  if (!write_all(w.to, std::to_string(w.current) + " " + (stored.empty() ? "-" : stored) + "\n"))
-    w.current = -1, --next_;  // noticed as a dead worker; the run goes to the next one
+  std::string request;
+  for (const long i : w.current) request += (request.empty() ? "" : " ") + std::to_string(i) + " " + (stored_[i].empty() ? "-" : stored_[i]);
+  if (!write_all(w.to, request + "\n")) w.current.clear(), --next_;  // noticed as a dead worker; the runs go to the next one
 }
 
 void Pool::record(long index, const nlohmann::json& result, const std::string& key) {
@@ -100,15 +105,21 @@ void Pool::record(long index, const nlohmann::json& result, const std::string& k
 
 void Pool::on_message(Worker& w, const WorkerMessage& m) {
   if (w.timed_out) return;  // killed: whatever it still sent, its run is recorded as timed out
-  if (m.index != w.current) throw std::runtime_error("batch: a worker answered for another run");
+  const auto it = std::find(w.current.begin(), w.current.end(), m.index);
+  if (it == w.current.end()) throw std::runtime_error("batch: a worker answered for another run");
   if (m.type == 'K') {
-    w.key = m.payload;
+    w.keys[m.index] = m.payload;
     return;
   }
-  if (m.type == 'R') record(m.index, nlohmann::json::parse(m.payload), w.key);
+  if (m.type == 'N') {  // a notice for the user (e.g. why runs did not go into lanes), each text once
+    if (notices_.insert(m.payload).second) std::fprintf(stderr, "%s: %s\n", o_.label.c_str(), m.payload.c_str());
+    return;
+  }
+  if (m.type == 'R') record(m.index, nlohmann::json::parse(m.payload), w.keys[m.index]);
   else ++count_.kept;
   progress_.update(++done_);
-  assign(w);
+  w.current.erase(it);
+  if (w.current.empty()) assign(w);
 }
 
 void Pool::retire(std::size_t k) {  // close a worker and reap it; a run it died on gets a failure row
@@ -117,7 +128,7 @@ void Pool::retire(std::size_t k) {  // close a worker and reap it; a run it died
   ::close(w.from);
   int status = 0;
   ::waitpid(w.pid, &status, 0);
-  if (w.current >= 0) {
+  for (const long run : w.current) {  // a group in lanes: each of its runs may have crashed it
     std::string why;
     const char* termination = kCrashed;
     if (w.timed_out) {
@@ -126,10 +137,10 @@ void Pool::retire(std::size_t k) {  // close a worker and reap it; a run it died
     } else if (WIFSIGNALED(status)) {
       why = std::string("crashed: signal ") + std::to_string(WTERMSIG(status)) + " (" + sigabbrev_np(WTERMSIG(status)) + ")";
     } else {
-      const auto log = o_.keep_runs ? runs_[w.current].out / "stderr.log" : worker_log(o_, w.pid);
+      const auto log = o_.keep_runs ? runs_[run].out / "stderr.log" : worker_log(o_, w.pid);
       why = "crashed: the run's process ended (exit " + std::to_string(WEXITSTATUS(status)) + "): " + reason_line(log);
     }
-    record(w.current, failure_object(why, termination), w.key);
+    record(run, failure_object(why, termination), w.keys[run]);
     progress_.update(++done_);
   }
   std::filesystem::remove(worker_log(o_, w.pid));
@@ -144,21 +155,21 @@ void Pool::read_from(std::size_t k) {
 
   w.received.append(buf, static_cast<std::size_t>(n));
   while (auto m = take_message(w.received)) on_message(w, *m);
-  if (w.current < 0) retire(k);  // nothing left for it
+  if (w.current.empty()) retire(k);  // nothing left for it
 }
 
 int Pool::poll_timeout_ms() {
   double wait = 0.25;  // wake at least every 0.25 s: timeouts, commits, the periodic runs.csv export
   if (o_.run_timeout > 0)
     for (const Worker& w : workers_)
-      if (w.current >= 0 && !w.timed_out) wait = std::min(wait, w.started + kill_after(o_.run_timeout) - now_s());
+      if (!w.current.empty() && !w.timed_out) wait = std::min(wait, w.started + kill_after(o_.run_timeout) - now_s());
   return static_cast<int>(std::ceil(std::max(0.0, wait) * 1000));
 }
 
 void Pool::kill_overdue() {
   if (o_.run_timeout <= 0) return;
   for (Worker& w : workers_)
-    if (w.current >= 0 && !w.timed_out && now_s() - w.started >= kill_after(o_.run_timeout)) {
+    if (!w.current.empty() && !w.timed_out && now_s() - w.started >= kill_after(o_.run_timeout)) {
       ::kill(w.pid, SIGKILL);  // its pipe closes: retired by read_from
       w.timed_out = true;
     }
@@ -185,7 +196,7 @@ BatchCount Pool::run() {
   progress_.update(0);
   std::vector<pollfd> fds;
   for (;;) {
-    while (workers_.size() < static_cast<std::size_t>(jobs) && next_ < runs_.size()) {  // (re)start workers
+    while (workers_.size() < static_cast<std::size_t>(jobs) && next_ < groups_.size()) {  // (re)start workers
       workers_.push_back(start_worker(runs_, o_));
       assign(workers_.back());
     }

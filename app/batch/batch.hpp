@@ -33,6 +33,10 @@ struct BatchOptions {
   double run_timeout = 0;         // wall-clock seconds per run (0: none); the worker is killed after it
   std::filesystem::path scratch;  // a folder for the workers' stderr (removed at the end)
   std::filesystem::path csv;      // when set: runs.csv exported from the database every few seconds
+  /// Runs per simulation in SIMD lanes (1: none; kLaneWidth: lane_groups.hpp) and the keys each
+  /// lane has of its own (overrides under them do not change a run's shape).
+  int lanes = 1;
+  std::vector<std::string> lane_keys = {"plant.initial", "noise.seed"};
 };
 
 /// What a batch did: runs kept from earlier (same resume key), rerun because their key changed,

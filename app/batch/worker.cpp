@@ -10,8 +10,10 @@
 #include <charconv>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 
 #include "ntrailer/error.hpp"
+#include "lane_groups.hpp"
 #include "resume_key.hpp"
 #include "run_output.hpp"
 #include "summary_schema.hpp"
@@ -127,31 +129,89 @@ struct Kept {
   }
 };
 
+/// A run loaded inside the worker: its config (none when it did not load: `result` says why), or
+/// kept (the stored key is still right; answered with S).
+struct Loaded {
+  std::optional<Config> config;
+  nlohmann::ordered_json result;
+  bool kept = false;
+};
+
+/// Loads a run and sends its K (or S) on `up`.
+Loaded load_run(long index, const BatchRun& r, const BatchOptions& o, Kept& kept, const std::string& stored, int up) {
+  Loaded run;
+  std::string key;
+  try {
+    run.config.emplace(load_config(kept.parsed(r.config), r.sets, {o.plugin_paths.begin(), o.plugin_paths.end()}, &kept.registry));
+    key = resume_key(*run.config);
+  } catch (const InputError& e) {
+    run.result = refused(e);
+  } catch (const std::exception& e) {
+    run.result = failed(e);
+  }
+  if (!run.config) key = refused_key(r, o);
+  if (key == stored) {
+    send(up, 'S', index, "");
+    run.kept = true;
+    return run;
+  }
+  send(up, 'K', index, key);
+  if (run.config) limit_wall_time(run.config->simulation, o.run_timeout);
+  return run;
+}
+
+void send_result(long index, const nlohmann::ordered_json& result, int up) {
+  const std::string text = result.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  std::fflush(stderr);
+  send(up, 'R', index, text);
+}
+
 /// One run inside the worker, answered on `up`.
 void run_one(long index, const BatchRun& r, const BatchOptions& o, Kept& kept, const std::string& stored, int up) {
   if (o.keep_runs) std::filesystem::create_directories(r.out);
   redirect_stderr(o.keep_runs ? r.out / "stderr.log" : worker_log(o, ::getpid()));
-  std::optional<Config> c;
-  nlohmann::ordered_json result;
-  std::string key;
-  try {
-    c.emplace(load_config(kept.parsed(r.config), r.sets, {o.plugin_paths.begin(), o.plugin_paths.end()}, &kept.registry));
-    key = resume_key(*c);
-  } catch (const InputError& e) {
-    result = refused(e);
-  } catch (const std::exception& e) {
-    result = failed(e);
+  Loaded run = load_run(index, r, o, kept, stored, up);
+  if (run.kept) return;
+  send_result(index, run.config ? simulate_run(*run.config, r, o) : run.result, up);
+}
+
+/// A group of runs of one shape (lane_groups.hpp), in the lanes of one simulation when they can;
+/// else one by one, with a notice (N) that says why. Every K or S first, then the Rs.
+void run_group(const std::vector<std::pair<long, std::string>>& group, const std::vector<BatchRun>& runs,
+               const BatchOptions& o, Kept& kept, int up) {
+  redirect_stderr(worker_log(o, ::getpid()));
+  std::vector<std::pair<long, Loaded>> todo;
+  for (const auto& [index, stored] : group)
+    if (Loaded run = load_run(index, runs[index], o, kept, stored, up); !run.kept) todo.emplace_back(index, std::move(run));
+  std::vector<Config> configs;
+  for (const auto& [index, run] : todo)
+    if (run.config) configs.push_back(*run.config);
+  std::string notice;
+  std::vector<nlohmann::ordered_json> lanes;
+  if (configs.size() > 1) lanes = simulate_in_lanes(configs, notice);
+  if (!notice.empty()) send(up, 'N', todo.front().first, notice);
+  std::size_t next = 0;
+  for (const auto& [index, run] : todo) {
+    if (!run.config) send_result(index, run.result, up);
+    else if (!lanes.empty()) send_result(index, lanes[next++], up);
+    else send_result(index, simulate_run(*run.config, runs[index], o), up);
   }
-  if (!c) key = refused_key(r, o);
-  if (key == stored) return send(up, 'S', index, "");
-  send(up, 'K', index, key);
-  if (c) {
-    limit_wall_time(c->simulation, o.run_timeout);
-    result = simulate_run(*c, r, o);
+}
+
+/// Reads one request line: the runs to do and their stored keys ("" for "-"); false at the end.
+bool read_request(FILE* in, std::vector<std::pair<long, std::string>>& group) {
+  char* line = nullptr;
+  std::size_t capacity = 0;
+  const ssize_t n = ::getline(&line, &capacity, in);
+  group.clear();
+  if (n > 0) {
+    std::istringstream is(std::string(line, static_cast<std::size_t>(n)));
+    long index;
+    std::string stored;
+    while (is >> index >> stored) group.emplace_back(index, stored == "-" ? std::string() : stored);
   }
-  const std::string text = result.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-  std::fflush(stderr);
-  send(up, 'R', index, text);
+  std::free(line);
+  return !group.empty();
 }
 
 /// Closes every file the batch process had open except stdin/out/err and `keep`: the other
@@ -182,10 +242,10 @@ Worker start_worker(const std::vector<BatchRun>& runs, const BatchOptions& o) {
     ::dup2(devnull, STDOUT_FILENO);
     FILE* in = ::fdopen(down[0], "r");
     Kept kept{PluginRegistry({o.plugin_paths.begin(), o.plugin_paths.end()}), nullptr};
-    long index;
-    char stored[80];
-    while (std::fscanf(in, "%ld %79s", &index, stored) == 2)
-      run_one(index, runs[index], o, kept, stored[0] == '-' ? std::string() : std::string(stored), up[1]);
+    std::vector<std::pair<long, std::string>> group;
+    while (read_request(in, group))
+      if (group.size() == 1) run_one(group[0].first, runs[group[0].first], o, kept, group[0].second, up[1]);
+      else run_group(group, runs, o, kept, up[1]);
     ::_exit(0);
   }
   ::close(down[0]);

@@ -1,5 +1,6 @@
-// The worker side of run_batch: a forked process that reads "INDEX STORED_KEY\n" requests, runs
-// them and answers with messages "TYPE INDEX LENGTH\n" + LENGTH bytes:
+// The worker side of run_batch: a forked process that reads requests "INDEX STORED_KEY\n" (or, for a
+// group of runs in lanes, "INDEX STORED_KEY INDEX STORED_KEY ...\n"), runs them and answers for each
+// run with messages "TYPE INDEX LENGTH\n" + LENGTH bytes (a group: every K or S first, then the Rs):
 //   K  the run's resume key (sent before it simulates, so a crash or a timeout is recorded with it)
 //   S  the stored key is still right: the run is kept (nothing else is sent for it)
 //   R  the run's result: summary.json's object, or a failure object {status, termination}
@@ -8,6 +9,7 @@
 
 #include <sys/types.h>
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,9 +21,11 @@ namespace ntrailer {
 struct Worker {
   pid_t pid = -1;
   int to = -1, from = -1;   // parent's ends of the two pipes
-  long current = -1;        // index (in runs) of the run it is on, −1 when idle
-  std::string key;          // the current run's resume key, once sent
-  double started = 0;       // when the current run was assigned (steady clock, s)
+  /// The runs (indexes in runs) it is on and has not answered yet: one, or a group of runs that
+  /// share the lanes of one simulation (BatchOptions::lanes); empty when idle.
+  std::vector<long> current;
+  std::map<long, std::string> keys;  // their resume keys, once sent
+  double started = 0;       // when the current runs were assigned (steady clock, s)
   bool timed_out = false;   // killed for exceeding the run timeout
   std::string received;     // bytes read but not yet taken
 };

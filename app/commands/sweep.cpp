@@ -1,5 +1,5 @@
 // ntrailer sweep SWEEP.yaml [--out DIR] [--jobs J] [--shard I/N] [--keep-runs] [--run-timeout S]
-//                [--plugin-path DIR]...
+//                [--lanes 1|4|auto] [--plugin-path DIR]...
 // ntrailer merge OUT SHARD_DIR...
 //
 // A sweep file varies config keys over a base config (app/batch/sweep_spec.hpp):
@@ -33,6 +33,8 @@
 #include "compare.hpp"
 #include "csv.hpp"
 #include "ntrailer/error.hpp"
+#include "ntrailer/lane_scalar.hpp"
+#include "ntrailer/plant_lanes.hpp"
 #include "sweep_spec.hpp"
 
 namespace po = boost::program_options;
@@ -56,10 +58,29 @@ std::pair<std::size_t, std::size_t> parse_shard(const std::string& shard) {
   return {i, n};
 }
 
+/// --lanes: 1, 4 (AVX2), auto (4 with AVX2, else 1); 8 would need AVX-512 and 8-wide lane kernels.
+int parse_lanes(const std::string& lanes) {
+  const bool avx2 = lanes::available();
+  if (lanes == "1") return 1;
+  if (lanes == "auto") {
+    if (!avx2) std::cerr << "sweep: --lanes auto: this CPU (or build) has no AVX2; the runs run one by one\n";
+    return avx2 ? kLaneWidth : 1;
+  }
+  if (lanes == "4") {
+    if (!avx2) throw InputError("--lanes 4: needs AVX2, which this CPU (or build) lacks; use --lanes auto or 1");
+    return kLaneWidth;
+  }
+  if (lanes == "8")
+    throw InputError(__builtin_cpu_supports("avx512f")
+                         ? "--lanes 8: the 8-lane (AVX-512) kernels are not built; use --lanes 4"
+                         : "--lanes 8: needs AVX-512, which this CPU lacks; use --lanes 4 or auto");
+  throw InputError("--lanes " + lanes + ": expected 1, 4, 8 or auto");
+}
+
 }  // namespace
 
 int cmd_sweep(const std::vector<std::string>& args) {
-  std::string file, out, shard;
+  std::string file, out, shard, lanes = "1";
   BatchOptions o;
   bool help = false, quiet = false;
   po::options_description d("options");
@@ -67,7 +88,9 @@ int cmd_sweep(const std::vector<std::string>& args) {
       "out,o", po::value(&out), "output folder (default results/<sweep name>)")(
       "shard", po::value(&shard), "I/N: run only the I-th (0-based) of N disjoint parts (job arrays)")(
       "keep-runs", po::bool_switch(&o.keep_runs), "keep each run's folder runs/<id>/ (config, time series, summary)")(
-      "quiet,q", po::bool_switch(&quiet), "no progress output");
+      "quiet,q", po::bool_switch(&quiet), "no progress output")(
+      "lanes", po::value(&lanes), "1, 4 or auto: runs of one shape (differing in plant.initial and the seed) "
+      "simulated 4 at a time in SIMD lanes (AVX2; auto: 4 when the CPU has it)");
   add_batch_options(d, o);
   parse_with_positional(args, d, "sweep", file);
   if (help) {
@@ -78,6 +101,13 @@ int cmd_sweep(const std::vector<std::string>& args) {
   }
   if (file.empty()) throw InputError("ntrailer sweep: missing SWEEP.yaml (see --help)");
   const SweepSpec spec = read_sweep(file);
+  o.lanes = parse_lanes(lanes);
+  o.lane_keys = {"plant.initial", spec.seed_key};
+  if (o.lanes > 1 && o.keep_runs) {
+    std::cerr << "sweep: --lanes: --keep-runs writes each run's time series, which runs in lanes do not; the runs run "
+                 "one by one\n";
+    o.lanes = 1;
+  }
   const std::filesystem::path dir = out.empty() ? std::filesystem::path("results") / spec.name : std::filesystem::path(out);
   const auto [shard_i, shard_n] = parse_shard(shard);
   FolderLock lock(dir);

@@ -3,7 +3,7 @@
 
 namespace ntrailer {
 
-class Zero final : public EstimatorPlugin<Zero> {
+class Zero final : public LaneEstimatorPlugin<Zero> {
  public:
   static constexpr const char* kName = "zero";
   static constexpr const char* kVersion = "1.0.0";
@@ -11,7 +11,16 @@ class Zero final : public EstimatorPlugin<Zero> {
   static constexpr const char* kCitation = "Section 3.1 and Sim2 of the paper";
   static std::vector<ParameterSpec> parameters() { return {}; }
   explicit Zero(const ParameterValues&) {}
-  EstimatorOutput estimate(std::span<double>, const EstimatorInput&) const override { return {0.0, false}; }
+  EstimatorOutput estimate(std::span<double> s, const EstimatorInput& in) const override {
+    return {step(s, in.beta_d, in.h), false};
+  }
+  /// The law on any scalar (double; Lane4 for runs in SIMD lanes): no state, β̇_di = 0.
+  template <class T>
+  void start(std::span<T>, const T&) const {}
+  template <class T>
+  T step(std::span<T>, const T&, double) const {
+    return T{};
+  }
 };
 
 }  // namespace ntrailer

@@ -40,3 +40,7 @@ if(NTRAILER_SYSTEM_PYTHON3)
            $<TARGET_FILE:ntrailer> ${PROJECT_SOURCE_DIR})
   set_tests_properties(scenarios PROPERTIES LABELS scenarios TIMEOUT 180)
 endif()
+# sweep --lanes: runs in SIMD lanes equal the scalar rows, fall back with a notice (issue 14 goal 4).
+add_test(NAME cli.lanes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lanes_test.sh $<TARGET_FILE:ntrailer> ${PROJECT_SOURCE_DIR}
+         ${PROJECT_BINARY_DIR}/test-fixtures)
+set_tests_properties(cli.lanes PROPERTIES LABELS cli TIMEOUT 300)

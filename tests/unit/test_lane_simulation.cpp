@@ -20,12 +20,16 @@ Config sim1(const std::vector<std::string>& sets) {
   return load_config(std::string(NTRAILER_SOURCE_DIR) + "/configs/paper/sim1.yaml", sets, {});
 }
 
-/// Random starts around Sim1's (β, θ, x, y), the noise seed differing per run.
-std::vector<std::vector<double>> random_starts(int n, std::mt19937_64& g) {
+/// Random starts around a config's (β, θ, x, y).
+std::vector<std::vector<double>> random_starts(const Config& c, int n, std::mt19937_64& g) {
   std::uniform_real_distribution<double> beta(-0.4, 0.4), th(-0.5, 0.5), pos(-0.5, 0.5);
-  std::vector<std::vector<double>> q0;
-  for (int k = 0; k < n; ++k)
-    q0.push_back({beta(g), beta(g), beta(g), std::numbers::pi / 2 + th(g), pos(g), pos(g)});
+  const std::vector<double> base = instantiate(c).q0;
+  const int N = c.trailers();
+  std::vector<std::vector<double>> q0(n, base);
+  for (std::vector<double>& q : q0) {
+    for (int i = 0; i < N; ++i) q[i] += beta(g);
+    q[N] += th(g), q[N + 1] += pos(g), q[N + 2] += pos(g);
+  }
   return q0;
 }
 
@@ -103,9 +107,10 @@ std::pair<double, double> lanes_vs_scalar(const Config& c, const std::vector<std
 TEST(LaneSimulation, RandomSim1StartsMatchTheirScalarRuns) {
   if (!lanes::available()) GTEST_SKIP() << "no AVX2 lane kernels on this build or CPU";
   std::mt19937_64 g(2026);
-  std::vector<std::vector<double>> q0 = random_starts(6, g);  // 4 + a partial group of 2
+  const Config c = sim1({"horizon=20"});
+  std::vector<std::vector<double>> q0 = random_starts(c, 6, g);  // 4 + a partial group of 2
   q0[5] = {2.0, -2.0, 2.0, std::numbers::pi / 2, 0.0, 0.0};  // folded: jack-knifes early, the others go on
-  const auto [ok, ended] = lanes_vs_scalar(sim1({"horizon=20"}), q0, {});
+  const auto [ok, ended] = lanes_vs_scalar(c, q0, {});
   std::printf("lanes vs scalar, Sim1, 20 s: worst difference %.3g (reached the horizon), %.3g (jack-knifed)\n", ok, ended);
 }
 
@@ -115,8 +120,17 @@ TEST(LaneSimulation, NoisyRunsKeepTheirOwnSeeds) {
   MeasurementNoise noise;
   noise.var_beta = noise.var_theta = 1e-6;
   noise.var_x = noise.var_y = 1e-6;
-  const auto [ok, ended] = lanes_vs_scalar(sim1({"horizon=5"}), random_starts(4, g), noise);
+  const Config c = sim1({"horizon=5"});
+  const auto [ok, ended] = lanes_vs_scalar(c, random_starts(c, 4, g), noise);
   std::printf("lanes vs scalar, noisy Sim1, 5 s: worst difference %.3g (reached the horizon), %.3g (ended early)\n", ok, ended);
+}
+
+TEST(LaneSimulation, RandomSim2StartsMatchTheirScalarRuns) {  // N = 3 forward, zero estimators on modules 2, 3
+  if (!lanes::available()) GTEST_SKIP() << "no AVX2 lane kernels on this build or CPU";
+  std::mt19937_64 g(12);
+  const Config c = load_config(std::string(NTRAILER_SOURCE_DIR) + "/configs/paper/sim2.yaml", {"horizon=10"}, {});
+  const auto [ok, ended] = lanes_vs_scalar(c, random_starts(c, 4, g), {});
+  std::printf("lanes vs scalar, Sim2, 10 s: worst difference %.3g (reached the horizon), %.3g (ended early)\n", ok, ended);
 }
 
 TEST(LaneSimulation, WhatHasNoLaneVersionIsNamed) {
@@ -132,7 +146,7 @@ TEST(LaneSimulation, WhatHasNoLaneVersionIsNamed) {
   EXPECT_EQ(obstacle({}), "");
   EXPECT_NE(obstacle({"controller.tracker={plugin: kanayama}"}).find("tracker 'kanayama' has no lane version"),
             std::string::npos);
-  EXPECT_NE(obstacle({"controller.estimators={plugin: zero}"}).find("estimator 'zero' of module 1"), std::string::npos);
+  EXPECT_NE(obstacle({"controller.estimators={plugin: levant}"}).find("estimator 'levant' of module 1"), std::string::npos);
   EXPECT_NE(obstacle({"simulation.integrator=dopri5"}).find("rk4"), std::string::npos);
   const Config c = sim1({"controller.tracker={plugin: kanayama}"});
   const RunSetup setup = instantiate(c);
