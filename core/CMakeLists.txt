@@ -1,6 +1,7 @@
 # libntrailer_core: the scalar types, plants, reference, SCM chain, controller and simulator.
 add_library(ntrailer_core SHARED
   src/cascade_controller.cpp
+  src/chord.cpp
   src/actuator.cpp
   src/compute_time.cpp
   src/controller.cpp
@@ -22,6 +23,7 @@ add_library(ntrailer_core SHARED
   src/scenario_metrics.cpp
   src/simulator.cpp
   src/swept_path.cpp
+  src/swept_region.cpp
   src/trace_reference.cpp
   src/traced_path.cpp)
 add_library(ntrailer::core ALIAS ntrailer_core)
@@ -30,6 +32,9 @@ target_include_directories(ntrailer_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ntrailer_core PUBLIC Boost::headers Eigen3::Eigen)
+# Boost.Geometry overlay without the integer rescaling of 1.74 (off by default in later Boost): the swept
+# path's unions cost a third less (docs/performance.md, "Scenario metrics").
+target_compile_definitions(ntrailer_core PRIVATE BOOST_GEOMETRY_NO_ROBUSTNESS)
 set_target_properties(ntrailer_core PROPERTIES EXPORT_NAME core)
 # The SIMD-lane kernels (lane_scalar.hpp): AVX2 code behind a CPU check, sin/cos from libmvec. No
 # -mfma: products and sums stay separately rounded as in the scalar kernel.

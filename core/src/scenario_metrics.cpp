@@ -24,6 +24,17 @@ void InputMetrics::finish(RunSummary& out) const {
   out.saturated_fraction = static_cast<double>(saturated_) / n;
 }
 
+namespace {
+double total_length(const Plant& plant) {
+  double length = 0.0;
+  for (double L : plant.lengths()) length += L;
+  return length;
+}
+}  // namespace
+
+PathMetrics::PathMetrics(const Plant& plant, long every)
+    : plant_(plant), every_(every), tractor_(2e-5 * total_length(plant)), trailer_(2e-5 * total_length(plant)) {}
+
 std::optional<LoopStop> PathMetrics::on_sample(const LoopState& s) {
   if (s.k() % every_ != 0) return std::nullopt;
   const Posture<double>& e = s.error();
@@ -52,9 +63,7 @@ void PathMetrics::finish(RunSummary& out, double jackknife_limit, const Posture<
   out.cross_track_rms = std::sqrt(cross_sq_ / static_cast<double>(std::max(1L, samples_)));
   out.off_tracking_max = off_max_;
   out.jack_knife_margin = jackknife_limit - out.max_abs_beta;
-  double length = 0.0;
-  for (double L : plant_.lengths()) length += L;
-  out.completed = out.ok() && std::hypot(e_end.x, e_end.y) <= 0.1 * length;
+  out.completed = out.ok() && std::hypot(e_end.x, e_end.y) <= 0.1 * total_length(plant_);
   out.time_lost = 0.0;
 }
 

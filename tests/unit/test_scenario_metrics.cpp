@@ -1,8 +1,9 @@
 // The scenario metrics of summary.json against closed forms: off-tracking on a steady circle
 // (R_0 − R_N with R_{i−1}² = R_i² + L_i²), the cross-track offset of a shifted start, the traced
-// path's abreast rule, the jack-knife margin.
+// path's abreast rule and its thinning, the jack-knife margin, the swept region against dense footprints.
 #include <gtest/gtest.h>
 
+#include <boost/geometry.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,7 @@
 
 #include "config.hpp"
 #include "ntrailer/simulator.hpp"
+#include "ntrailer/swept_region.hpp"
 #include "ntrailer/traced_path.hpp"
 
 using namespace ntrailer;
@@ -109,4 +111,91 @@ TEST(SweptPath, AbsentWithoutAFootprint) {
   const RunSummary r = circle(1, 0.15, 0.2, "{theta: 0, x: 0, y: 0}", 1.0);
   EXPECT_FALSE(r.swept_area);
   EXPECT_FALSE(r.swept_width_max);
+}
+
+namespace {
+
+namespace bg = boost::geometry;
+using BgPoint = bg::model::d2::point_xy<double>;
+using BgPolygon = bg::model::polygon<BgPoint, false>;
+using BgArea = bg::model::multi_polygon<BgPolygon>;
+
+/// The union of the rings, merged pairwise level by level.
+BgArea union_of(const std::vector<Ring>& rings) {
+  std::vector<BgArea> level;
+  for (const Ring& r : rings) {
+    BgPolygon p;
+    for (const auto& c : r) p.outer().emplace_back(c[0], c[1]);
+    p.outer().emplace_back(r.front()[0], r.front()[1]);
+    level.push_back({p});
+  }
+  while (level.size() > 1) {
+    std::vector<BgArea> next((level.size() + 1) / 2);
+    for (std::size_t i = 0; i < level.size(); i += 2)
+      if (i + 1 < level.size()) bg::union_(level[i], level[i + 1], next[i / 2]);
+      else next[i / 2] = level[i];
+    level = std::move(next);
+  }
+  return level.front();
+}
+
+/// A kinematic segment (its axle midpoint moving along its heading) driven by v(t), ω(t), sampled
+/// every `dt` (exact for piecewise-constant inputs between fine Euler substeps).
+std::vector<Posture<double>> drive(double T, double dt, double (*v)(double), double (*w)(double)) {
+  std::vector<Posture<double>> out{{0.0, 0.0, 0.0}};
+  Posture<double> p{};
+  const int sub = 50;
+  for (double t = 0; t < T - 1e-12; t += dt) {
+    for (int k = 0; k < sub; ++k) {
+      const double s = t + (k + 0.5) * dt / sub, h = dt / sub;
+      p.theta += 0.5 * h * w(s);
+      p.x += h * v(s) * std::cos(p.theta), p.y += h * v(s) * std::sin(p.theta);
+      p.theta += 0.5 * h * w(s);
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(SweptRegion, MatchesTheUnionOfDenselySampledFootprints) {
+  // S-turns forward, a turn on the spot (ω ≠ 0 at v = 0) and a backward turn: the few polygons of
+  // swept_region (every 10 ms) against the union of the footprints every 2 ms, which misses only
+  // first-order slivers f·ωΔt/2 deep on the leading corners' sides.
+  const Footprint f{{0.2}, {0.15}, {0.05}};
+  auto v = +[](double t) { return t < 8 ? 0.3 : t < 8.2 ? 0.0 : -0.2; };
+  auto w = +[](double t) { return t < 8 ? 0.8 * std::sin(t) : t < 8.2 ? 1.5 : -0.6; };
+  const double tol = 1e-4;
+  const std::vector<Ring> rings = swept_region(f, 0, drive(12, 0.01, v, w), tol);
+  std::vector<Ring> dense;
+  for (const Posture<double>& p : drive(12, 0.002, v, w)) {
+    const auto c = footprint_corners(f, 0, p);
+    dense.emplace_back(c.begin(), c.end());
+  }
+  EXPECT_LT(rings.size(), 80u) << rings.size();  // a few per stretch (and a hull per turning-on-the-spot step), not 1201
+  const BgArea a = union_of(rings), b = union_of(dense);
+  const double perimeter = bg::perimeter(b);
+  EXPECT_NEAR(bg::area(a), bg::area(b), 2 * tol * perimeter);  // the stated bound, with the dense union's own slivers
+  BgArea only_dense, only_ribbons;
+  bg::difference(b, a, only_dense);
+  bg::difference(a, b, only_ribbons);
+  EXPECT_LT(bg::area(only_dense), tol * perimeter);    // nothing the footprints covered is missed…
+  EXPECT_LT(bg::area(only_ribbons), tol * perimeter);  // …and nothing far from them is added
+}
+
+TEST(TracedPath, ThinnedToChordsWithinTheTolerance) {
+  TracedPath all, thinned(1e-4);
+  for (int k = 0; k <= 2000; ++k) {  // a half circle of radius 1, every 1.6 mrad (chord error 3e-7)
+    const double a = M_PI * k / 2000;
+    all.append(std::cos(a), std::sin(a));
+    thinned.append(std::cos(a), std::sin(a));
+  }
+  for (double a : {0.3, 1.0, 2.0, 3.0}) {
+    const double x = 0.8 * std::cos(a), y = 0.8 * std::sin(a);  // 0.2 m inside the arc
+    ASSERT_TRUE(all.abreast_distance(x, y) && thinned.abreast_distance(x, y));
+    EXPECT_NEAR(*thinned.abreast_distance(x, y), *all.abreast_distance(x, y), 1e-4);
+    EXPECT_NE(*thinned.abreast_distance(x, y), *all.abreast_distance(x, y));  // the chords do differ
+  }
+  EXPECT_FALSE(thinned.abreast_distance(1.2, -0.1));  // behind the first point
 }

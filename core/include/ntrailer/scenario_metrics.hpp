@@ -33,7 +33,9 @@ class InputMetrics final : public LoopObserver {
 ///                reference has no end: its end is the horizon's posture).
 class PathMetrics final : public LoopObserver {
  public:
-  PathMetrics(const Plant& plant, long every) : plant_(plant), every_(every) {}
+  /// The traced paths are thinned to chords within 2·10⁻⁵ Σ L_i (traced_path.hpp): the off-tracking
+  /// is that close to the one of the polyline through every sample.
+  PathMetrics(const Plant& plant, long every);
   std::optional<LoopStop> on_sample(const LoopState& s) override;
   std::optional<LoopStop> on_control(const LoopState& s) override;
   /// jack_knife_margin = limit − out.max_abs_beta (RunMetrics); time_lost = 0 (no governor);

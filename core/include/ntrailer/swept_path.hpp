@@ -1,15 +1,14 @@
 // The swept path of a run (plant.footprint): the union over time of every segment's footprint,
-// taken every `every`-th sample (docs/scenarios.md).
-//   swept_area       the area of that union (Boost.Geometry: the footprints' polygons merged
-//                    pairwise, as a balanced tree, at the end of the run);
+// from the segments' postures every `every`-th sample (docs/scenarios.md).
+//   swept_area       the area of that union: per segment the few polygons of swept_region.hpp
+//                    (a footprint and the ribbons its leading edges sweep, per stretch of samples),
+//                    merged pairwise as a balanced tree with Boost.Geometry at the end of the run;
 //   swept_width_max  the max over the same samples of the width of the union along the normal of
 //                    the reference at q̄_t(t_k): the length of the piece of the normal line inside the
-//                    union that holds the reference point (or the piece nearest to it). The line's
-//                    pieces are the union of its intervals inside each footprint (an R-tree finds the
-//                    footprints it crosses), so the width is exact for the sampled footprints.
+//                    union that holds the reference point (or the piece nearest to it), from the
+//                    line's crossings with the union's boundary (an R-tree of its edges finds them).
 #pragma once
 
-#include <array>
 #include <vector>
 
 #include "ntrailer/footprint.hpp"
@@ -28,13 +27,13 @@ class SweptPath final : public LoopObserver {
   void finish(RunSummary& out) const;
 
  private:
-  using Quad = std::array<std::array<double, 2>, 4>;
   const Plant& plant_;
   Footprint footprint_;
   long every_;
-  double reach_;  // half the length of the normal line: the vehicle's whole extent
-  std::vector<Quad> quads_;
-  std::vector<Posture<double>> reference_;  // q̄_t at the sampled times
+  double reach_;      // half the length of the normal line: the vehicle's whole extent
+  double tolerance_;  // of the swept region's outline (swept_region.hpp): 5e-4 × the narrowest width
+  std::vector<std::vector<Posture<double>>> poses_;  // per segment, at the sampled times
+  std::vector<Posture<double>> reference_;           // q̄_t at the sampled times
 };
 
 }  // namespace ntrailer

@@ -1,5 +1,9 @@
-// The path an axle midpoint has traced: a polyline grown one point at a time, indexed by a
-// Boost.Geometry R-tree of its segments, asked for the distance of a point to it (off-tracking).
+// The path an axle midpoint has traced: a polyline grown one point at a time, asked for the distance
+// of a point to it (off-tracking). The samples are thinned to chords within a tolerance (chord.hpp;
+// a run's circle of radius R sampled every Δt is a polyline within R(ωΔt)²/8 of it anyway), so a
+// straight or gently curved path keeps few vertices. The chords are indexed by a Boost.Geometry
+// R-tree, filled when the path is first asked (a run driving forward never asks the last
+// trailer's path), except the last chord, which still grows and is kept beside it.
 #pragma once
 
 #include <memory>
@@ -9,7 +13,8 @@ namespace ntrailer {
 
 class TracedPath {
  public:
-  TracedPath();
+  /// `tolerance` ≥ 0: how far a skipped sample may lie from its chord (0: keep every sample).
+  explicit TracedPath(double tolerance = 0.0);
   ~TracedPath();
   TracedPath(TracedPath&&) noexcept;
   TracedPath& operator=(TracedPath&&) noexcept;
@@ -17,7 +22,8 @@ class TracedPath {
   void append(double x, double y);
   /// The distance from (x, y) to the polyline when (x, y) is abreast of it, i.e. its nearest point
   /// is neither the first nor the last point of the polyline; none otherwise (or before 2 points).
-  std::optional<double> abreast_distance(double x, double y) const;
+  /// Within the tolerance of the distance to the polyline through every sample.
+  std::optional<double> abreast_distance(double x, double y);
 
  private:
   struct Index;

@@ -1,0 +1,177 @@
+#include "ntrailer/swept_region.hpp"
+
+#include <algorithm>
+#include <boost/geometry.hpp>
+#include <cmath>
+#include <numbers>
+
+#include "ntrailer/chord.hpp"
+
+namespace ntrailer {
+namespace {
+namespace bg = boost::geometry;
+using Point = bg::model::d2::point_xy<double>;
+using Line = bg::model::linestring<Point>;
+using Polygon = bg::model::polygon<Point, false>;  // counter-clockwise, closed
+
+/// The body: the front and rear reach from the axle and the half width.
+struct Body {
+  double f, r, hw;
+};
+
+/// The leading edges of one step between two samples (swept_region.hpp): lead = +1 the front edge,
+/// −1 the rear edge, 0 none (at rest); turn = +1 left-front and right-rear, −1 right-front and
+/// left-rear, 0 none; front_side/rear_side: that half's ribbon is wider than the limit (else left
+/// out); spin: the turning centre lies within the body's width (|R| ≤ w/2).
+struct Step {
+  int lead = 0, turn = 0;
+  bool front_side = false, rear_side = false, spin = false;
+  double turned = 0.0;  // |Δθ|
+  bool same_edges(const Step& o) const {
+    return lead == o.lead && turn == o.turn && front_side == o.front_side && rear_side == o.rear_side && spin == o.spin;
+  }
+};
+
+/// A side half of length ℓ sweeps, on a turn of radius R, a ribbon ℓ²/(2R) wide beyond the end
+/// edge's trace; it is kept when wider than `limit` (4 × the simplification tolerance: the two
+/// simplified traces of a kept ribbon cannot cross).
+Step classify(const Posture<double>& a, const Posture<double>& b, const Body& body, double limit) {
+  const double dth = std::remainder(b.theta - a.theta, 2 * std::numbers::pi);
+  const double mid = a.theta + 0.5 * dth;
+  const double ds = (b.x - a.x) * std::cos(mid) + (b.y - a.y) * std::sin(mid);  // along the heading
+  Step s;
+  s.lead = (ds > 0) - (ds < 0);
+  s.turned = std::abs(dth);
+  if (dth == 0) return s;
+  const double R = std::abs(ds) / s.turned;
+  s.spin = R <= body.hw;
+  s.front_side = body.f * body.f > 2 * limit * R;
+  s.rear_side = body.r * body.r > 2 * limit * R;
+  if (s.front_side || s.rear_side) s.turn = dth > 0 ? 1 : -1;
+  return s;
+}
+
+using Pt = std::array<double, 2>;  // a body point {along, left}, or a point {x, y}
+
+Point at(const Posture<double>& p, double along, double left) {
+  const double c = std::cos(p.theta), s = std::sin(p.theta);
+  return {p.x + along * c - left * s, p.y + along * s + left * c};
+}
+
+Ring ring_of(const Polygon& p) {
+  Ring r;
+  for (std::size_t k = 0; k + 1 < p.outer().size(); ++k) r.push_back({p.outer()[k].x(), p.outer()[k].y()});
+  return r;
+}
+
+Ring rectangle(const Footprint& f, int i, const Posture<double>& p) {
+  const auto c = footprint_corners(f, i, p);
+  return Ring(c.begin(), c.end());
+}
+
+/// The convex hull of the footprints at a and b (a step turning about a point inside the body).
+Ring hull(const Footprint& f, int i, const Posture<double>& a, const Posture<double>& b) {
+  bg::model::multi_point<Point> corners;
+  for (const Posture<double>& p : {a, b})
+    for (const auto& c : footprint_corners(f, i, p)) corners.emplace_back(c[0], c[1]);
+  Polygon h;
+  bg::convex_hull(corners, h);
+  return ring_of(h);
+}
+
+class Stretch {
+ public:
+  Stretch(std::span<const Posture<double>> poses, double tolerance) : poses_(poses), tol_(tolerance) {}
+
+  /// The polygon between the traces of body points u and w (each {along, left}) over the stretch,
+  /// through body point c at both ends when given (the corner shared by two adjacent ribbons);
+  /// false when it is not a valid simple polygon (the caller falls back to the footprints).
+  bool ribbon(Pt u, Pt w, const Pt* c, std::vector<Ring>& out) const {
+    const Line a = trace(u), b = trace(w);
+    Polygon p;
+    p.outer().assign(a.begin(), a.end());
+    if (c) p.outer().push_back(at(poses_.back(), (*c)[0], (*c)[1]));
+    p.outer().insert(p.outer().end(), b.rbegin(), b.rend());
+    if (c) p.outer().push_back(at(poses_.front(), (*c)[0], (*c)[1]));
+    p.outer().push_back(a.front());
+    double area = bg::area(p);
+    if (area < 0) std::reverse(p.outer().begin(), p.outer().end()), area = -area;
+    if (area <= tol_ * bg::length(a)) return true;  // degenerate: no width to speak of
+    if (!bg::is_valid(p)) return false;
+    out.push_back(ring_of(p));
+    return true;
+  }
+
+ private:
+  /// The trace of a body point: the polyline through its sampled positions, thinned greedily to the
+  /// longest chords whose skipped samples lie within the tolerance (Douglas–Peucker halves a chord at
+  /// a time and keeps up to twice the vertices on an arc). A chord skips at most 256 samples.
+  Line trace(Pt body) const {
+    std::vector<Pt> l;
+    for (const Posture<double>& p : poses_) {
+      const Point q = at(p, body[0], body[1]);
+      l.push_back({q.x(), q.y()});
+    }
+    Line s{Point(l.front()[0], l.front()[1])};
+    for (std::size_t i = 0, j = 2; i + 1 < l.size(); ++j) {
+      if (j < l.size() && j - i <= 256 && chord_holds(std::span(l).subspan(i, j - i + 1), tol_)) continue;
+      i = j - 1;  // the last chord that held
+      s.emplace_back(l[i][0], l[i][1]);
+    }
+    return s;
+  }
+  std::span<const Posture<double>> poses_;
+  double tol_;
+};
+
+/// The ribbons of the leading edges of a stretch (all of its steps alike: `e`). The end edge's
+/// ribbon and the side half that shares its leading corner are one polygon (they are adjacent
+/// strips: M–C and C–C'), the other side half is a second one.
+bool ribbons(const Stretch& s, const Step& e, const Body& b, std::vector<Ring>& out) {
+  const double lead_side = e.turn > 0 ? b.hw : -b.hw;  // the side whose front half leads
+  const Pt front_half{0.0, lead_side}, front_corner{b.f, lead_side}, rear_half{0.0, -lead_side}, rear_corner{-b.r, -lead_side};
+  if (e.lead == 0) return true;
+  const double end = e.lead > 0 ? b.f : -b.r;
+  const Pt near{end, e.lead > 0 ? lead_side : -lead_side}, far{end, e.lead > 0 ? -lead_side : lead_side};
+  const bool joined = e.lead > 0 ? e.front_side : e.rear_side;  // the half at the leading end
+  const bool other = e.lead > 0 ? e.rear_side : e.front_side;
+  if (!(joined ? s.ribbon(e.lead > 0 ? front_half : rear_half, far, &near, out) : s.ribbon(near, far, nullptr, out)))
+    return false;
+  if (!other) return true;
+  return e.lead > 0 ? s.ribbon(rear_half, rear_corner, nullptr, out) : s.ribbon(front_half, front_corner, nullptr, out);
+}
+
+}  // namespace
+
+std::vector<Ring> swept_region(const Footprint& f, int i, std::span<const Posture<double>> poses, double tolerance) {
+  std::vector<Ring> out;
+  if (poses.empty()) return out;
+  const Body body{f.front[i], f.rear[i], 0.5 * f.width[i]};
+  const double limit = 4 * tolerance;
+  out.push_back(rectangle(f, i, poses[0]));
+  for (std::size_t j0 = 0; j0 + 1 < poses.size();) {
+    const Step e = classify(poses[j0], poses[j0 + 1], body, limit);
+    if (e.spin) {
+      out.push_back(hull(f, i, poses[j0], poses[j0 + 1]));
+      ++j0;
+      continue;
+    }
+    std::size_t j1 = j0 + 1;
+    for (double turned = e.turned; j1 + 1 < poses.size(); ++j1) {
+      const Step next = classify(poses[j1], poses[j1 + 1], body, limit);
+      if (!next.same_edges(e) || turned + next.turned > 0.5 * std::numbers::pi) break;
+      turned += next.turned;
+    }
+    const std::span<const Posture<double>> part = poses.subspan(j0, j1 - j0 + 1);
+    const std::size_t before = out.size();
+    if (!ribbons(Stretch(part, tolerance), e, body, out)) {  // not simple: the sampled footprints
+      out.resize(before);
+      for (const Posture<double>& p : part.subspan(1, part.size() - 2)) out.push_back(rectangle(f, i, p));
+    }
+    out.push_back(rectangle(f, i, poses[j1]));  // the next stretch's first footprint (or the last)
+    j0 = j1;
+  }
+  return out;
+}
+
+}  // namespace ntrailer
