@@ -33,7 +33,7 @@ target_include_directories(ntrailer_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ntrailer_core PUBLIC Boost::headers Eigen3::Eigen)
 # Boost.Geometry overlay without the integer rescaling of 1.74 (off by default in later Boost): the swept
-# path's unions cost a third less (docs/performance.md, "Scenario metrics").
+# path's unions cost a fifth less (docs/performance.md, "Scenario metrics").
 target_compile_definitions(ntrailer_core PRIVATE BOOST_GEOMETRY_NO_ROBUSTNESS)
 set_target_properties(ntrailer_core PROPERTIES EXPORT_NAME core)
 # The SIMD-lane kernels (lane_scalar.hpp): AVX2 code behind a CPU check, sin/cos from libmvec. No

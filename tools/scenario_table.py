@@ -5,7 +5,8 @@
   for d in DIR/runs/*__vfo; do /usr/bin/python3 tools/scenario_swept.py $d > $d/swept.json; done
   python3 tools/scenario_table.py DIR
 
-Table 1 (every tracker): summary.json fields. Table 2 (VFO): tools/scenario_swept.py's metrics.
+Table 1 (every tracker): summary.json fields. Table 2 (VFO): tools/scenario_swept.py's metrics (summary.json's
+swept-path fields and the swept radii about the origin).
 The row formats are those tests/docs/check_numbers.py fills from fresh runs.
 """
 
@@ -17,7 +18,7 @@ JACKKNIFE_LIMIT = 2.8  # simulation.jackknife_limit (default)
 ROW = ("| {name} | {tracker} | {termination} | {t_end:.4g} | {e_norm_tail_max} | {max_abs_beta:.3g} | "
        "{max_abs_omega0:.3g} | {max_abs_v0:.3g} | {margin:.3g} |")
 GEOMETRY = ("| {name} | {off_tracking_max:.3g} | {cross_track_max:.3g} | {cross_track_rms:.3g} | "
-            "{swept_area:.3g} | {swept_radius_max:.3g} | {swept_radius_min:.3g} |")
+            "{swept_area:.3g} | {swept_width_max:.3g} | {swept_radius_max:.3g} | {swept_radius_min:.3g} |")
 
 
 def row(name, tracker, s):
@@ -44,8 +45,8 @@ def main(folder):
                 geometry.append(GEOMETRY.format(name=name, **json.load(f)))
     print()
     print("| scenario (VFO) | off_tracking_max [m] | cross_track_max [m] | cross_track_rms [m] | "
-          "swept_area [m²] | swept radius max [m] | swept radius min [m] |")
-    print("|---|---|---|---|---|---|---|")
+          "swept_area [m²] | swept_width_max [m] | swept radius max [m] | swept radius min [m] |")
+    print("|---|---|---|---|---|---|---|---|")
     print("\n".join(geometry))
 
 

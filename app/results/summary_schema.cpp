@@ -114,11 +114,12 @@ const std::vector<SummaryField>& summary_fields() {
        [](S s, N) { return json(s.completed ? 1 : 0); }},
       {"time_lost", T::Real, "s", "how much the reference clock was slowed (the time-scaling governor); 0 without it",
        true, nullptr, false, [](S s, N) { return real(s.time_lost); }},
-      {"swept_area", T::Real, "m²", "area of ⋃_j ⋃_i F_i(t_j), the union of every segment's footprint "
-       "(plant.footprint) at t_j = j·log_period (Boost.Geometry); null without plant.footprint", true, "%.3g", false,
+      {"swept_area", T::Real, "m²", "area of the region every segment's footprint F_i (plant.footprint) sweeps "
+       "through its postures at t_j = j·log_period: per segment a footprint and the ribbons its leading edges sweep, "
+       "outlines within 5e-4·min_i w_i, united with Boost.Geometry; null without plant.footprint", true, "%.3g", false,
        [](S s, N) { return maybe(s.swept_area); }},
       {"swept_width_max", T::Real, "m", "max_j of the length of the piece of the reference's normal line at q̄_t(t_j) "
-       "that lies in that union and holds (or is nearest to) the reference point; null without plant.footprint",
+       "that lies in that region and holds (or is nearest to) the reference point; null without plant.footprint",
        true, "%.3g", false, [](S s, N) { return maybe(s.swept_width_max); }},
       {"steps", T::Integer, "", "integrated sample intervals", true, nullptr, false, [](S s, N) { return json(s.steps); }},
       {"controller_step_median_s", T::Real, "s", "median wall time of one controller step (the cascade's, or a "

@@ -7,6 +7,7 @@ horizon: 30
 plant:
   model: standard
   lengths: [0.25, 0.25, 0.25]
+  footprint: {width: [0.15, 0.15, 0.15, 0.15], front: [0.2, 0.2, 0.2, 0.2], rear: [0.05, 0.05, 0.05, 0.05]}  # docs/scenarios.md, Vehicles
   initial: {beta: [0, 0, 0.8], theta: pi, x: 0, y: 0}
 reference:
   omega: 0

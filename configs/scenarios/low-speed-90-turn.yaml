@@ -11,6 +11,7 @@ horizon: 30
 plant:
   model: standard
   lengths: [5.0, 5.0]
+  footprint: {width: [2.55, 2.55, 2.55], front: [5.2, 4.5, 4.5], rear: [1.0, 2.0, 2.0]}  # docs/scenarios.md, Vehicles
   initial: {near_reference: {x: 0}}
 reference:
   plugin: waypoints

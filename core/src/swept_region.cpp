@@ -148,7 +148,7 @@ std::vector<Ring> swept_region(const Footprint& f, int i, std::span<const Postur
   if (poses.empty()) return out;
   const Body body{f.front[i], f.rear[i], 0.5 * f.width[i]};
   const double limit = 4 * tolerance;
-  out.push_back(rectangle(f, i, poses[0]));
+  out.push_back(rectangle(f, i, poses[0]));  // the later stretches start inside the region swept so far
   for (std::size_t j0 = 0; j0 + 1 < poses.size();) {
     const Step e = classify(poses[j0], poses[j0 + 1], body, limit);
     if (e.spin) {
@@ -166,9 +166,8 @@ std::vector<Ring> swept_region(const Footprint& f, int i, std::span<const Postur
     const std::size_t before = out.size();
     if (!ribbons(Stretch(part, tolerance), e, body, out)) {  // not simple: the sampled footprints
       out.resize(before);
-      for (const Posture<double>& p : part.subspan(1, part.size() - 2)) out.push_back(rectangle(f, i, p));
+      for (const Posture<double>& p : part.subspan(1)) out.push_back(rectangle(f, i, p));
     }
-    out.push_back(rectangle(f, i, poses[j1]));  // the next stretch's first footprint (or the last)
     j0 = j1;
   }
   return out;
