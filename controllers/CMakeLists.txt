@@ -64,7 +64,7 @@ if(NTRAILER_BUILD_TESTS)
   # every controller plugin (targets collected by ntrailer_add_plugin) as conformance.controller.<name>.
   add_executable(controller_conformance ${PROJECT_SOURCE_DIR}/tests/conformance/controller_conformance.cpp)
   target_link_libraries(controller_conformance PRIVATE ntrailer_conformance_common ntrailer_plugins ntrailer_controller_sdk
-                        GTest::gtest Threads::Threads)
+                        ntrailer_config GTest::gtest Threads::Threads)
   get_property(_ctl_conformance_targets GLOBAL PROPERTY NTRAILER_controller_PLUGINS)
   foreach(_ctl_target IN LISTS _ctl_conformance_targets)
     string(REGEX REPLACE "^ntrailer_controller_" "" _ctl_name "${_ctl_target}")
@@ -72,6 +72,10 @@ if(NTRAILER_BUILD_TESTS)
     set_tests_properties(conformance.controller.${_ctl_name} PROPERTIES LABELS "conformance;baselines" TIMEOUT 120)
     add_dependencies(controller_conformance ${_ctl_target})
   endforeach()
+  # The built-in cascade as configs/paper/sim2.yaml configures it (--builtin: the kind-specific checks).
+  add_test(NAME conformance.controller.cascade
+           COMMAND controller_conformance --builtin cascade --config ${PROJECT_SOURCE_DIR}/configs/paper/sim2.yaml)
+  set_tests_properties(conformance.controller.cascade PROPERTIES LABELS "conformance;baselines" TIMEOUT 120)
   install(TARGETS controller_conformance RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})  # for out-of-tree authors
 
   if(TARGET ntrailer_controller_nmpc)

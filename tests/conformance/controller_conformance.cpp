@@ -2,8 +2,15 @@
 // ntrailer/kinds/controller.hpp) must satisfy, run against one plugin library.
 //
 //   controller_conformance --plugin /path/to/libntrailer_controller_NAME.so [--param NAME=VALUE]... [gtest flags]
+//   controller_conformance --builtin cascade --config FILE [--set KEY.PATH=VALUE]... [gtest flags]
 //
-// In-tree controllers are registered in ctest once each (conformance.controller.NAME).
+// In-tree controllers are registered in ctest once each (conformance.controller.NAME). The second
+// form runs the kind-specific checks below on the built-in cascade (LTPT + SCM chain, no plugin
+// library) as FILE's `controller` section configures it — FILE's vehicle, period and reference must
+// be the suite's (configs/paper/sim2.yaml is: conformance.controller.cascade). The kind-independent
+// checks are about a plugin library and do not apply; nor does Errors (the cascade is not behind
+// the plugin boundary: the loop hands it measurements of its own size and ends a run at a
+// non-finite state; its tracker's and estimators' failures are the other suites' business).
 //
 // The vehicle: N = 3, L_i = 0.25 m, the loop's h = 1 ms, RK4 with 4 substeps, inputs held over a
 // sample; the reference: Sim2's circle ω_t = 0.15 rad/s, v_t = −0.2 m/s from (π/2, −1, 0).
@@ -36,6 +43,7 @@
 #include <vector>
 
 #include "common_checks.hpp"
+#include "config.hpp"
 #include "ntrailer/error.hpp"
 #include "ntrailer/feasible_reference.hpp"
 #include "ntrailer/kinds/controller.hpp"
@@ -57,14 +65,52 @@ const UnicycleReference& circle() {
   return r;
 }
 
+/// --builtin cascade: the config it is built from (loaded and checked in main).
+struct Builtin {
+  std::string name;  // empty: the subject is the --plugin library
+  std::filesystem::path config;
+  std::vector<std::string> sets;
+  std::shared_ptr<const Config> loaded;
+};
+Builtin g_builtin;
+
 std::shared_ptr<ControllerFactory> factory(const conformance::Given& given = conformance::given()) {
   return PluginRegistry::make<ControllerFactory>(
       conformance::plugin(), resolve_parameters(conformance::desc().parameters, given, conformance::where()));
 }
 
+/// The cascade of the --config file (instantiate() as `ntrailer run` does), kept with its plugins.
+class BuiltinController final : public Controller {
+ public:
+  explicit BuiltinController(RunSetup r) : r_(std::move(r)) {}
+  int trailers() const override { return c().trailers(); }
+  double sample_period() const override { return c().sample_period(); }
+  int jet_order() const override { return c().jet_order(); }
+  const StateLayout& discrete_layout() const override { return c().discrete_layout(); }
+  std::unique_ptr<ControllerState> make_state() const override { return c().make_state(); }
+  void reset(ControllerState& s) const override { c().reset(s); }
+  ControlOutput step(ControllerState& s, const ControllerInput& in) const override { return c().step(s, in); }
+
+ private:
+  const Controller& c() const { return r_.active(); }
+  RunSetup r_;
+};
+
 std::unique_ptr<Controller> make(const ControllerFactory& f) {
   return f.make(ControllerContext{kLengths, kH, &circle(), 10.0});
 }
+
+/// The subject's controller: a new one from the --plugin's factory, or the built-in one.
+std::unique_ptr<Controller> make_subject() {
+  if (!g_builtin.name.empty()) return std::make_unique<BuiltinController>(instantiate(*g_builtin.loaded));
+  return make(*factory());
+}
+
+/// First line of every kind-specific test: the plugin loaded, or the subject is built in.
+#define REQUIRE_SUBJECT()                 \
+  do {                                    \
+    if (g_builtin.name.empty()) REQUIRE_PLUGIN(); \
+  } while (0)
 
 /// q_t(0) of the feasible reference, displaced by `off` in every joint angle and the posture.
 std::vector<double> start(double off) {
@@ -110,8 +156,8 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 TEST(Manifold, InputsStayNearTheFeedForward) {
-  REQUIRE_PLUGIN();
-  const auto c = make(*factory());
+  REQUIRE_SUBJECT();
+  const auto c = make_subject();
   const auto s = c->make_state();
   double du = 0.0, e = 0.0;
   run(*c, *s, start(0.0), 3000, [&](long, double t, ControlOutput u, const std::vector<double>& q) {
@@ -126,22 +172,21 @@ TEST(Manifold, InputsStayNearTheFeedForward) {
 }
 
 TEST(Reset, RunResetRunIsBitIdentical) {
-  REQUIRE_PLUGIN();
-  const auto f = factory();
-  const auto c = make(*f);
+  REQUIRE_SUBJECT();
+  const auto c = make_subject();
   const auto s = c->make_state();
   const std::vector<double> first = run(*c, *s, start(0.01), 500);
   c->reset(*s);
   EXPECT_TRUE(same_bits(first, run(*c, *s, start(0.01), 500))) << "a run after reset differs from the first";
-  const auto other = make(*f);
+  const auto other = make_subject();
   const auto s2 = other->make_state();
   EXPECT_TRUE(same_bits(first, run(*other, *s2, start(0.01), 500))) << "a second controller differs";
   for (double x : first) ASSERT_TRUE(std::isfinite(x));
 }
 
 TEST(Jets, NotRequired) {
-  REQUIRE_PLUGIN();
-  const auto c = make(*factory());
+  REQUIRE_SUBJECT();
+  const auto c = make_subject();
   const auto s = c->make_state();
   const std::vector<double> q = start(0.01);
   const ReferenceSample<double> ref = circle().sample(0.0);
@@ -156,7 +201,8 @@ TEST(Jets, NotRequired) {
 }
 
 TEST(MultiRate, InputsHeldBetweenUpdates) {
-  REQUIRE_PLUGIN();
+  REQUIRE_SUBJECT();
+  if (!g_builtin.name.empty()) GTEST_SKIP() << "built-in " << g_builtin.name << ": single-rate";
   bool multi_rate = false;
   for (const ParameterSpec& p : conformance::specs()) multi_rate = multi_rate || p.name == "update_period";
   if (!multi_rate) GTEST_SKIP() << "single-rate: no update_period parameter";
@@ -175,7 +221,8 @@ TEST(MultiRate, InputsHeldBetweenUpdates) {
 }
 
 TEST(Errors, ArePluginFailuresWithAReason) {
-  REQUIRE_PLUGIN();
+  REQUIRE_SUBJECT();
+  if (!g_builtin.name.empty()) GTEST_SKIP() << "built-in " << g_builtin.name << ": not behind the plugin boundary";
   const auto f = factory();
   const auto c = make(*f);
   std::vector<double> nan_q = start(0.0);
@@ -198,8 +245,56 @@ TEST(Errors, ArePluginFailuresWithAReason) {
   EXPECT_THROW(f->make(ControllerContext{kLengths, kH, nullptr, 10.0}), std::invalid_argument);
 }
 
+/// --builtin cascade --config FILE: the config loaded, its vehicle checked against the suite's;
+/// exit 2 with a message otherwise.
+void load_builtin(const char* program) {
+  if (g_builtin.name != "cascade")
+    std::exit((std::fprintf(stderr, "%s: --builtin: the built-in controllers are: cascade\n", program), 2));
+  if (g_builtin.config.empty())
+    std::exit((std::fprintf(stderr, "%s: --builtin cascade needs --config FILE\n", program), 2));
+  try {
+    g_builtin.loaded = std::make_shared<const Config>(load_config(g_builtin.config, g_builtin.sets, {}));
+  } catch (const std::exception& e) {
+    std::exit((std::fprintf(stderr, "%s\n", e.what()), 2));
+  }
+  const Config& c = *g_builtin.loaded;
+  const auto constant = [](const Profile& p, double value) { return p.c == value && p.a == 0.0; };
+  const bool same = !c.controller_plugin.plugin && c.plant_model == "standard" && c.model_lengths == kLengths &&
+                    c.lengths == kLengths && c.simulation.sample_period == kH && !c.built_reference &&
+                    constant(c.omega_t, 0.15) && constant(c.v_t, -0.2) && c.ref_start.theta == std::numbers::pi / 2 &&
+                    c.ref_start.x == -1.0 && c.ref_start.y == 0.0;
+  if (!same)
+    std::exit((std::fprintf(stderr, "%s: %s: not the suite's vehicle (the cascade, N = 3 x 0.25 m, h = 1 ms, the circle "
+                                    "0.15 rad/s, -0.2 m/s from (pi/2, -1, 0): e.g. configs/paper/sim2.yaml)\n",
+                            program, g_builtin.config.c_str()), 2));
+  // The kind-independent checks are about a plugin library.
+  const std::string filter = ::testing::GTEST_FLAG(filter);
+  ::testing::GTEST_FLAG(filter) = filter + (filter.find('-') == std::string::npos ? "-" : ":") +
+                                  "Handshake.*:SelfDescription.*:Parameters.*";
+  std::printf("[ subject  ] built-in %s from %s\n", g_builtin.name.c_str(), g_builtin.config.c_str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  return ntrailer::conformance::suite_main(argc, argv, ntrailer::conformance::subject_of<ntrailer::ControllerFactory>());
+  ::testing::InitGoogleTest(&argc, argv);
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto next = [&]() -> std::string {
+      if (i + 1 >= argc) std::exit((std::fprintf(stderr, "%s needs a value\n", a.c_str()), 2));
+      return argv[++i];
+    };
+    if (a == "--builtin") g_builtin.name = next();
+    else if (a == "--config") g_builtin.config = next();
+    else if (a == "--set") g_builtin.sets.push_back(next());
+    else if (!ntrailer::conformance::parse_common_argument(a, next)) {
+      std::fprintf(stderr, "unknown argument '%s'\nusage: %s --plugin LIB [--param NAME=VALUE]... | "
+                   "--builtin cascade --config FILE [--set KEY.PATH=VALUE]...\n", a.c_str(), argv[0]);
+      return 2;
+    }
+  }
+  if (!g_builtin.name.empty()) load_builtin(argv[0]);
+  else if (!ntrailer::conformance::load_subject(ntrailer::conformance::subject_of<ntrailer::ControllerFactory>(), argv[0]))
+    return 2;
+  return RUN_ALL_TESTS();
 }
