@@ -78,6 +78,14 @@ if(NTRAILER_BUILD_TESTS)
   set_tests_properties(conformance.controller.cascade PROPERTIES LABELS "conformance;baselines" TIMEOUT 120)
   install(TARGETS controller_conformance RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})  # for out-of-tree authors
 
+  # `compare` with whole-vehicle controllers (a run without tracker or estimators): every run is
+  # simulated (exit 0; 3 when one crashed, as resume_key did before it knew controller.plugin).
+  add_test(NAME cli.compare_baselines
+           COMMAND ntrailer compare ${PROJECT_SOURCE_DIR}/configs/baselines/sim2-tvlqr-near.yaml
+                   ${PROJECT_SOURCE_DIR}/configs/baselines/sim2-nmpc.yaml --set horizon=1 --no-plot -j 2
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/compare_baselines)
+  set_tests_properties(cli.compare_baselines PROPERTIES LABELS "cli;baselines" TIMEOUT 120)
+
   if(TARGET ntrailer_controller_nmpc)
     add_executable(ntrailer_controller_plugin_tests test/test_controller_plugins.cpp)
     target_link_libraries(ntrailer_controller_plugin_tests PRIVATE ntrailer_config ntrailer_baselines ntrailer_controller_sdk GTest::gtest_main)

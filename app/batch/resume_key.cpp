@@ -36,7 +36,9 @@ std::string binary_identity() {
 }  // namespace
 
 std::string resume_key(const Config& c) {
-  std::string s = to_yaml(c) + "\n" + binary_identity() + identity(c.tracker.plugin->file);
+  std::string s = to_yaml(c) + "\n" + binary_identity();
+  if (c.controller_plugin.plugin) s += identity(c.controller_plugin.plugin->file);  // no tracker, no estimators
+  else s += identity(c.tracker.plugin->file);
   for (const PluginChoice& e : c.estimators) s += identity(e.plugin->file);
   return fnv1a(s);
 }

@@ -2,6 +2,9 @@
 // differences; the feasible full reference satisfies q̇_t = f(q_t, u_t).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
+
 #include "ntrailer/baselines/discretization.hpp"
 #include "ntrailer/baselines/full_reference.hpp"
 #include "ntrailer/plant.hpp"
@@ -112,6 +115,50 @@ TEST(FullReference, CircleHasTheSteadyBetaOfSection4) {
   EXPECT_NEAR(beta[0], -0.1792905, 1e-7);
   EXPECT_NEAR(r.u[0], 0.15, 1e-12);
   EXPECT_NEAR(r.u[1], -0.21028, 1e-5);
+}
+
+/// Sim2's circle that ends at T, as a path driven to its end does: beyond T (and for the flatness
+/// chain at T itself, where a real path has v_t = 0) the reference's values are NaN.
+class EndingCircle final : public Reference {
+ public:
+  EndingCircle(const UnicycleReference& inner, double T) : inner_(inner), T_(T) {}
+  Posture<double> posture(double t) const override {
+    return t > T_ ? Posture<double>{kNaN, kNaN, kNaN} : inner_.posture(t);
+  }
+  ReferenceJets jets(double t, int order) const override { return inner_.jets(t, order); }
+  void motion(double t, int order, std::span<double> omega, std::span<double> v) const override {
+    inner_.motion(t, order, omega, v);
+    if (t >= T_) std::fill(v.begin(), v.end(), kNaN);
+  }
+  ReferenceSample<double> sample(double t) const override { return inner_.sample(t); }
+  double sigma(double t) const override { return inner_.sigma(t); }
+  double duration() const override { return T_; }
+
+ private:
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  const UnicycleReference& inner_;
+  double T_;
+};
+
+TEST(FullReference, StaysAtRestAfterAFiniteReferenceEnds) {
+  const UnicycleReference circle = test::sim_reference(false, 20.0);
+  const std::vector<double> L(3, 0.25);
+  const EndingCircle ending(circle, 10.0);
+  const FullReference full(circle, L), fr(ending, L);
+  EXPECT_EQ(full.rest_time(), std::numeric_limits<double>::infinity());
+  EXPECT_LT(fr.rest_time(), 10.0);
+  EXPECT_GT(fr.rest_time(), 10.0 - 1e-6);
+  for (double t : {0.0, 5.0, 9.9}) {  // before the end: the flat map itself
+    EXPECT_EQ(fr.at(t).q, full.at(t).q);
+    EXPECT_EQ(fr.at(t).u, full.at(t).u);
+  }
+  const ReferencePoint last = full.at(fr.rest_time());
+  for (double t : {10.0, 12.0, 100.0}) {  // at rest: the last configuration, no motion
+    const ReferencePoint r = fr.at(t);
+    ASSERT_TRUE(r.q.allFinite());
+    EXPECT_EQ(r.q, last.q);
+    EXPECT_EQ(r.u, Input::Zero());
+  }
 }
 
 }  // namespace

@@ -4,6 +4,9 @@
 // last-trailer reference (core's feasible_configuration: β_ti = atan2(σ L_i ω_ti, σ v_ti), …).
 // q_t and u_t satisfy q̇_t = f(q_t, u_t) exactly, so (q_t, u_t) is a trajectory of the model the
 // controllers linearise along.
+// A reference of finite duration T (Reference::duration: a path driven to its end) comes to rest
+// at T, where v_t = 0 leaves β̇_t at 0/0; beyond it the full reference stays at rest: the last
+// configuration at which the flat map is finite (just before T) with u_t = 0.
 #pragma once
 
 #include <memory>
@@ -28,11 +31,17 @@ class FullReference {
 
   ReferencePoint at(double t) const;
   const Reference& last_trailer() const { return *ref_; }
+  /// When the reference is at rest (∞ for one defined for all τ).
+  double rest_time() const { return rest_time_; }
 
  private:
+  ReferencePoint flat(double t) const;
+
   std::shared_ptr<const Reference> own_;
   const Reference* ref_;
   std::vector<double> L_;
+  double rest_time_;
+  ReferencePoint rest_;
 };
 
 }  // namespace ntrailer::baselines
