@@ -182,7 +182,7 @@ Config read_config(const YAML::Node& root_node, const std::shared_ptr<const Yaml
   const YamlView root(root_node, "", src);
   Config c;
   c.file = file;
-  ReadContext ctx{c};
+  ReadContext ctx{c, nullptr, {}};
   // plugin_path first: it decides where the plugins below are found.
   for (const SchemaKey& k : config_schema())
     if (k.read_first)
@@ -213,9 +213,11 @@ Config load_config(const std::filesystem::path& file, const std::vector<std::str
 }
 
 Config load_config(const ParsedYaml& base, const std::vector<std::string>& overrides,
-                   const std::vector<std::filesystem::path>& extra_plugin_paths, PluginRegistry* reuse) {
+                   const std::vector<std::filesystem::path>& extra_plugin_paths, PluginRegistry* reuse,
+                   const std::function<void(const YAML::Node&)>& read) {
   auto src = std::make_shared<YamlSource>();
   const ParsedYaml::Overridden tree(base, overrides, *src);
+  if (read) read(tree.root());
   return read_config(tree.root(), src, base.file(), extra_plugin_paths, reuse);
 }
 
