@@ -79,7 +79,7 @@ if(NTRAILER_BUILD_TESTS)
   install(TARGETS controller_conformance RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})  # for out-of-tree authors
 
   # `compare` with whole-vehicle controllers (a run without tracker or estimators): every run is
-  # simulated (exit 0; 3 when one crashed, as resume_key did before it knew controller.plugin).
+  # simulated (exit 0; 3 when one crashed, as it did while resume_key read the absent tracker).
   add_test(NAME cli.compare_baselines
            COMMAND ntrailer compare ${PROJECT_SOURCE_DIR}/configs/baselines/sim2-tvlqr-near.yaml
                    ${PROJECT_SOURCE_DIR}/configs/baselines/sim2-nmpc.yaml --set horizon=1 --no-plot -j 2
