@@ -64,7 +64,7 @@ if(NTRAILER_BUILD_TESTS)
   # every controller plugin (targets collected by ntrailer_add_plugin) as conformance.controller.<name>.
   add_executable(controller_conformance ${PROJECT_SOURCE_DIR}/tests/conformance/controller_conformance.cpp)
   target_link_libraries(controller_conformance PRIVATE ntrailer_conformance_common ntrailer_plugins ntrailer_controller_sdk
-                        GTest::gtest Threads::Threads)
+                        ntrailer_config GTest::gtest Threads::Threads)
   get_property(_ctl_conformance_targets GLOBAL PROPERTY NTRAILER_controller_PLUGINS)
   foreach(_ctl_target IN LISTS _ctl_conformance_targets)
     string(REGEX REPLACE "^ntrailer_controller_" "" _ctl_name "${_ctl_target}")
@@ -72,7 +72,19 @@ if(NTRAILER_BUILD_TESTS)
     set_tests_properties(conformance.controller.${_ctl_name} PROPERTIES LABELS "conformance;baselines" TIMEOUT 120)
     add_dependencies(controller_conformance ${_ctl_target})
   endforeach()
+  # The built-in cascade as configs/paper/sim2.yaml configures it (--builtin: the kind-specific checks).
+  add_test(NAME conformance.controller.cascade
+           COMMAND controller_conformance --builtin cascade --config ${PROJECT_SOURCE_DIR}/configs/paper/sim2.yaml)
+  set_tests_properties(conformance.controller.cascade PROPERTIES LABELS "conformance;baselines" TIMEOUT 120)
   install(TARGETS controller_conformance RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})  # for out-of-tree authors
+
+  # `compare` with whole-vehicle controllers (a run without tracker or estimators): every run is
+  # simulated (exit 0; 3 when one crashed, as it did while resume_key read the absent tracker).
+  add_test(NAME cli.compare_baselines
+           COMMAND ntrailer compare ${PROJECT_SOURCE_DIR}/configs/baselines/sim2-tvlqr-near.yaml
+                   ${PROJECT_SOURCE_DIR}/configs/baselines/sim2-nmpc.yaml --set horizon=1 --no-plot -j 2
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/compare_baselines)
+  set_tests_properties(cli.compare_baselines PROPERTIES LABELS "cli;baselines" TIMEOUT 120)
 
   if(TARGET ntrailer_controller_nmpc)
     add_executable(ntrailer_controller_plugin_tests test/test_controller_plugins.cpp)
