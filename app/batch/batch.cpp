@@ -84,8 +84,12 @@ void Pool::assign(Worker& w) {
   w.current = groups_[next_++];
   w.started = now_s();
   std::string request;
-  for (const long i : w.current) request += (request.empty() ? "" : " ") + std::to_string(i) + " " + (stored_[i].empty() ? "-" : stored_[i]);
-  if (!write_all(w.to, request + "\n")) w.current.clear(), --next_;  // noticed as a dead worker; the runs go to the next one
+  for (const long i : w.current) {
+    if (!request.empty()) request += ' ';
+    request.append(std::to_string(i)).append(" ").append(stored_[i].empty() ? "-" : stored_[i]);
+  }
+  request += '\n';
+  if (!write_all(w.to, request)) w.current.clear(), --next_;  // noticed as a dead worker; the runs go to the next one
 }
 
 void Pool::record(long index, const nlohmann::json& result, const std::string& key) {

@@ -95,7 +95,7 @@ void LaneLoop::control() {
   const int n = plant_.state_size();
   measured_ = q_;
   for (std::size_t l = 0; l < states_.size(); ++l) {
-    if (!active_[l]) continue;
+    if (!active_[l] || !loops_[l].noise.enabled()) continue;  // without noise the measurement is q
     const std::span<const double> m = sampled_[l].measure(states_[l]);
     for (int j = 0; j < n; ++j) measured_[j * kLaneWidth + l] = m[j];
   }
