@@ -142,8 +142,10 @@ Loaded load_run(long index, const BatchRun& r, const BatchOptions& o, Kept& kept
   Loaded run;
   std::string key;
   try {
-    run.config.emplace(load_config(kept.parsed(r.config), r.sets, {o.plugin_paths.begin(), o.plugin_paths.end()}, &kept.registry));
-    key = resume_key(*run.config);
+    std::string tree;
+    run.config.emplace(load_config(kept.parsed(r.config), r.sets, {o.plugin_paths.begin(), o.plugin_paths.end()},
+                                   &kept.registry, [&](const YAML::Node& root) { tree = tree_text(root); }));
+    key = resume_key(*run.config, tree, r, o);
   } catch (const InputError& e) {
     run.result = refused(e);
   } catch (const std::exception& e) {
