@@ -18,6 +18,8 @@ std::string lane_obstacle(const ClosedLoop& loop) {
   if (loop.actuator) return "plant.actuator has no lane version";
   const auto* cascade = dynamic_cast<const CascadeController*>(&loop.controller);
   if (!cascade) return "only the cascade controller runs in lanes";
+  if (cascade->model().path_speed > 0.0)
+    return "a reference that comes to rest (the cascade's path clock and gear changes) has no lane version";
   return LaneCascade::obstacle(*cascade);
 }
 

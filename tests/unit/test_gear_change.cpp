@@ -10,6 +10,8 @@
 
 #include "config.hpp"
 #include "ntrailer/cascade_controller.hpp"
+#include "ntrailer/lane_simulation.hpp"
+#include "ntrailer/plant_lanes.hpp"
 #include "ntrailer/path_clock.hpp"
 #include "ntrailer/path_reference.hpp"
 #include "ntrailer/simulator.hpp"
@@ -178,4 +180,12 @@ TEST(GearChange, AStraightForwardBackwardCuspEndsOnTheReference) {
     for (double b : r.beta_final) EXPECT_LT(std::abs(b), 1e-2) << N;
     EXPECT_GT(r.jack_knife_margin, 0.5) << N;
   }
+}
+
+TEST(GearChange, APathThatComesToRestHasNoLaneVersion) {
+  // The lanes' cascade keeps the real clock and one σ: such a run is refused there (and runs scalar).
+  if (!lanes::available()) GTEST_SKIP() << "no lane kernels";
+  const Config c = load_config(std::string(NTRAILER_SOURCE_DIR) + "/configs/scenarios/reverse-docking.yaml", {}, {});
+  const RunSetup setup = instantiate(c);
+  EXPECT_NE(lane_obstacle(setup.loop()).find("comes to rest"), std::string::npos);
 }
