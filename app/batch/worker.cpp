@@ -10,8 +10,10 @@
 #include <charconv>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 
 #include "ntrailer/error.hpp"
+#include "lane_groups.hpp"
 #include "resume_key.hpp"
 #include "run_output.hpp"
 #include "summary_schema.hpp"
@@ -89,6 +91,19 @@ void redirect_stderr(const std::filesystem::path& file) {
   ::close(fd);
 }
 
+/// The run's stderr in the worker's log, emptied for each run (opened once, then cut back only
+/// when the previous run wrote something: most runs write nothing, and an open with O_TRUNC per
+/// run was 2 % of a sweep of short runs).
+void restart_worker_log(const std::filesystem::path& file, bool& opened) {
+  std::fflush(stderr);
+  if (!opened) {
+    redirect_stderr(file);
+    opened = true;
+    return;
+  }
+  if (::lseek(STDERR_FILENO, 0, SEEK_CUR) > 0 && ::ftruncate(STDERR_FILENO, 0) == 0) ::lseek(STDERR_FILENO, 0, SEEK_SET);
+}
+
 nlohmann::ordered_json refused(const InputError& e) {
   std::fprintf(stderr, "error: %s\n", e.what());
   return failure_object(std::string("invalid input: error: ") + e.what(), kInvalidInput);
@@ -117,6 +132,7 @@ nlohmann::ordered_json simulate_run(const Config& c, const BatchRun& r, const Ba
 struct Kept {
   PluginRegistry registry;
   std::unique_ptr<ParsedYaml> base;
+  bool log_opened = false;  // stderr points at the worker's log (runs without a folder)
 
   const ParsedYaml& parsed(const std::filesystem::path& file) {
     if (!base || base->file() != file.string() || base->added() > 10000) {
@@ -127,33 +143,92 @@ struct Kept {
   }
 };
 
-/// One run inside the worker, answered on `up`.
-void run_one(long index, const BatchRun& r, const BatchOptions& o, Kept& kept, const std::string& stored, int up) {
-  if (o.keep_runs) std::filesystem::create_directories(r.out);
-  redirect_stderr(o.keep_runs ? r.out / "stderr.log" : worker_log(o, ::getpid()));
-  std::optional<Config> c;
+/// A run loaded inside the worker: its config (none when it did not load: `result` says why), or
+/// kept (the stored key is still right; answered with S).
+struct Loaded {
+  std::optional<Config> config;
   nlohmann::ordered_json result;
+  bool kept = false;
+};
+
+/// Loads a run and sends its K (or S) on `up`.
+Loaded load_run(long index, const BatchRun& r, const BatchOptions& o, Kept& kept, const std::string& stored, int up) {
+  Loaded run;
   std::string key;
   try {
     std::string tree;
-    c.emplace(load_config(kept.parsed(r.config), r.sets, {o.plugin_paths.begin(), o.plugin_paths.end()}, &kept.registry,
-                          [&](const YAML::Node& root) { tree = tree_text(root); }));
-    key = resume_key(*c, tree, r, o);
+    run.config.emplace(load_config(kept.parsed(r.config), r.sets, {o.plugin_paths.begin(), o.plugin_paths.end()},
+                                   &kept.registry, [&](const YAML::Node& root) { tree = tree_text(root); }));
+    key = resume_key(*run.config, tree, r, o);
   } catch (const InputError& e) {
-    result = refused(e);
+    run.result = refused(e);
   } catch (const std::exception& e) {
-    result = failed(e);
+    run.result = failed(e);
   }
-  if (!c) key = refused_key(r, o);
-  if (key == stored) return send(up, 'S', index, "");
+  if (!run.config) key = refused_key(r, o);
+  if (key == stored) {
+    send(up, 'S', index, "");
+    run.kept = true;
+    return run;
+  }
   send(up, 'K', index, key);
-  if (c) {
-    limit_wall_time(c->simulation, o.run_timeout);
-    result = simulate_run(*c, r, o);
-  }
+  if (run.config) limit_wall_time(run.config->simulation, o.run_timeout);
+  return run;
+}
+
+void send_result(long index, const nlohmann::ordered_json& result, int up) {
   const std::string text = result.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   std::fflush(stderr);
   send(up, 'R', index, text);
+}
+
+/// One run inside the worker, answered on `up`.
+void run_one(long index, const BatchRun& r, const BatchOptions& o, Kept& kept, const std::string& stored, int up) {
+  if (o.keep_runs) std::filesystem::create_directories(r.out);
+  if (o.keep_runs) redirect_stderr(r.out / "stderr.log");
+  else restart_worker_log(worker_log(o, ::getpid()), kept.log_opened);
+  Loaded run = load_run(index, r, o, kept, stored, up);
+  if (run.kept) return;
+  send_result(index, run.config ? simulate_run(*run.config, r, o) : run.result, up);
+}
+
+/// A group of runs of one shape (lane_groups.hpp), in the lanes of one simulation when they can;
+/// else one by one, with a notice (N) that says why. Every K or S first, then the Rs.
+void run_group(const std::vector<std::pair<long, std::string>>& group, const std::vector<BatchRun>& runs,
+               const BatchOptions& o, Kept& kept, int up) {
+  restart_worker_log(worker_log(o, ::getpid()), kept.log_opened);
+  std::vector<std::pair<long, Loaded>> todo;
+  for (const auto& [index, stored] : group)
+    if (Loaded run = load_run(index, runs[index], o, kept, stored, up); !run.kept) todo.emplace_back(index, std::move(run));
+  std::vector<Config> configs;
+  for (const auto& [index, run] : todo)
+    if (run.config) configs.push_back(*run.config);
+  std::string notice;
+  std::vector<nlohmann::ordered_json> lanes;
+  if (configs.size() > 1) lanes = simulate_in_lanes(configs, notice);
+  if (!notice.empty()) send(up, 'N', todo.front().first, notice);
+  std::size_t next = 0;
+  for (const auto& [index, run] : todo) {
+    if (!run.config) send_result(index, run.result, up);
+    else if (!lanes.empty()) send_result(index, lanes[next++], up);
+    else send_result(index, simulate_run(*run.config, runs[index], o), up);
+  }
+}
+
+/// Reads one request line: the runs to do and their stored keys ("" for "-"); false at the end.
+bool read_request(FILE* in, std::vector<std::pair<long, std::string>>& group) {
+  char* line = nullptr;
+  std::size_t capacity = 0;
+  const ssize_t n = ::getline(&line, &capacity, in);
+  group.clear();
+  if (n > 0) {
+    std::istringstream is(std::string(line, static_cast<std::size_t>(n)));
+    long index;
+    std::string stored;
+    while (is >> index >> stored) group.emplace_back(index, stored == "-" ? std::string() : stored);
+  }
+  std::free(line);
+  return !group.empty();
 }
 
 /// Closes every file the batch process had open except stdin/out/err and `keep`: the other
@@ -183,11 +258,11 @@ Worker start_worker(const std::vector<BatchRun>& runs, const BatchOptions& o) {
     ::dup2(devnull, STDIN_FILENO);
     ::dup2(devnull, STDOUT_FILENO);
     FILE* in = ::fdopen(down[0], "r");
-    Kept kept{PluginRegistry({o.plugin_paths.begin(), o.plugin_paths.end()}), nullptr};
-    long index;
-    char stored[80];
-    while (std::fscanf(in, "%ld %79s", &index, stored) == 2)
-      run_one(index, runs[index], o, kept, stored[0] == '-' ? std::string() : std::string(stored), up[1]);
+    Kept kept{PluginRegistry({o.plugin_paths.begin(), o.plugin_paths.end()}), nullptr, false};
+    std::vector<std::pair<long, std::string>> group;
+    while (read_request(in, group))
+      if (group.size() == 1) run_one(group[0].first, runs[group[0].first], o, kept, group[0].second, up[1]);
+      else run_group(group, runs, o, kept, up[1]);
     ::_exit(0);
   }
   ::close(down[0]);
