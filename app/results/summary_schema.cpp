@@ -100,7 +100,7 @@ const std::vector<SummaryField>& summary_fields() {
        [](S s, N) { return real(s.saturated_fraction); }},
       {"off_tracking_max", T::Real, "m", "max over t_k = j·log_period of the distance from the following end's "
        "axle midpoint (the last trailer's when v_0 ≥ 0, else the tractor's) to the polyline traced by the leading "
-       "end's, counting only the samples where the follower is abreast of that path (its nearest point is neither "
+       "end's since the last gear change (sign change of v_0), counting only the samples where the follower is abreast of that path (its nearest point is neither "
        "end of the polyline); null if never. On a steady circle: R_0 − R_N, R_{i−1}² = R_i² + L_i²", true, "%.3g", false,
        [](S s, N) { return maybe(s.off_tracking_max); }},
       {"cross_track_max", T::Real, "m", "max_j |d_j|, d_j = sin θ_t e_x − cos θ_t e_y: the last trailer's offset "

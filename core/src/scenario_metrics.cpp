@@ -33,7 +33,7 @@ double total_length(const Plant& plant) {
 }  // namespace
 
 PathMetrics::PathMetrics(const Plant& plant, long every)
-    : plant_(plant), every_(every), tractor_(2e-5 * total_length(plant)), trailer_(2e-5 * total_length(plant)) {}
+    : plant_(plant), every_(every), tolerance_(2e-5 * total_length(plant)), tractor_(tolerance_), trailer_(tolerance_) {}
 
 std::optional<LoopStop> PathMetrics::on_sample(const LoopState& s) {
   if (s.k() % every_ != 0) return std::nullopt;
@@ -50,10 +50,17 @@ std::optional<LoopStop> PathMetrics::on_control(const LoopState& s) {
   if (s.k() % every_ != 0) return std::nullopt;
   const std::vector<Posture<double>> seg = plant_.segments(s.continuous());
   const Posture<double>&tractor = seg.front(), &trailer = seg.back();
+  const double v0 = s.input().v0;
+  const int gear = v0 > 0.0 ? 1 : v0 < 0.0 ? -1 : gear_;
+  if (gear_ != 0 && gear != gear_) {  // a gear change: the leader's trace starts again
+    tractor_ = TracedPath(tolerance_);
+    trailer_ = TracedPath(tolerance_);
+  }
+  gear_ = gear;
   tractor_.append(tractor.x, tractor.y);
   trailer_.append(trailer.x, trailer.y);
-  const std::optional<double> d = s.input().v0 >= 0.0 ? tractor_.abreast_distance(trailer.x, trailer.y)
-                                                      : trailer_.abreast_distance(tractor.x, tractor.y);
+  const std::optional<double> d = gear_ >= 0 ? tractor_.abreast_distance(trailer.x, trailer.y)
+                                             : trailer_.abreast_distance(tractor.x, tractor.y);
   if (d) off_max_ = std::max(off_max_.value_or(0.0), *d);
   return std::nullopt;
 }

@@ -73,14 +73,14 @@ struct Rig {
 };
 
 /// A run of the paper's robot (N trailers, L_i = 0.25 m, VFO, filtered β̇) on a straight line, 1 m
-/// forward, a cusp, and back to x = 0.2 m, started 2 cm beside the path.
-RunSummary straight_cusp(int N, double horizon) {
+/// forward, a cusp, and back to x = 0.2 m, started y0 beside the path.
+RunSummary straight_cusp(int N, double horizon, double y0 = 0.02) {
   const std::filesystem::path file = std::filesystem::temp_directory_path() / ("gear_change_" + std::to_string(N) + ".yaml");
   const double gains[] = {50, 20, 5};
   std::ostringstream y;
   y << "horizon: " << horizon << "\nplant: {lengths: [";
   for (int i = 0; i < N; ++i) y << (i ? ", " : "") << 0.25;
-  y << "], initial: {near_reference: {y: 0.02}}}\n"
+  y << "], initial: {near_reference: {y: " << y0 << "}}}\n"
        "reference: {plugin: waypoints, params: {points: [[0, 0], [0.5, 0], [1, 0], [0.6, 0], [0.2, 0]], "
        "cusps: [[2]], speed: 0.15, acceleration: 0.1}}\ncontroller: {gains: [";
   for (int i = 0; i < N; ++i) y << (i ? ", " : "") << gains[3 - N + i];
@@ -179,6 +179,19 @@ TEST(GearChange, AStraightForwardBackwardCuspEndsOnTheReference) {
     EXPECT_LT(r.e_norm_final, 1e-3) << N;
     for (double b : r.beta_final) EXPECT_LT(std::abs(b), 1e-2) << N;
     EXPECT_GT(r.jack_knife_margin, 0.5) << N;
+  }
+}
+
+TEST(GearChange, OffTrackingIsMeasuredWithinADirectionOfTravel) {
+  // Started on the straight path, the follower drives exactly in the leader's track both ways:
+  // off-tracking 0. Without the restart of the traced paths at the gear change, the tractor, the
+  // follower after the cusp, was abreast of the last trailer's forward path there, Σ L_i away
+  // (reverse docking reported 0.749995 m = 3 × 0.25 m).
+  for (int N : {1, 3}) {
+    const RunSummary r = straight_cusp(N, 18.0, 0.0);
+    ASSERT_TRUE(r.ok()) << "N = " << N << ": " << r.status;
+    ASSERT_TRUE(r.off_tracking_max) << N;
+    EXPECT_LT(*r.off_tracking_max, 1e-6) << N;
   }
 }
 

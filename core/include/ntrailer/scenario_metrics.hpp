@@ -33,6 +33,9 @@ class InputMetrics final : public LoopObserver {
 ///                reference has no end: its end is the horizon's posture).
 class PathMetrics final : public LoopObserver {
  public:
+  /// The off-tracking is measured within a direction of travel: a gear change (the applied v_0
+  /// changes sign; v_0 = 0 keeps the gear) starts both traced paths again, so after a cusp the new
+  /// leader is not compared with the path it drove before it.
   /// The traced paths are thinned to chords within 2·10⁻⁵ Σ L_i (traced_path.hpp): the off-tracking
   /// is that close to the one of the polyline through every sample.
   PathMetrics(const Plant& plant, long every);
@@ -45,7 +48,9 @@ class PathMetrics final : public LoopObserver {
  private:
   const Plant& plant_;
   long every_;
-  TracedPath tractor_, trailer_;
+  double tolerance_;
+  TracedPath tractor_, trailer_;  // since the last gear change
+  int gear_ = 0;                  // sign of the last nonzero applied v_0 (0: none yet)
   std::optional<double> off_max_;
   long samples_ = 0;
   double cross_max_ = 0.0, cross_sq_ = 0.0;
