@@ -41,9 +41,13 @@ target_link_libraries(ntrailer_core PUBLIC Boost::headers Eigen3::Eigen)
 target_compile_definitions(ntrailer_core PRIVATE BOOST_GEOMETRY_NO_ROBUSTNESS)
 set_target_properties(ntrailer_core PROPERTIES EXPORT_NAME core)
 # The SIMD-lane kernels (lane_scalar.hpp): AVX2 code behind a CPU check, sin/cos from libmvec. No
-# -mfma: products and sums stay separately rounded as in the scalar kernel.
+# -mfma: products and sums stay separately rounded as in the scalar kernel. The lanes' state
+# (std::vector<Lane4>, Atan2cLanes) is made and destroyed in these units only: without -mavx2 GCC
+# aligns a 32-byte vector at 16, so its new (aligned) and delete (not) would disagree (ASan:
+# new-delete-type-mismatch when lane_simulation.cpp was built without it).
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  set_source_files_properties(src/plant_lanes.cpp src/lane_math.cpp src/lane_cascade.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
+  set_source_files_properties(src/plant_lanes.cpp src/lane_math.cpp src/lane_cascade.cpp src/lane_simulation.cpp
+                              PROPERTIES COMPILE_OPTIONS "-mavx2")
   target_link_libraries(ntrailer_core PRIVATE mvec)
 endif()
 install(TARGETS ntrailer_core EXPORT ntrailerTargets

@@ -99,7 +99,7 @@ FormComparison riccati_against_condensed(NmpcParameters p, double horizon) {
   const NmpcController stage(L, p);
   NmpcController::State sd = dense.make_state();
   const std::vector<double> q0 = test::sim_start(false, 3);
-  Vector q = Eigen::Map<const Vector>(q0.data(), 5);
+  Vector q = Eigen::Map<const Vector>(q0.data(), static_cast<Eigen::Index>(q0.size()));  // N + 3
   FormComparison f;
   for (double t = 0.0; t < horizon; t += p.update_period) {
     NmpcController::State ss = sd;
