@@ -19,7 +19,7 @@ if ! slurm_start "$tmp/slurm"; then
   echo "SKIP private Slurm did not start: $slurm_reason"; exit 77
 fi
 ok "private Slurm up: $(sinfo -h -o '%N %c CPUs %m MB %T')"
-sim2_sweep "$tmp/sweep.yaml" cluster 7 10 "horizon=60, simulation.log_period=1"
+sim2_sweep "$tmp/sweep.yaml" cluster 7 10 "horizon=300, simulation.log_period=1"
 "$bin" sweep "$tmp/sweep.yaml" --out "$tmp/ref" --jobs 2 --quiet > /dev/null 2>&1 || bad "unsharded sweep exit"
 [ "$(($(wc -l < "$tmp/ref/runs.csv") - 1))" -eq 20 ] && ok "unsharded: 20 rows" || bad "unsharded row count"
 # The finished runs of a shard folder as "id wall_s" lines: from results.db when the sweep keeps
