@@ -5,6 +5,7 @@
 #include <IpTNLP.hpp>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "ntrailer/baselines/discretization.hpp"
 
@@ -18,15 +19,24 @@ constexpr Number kInf = 2e19;  // beyond Ipopt's nlp_*_bound_inf (1e19): no boun
 
 class OcpNlp final : public Ipopt::TNLP {
  public:
-  OcpNlp(const Ocp& ocp, const Trajectory& guess, const Vector& q, const IpoptMultipliers* warm)
-      : ocp_(ocp), p_(ocp.parameters()), z_(guess), q_(q), warm_(warm), n_(ocp.state_size()), H_(p_.stages) {}
+  OcpNlp(const Ocp& ocp, const Trajectory& guess, const Vector& q, const PreviousInput& previous,
+         const IpoptMultipliers* warm)
+      : ocp_(ocp),
+        p_(ocp.parameters()),
+        z_(guess),
+        q_(q),
+        previous_(previous),
+        warm_(warm),
+        n_(ocp.state_size()),
+        H_(p_.stages),
+        rate_rows_(ocp.has_rate_bounds() ? 2 * (H_ - 1) : 0) {}
 
   IpoptSolution solution;
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
     n = n_ * (H_ + 1) + 2 * H_;
-    m = n_ * H_;
-    nnz_jac = H_ * (n_ * n_ + n_ + 2 * n_);
+    m = n_ * H_ + rate_rows_;
+    nnz_jac = H_ * (n_ * n_ + n_ + 2 * n_) + 2 * rate_rows_;
     nnz_h = 0;
     style = C_STYLE;
     return true;
@@ -48,7 +58,20 @@ class OcpNlp final : public Ipopt::TNLP {
       xl[j + 1] = std::isfinite(p_.v_max) ? -p_.v_max : -kInf;
       xu[j + 1] = std::isfinite(p_.v_max) ? p_.v_max : kInf;
     }
-    for (Index i = 0; i < m; ++i) gl[i] = gu[i] = 0.0;
+    if (ocp_.has_rate_bounds()) {  // u_0 against the input applied before: its bounds (as the RTI's)
+      const std::pair<Input, Input> first = ocp_.first_input_bounds(previous_.u, previous_.dt);
+      for (int j = 0; j < 2; ++j) {
+        xl[n_ * (H_ + 1) + j] = std::isfinite(first.first[j]) ? first.first[j] : -kInf;
+        xu[n_ * (H_ + 1) + j] = std::isfinite(first.second[j]) ? first.second[j] : kInf;
+      }
+    }
+    for (Index i = 0; i < n_ * H_; ++i) gl[i] = gu[i] = 0.0;
+    const double band[2] = {p_.omega_rate_max * p_.stage_dt, p_.v_rate_max * p_.stage_dt};
+    for (Index i = n_ * H_; i < m; ++i) {  // −rate·Δ ≤ u_k − u_{k−1} ≤ rate·Δ, k = 1 … H−1
+      const double b = band[(i - n_ * H_) % 2];
+      gl[i] = std::isfinite(b) ? -b : -kInf;
+      gu[i] = std::isfinite(b) ? b : kInf;
+    }
     return true;
   }
 
@@ -89,10 +112,12 @@ class OcpNlp final : public Ipopt::TNLP {
     for (int k = 0; k < H_; ++k)
       Eigen::Map<Vector>(g + n_ * k, n_) =
           rk4_step(ocp_.model(), z.s.col(k), z.u.col(k), p_.stage_dt, p_.substeps) - z.s.col(k + 1);
+    for (int r = 0; r < rate_rows_; ++r) g[n_ * H_ + r] = x[rate_column(r)] - x[rate_column(r) - 2];
     return true;
   }
 
-  // Row block k (gap k): ∂/∂s_k = A_k (dense), ∂/∂s_{k+1} = −I, ∂/∂u_k = B_k.
+  // Row block k (gap k): ∂/∂s_k = A_k (dense), ∂/∂s_{k+1} = −I, ∂/∂u_k = B_k; then the rate rows
+  // (stage k ≥ 1, channel j): ∂/∂u_kj = 1, ∂/∂u_{k−1,j} = −1 (linear: constant entries).
   bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* row, Index* col, Number* val) override {
     const int uoff = n_ * (H_ + 1);
     if (val == nullptr) {
@@ -103,6 +128,10 @@ class OcpNlp final : public Ipopt::TNLP {
           row[e] = n_ * k + i, col[e++] = n_ * (k + 1) + i;
           for (int j = 0; j < 2; ++j) row[e] = n_ * k + i, col[e++] = uoff + 2 * k + j;
         }
+      for (int r = 0; r < rate_rows_; ++r) {
+        row[e] = n_ * H_ + r, col[e++] = rate_column(r);
+        row[e] = n_ * H_ + r, col[e++] = rate_column(r) - 2;
+      }
       return true;
     }
     const Trajectory z = with(x);
@@ -115,6 +144,7 @@ class OcpNlp final : public Ipopt::TNLP {
         for (int j = 0; j < 2; ++j) val[e++] = d.B(i, j);
       }
     }
+    for (int r = 0; r < rate_rows_; ++r) val[e++] = 1.0, val[e++] = -1.0;
     return true;
   }
 
@@ -129,6 +159,8 @@ class OcpNlp final : public Ipopt::TNLP {
   }
 
  private:
+  /// The variable u_kj of rate row r = 2(k − 1) + j (its partner u_{k−1,j} two columns before).
+  int rate_column(int r) const { return n_ * (H_ + 1) + 2 + r; }
   /// The guess with its nodes and controls replaced by x.
   Trajectory with(const Number* x) const {
     Trajectory z = z_;
@@ -141,8 +173,9 @@ class OcpNlp final : public Ipopt::TNLP {
   const OcpParameters& p_;
   Trajectory z_;
   Vector q_;
+  PreviousInput previous_;
   const IpoptMultipliers* warm_;
-  int n_, H_;
+  int n_, H_, rate_rows_;
 };
 
 }  // namespace
@@ -159,15 +192,13 @@ IpoptMultipliers shifted(const IpoptMultipliers& m, int n, int H, int by) {
     move(*v, old, n * (H + 1), 2, H);
   }
   move(r.lambda, m.lambda, 0, n, H);
+  if (m.lambda.size() > n * H) move(r.lambda, m.lambda, n * H, 2, H - 1);  // the rate rows
   return r;
 }
 
 IpoptSolution solve_with_ipopt(const Ocp& ocp, const Trajectory& guess, const Vector& q, const IpoptOptions& o,
-                               const IpoptMultipliers* warm) {
-  const OcpParameters& p = ocp.parameters();
-  if (std::isfinite(p.omega_rate_max) || std::isfinite(p.v_rate_max))
-    throw std::invalid_argument("nmpc ipopt path: input-rate bounds are not supported");
-  Ipopt::SmartPtr<OcpNlp> nlp = new OcpNlp(ocp, guess, q, warm);
+                               const IpoptMultipliers* warm, const PreviousInput& previous) {
+  Ipopt::SmartPtr<OcpNlp> nlp = new OcpNlp(ocp, guess, q, previous, warm);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetNumericValue("tol", o.tolerance);
   app->Options()->SetIntegerValue("max_iter", o.max_iterations);
@@ -190,7 +221,7 @@ IpoptSolution solve_with_ipopt(const Ocp& ocp, const Trajectory& guess, const Ve
   return s;
 }
 
-IterationStats IpoptHorizonSolver::solve(const Ocp& ocp, Trajectory& z, const Vector& q, const Input&, double dt_prev,
+IterationStats IpoptHorizonSolver::solve(const Ocp& ocp, Trajectory& z, const Vector& q, const Input& u_prev, double dt_prev,
                                          std::any& memory) const {
   const OcpParameters& p = ocp.parameters();
   const auto* prev = std::any_cast<IpoptMultipliers>(&memory);
@@ -200,7 +231,7 @@ IterationStats IpoptHorizonSolver::solve(const Ocp& ocp, Trajectory& z, const Ve
     warm = shifted(*prev, ocp.state_size(), p.stages, by);
   }
   const double gap = ocp.infeasibility(z, q);
-  const IpoptSolution s = solve_with_ipopt(ocp, z, q, o_, prev != nullptr ? &warm : nullptr);
+  const IpoptSolution s = solve_with_ipopt(ocp, z, q, o_, prev != nullptr ? &warm : nullptr, {u_prev, dt_prev});
   const double step = (s.z.u - z.u).cwiseAbs().maxCoeff();
   z = s.z;
   memory = s.multipliers;

@@ -2,11 +2,14 @@
 // Ipopt: the accuracy reference of the NMPC baseline. Variables w = [s_0 … s_H, u_0 … u_{H−1}];
 // s_0 fixed to q by its bounds, the shooting gaps F(s_k, u_k) − s_{k+1} = 0 as equality
 // constraints with their exact sparse Jacobian (RK4 sensitivities), |β_i(s_k)| ≤ β_max and the input
-// bounds as variable bounds; the Hessian of the Lagrangian by Ipopt's limited-memory quasi-Newton
-// update (the cost is quadratic, the constraint curvature is what L-BFGS learns). Input-rate bounds
-// are not part of this path (refused). Only this file (and the nmpc plugin) link Ipopt.
+// bounds as variable bounds; the input-rate bounds −rate·Δ ≤ u_k − u_{k−1} ≤ rate·Δ (k = 1 … H−1)
+// as linear inequality constraints (Jacobian entries ±1), the first input's rate against the input
+// applied before intersected into u_0's bounds (Ocp::first_input_bounds, as the RTI does); the
+// Hessian of the Lagrangian by Ipopt's limited-memory quasi-Newton update (the cost is quadratic,
+// the constraint curvature is what L-BFGS learns). Only this file (and the nmpc plugin) link Ipopt.
 #pragma once
 
+#include <limits>
 #include <string>
 
 #include "nmpc/nmpc.hpp"
@@ -19,7 +22,8 @@ struct IpoptOptions {
   int print_level = 0;
 };
 
-/// Ipopt's multipliers: of the lower and upper variable bounds (w's layout) and of the gaps.
+/// Ipopt's multipliers: of the lower and upper variable bounds (w's layout) and of the constraints
+/// (the gaps, then the rate rows 2(k − 1) + j when rates are bounded).
 struct IpoptMultipliers {
   Vector zl, zu, lambda;
 };
@@ -33,12 +37,19 @@ struct IpoptSolution {
   std::string status;
 };
 
+/// The input applied before the horizon and the time since it was applied: the first input's rate
+/// bound (none by default, as at a run's first update).
+struct PreviousInput {
+  Input u = Input::Zero();
+  double dt = std::numeric_limits<double>::infinity();
+};
+
 /// Solves the OCP of `ocp` from the initial guess `guess` (its t0, reference and P define the
 /// problem) with s_0 = q. With `warm` multipliers the interior-point method starts from them too
 /// (Ipopt's warm_start_init_point, bound pushes 1e-6, μ_0 = 1e-4): a primal guess alone is pushed
 /// back into the interior and gains little.
 IpoptSolution solve_with_ipopt(const Ocp& ocp, const Trajectory& guess, const Vector& q, const IpoptOptions& o = {},
-                               const IpoptMultipliers* warm = nullptr);
+                               const IpoptMultipliers* warm = nullptr, const PreviousInput& previous = {});
 
 /// The multipliers of a solution moved forward by whole stages, the last stage repeated (the dual
 /// counterpart of Ocp::shifted).

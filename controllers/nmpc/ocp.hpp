@@ -12,12 +12,14 @@
 // the box- and inequality-constrained QP of the step by the interior-point method, in one of two
 // forms (QpForm): condensed — the states eliminated (δS = G δU + g), a dense QP in δU (qp.hpp),
 // O(H³) — or stage-wise — states and inputs kept, the Newton systems by a Riccati recursion
-// (stage_qp.hpp), O(H). The two give the same interior-point iterates up to round-off: inputs
-// within the QP's tolerance of each other (measured ≤ 2e-8). The cost is quadratic, so
+// (stage_qp.hpp), O(H). Without rate bounds the two give the same interior-point iterates up to
+// round-off; with them, the same solution to the QP's tolerance (other rows, other iterates):
+// inputs within ≤ 1e-8 of each other (measured). The cost is quadratic, so
 // Gauss–Newton is its exact Hessian.
 #pragma once
 
 #include <limits>
+#include <utility>
 
 #include "ntrailer/baselines/reference_lq.hpp"
 #include "nmpc/qp.hpp"
@@ -30,11 +32,9 @@ struct InputBounds;
 struct Step;
 }  // namespace rti
 
-/// How the RTI's QP is formed and solved (ocp_qp.cpp). With rate bounds the RTI uses the condensed
-/// form whatever this says: in the stage-wise form the rate rows δu_k − δu_{k−1} need the previous
-/// input in the state, and that augmented recursion converged less reliably than the condensed form
-/// once the rows' barrier weights grew past 1e20 (Sim2, 30 stages, 3 rad/s², 1 m/s²: 1 of 151
-/// updates at the iteration limit where the condensed form converged).
+/// How the RTI's QP is formed and solved (ocp_qp.cpp). With rate bounds the stage-wise form
+/// augments the state by the previous input and takes the rate as its stage input, so the rate
+/// bounds are box rows of the recursion's inputs (ocp_qp.cpp, solve_stagewise).
 enum class QpForm { condensed, riccati };
 
 struct OcpParameters {
@@ -87,6 +87,12 @@ class Ocp {
   /// ignored when the rates are unbounded), dt_prev the time since it was applied.
   IterationStats iterate(Trajectory& z, const Vector& q, const Input& u_prev, double dt_prev,
                          const QpOptions& qp = {}) const;
+
+  /// Whether omega_rate_max or v_rate_max is finite.
+  bool has_rate_bounds() const;
+  /// The bounds (lower, upper) on the first input u_0: the input box, intersected with
+  /// |u_0 − u_prev| ≤ rate·dt_prev when rates are bounded (the box alone where they are disjoint).
+  std::pair<Input, Input> first_input_bounds(const Input& u_prev, double dt_prev) const;
 
   const OcpParameters& parameters() const { return p_; }
   const FullModel& model() const { return model_; }

@@ -77,9 +77,7 @@ IterationStats Ocp::iterate(Trajectory& z, const Vector& q, const Input& u_prev,
   const int n = state_size(), H = p_.stages;
   const rti::Linearization lin = linearize(model_, z, q, p_.stage_dt, p_.substeps);
   const rti::InputBounds b = input_bounds(z, u_prev, dt_prev);
-  // Rate bounds couple consecutive stages: the condensed form takes them (ocp.hpp, QpForm).
-  const bool stagewise = p_.qp_form == QpForm::riccati && !b.rates;
-  const rti::Step st = stagewise ? solve_stagewise(z, lin, b, qo) : solve_condensed(z, lin, b, qo);
+  const rti::Step st = p_.qp_form == QpForm::riccati ? solve_stagewise(z, lin, b, qo) : solve_condensed(z, lin, b, qo);
   Eigen::Map<Vector>(z.u.data(), 2 * H) += st.du;
   Eigen::Map<Vector>(z.s.data(), n * (H + 1)) += st.ds;
   return {st.iterations, st.converged, lin.gap, st.du.cwiseAbs().maxCoeff()};
@@ -93,14 +91,26 @@ rti::InputBounds Ocp::input_bounds(const Trajectory& z, const Input& u_prev, dou
   b.rate = Eigen::Vector2d(p_.omega_rate_max, p_.v_rate_max);
   b.lb = -umax - u;
   b.ub = umax - u;
-  b.rates = std::isfinite(b.rate[0]) || std::isfinite(b.rate[1]);
-  if (b.rates) {
-    b.lb.head(2) = b.lb.head(2).cwiseMax(u_prev - b.rate * dt_prev - u.head(2));
-    b.ub.head(2) = b.ub.head(2).cwiseMin(u_prev + b.rate * dt_prev - u.head(2));
-    for (int j = 0; j < 2; ++j)  // an input applied outside today's bounds: the bounds win
-      if (b.lb[j] > b.ub[j]) b.lb[j] = b.ub[j] = std::clamp(u_prev[j], -umax[j], umax[j]) - u[j];
+  b.rates = has_rate_bounds();
+  if (b.rates) {  // the first input's box (its rate against u_prev intersected): max(a, b) − u = max(a − u, b − u)
+    const std::pair<Input, Input> first = first_input_bounds(u_prev, dt_prev);
+    b.lb.head(2) = first.first - u.head(2);
+    b.ub.head(2) = first.second - u.head(2);
   }
   return b;
+}
+
+bool Ocp::has_rate_bounds() const { return std::isfinite(p_.omega_rate_max) || std::isfinite(p_.v_rate_max); }
+
+std::pair<Input, Input> Ocp::first_input_bounds(const Input& u_prev, double dt_prev) const {
+  const Input umax(p_.omega_max, p_.v_max), rate(p_.omega_rate_max, p_.v_rate_max);
+  Input lo = -umax, hi = umax;
+  if (!has_rate_bounds()) return {lo, hi};
+  lo = lo.cwiseMax(u_prev - rate * dt_prev);
+  hi = hi.cwiseMin(u_prev + rate * dt_prev);
+  for (int j = 0; j < 2; ++j)  // an input applied outside today's bounds: the bounds win
+    if (lo[j] > hi[j]) lo[j] = hi[j] = std::clamp(u_prev[j], -umax[j], umax[j]);
+  return {lo, hi};
 }
 
 rti::Step Ocp::solve_condensed(const Trajectory& z, const rti::Linearization& lin, const rti::InputBounds& b,
@@ -153,37 +163,68 @@ rti::Step Ocp::solve_condensed(const Trajectory& z, const rti::Linearization& li
   return {res.x, c.G * res.x + c.g, res.iterations, res.converged};
 }
 
-/// The stage-wise form: stage k holds δu_k and δs_{k+1}. Without rate bounds only (iterate()).
+/// The stage-wise form: stage k holds δu_k and δs_{k+1}. With rate bounds the state is augmented by
+/// the input: x̃_k = (δs_k, δu_{k−1}), and stage k's input is the rate ρ_k = δu_k − δu_{k−1}
+///   x̃_{k+1} = [A_k B_k; 0 I] x̃_k + [B_k; I] ρ_k + [c_k; 0],   x̃_0 = (δs_0, 0)  (so ρ_0 = δu_0),
+/// the rate bounds the box of ρ_k (ρ_0's: the first input's box and rate), the input box bounds on
+/// x̃_{k+1}'s δu_k (k ≥ 1), the input weight on x̃_{k+1} with the state's.
 rti::Step Ocp::solve_stagewise(const Trajectory& z, const rti::Linearization& lin, const rti::InputBounds& b,
                                const QpOptions& qo) const {
-  const int n = state_size(), N = model_.trailers(), H = p_.stages;
+  const int n = state_size(), N = model_.trailers(), H = p_.stages, a = b.rates ? 2 : 0, nx = n + a;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   StageQp qp;
-  qp.x0 = lin.x0;
+  qp.x0 = Vector::Zero(nx);
+  qp.x0.head(n) = lin.x0;
   qp.stages.resize(H);
   for (int k = 0; k < H; ++k) {
     QpStage& st = qp.stages[k];
-    st.A = lin.steps[k].A;
-    st.B = lin.steps[k].B;
-    st.c = lin.gaps[k];
-    st.R = (2.0 * rdiag_).asDiagonal();
-    st.r = 2.0 * rdiag_.cwiseProduct(z.u.col(k) - z.ur.col(k));
     const Vector e = z.s.col(k + 1) - z.xr.col(k + 1);
-    st.Q = k + 1 < H ? Matrix((2.0 * qdiag_).asDiagonal()) : Matrix(2.0 * z.P);
-    st.q = k + 1 < H ? Vector(2.0 * qdiag_.cwiseProduct(e)) : Vector(2.0 * (z.P * e));
-    st.lbu = b.lb.segment(2 * k, 2);
-    st.ubu = b.ub.segment(2 * k, 2);
-    st.lbx = Vector::Constant(n, -kInf);
-    st.ubx = Vector::Constant(n, kInf);
+    const Vector ru = 2.0 * rdiag_.cwiseProduct(z.u.col(k) - z.ur.col(k));
+    st.A = Matrix::Zero(nx, nx);
+    st.B = Matrix::Zero(nx, 2);
+    st.c = Vector::Zero(nx);
+    st.A.topLeftCorner(n, n) = lin.steps[k].A;
+    st.B.topRows(n) = lin.steps[k].B;
+    st.c.head(n) = lin.gaps[k];
+    st.Q = Matrix::Zero(nx, nx);
+    st.q = Vector::Zero(nx);
+    st.Q.topLeftCorner(n, n) = k + 1 < H ? Matrix((2.0 * qdiag_).asDiagonal()) : Matrix(2.0 * z.P);
+    st.q.head(n) = k + 1 < H ? Vector(2.0 * qdiag_.cwiseProduct(e)) : Vector(2.0 * (z.P * e));
+    st.lbx = Vector::Constant(nx, -kInf);
+    st.ubx = Vector::Constant(nx, kInf);
     st.lbx.head(N) = -p_.beta_max - z.s.col(k + 1).head(N).array();
     st.ubx.head(N) = p_.beta_max - z.s.col(k + 1).head(N).array();
-    st.Cg.resize(0, n);
+    st.lbu = b.lb.segment(2 * k, 2);
+    st.ubu = b.ub.segment(2 * k, 2);
+    st.Cg.resize(0, nx);
     st.Dg.resize(0, 2);
+    if (!b.rates) {
+      st.R = (2.0 * rdiag_).asDiagonal();
+      st.r = ru;
+      continue;
+    }
+    st.A.block(0, n, n, 2) = lin.steps[k].B;
+    st.A.bottomRightCorner(2, 2).setIdentity();
+    st.B.bottomRows(2).setIdentity();
+    st.R = Matrix::Zero(2, 2);
+    st.r = Vector::Zero(2);
+    st.Q.bottomRightCorner(2, 2) = (2.0 * rdiag_).asDiagonal();
+    st.q.tail(2) = ru;
+    if (k == 0) continue;
+    st.lbx.tail(2) = st.lbu;
+    st.ubx.tail(2) = st.ubu;
+    const Eigen::Vector2d du = z.u.col(k) - z.u.col(k - 1), band = b.rate * p_.stage_dt;
+    st.lbu = -band - du;
+    st.ubu = band - du;
   }
   const QpResult res = solve_stage_qp(qp, qo);
-  rti::Step step{res.x.head(2 * H), Vector(n * (H + 1)), res.iterations, res.converged};
+  rti::Step step{Vector(2 * H), Vector(n * (H + 1)), res.iterations, res.converged};
   step.ds.head(n) = lin.x0;
-  step.ds.tail(n * H) = res.x.tail(n * H);
+  for (int k = 0; k < H; ++k) {
+    const auto xk = res.x.segment(2 * H + nx * k, nx);
+    step.du.segment(2 * k, 2) = b.rates ? Vector(xk.tail(2)) : Vector(res.x.segment(2 * k, 2));
+    step.ds.segment(n * (k + 1), n) = xk.head(n);
+  }
   return step;
 }
 

@@ -40,7 +40,7 @@ class NmpcPlugin final : public ControllerFactory {
                                     "rti: one Gauss-Newton SQP step per update; ipopt: converged by Ipopt"));
     v.push_back(ParameterSpec::text("qp", "condensed", {"condensed", "riccati"},
                                     "RTI QP form: condensed (dense, O(H^3)) or riccati (stage-wise, O(H)); "
-                                    "same steps to the QP tolerance; with rate bounds condensed"));
+                                    "same steps to the QP tolerance (with rate bounds: the state augmented by the input)"));
     v.push_back(ParameterSpec::real("beta_max", d.ocp.beta_max, "|β_i| bound: the jack-knife limit less a margin", "rad")
                     .positive());
     v.push_back(ParameterSpec::boolean("off_axle", true,
@@ -65,11 +65,7 @@ class NmpcPlugin final : public ControllerFactory {
     o.qp_form = v.text("qp") == "riccati" ? QpForm::riccati : QpForm::condensed;
     p_.update_period = v.real("update_period");
     off_axle_ = v.boolean("off_axle");
-    if (v.text("solver") == "ipopt") {
-      if (std::isfinite(o.omega_rate_max) || std::isfinite(o.v_rate_max))
-        throw std::invalid_argument("nmpc: solver ipopt does not take rate bounds (omega_rate_max, v_rate_max)");
-      p_.solver = std::make_shared<IpoptHorizonSolver>();
-    }
+    if (v.text("solver") == "ipopt") p_.solver = std::make_shared<IpoptHorizonSolver>();
   }
   /// The plan never asks more than the tractor can do: each input bound is the smaller of the
   /// parameter and plant.actuator's (a constraint of the QP, not a clip afterwards). The actuator's
@@ -80,8 +76,6 @@ class NmpcPlugin final : public ControllerFactory {
     o.v_max = std::min(o.v_max, a.v_max);
     o.omega_rate_max = std::min(o.omega_rate_max, a.omega_rate_max);
     o.v_rate_max = std::min(o.v_rate_max, a.v_rate_max);
-    if (p.solver && (std::isfinite(o.omega_rate_max) || std::isfinite(o.v_rate_max)))
-      throw std::invalid_argument("nmpc: solver ipopt does not take rate bounds (plant.actuator has them)");
     return p;
   }
   std::unique_ptr<Controller> make(const ControllerContext& c) const override {

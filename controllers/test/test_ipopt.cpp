@@ -1,7 +1,7 @@
 // The real-time iteration's problem solved two ways on a short horizon (H = 10, Δ = 0.1 s):
 // Gauss–Newton SQP (the RTI step repeated without shifting) and Ipopt agree on the optimal cost;
 // warm-starting Ipopt from the previous horizon shifted (primal and dual) takes fewer iterations than
-// a cold start.
+// a cold start; with input-rate bounds both keep them and agree.
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -37,9 +37,9 @@ struct Problem {
   }
 };
 
-Trajectory sqp(const Ocp& ocp, Trajectory z, const Vector& q, int& iterations) {
+Trajectory sqp(const Ocp& ocp, Trajectory z, const Vector& q, int& iterations, const PreviousInput& prev = {}) {
   for (iterations = 1; iterations <= 50; ++iterations)
-    if (ocp.iterate(z, q, Input::Zero(), kInf).step_norm < 1e-12) break;
+    if (ocp.iterate(z, q, prev.u, prev.dt).step_norm < 1e-12) break;
   return z;
 }
 
@@ -62,6 +62,42 @@ TEST(NmpcIpopt, GaussNewtonSqpAndIpoptAgreeOnTheCost) {
   EXPECT_NEAR(J, s.cost, 1e-6 * std::max(1.0, J));  // stated tolerance: 1e-6 relative
   EXPECT_LT((z.u - s.z.u).cwiseAbs().maxCoeff(), 1e-4);
   EXPECT_NEAR(z.u.row(0).cwiseAbs().maxCoeff(), 0.4, 1e-9);  // the bound is active at the optimum
+}
+
+/// The rate bounds are constraints of Ipopt's problem (linear rows on consecutive inputs, the first
+/// input against the one applied 0.1 s before): 1 rad/s² and 0.5 m/s² from the displaced start,
+/// the previous input the reference's. Ipopt's inputs keep every rate to Ipopt's primal accuracy:
+/// its sides relaxed by bound_relax_factor · max(1, |side|) = 1e-8 and the violation of the relaxed
+/// rows within tol = 1e-8, so at most 2e-8 outside a side (measured 2.0e-8); the ω rate is active, and the Gauss–Newton SQP with the same rate rows reaches the same cost (1e-6
+/// relative, the tolerance of the test above) and inputs (1e-4).
+TEST(NmpcIpopt, RateBoundsHoldAndSqpAndIpoptAgree) {
+  Problem pr;
+  pr.p.omega_rate_max = 1.0;
+  pr.p.v_rate_max = 0.5;
+  const Ocp ocp(pr.L, pr.p);
+  StageCache cache;
+  const Vector q = pr.start(5.0);
+  const PreviousInput prev{pr.full.at(4.9).u, 0.1};
+  const Trajectory guess = ocp.initial_guess(5.0, q, pr.full, cache);
+  int iterations = 0;
+  const Trajectory z = sqp(ocp, guess, q, iterations, prev);
+  const IpoptSolution s = solve_with_ipopt(ocp, guess, q, {}, nullptr, prev);
+  ASSERT_TRUE(s.solved) << "Ipopt status " << s.status;
+  const Eigen::Vector2d band(0.1, 0.05);  // rate · Δ
+  Matrix du(2, pr.p.stages);  // u_k − u_{k−1}, u_{−1} = prev.u
+  du.col(0) = s.z.u.col(0) - prev.u;
+  du.rightCols(pr.p.stages - 1) = s.z.u.rightCols(pr.p.stages - 1) - s.z.u.leftCols(pr.p.stages - 1);
+  const Eigen::Vector2d peak = du.cwiseAbs().rowwise().maxCoeff();
+  const double J = ocp.cost(z);
+  std::printf("[nmpc ipopt rates] SQP cost %.12g (%d iterations), Ipopt %.12g (%d iterations); max |du_k| - band "
+              "%.3g (omega), %.3g (v); max |u_sqp - u_ipopt| %.3g\n",
+              J, iterations, s.cost, s.iterations, peak[0] - band[0], peak[1] - band[1],
+              (z.u - s.z.u).cwiseAbs().maxCoeff());
+  for (int j = 0; j < 2; ++j) EXPECT_LE(peak[j], band[j] + 2e-8) << "channel " << j;
+  EXPECT_GT(peak[0], band[0] * (1 - 1e-6));  // the ω rate is active
+  EXPECT_LT(ocp.infeasibility(z, q), 1e-10);
+  EXPECT_NEAR(J, s.cost, 1e-6 * std::max(1.0, J));
+  EXPECT_LT((z.u - s.z.u).cwiseAbs().maxCoeff(), 1e-4);
 }
 
 TEST(NmpcIpopt, WarmStartReducesIterations) {

@@ -3,6 +3,8 @@
 // the applied inputs never exceed them (the bound is a constraint of the QP, nothing is clipped).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "nmpc/nmpc.hpp"
 #include "ntrailer/baselines/discretization.hpp"
 #include "ntrailer/baselines/local_loop.hpp"
@@ -87,6 +89,7 @@ struct FormComparison {
   double max_input_difference = 0.0;  // max |u_riccati − u_condensed| over the updates
   int differing_iteration_counts = 0;
   int updates = 0, unconverged = 0;
+  int max_iterations = 0;  // of either form's QP at one update
 };
 
 FormComparison riccati_against_condensed(NmpcParameters p, double horizon) {
@@ -106,12 +109,14 @@ FormComparison riccati_against_condensed(NmpcParameters p, double horizon) {
     const Input ud = dense.step(sd, t, q, full), us = stage.step(ss, t, q, full);
     f.max_input_difference = std::max(f.max_input_difference, (ud - us).cwiseAbs().maxCoeff());
     f.differing_iteration_counts += sd.last.qp_iterations != ss.last.qp_iterations;
+    f.max_iterations = std::max({f.max_iterations, sd.last.qp_iterations, ss.last.qp_iterations});
     f.unconverged += !sd.last.qp_converged + !ss.last.qp_converged;
     ++f.updates;
     q = rk4_step(dense.model(), q, ud, p.update_period, 4);
   }
-  std::printf("[riccati vs condensed] %d updates: max |du| %.3g, %d differing iteration counts, %d unconverged\n",
-              f.updates, f.max_input_difference, f.differing_iteration_counts, f.unconverged);
+  std::printf("[riccati vs condensed] %d updates: max |du| %.3g, %d differing iteration counts, %d unconverged, "
+              "at most %d QP iterations\n",
+              f.updates, f.max_input_difference, f.differing_iteration_counts, f.unconverged, f.max_iterations);
   return f;
 }
 
@@ -127,13 +132,19 @@ TEST(Nmpc, RiccatiFormTakesTheCondensedFormsSteps) {
   EXPECT_EQ(f.unconverged, 0);
 }
 
-/// With rate bounds the RTI forms the condensed QP whatever qp_form says (ocp.hpp): bit-identical.
-TEST(Nmpc, RateBoundsTakeTheCondensedForm) {
+/// With rate bounds the Riccati form augments the state by the input (ocp_qp.cpp): the same QP,
+/// other iterates (the rates are its box rows, the input box rows on states), so the two forms agree
+/// on the solution to the QP tolerance, not iterate by iterate. Sim2 from the paper's start, 30
+/// stages, 3 rad/s² and 1 m/s² (both rates active at first), 151 updates: every QP converges.
+TEST(Nmpc, RiccatiFormWithRateBoundsTakesTheCondensedFormsSteps) {
   NmpcParameters p = every_stage();
+  p.ocp.stages = 30;
   p.ocp.omega_rate_max = 3.0;
   p.ocp.v_rate_max = 1.0;
-  const FormComparison f = riccati_against_condensed(p, 5.0);
-  EXPECT_EQ(f.max_input_difference, 0.0);
+  const FormComparison f = riccati_against_condensed(p, 15.0);
+  EXPECT_EQ(f.updates, 151);
+  EXPECT_LT(f.max_input_difference, 1e-7);
+  EXPECT_EQ(f.unconverged, 0);
 }
 
 /// The off-axle model with every b_i = 0 against the standard model: at each of 151 updates from

@@ -1,10 +1,14 @@
 // The whole-vehicle baselines (controllers/, docs/baselines.md): one NMPC real-time iteration at
 // N = 1, 3, 5 trailers and H = 20, 40, 80 stages (Δ = 0.1 s; shift, linearisation, the
 // interior-point QP in its condensed (third argument 0) or stage-wise Riccati form (1), and the
-// terminal LQ recursion — what one 20 ms update costs), the TV-LQR gain
-// update and its per-sample law, and Ipopt's converged solve of a short horizon. The closed loop
-// runs on the nominal model along the Sim1 reference from 2 cm beside it (typical QP work).
+// terminal LQ recursion — what one 20 ms update costs), the same at N = 3 with input-rate bounds
+// (BM_NmpcRtiStepRates: 3 rad/s², 1 m/s², from the paper's Sim2 start where they are active), the
+// TV-LQR gain update and its per-sample law, and Ipopt's converged solve of a short horizon (second
+// argument 1: with the rate bounds). The closed loop runs on the nominal model along the Sim1
+// reference from 2 cm beside it (typical QP work).
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
 
 #include "nmpc/ipopt_ocp.hpp"
 #include "nmpc/nmpc.hpp"
@@ -29,30 +33,66 @@ Vector near(const FullReference& ref) {
   return q;
 }
 
+/// The paper's Sim2 reference (the circle backwards, as controllers/test/scenarios.hpp).
+UnicycleReference sim2_reference() {
+  return UnicycleReference(Profile{0.15, 0.0, 0.0, 0.0}, Profile{-0.2, 0.0, 0.0, 0.0}, {1.5707963267948966, -1.0, 0.0},
+                           400.0);
+}
+
+/// One RTI update per iteration, the plant moved on by the update period in between. window > 0:
+/// the updates 2 … window + 1 from q0, over and over (the run restarted after its first update).
+void rti_updates(benchmark::State& state, const std::vector<double>& L, const FullReference& full, const Vector& q0,
+                 const NmpcParameters& p, int window = 0) {
+  const NmpcController c(L, p);
+  NmpcController::State first = c.make_state();
+  c.step(first, 0.0, q0, full);  // the first update builds the terminal recursion's cache
+  NmpcController::State s = first;
+  Vector q = q0;
+  double t = 0.0;
+  long updates = 0, iterations = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    if (window > 0 && t >= window * p.update_period - 1e-9) s = first, q = q0, t = 0.0;
+    q = rk4_step(c.ocp().model(), q, s.held, p.update_period, 4);
+    t += p.update_period;
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(c.step(s, t, q, full));
+    ++updates;
+    iterations += s.last.qp_iterations;
+  }
+  state.counters["qp_iterations"] = benchmark::Counter(double(iterations) / double(std::max(1L, updates)));
+}
+
+NmpcParameters rti_parameters(int H, bool riccati) {
+  NmpcParameters p;
+  p.ocp.stages = H;
+  p.ocp.qp_form = riccati ? QpForm::riccati : QpForm::condensed;
+  p.update_period = p.ocp.stage_dt;
+  return p;
+}
+
 void BM_NmpcRtiStep(benchmark::State& state) {
   const int N = static_cast<int>(state.range(0));
   const std::vector<double> L(N, 0.25);
   const UnicycleReference ref = sim1_reference();
   const FullReference full(ref, L);
-  NmpcParameters p;
-  p.ocp.stages = static_cast<int>(state.range(1));
-  p.ocp.qp_form = state.range(2) ? QpForm::riccati : QpForm::condensed;
-  p.update_period = p.ocp.stage_dt;
-  const NmpcController c(L, p);
-  NmpcController::State s = c.make_state();
-  Vector q = near(full);
-  double t = 0.0;
-  c.step(s, t, q, full);  // the first update builds the terminal recursion's cache
-  for (auto _ : state) {
-    state.PauseTiming();
-    q = rk4_step(c.ocp().model(), q, s.held, p.update_period, 4);
-    t += p.update_period;
-    state.ResumeTiming();
-    benchmark::DoNotOptimize(c.step(s, t, q, full));
-  }
-  state.counters["qp_iterations"] = benchmark::Counter(double(s.qp_iterations) / double(s.updates));
+  rti_updates(state, L, full, near(full), rti_parameters(static_cast<int>(state.range(1)), state.range(2) != 0));
 }
 BENCHMARK(BM_NmpcRtiStep)->ArgsProduct({{1, 3, 5}, {20, 40, 80}, {0, 1}})->Unit(benchmark::kMicrosecond);
+
+/// N = 3 from the paper's Sim2 start (β_i = 0, θ_N = π: the rates bind), its first 3 s over and over.
+void BM_NmpcRtiStepRates(benchmark::State& state) {
+  const std::vector<double> L(3, 0.25);
+  const UnicycleReference ref = sim2_reference();
+  const FullReference full(ref, L);
+  NmpcParameters p = rti_parameters(static_cast<int>(state.range(0)), state.range(1) != 0);
+  p.ocp.omega_rate_max = 3.0;
+  p.ocp.v_rate_max = 1.0;
+  Vector q0 = Vector::Zero(6);
+  q0[3] = 3.141592653589793;
+  rti_updates(state, L, full, q0, p, 30);
+}
+BENCHMARK(BM_NmpcRtiStepRates)->ArgsProduct({{20, 40, 80}, {0, 1}})->Unit(benchmark::kMicrosecond);
 
 void BM_TvlqrGainUpdate(benchmark::State& state) {
   const int N = static_cast<int>(state.range(0));
@@ -94,20 +134,22 @@ void BM_IpoptSolve(benchmark::State& state) {
   const FullReference full(ref, L);
   OcpParameters p;
   p.stages = static_cast<int>(state.range(0));
+  if (state.range(1) != 0) p.omega_rate_max = 1.0, p.v_rate_max = 0.5;
   const Ocp ocp(L, p);
   StageCache cache;
   Vector q = full.at(5.0).q;
   q[3] += 0.2;
   q[4] += 0.15;
   const Trajectory guess = ocp.initial_guess(5.0, q, full, cache);
+  const PreviousInput prev{full.at(4.9).u, 0.1};  // the first input's rate against the reference's
   int iterations = 0;
   for (auto _ : state) {
-    const IpoptSolution s = solve_with_ipopt(ocp, guess, q);
+    const IpoptSolution s = solve_with_ipopt(ocp, guess, q, {}, nullptr, prev);
     iterations = s.iterations;
     benchmark::DoNotOptimize(s.cost);
   }
   state.counters["iterations"] = iterations;
 }
-BENCHMARK(BM_IpoptSolve)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_IpoptSolve)->ArgsProduct({{10, 20}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 }  // namespace
