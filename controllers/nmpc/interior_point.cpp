@@ -112,8 +112,9 @@ QpResult interior_point(KktSystem& kkt, const ArrayXd& lo, const ArrayXd& hi, co
     const double mu_aff = (((it.sl + a_aff * aff.dsl) * (it.zl + a_aff * aff.dzl) * ml).sum() +
                            ((it.su + a_aff * aff.dsu) * (it.zu + a_aff * aff.dzu) * mu).sum()) / sides;
     const double sigma = std::pow(mu_aff / std::max(mu_now, 1e-300), 3);
-    const Direction d = direction((it.sl * it.zl + aff.dsl * aff.dzl - sigma * mu_now) * ml,
-                                  (it.su * it.zu + aff.dsu * aff.dzu - sigma * mu_now) * mu);
+    const double target = std::max(sigma * mu_now, opt.centring_floor);  // σμ ≥ 0: the floor 0 changes nothing
+    const Direction d = direction((it.sl * it.zl + aff.dsl * aff.dzl - target) * ml,
+                                  (it.su * it.zu + aff.dsu * aff.dzu - target) * mu);
     const double a = std::min(1.0, 0.995 * step_length(d));
     it.x += a * d.dx;
     it.sl = (it.sl + a * d.dsl) * ml + (1.0 - ml);

@@ -19,6 +19,14 @@ namespace ntrailer::baselines {
 struct QpOptions {
   int max_iterations = 60;
   double tolerance = 1e-10;  // on the scaled KKT residuals and the mean complementarity
+  /// A floor on the corrector's centring target σμ (0: none, Mehrotra's rule as is). Without it,
+  /// once the dual residual sits at its round-off floor just above the tolerance the method keeps
+  /// driving μ down (by ≈ 200× an iteration, σ → 1e-17), the barrier weights of active rows pass
+  /// 1e20 and the Newton directions lose their accuracy: the residual then grows by orders of
+  /// magnitude and the QP ends at the iteration limit (tight rate bounds, docs/baselines.md §3).
+  /// A floor of tolerance / 10 stops μ there. Not the default: it moves the last iterates of QPs
+  /// that converge today (the recorded runs' bits).
+  double centring_floor = 0.0;
 };
 
 struct QpResult {

@@ -12,10 +12,9 @@
 // the box- and inequality-constrained QP of the step by the interior-point method, in one of two
 // forms (QpForm): condensed — the states eliminated (δS = G δU + g), a dense QP in δU (qp.hpp),
 // O(H³) — or stage-wise — states and inputs kept, the Newton systems by a Riccati recursion
-// (stage_qp.hpp), O(H). Without rate bounds the two give the same interior-point iterates up to
-// round-off; with them, the same solution to the QP's tolerance (other rows, other iterates):
-// inputs within ≤ 1e-8 of each other (measured). The cost is quadratic, so
-// Gauss–Newton is its exact Hessian.
+// (stage_qp.hpp), O(H). The two give the same interior-point iterates up to round-off, with or
+// without rate bounds: inputs within the QP's tolerance of each other (measured ≤ 1e-8). The cost
+// is quadratic, so Gauss–Newton is its exact Hessian.
 #pragma once
 
 #include <limits>
@@ -33,8 +32,8 @@ struct Step;
 }  // namespace rti
 
 /// How the RTI's QP is formed and solved (ocp_qp.cpp). With rate bounds the stage-wise form
-/// augments the state by the previous input and takes the rate as its stage input, so the rate
-/// bounds are box rows of the recursion's inputs (ocp_qp.cpp, solve_stagewise).
+/// augments the state by the previous input and takes the rate rows as stage rows on (state, input)
+/// (ocp_qp.cpp, solve_stagewise): the condensed form's rows and iterates.
 enum class QpForm { condensed, riccati };
 
 struct OcpParameters {

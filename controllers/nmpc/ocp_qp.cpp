@@ -164,13 +164,13 @@ rti::Step Ocp::solve_condensed(const Trajectory& z, const rti::Linearization& li
 }
 
 /// The stage-wise form: stage k holds δu_k and δs_{k+1}. With rate bounds the state is augmented by
-/// the input: x̃_k = (δs_k, δu_{k−1}), and stage k's input is the rate ρ_k = δu_k − δu_{k−1}
-///   x̃_{k+1} = [A_k B_k; 0 I] x̃_k + [B_k; I] ρ_k + [c_k; 0],   x̃_0 = (δs_0, 0)  (so ρ_0 = δu_0),
-/// the rate bounds the box of ρ_k (ρ_0's: the first input's box and rate), the input box bounds on
-/// x̃_{k+1}'s δu_k (k ≥ 1), the input weight on x̃_{k+1} with the state's.
+/// the previous input, x̃_k = (δs_k, δu_{k−1}),
+///   x̃_{k+1} = [A_k 0; 0 0] x̃_k + [B_k; I] δu_k + [c_k; 0],   x̃_0 = (δs_0, 0),
+/// and the rate rows −δu_{k−1} + δu_k (k ≥ 1) are stage k's rows on (x̃_k, δu_k) (Cg = [0 −I], Dg = I;
+/// stage 0's rate is in the first input's box): the condensed form's rows, start and Newton steps.
 rti::Step Ocp::solve_stagewise(const Trajectory& z, const rti::Linearization& lin, const rti::InputBounds& b,
                                const QpOptions& qo) const {
-  const int n = state_size(), N = model_.trailers(), H = p_.stages, a = b.rates ? 2 : 0, nx = n + a;
+  const int n = state_size(), N = model_.trailers(), H = p_.stages, nx = b.rates ? n + 2 : n;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   StageQp qp;
   qp.x0 = Vector::Zero(nx);
@@ -178,53 +178,39 @@ rti::Step Ocp::solve_stagewise(const Trajectory& z, const rti::Linearization& li
   qp.stages.resize(H);
   for (int k = 0; k < H; ++k) {
     QpStage& st = qp.stages[k];
-    const Vector e = z.s.col(k + 1) - z.xr.col(k + 1);
-    const Vector ru = 2.0 * rdiag_.cwiseProduct(z.u.col(k) - z.ur.col(k));
     st.A = Matrix::Zero(nx, nx);
-    st.B = Matrix::Zero(nx, 2);
-    st.c = Vector::Zero(nx);
     st.A.topLeftCorner(n, n) = lin.steps[k].A;
+    st.B = Matrix::Zero(nx, 2);
     st.B.topRows(n) = lin.steps[k].B;
+    if (b.rates) st.B.bottomRows(2).setIdentity();  // the augmented part: δu_k itself
+    st.c = Vector::Zero(nx);
     st.c.head(n) = lin.gaps[k];
+    st.R = (2.0 * rdiag_).asDiagonal();
+    st.r = 2.0 * rdiag_.cwiseProduct(z.u.col(k) - z.ur.col(k));
+    const Vector e = z.s.col(k + 1) - z.xr.col(k + 1);
     st.Q = Matrix::Zero(nx, nx);
-    st.q = Vector::Zero(nx);
     st.Q.topLeftCorner(n, n) = k + 1 < H ? Matrix((2.0 * qdiag_).asDiagonal()) : Matrix(2.0 * z.P);
+    st.q = Vector::Zero(nx);
     st.q.head(n) = k + 1 < H ? Vector(2.0 * qdiag_.cwiseProduct(e)) : Vector(2.0 * (z.P * e));
+    st.lbu = b.lb.segment(2 * k, 2);
+    st.ubu = b.ub.segment(2 * k, 2);
     st.lbx = Vector::Constant(nx, -kInf);
     st.ubx = Vector::Constant(nx, kInf);
     st.lbx.head(N) = -p_.beta_max - z.s.col(k + 1).head(N).array();
     st.ubx.head(N) = p_.beta_max - z.s.col(k + 1).head(N).array();
-    st.lbu = b.lb.segment(2 * k, 2);
-    st.ubu = b.ub.segment(2 * k, 2);
-    st.Cg.resize(0, nx);
-    st.Dg.resize(0, 2);
-    if (!b.rates) {
-      st.R = (2.0 * rdiag_).asDiagonal();
-      st.r = ru;
-      continue;
-    }
-    st.A.block(0, n, n, 2) = lin.steps[k].B;
-    st.A.bottomRightCorner(2, 2).setIdentity();
-    st.B.bottomRows(2).setIdentity();
-    st.R = Matrix::Zero(2, 2);
-    st.r = Vector::Zero(2);
-    st.Q.bottomRightCorner(2, 2) = (2.0 * rdiag_).asDiagonal();
-    st.q.tail(2) = ru;
-    if (k == 0) continue;
-    st.lbx.tail(2) = st.lbu;
-    st.ubx.tail(2) = st.ubu;
+    const bool rate_rows = b.rates && k > 0;
+    st.Cg = Matrix::Zero(rate_rows ? 2 : 0, nx);
+    st.Dg = Matrix::Identity(rate_rows ? 2 : 0, 2);
+    if (!rate_rows) continue;
+    st.Cg.rightCols(2) = -Matrix::Identity(2, 2);
     const Eigen::Vector2d du = z.u.col(k) - z.u.col(k - 1), band = b.rate * p_.stage_dt;
-    st.lbu = -band - du;
-    st.ubu = band - du;
+    st.lg = -band - du;
+    st.ug = band - du;
   }
   const QpResult res = solve_stage_qp(qp, qo);
-  rti::Step step{Vector(2 * H), Vector(n * (H + 1)), res.iterations, res.converged};
+  rti::Step step{res.x.head(2 * H), Vector(n * (H + 1)), res.iterations, res.converged};
   step.ds.head(n) = lin.x0;
-  for (int k = 0; k < H; ++k) {
-    const auto xk = res.x.segment(2 * H + nx * k, nx);
-    step.du.segment(2 * k, 2) = b.rates ? Vector(xk.tail(2)) : Vector(res.x.segment(2 * k, 2));
-    step.ds.segment(n * (k + 1), n) = xk.head(n);
-  }
+  for (int k = 0; k < H; ++k) step.ds.segment(n * (k + 1), n) = res.x.segment(2 * H + nx * k, n);
   return step;
 }
 

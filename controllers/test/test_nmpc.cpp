@@ -132,10 +132,11 @@ TEST(Nmpc, RiccatiFormTakesTheCondensedFormsSteps) {
   EXPECT_EQ(f.unconverged, 0);
 }
 
-/// With rate bounds the Riccati form augments the state by the input (ocp_qp.cpp): the same QP,
-/// other iterates (the rates are its box rows, the input box rows on states), so the two forms agree
-/// on the solution to the QP tolerance, not iterate by iterate. Sim2 from the paper's start, 30
-/// stages, 3 rad/s² and 1 m/s² (both rates active at first), 151 updates: every QP converges.
+/// With rate bounds the Riccati form augments the state by the previous input and takes the rate
+/// rows as stage rows on (x̃_k, δu_k) (ocp_qp.cpp): the condensed form's rows, start and Newton
+/// steps, so the same iterates up to round-off. Sim2 from the paper's start, 30 stages, 3 rad/s²
+/// and 1 m/s² (both active at first), 151 updates: inputs within 1e-7 (measured 2.7e-9), iteration
+/// counts equal but for ≤ 3 updates (measured: all equal), every QP converged.
 TEST(Nmpc, RiccatiFormWithRateBoundsTakesTheCondensedFormsSteps) {
   NmpcParameters p = every_stage();
   p.ocp.stages = 30;
@@ -144,7 +145,26 @@ TEST(Nmpc, RiccatiFormWithRateBoundsTakesTheCondensedFormsSteps) {
   const FormComparison f = riccati_against_condensed(p, 15.0);
   EXPECT_EQ(f.updates, 151);
   EXPECT_LT(f.max_input_difference, 1e-7);
+  EXPECT_LE(f.differing_iteration_counts, 3);
   EXPECT_EQ(f.unconverged, 0);
+}
+
+/// Tight rates, 1 rad/s² and 0.3 m/s², at the default 20 ms period (51 updates, 1 s): with
+/// Mehrotra's rule as is, some QPs of both forms end at the iteration limit (the dual residual at
+/// its round-off floor just above the tolerance while μ is driven to 1e-25: QpOptions::centring_floor);
+/// with the centring target floored at tolerance / 10 every QP of both forms converges and the
+/// forms agree to 1e-7.
+TEST(Nmpc, TightRateBoundsConvergeWithTheCentringFloor) {
+  NmpcParameters p;
+  p.ocp.omega_rate_max = 1.0;
+  p.ocp.v_rate_max = 0.3;
+  const FormComparison plain = riccati_against_condensed(p, 1.01);
+  p.qp.centring_floor = 0.1 * p.qp.tolerance;
+  const FormComparison floored = riccati_against_condensed(p, 1.01);
+  EXPECT_EQ(floored.updates, 51);
+  EXPECT_GT(plain.unconverged, 0);  // the failure the floor removes
+  EXPECT_EQ(floored.unconverged, 0);
+  EXPECT_LT(floored.max_input_difference, 1e-7);
 }
 
 /// The off-axle model with every b_i = 0 against the standard model: at each of 151 updates from
