@@ -15,7 +15,8 @@ harnesses=("$@")
 command -v clang++ > /dev/null || { echo "fuzz.sh: clang++ not found (./setup.sh installs clang)"; exit 1; }
 launcher=()
 command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+  -DCMAKE_CXX_COMPILER=clang++ \
   -DNTRAILER_BUILD_FUZZERS=ON -DNTRAILER_BUILD_TESTS=OFF -DNTRAILER_BUILD_BENCHMARKS=OFF "${launcher[@]}" > /dev/null
 cmake --build build-fuzz -j "$(nproc)" --target fuzzers
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
@@ -27,23 +28,23 @@ inputs() {
   find "tests/fuzz/seeds/$1" "tests/fuzz/regressions/$1" -type f ! -name '.*' ! -name '*.md' 2>/dev/null
   [ "$1" != config ] || find configs -name '*.yaml'
 }
-failed=()
-for h in "${harnesses[@]}"; do
-  bin=build-fuzz/bin/fuzz_$h
-  [ -x "$bin" ] || { echo "fuzz.sh: no harness '$h'"; exit 2; }
-  common=(-timeout=10 -rss_limit_mb=2048 -dict=tests/fuzz/yaml.dict)
+# One harness: replay, then fuzz; its report to $work/$h.report, one line per failure to $work/$h.failed,
+# and $work/$h.done once it has ended (a harness without it did not finish: a failure).
+fuzz_one() {
+  local h=$1 bin=build-fuzz/bin/fuzz_$1 n=0 f
+  local common=(-timeout=10 -rss_limit_mb=2048 -dict=tests/fuzz/yaml.dict)
+  : > "$work/$h.failed"; rm -f "$work/$h.done"
   echo "== fuzz_$h: replaying seeds and regressions"
   # The inputs that pass seed the fuzzing (one that fails would stop it at once).
   rm -rf "$work/seeds-$h"; mkdir -p "$work/seeds-$h" "$work/corpus-$h"
-  n=0
   while IFS= read -r f; do
     n=$((n + 1))
-    if "$bin" "${common[@]}" "$f" > "$work/replay.log" 2>&1; then
+    if "$bin" "${common[@]}" "$f" > "$work/replay-$h.log" 2>&1; then
       cp "$f" "$work/seeds-$h/$(echo "$f" | tr / _)"
     else
       echo "FAIL fuzz_$h $f"
-      grep -E "FINDING|ERROR|SUMMARY|runtime error|timeout|out-of-memory" "$work/replay.log" | head -3 | cut -c1-300
-      failed+=("$h:$f")
+      grep -E "FINDING|ERROR|SUMMARY|runtime error|timeout|out-of-memory" "$work/replay-$h.log" | head -3 | cut -c1-300
+      echo "$h:$f" >> "$work/$h.failed"
     fi
   done < <(inputs "$h" | sort)
   echo "   $n inputs replayed"
@@ -51,9 +52,26 @@ for h in "${harnesses[@]}"; do
   if ! "$bin" "${common[@]}" -max_total_time="$seconds" -print_final_stats=1 \
        -artifact_prefix="$work/$h-" "$work/corpus-$h" "$work/seeds-$h" > "$work/$h.log" 2>&1; then
     tail -40 "$work/$h.log"
-    failed+=("$h:fuzzing (see $work/$h.log and $work/$h-*)")
+    echo "$h:fuzzing (see $work/$h.log and $work/$h-*)" >> "$work/$h.failed"
   fi
   grep -E "^(stat::number_of_executed_units|stat::new_units_added)|^Done " "$work/$h.log" | sed 's/^/   /' || true
+  touch "$work/$h.done"
+}
+for h in "${harnesses[@]}"; do
+  [ -x "build-fuzz/bin/fuzz_$h" ] || { echo "fuzz.sh: no harness '$h'"; exit 2; }
+done
+# The harnesses run side by side (one per core), each report printed whole when all have ended.
+pids=()
+for h in "${harnesses[@]}"; do
+  fuzz_one "$h" > "$work/$h.report" 2>&1 &
+  pids+=($!)
+done
+for p in "${pids[@]}"; do wait "$p" || true; done
+failed=()
+for h in "${harnesses[@]}"; do
+  cat "$work/$h.report"
+  [ -f "$work/$h.done" ] || echo "$h:did not finish (see $work/$h.report)" >> "$work/$h.failed"
+  while IFS= read -r line; do failed+=("$line"); done < "$work/$h.failed"
 done
 if [ ${#failed[@]} -gt 0 ]; then
   echo "fuzz.sh: ${#failed[@]} failure(s):"; printf '  %s\n' "${failed[@]}"

@@ -21,6 +21,12 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_
 cmake --build build-asan -j "$(nproc)"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+# ctest starts the longest tests first when it knows their cost: seed that from the Release suite's
+# own timings (build/, which .ci/run tests first) so that a long test does not end the run alone.
+costs=Testing/Temporary/CTestCostData.txt
+if [ -f "build/$costs" ] && [ ! -f "build-asan/$costs" ]; then
+  mkdir -p "build-asan/$(dirname "$costs")" && cp "build/$costs" "build-asan/$costs"
+fi
 status=0
 ctest --test-dir build-asan --output-on-failure -j 2 -LE cluster -E '^(sweep|golden|docs[.]numbers)$' "$@" || status=1
 ASAN_OPTIONS="$ASAN_OPTIONS:handle_segv=0" ctest --test-dir build-asan --output-on-failure -R '^sweep$' "$@" || status=1

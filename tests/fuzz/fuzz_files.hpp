@@ -8,17 +8,24 @@
 #include <fstream>
 #include <string>
 #include <string_view>
+#include <system_error>
+#include <utility>
 
 namespace ntrailer::fuzz {
 
-/// This process's scratch folder (created on first use, under $TMPDIR).
+/// This process's scratch folder (created on first use, under $TMPDIR; removed at exit, kept only
+/// when the process dies of a finding, with the input that caused it).
 inline const std::filesystem::path& scratch() {
-  static const std::filesystem::path dir = [] {
-    auto d = std::filesystem::temp_directory_path() / ("ntrailer-fuzz-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
+  struct Folder {
+    std::filesystem::path path;
+    explicit Folder(std::filesystem::path p) : path(std::move(p)) { std::filesystem::create_directories(path); }
+    ~Folder() {
+      std::error_code ignored;
+      std::filesystem::remove_all(path, ignored);
+    }
+  };
+  static const Folder dir(std::filesystem::temp_directory_path() / ("ntrailer-fuzz-" + std::to_string(::getpid())));
+  return dir.path;
 }
 
 /// Writes `text` to scratch()/name and returns the path.

@@ -15,6 +15,7 @@
 #include "ntrailer/path_clock.hpp"
 #include "ntrailer/path_reference.hpp"
 #include "ntrailer/simulator.hpp"
+#include "series_test_support.hpp"
 
 using namespace ntrailer;
 
@@ -180,12 +181,10 @@ TEST(PathClock, APathsOwnPathClockJetsAreTheReTimedOnes) {
   const double V = r.path_speed();
   for (double t : {0.6, 1.1}) {
     const ReferenceSample<Jet> a = r.path_clock_jet(t, 4), b = on_path_clock(r.sample_jet(t, 4), V);
-    for (int k = 0; k <= 4; ++k) {
-      EXPECT_NEAR(a.q.theta[k], b.q.theta[k], 1e-9) << t << " " << k;
-      EXPECT_NEAR(a.q.x[k], b.q.x[k], 1e-9) << t << " " << k;
-      EXPECT_NEAR(a.ddq.y[k], b.ddq.y[k], 1e-8) << t << " " << k;
-      EXPECT_NEAR(a.omega[k], b.omega[k], 1e-8) << t << " " << k;
-    }
+    test::expect_same_series(a.q.theta, b.q.theta, 4, 1e-9, "theta", t);
+    test::expect_same_series(a.q.x, b.q.x, 4, 1e-9, "x", t);
+    test::expect_same_series(a.ddq.y, b.ddq.y, 4, 1e-8, "y''", t);
+    test::expect_same_series(a.omega, b.omega, 4, 1e-8, "omega", t);
     EXPECT_DOUBLE_EQ(a.v[0], V);
   }
 }

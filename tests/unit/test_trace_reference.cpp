@@ -12,6 +12,7 @@
 #include "ntrailer/path_clock.hpp"
 #include "ntrailer/trace_reference.hpp"
 #include "ntrailer/unicycle_reference.hpp"
+#include "series_test_support.hpp"
 
 using namespace ntrailer;
 
@@ -179,12 +180,10 @@ TEST(TraceReference, ItsPathClockJetsAreTheReTimedOnesAndRegularAtTheCusp) {
   const double tc = cusp_time(r), V = r.path_speed();
   for (double t : {tc - 3.0213, tc + 7.0123}) {
     const ReferenceSample<Jet> a = r.path_clock_jet(t, 4), b = on_path_clock(r.sample_jet(t, 4), V);
-    for (int k = 0; k <= 4; ++k) {
-      EXPECT_NEAR(a.q.theta[k], b.q.theta[k], 1e-8) << t << " " << k;
-      EXPECT_NEAR(a.q.y[k], b.q.y[k], 1e-8) << t << " " << k;
-      EXPECT_NEAR(a.dq.x[k], b.dq.x[k], 1e-8) << t << " " << k;
-      EXPECT_NEAR(a.omega[k], b.omega[k], 1e-7) << t << " " << k;
-    }
+    test::expect_same_series(a.q.theta, b.q.theta, 4, 1e-8, "theta", t);
+    test::expect_same_series(a.q.y, b.q.y, 4, 1e-8, "y", t);
+    test::expect_same_series(a.dq.x, b.dq.x, 4, 1e-8, "x'", t);
+    test::expect_same_series(a.omega, b.omega, 4, 1e-7, "omega", t);
   }
   const ReferenceSample<Jet> c = r.path_clock_jet(tc + 1e-7, 4);
   EXPECT_DOUBLE_EQ(c.v[0], -V);
