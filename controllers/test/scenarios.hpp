@@ -1,11 +1,14 @@
 // The paper's references (Section 4) and starts for the baselines' tests.
 #pragma once
 
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <vector>
 
 #include <Eigen/Dense>
+#include <gtest/gtest.h>
 
 #include "ntrailer/baselines/local_loop.hpp"
 #include "ntrailer/plant.hpp"
@@ -75,6 +78,24 @@ template <class Law, class Params, class After>
 LoopMetrics run_law(bool sim1, int N, double horizon, const Params& p, std::vector<double> q0, After&& after) {
   const std::vector<double> L(N, 0.25);
   return run_law_on<Law>(StandardNTrailer(L), FullModel(L), sim1, horizon, p, std::move(q0), after);
+}
+
+/// Sim2 on Fig. 7's off-axle plant (3 × 0.25 m, b_i = 0.01 m) from q0 for 60 s with `Law` built on
+/// the standard model ([0]) and on the off-axle model ([1]); prints both, neither may jack-knife.
+template <class Law, class Params>
+std::array<LoopMetrics, 2> sim2_on_the_off_axle_plant(const char* name, const Params& p, const std::vector<double>& q0) {
+  const std::vector<double> L(3, 0.25), b(3, 0.01);
+  const OffAxleNTrailer plant(L, b);
+  std::array<LoopMetrics, 2> m;
+  for (int off_axle : {0, 1}) {
+    const FullModel model = off_axle ? FullModel(L, b) : FullModel(L);
+    m[off_axle] = run_law_on<Law>(plant, model, false, 60.0, p, q0, [](const typename Law::State&) {});
+    std::printf("[%s sim2, off-axle plant, %s model] tail %.3g settle %.3g max|beta| %.4f e_beta %.3g\n", name,
+                off_axle ? "off-axle" : "standard", m[off_axle].e_norm_tail_max,
+                m[off_axle].settle_time_1e2.value_or(-1), m[off_axle].max_abs_beta, m[off_axle].e_beta_norm_final);
+    EXPECT_FALSE(m[off_axle].jackknifed);
+  }
+  return m;
 }
 
 }  // namespace ntrailer::baselines::test

@@ -3,6 +3,8 @@
 // and the cascade's keys are refused beside it.
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "config.hpp"
 #include "ntrailer/error.hpp"
 
@@ -56,17 +58,30 @@ TEST(ControllerPlugins, CascadeKeysAreRefusedBesideAPlugin) {
 /// (30 s, an RTI every 0.1 s to keep it short) the off-axle NMPC (the default) is 100× closer than
 /// with `off_axle: false` (the standard model on the same plant keeps the O(b) posture error of
 /// docs/baselines.md §3a; measured 1.3e-5 against 1.2e-2).
-TEST(ControllerPlugins, NmpcPredictsWithThePlantsHitchOffsets) {
-  const std::string cfg = std::string(NTRAILER_SOURCE_DIR) + "/configs/baselines/sim2-offaxle-nmpc.yaml";
-  const std::vector<std::string> sets = {"horizon=30", "controller.params.update_period=0.1"};
-  std::vector<std::string> standard_sets = sets;
-  standard_sets.push_back("controller.params.off_axle=false");
+/// Runs `config` (configs/baselines/) with `sets`, then with controller.params.off_axle=false too:
+/// both final ‖ē‖ (off-axle model, standard model).
+std::pair<double, double> off_axle_and_standard(const char* config, std::vector<std::string> sets) {
+  const std::string cfg = std::string(NTRAILER_SOURCE_DIR) + "/configs/baselines/" + config;
   const RunSummary off = simulate(instantiate(load_config(cfg, sets, {})).loop());
-  const RunSummary standard = simulate(instantiate(load_config(cfg, standard_sets, {})).loop());
-  ASSERT_TRUE(off.ok() && standard.ok()) << off.status << " " << standard.status;
-  std::printf("[sim2 off-axle plant, 30 s] e_norm_final: off-axle NMPC %.3g, standard-model NMPC %.3g\n",
-              off.e_norm_final, standard.e_norm_final);
-  EXPECT_LT(100.0 * off.e_norm_final, standard.e_norm_final);
+  sets.push_back("controller.params.off_axle=false");
+  const RunSummary standard = simulate(instantiate(load_config(cfg, sets, {})).loop());
+  EXPECT_TRUE(off.ok() && standard.ok()) << off.status << " " << standard.status;
+  std::printf("[%s, 30 s] e_norm_final: off-axle model %.3g, standard model %.3g\n", config, off.e_norm_final,
+              standard.e_norm_final);
+  return {off.e_norm_final, standard.e_norm_final};
+}
+
+TEST(ControllerPlugins, NmpcPredictsWithThePlantsHitchOffsets) {
+  const auto [off, standard] =
+      off_axle_and_standard("sim2-offaxle-nmpc.yaml", {"horizon=30", "controller.params.update_period=0.1"});
+  EXPECT_LT(100.0 * off, standard);
+}
+
+/// The same for the TV-LQR (linearised along the off-axle chain's reference by default), from
+/// sim2-offaxle-tvlqr.yaml's near start: measured 5.3e-7 against 1.2e-2 (docs/baselines.md §3a).
+TEST(ControllerPlugins, TvlqrLinearisesThePlantsHitchOffsets) {
+  const auto [off, standard] = off_axle_and_standard("sim2-offaxle-tvlqr.yaml", {"horizon=30"});
+  EXPECT_LT(100.0 * off, standard);
 }
 
 TEST(ControllerPlugins, StepTimesAreInTheSummary) {

@@ -166,19 +166,7 @@ TEST(Nmpc, ZeroHitchOffsetsTakeTheStandardSteps) {
 /// reference are the off-axle chain converges; the standard-model NMPC on the same plant keeps a
 /// posture error (its model and its β_t are off by O(b)) — measured in docs/baselines.md.
 TEST(Nmpc, OffAxleModelTracksAnOffAxlePlantBetter) {
-  const std::vector<double> L(3, 0.25), b(3, 0.01);
-  const OffAxleNTrailer plant(L, b);
-  const NmpcParameters p = every_stage();
-  LoopMetrics m[2];
-  for (int off_axle : {0, 1}) {
-    const FullModel model = off_axle ? FullModel(L, b) : FullModel(L);
-    m[off_axle] = test::run_law_on<NmpcController>(plant, model, false, 60.0, p, test::sim_start(false, 3),
-                                                   [](const NmpcController::State&) {});
-    std::printf("[nmpc sim2, off-axle plant, %s model] tail %.3g settle %.3g max|beta| %.4f e_beta %.3g\n",
-                off_axle ? "off-axle" : "standard", m[off_axle].e_norm_tail_max,
-                m[off_axle].settle_time_1e2.value_or(-1), m[off_axle].max_abs_beta, m[off_axle].e_beta_norm_final);
-    ASSERT_FALSE(m[off_axle].jackknifed);
-  }
+  const auto m = test::sim2_on_the_off_axle_plant<NmpcController>("nmpc", every_stage(), test::sim_start(false, 3));
   EXPECT_LT(m[1].e_norm_tail_max, 1e-6);
   EXPECT_LT(100.0 * m[1].e_norm_tail_max, m[0].e_norm_tail_max);
 }

@@ -59,5 +59,18 @@ TEST(Tvlqr, PaperSim2StartIsOutsideItsRegion) {
   EXPECT_TRUE(m.jackknifed || m.e_norm_tail_max > 1e-3);
 }
 
+/// Sim2 on Fig. 7's off-axle plant (b_i = 0.01 m), both laws from one start 2 cm beside the
+/// reference (β = the flat map's β_t(0), as sim2-offaxle-tvlqr.yaml's near_reference): linearised
+/// along the off-axle chain's reference the law converges as on the standard plant; with the
+/// standard model (2) it aims at the flat map's β_t, O(b) off what the plant can hold on the
+/// circle, and stalls at that offset (docs/baselines.md §3a; the NMPC: 2.8e-8 against 1.2e-2).
+TEST(Tvlqr, OffAxleModelTracksAnOffAxlePlantBetter) {
+  const UnicycleReference ref = test::sim_reference(false, 80.0);
+  const Vector q_t0 = FullReference(ref, std::vector<double>(3, 0.25)).at(0.0).q;
+  const auto m = test::sim2_on_the_off_axle_plant<TvlqrController>("tvlqr", TvlqrParameters{}, test::near_start(q_t0));
+  EXPECT_LT(m[1].e_norm_tail_max, 1e-6);
+  EXPECT_LT(100.0 * m[1].e_norm_tail_max, m[0].e_norm_tail_max);
+}
+
 }  // namespace
 }  // namespace ntrailer::baselines

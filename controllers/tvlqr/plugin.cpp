@@ -1,6 +1,8 @@
 // Controller plugin `tvlqr`: time-varying LQR along the feasible full reference (tvlqr.hpp,
 // docs/baselines.md). The sample period is the loop's h; the gains are recomputed every
-// gain_period by the Riccati recursion over `stages` stages of stage_dt.
+// gain_period by the Riccati recursion over `stages` stages of stage_dt. With hitch offsets in the
+// context (an off-axle plant) the model linearised is the off-axle chain along its own reference
+// (off_axle_reference.hpp) unless off_axle: false, as nmpc's.
 #include <ntrailer/sdk.hpp>
 
 #include "plugin/baseline_controller.hpp"
@@ -24,6 +26,9 @@ class TvlqrPlugin final : public ControllerFactory {
     v.push_back(ParameterSpec::integer("substeps", d.substeps, "RK4 steps per stage of the linearisation").at_least(1).at_most(100));
     v.push_back(ParameterSpec::real("terminal", d.terminal, "P_H = terminal · Q").at_least(0.0));
     v.push_back(ParameterSpec::real("gain_period", d.gain_period, "how often K_0 is recomputed", "s").positive());
+    v.push_back(ParameterSpec::boolean("off_axle", true,
+                                       "linearise the context's hitch offsets (plant.hitch_offsets): the off-axle "
+                                       "chain along its reference; false: the standard model (2)"));
     return v;
   }
   explicit TvlqrPlugin(const ParameterValues& v) : weights_(read_weights(v)) {
@@ -33,18 +38,21 @@ class TvlqrPlugin final : public ControllerFactory {
     p_.terminal = v.real("terminal");
     p_.gain_period = v.real("gain_period");
     p_.weights = weights_;
+    off_axle_ = v.boolean("off_axle");
   }
   std::unique_ptr<Controller> make(const ControllerContext& c) const override {
     check_context(c, kName);
     TvlqrParameters p = p_;
     p.sample_period = c.sample_period;
-    return std::make_unique<BaselineController<TvlqrController>>(kName, TvlqrController(c.lengths, p), c,
+    FullModel model(c.lengths, off_axle_ ? c.hitch_offsets : std::vector<double>{});
+    return std::make_unique<BaselineController<TvlqrController>>(kName, TvlqrController(std::move(model), p), c,
                                                                  p.stages * p.stage_dt + p.gain_period);
   }
 
  private:
   TrackingWeights weights_;
   TvlqrParameters p_;
+  bool off_axle_ = true;
 };
 
 }  // namespace ntrailer::baselines

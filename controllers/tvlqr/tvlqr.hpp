@@ -24,7 +24,8 @@ struct TvlqrParameters {
 
 class TvlqrController {
  public:
-  /// `model`: the model linearised along q_t (from the lengths alone: the standard N-trailer).
+  /// `model`: the model linearised along q_t (the standard N-trailer, or the off-axle chain when it
+  /// has hitch offsets; the reference handed to step must then be that model's, FullReference(…, offsets)).
   TvlqrController(FullModel model, TvlqrParameters p);
 
   struct State {
