@@ -1,13 +1,15 @@
 // The baselines through a gear change: reverse docking (configs/scenarios/reverse-docking.yaml:
 // forward on a straight line, a cusp at 26.18 s, backward into the bay). The full reference is a
 // trajectory of the model right through the cusp (σ per segment, β_t held continuous near rest,
-// full_reference.hpp), and NMPC and TV-LQR complete the path with modest inputs.
+// full_reference.hpp), and NMPC and TV-LQR complete the path with modest inputs; on the off-axle
+// plant too, with the off-axle reference integrated per gear segment (off_axle_reference.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
 #include "config.hpp"
+#include "ntrailer/baselines/full_model.hpp"
 #include "ntrailer/baselines/full_reference.hpp"
 
 namespace ntrailer::baselines {
@@ -55,14 +57,69 @@ TEST(GearChange, FullReferenceIsATrajectoryThroughTheCusp) {
   EXPECT_LT(worst, 1e-5);
 }
 
-/// The off-axle chain's reference is integrated in the direction that is stable for one σ: a gear
-/// change is refused, not integrated the unstable way (docs/baselines.md §3a).
-TEST(GearChange, OffAxleReferenceRefusesAGearChange) {
+/// The off-axle chain's reference through the cusp (docs/baselines.md §3a): each gear segment is
+/// integrated in its own stable direction (joints behind the axles, b > 0: backward in time before
+/// the cusp, forward after it; b < 0 the other way round), so on both sides (q_t, u_t) is a
+/// trajectory of the off-axle model and u_t → 0 at the cusp; β_t jumps there, by the flat map's own
+/// jump (0 → −0.029 rad: the bay's curve) plus O(b): measured below, the extra part halves with b.
+TEST(GearChange, OffAxleReferenceIsATrajectoryOnEachSideOfTheCusp) {
   const Config c = load_config(kDocking, {}, {});
   const RunSetup s = instantiate(c);
-  EXPECT_THROW(FullReference(*s.reference, c.lengths, std::vector<double>(3, 0.01), 40.0), std::invalid_argument);
-  EXPECT_NO_THROW(FullReference(*s.reference, c.lengths, std::vector<double>(3, 0.01), 20.0));  // before the cusp
+  const double t1 = cusp_time(*s.reference, 20.0, 30.0);
+  const FullReference flat = FullReference::extended(*s.reference, c.lengths, 30.0);
+  const double flat_jump = (flat.at(t1).q - flat.at(t1 - 1e-3).q).head(3).cwiseAbs().maxCoeff();
+  double previous = 0.0;
+  for (double b : {-0.01, 0.01, 0.005}) {
+    const std::vector<double> offsets(3, b);
+    const FullReference fr = FullReference::extended(*s.reference, c.lengths, 30.0, offsets);
+    ASSERT_TRUE(fr.chain() && fr.chain()->jumps().size() == 1u) << "b = " << b;
+    const OffAxleChainReference::Jump& jump = fr.chain()->jumps().front();
+    EXPECT_NEAR(jump.t, t1, 1e-9);
+    EXPECT_EQ(fr.chain()->direction(), b > 0 ? -1 : 1);
+    const FullModel m(c.lengths, offsets);
+    double worst = 0.0;
+    for (double d : {-20.0, -5.0, -0.5, -0.1, -1e-2, 1e-2, 0.1, 0.5, 1.0, 3.0}) {
+      const double t = t1 + d, h = std::min(1e-5, std::abs(d) / 4);
+      const ReferencePoint r = fr.at(t);
+      ASSERT_TRUE(r.q.allFinite() && r.u.allFinite()) << "b = " << b << ", d = " << d;
+      Vector f;
+      m.derivative(r.q, r.u, f);
+      worst = std::max(worst, ((fr.at(t + h).q - fr.at(t - h).q) / (2 * h) - f).cwiseAbs().maxCoeff());
+    }
+    for (double d : {-1e-4, 1e-4}) EXPECT_LT(fr.at(t1 + d).u.cwiseAbs().maxCoeff(), 1e-6) << "b = " << b;
+    const double extra = std::abs(jump.size() - flat_jump);
+    std::printf("[off-axle reverse docking] b = %g: beta_t jumps by %.4g at %.6f s (flat map %.4g), "
+                "max |dq_t/dt - f| %.3g\n", b, jump.size(), jump.t, flat_jump, worst);
+    EXPECT_LT(worst, 1e-5) << "b = " << b;
+    EXPECT_LT(extra, 2.0 * std::abs(b)) << "b = " << b;
+    if (b == 0.005) EXPECT_LT(extra, 0.7 * previous);  // O(b)
+    previous = extra;
+  }
 }
+
+/// Upper bounds on a run's final ‖ē‖, max|β|, max|ω_0|.
+struct Bounds {
+  double e_final = 0.05, beta = 0.5, omega0 = 2.0;
+};
+
+/// Runs `config` with the controller `controller` (and `sets`) and checks it within `bounds`,
+/// and that it completes the path through the cusp (`complete`).
+void expect_docks(const std::string& config, const std::string& controller, std::vector<std::string> sets = {},
+                  const Bounds& bounds = {}, bool complete = true) {
+  sets.push_back("controller=" + controller);
+  const RunSummary r = simulate(instantiate(load_config(config, sets, {})).loop());
+  std::printf("[%s] %s%s: completed %d, e_norm_final %.3g, max|beta| %.3f, max|w0| %.3f, max|v0| %.3f\n",
+              config.c_str(), controller.c_str(), sets.size() > 1 ? " (off-axle)" : "", r.completed, r.e_norm_final,
+              r.max_abs_beta, r.max_abs_omega0, r.max_abs_v0);
+  ASSERT_TRUE(r.ok()) << config << " " << controller;
+  if (complete) EXPECT_TRUE(r.completed) << config << " " << controller;
+  EXPECT_LT(r.e_norm_final, bounds.e_final) << config << " " << controller;
+  EXPECT_LT(r.max_abs_beta, bounds.beta) << config << " " << controller;
+  EXPECT_LT(r.max_abs_omega0, bounds.omega0) << config << " " << controller;
+}
+
+const char* const kNmpc = "{plugin: nmpc, sample_period: 0.001, params: {omega_max: 10, v_max: 5}}";
+const char* const kTvlqr = "{plugin: tvlqr, sample_period: 0.001}";
 
 /// Both baselines pass the cusp and complete the path, on the waypoint path and on its CSV trace
 /// (configs/scenarios/reverse-docking-csv.yaml, whose time law overshoots rest by a hair: v_t =
@@ -72,18 +129,25 @@ TEST(GearChange, OffAxleReferenceRefusesAGearChange) {
 TEST(GearChange, NmpcAndTvlqrCompleteReverseDocking) {
   const std::string csv = std::string(NTRAILER_SOURCE_DIR) + "/configs/scenarios/reverse-docking-csv.yaml";
   for (const std::string& config : {kDocking, csv})
-  for (const char* controller : {"{plugin: nmpc, sample_period: 0.001, params: {omega_max: 10, v_max: 5}}",
-                                 "{plugin: tvlqr, sample_period: 0.001}"}) {
-    const RunSummary r =
-        simulate(instantiate(load_config(config, {std::string("controller=") + controller}, {})).loop());
-    std::printf("[%s] %s: completed %d, e_norm_final %.3g, max|beta| %.3f, max|w0| %.3f, max|v0| %.3f\n",
-                config.c_str(), controller, r.completed, r.e_norm_final, r.max_abs_beta, r.max_abs_omega0, r.max_abs_v0);
-    ASSERT_TRUE(r.ok()) << config << " " << controller;
-    EXPECT_TRUE(r.completed) << config << " " << controller;
-    EXPECT_LT(r.e_norm_final, 0.05) << config << " " << controller;
-    EXPECT_LT(r.max_abs_beta, 0.5) << config << " " << controller;
-    EXPECT_LT(r.max_abs_omega0, 2.0) << config << " " << controller;
-  }
+    for (const char* controller : {kNmpc, kTvlqr}) expect_docks(config, controller);
+}
+
+/// The same on the off-axle plant (0.01 m offsets, joints behind the axles), each baseline with the
+/// off-axle model and the reference integrated per gear segment (β_t jumps at the cusp, above).
+/// Through the cusp (30 s; the NMPC with an update every 0.1 s to keep it short) the inputs stay
+/// small: measured max|ω_0| 0.08 rad/s, max|β| 0.03. The whole path (TV-LQR) completes, but at
+/// 44.5 s, where the bay curve's curvature has a kink (the flat map's β_t2 jumps by 0.11 rad), the
+/// off-axle β_t has a fast transient (β_t1 swings to +0.44 rad and back within 0.5 s: the
+/// chain's L/b amplification) which the law follows: max|ω_0| 9.7 rad/s, max|β| 0.56 (NMPC
+/// 7.9, 0.48; docs/baselines.md §3a).
+TEST(GearChange, OffAxleNmpcAndTvlqrPassTheCuspAndCompleteReverseDocking) {
+  const std::vector<std::string> off_axle = {"plant.model=off_axle", "plant.hitch_offsets=[0.01, 0.01, 0.01]",
+                                             "horizon=30"};
+  const Bounds cusp{1e-2, 0.05, 0.2};
+  expect_docks(kDocking, kTvlqr, off_axle, cusp, false);
+  expect_docks(kDocking, "{plugin: nmpc, sample_period: 0.001, params: {omega_max: 10, v_max: 5, update_period: 0.1}}",
+               off_axle, cusp, false);
+  expect_docks(kDocking, kTvlqr, {off_axle[0], off_axle[1]}, Bounds{0.05, 0.6, 12.0});
 }
 
 }  // namespace

@@ -44,7 +44,7 @@ std::vector<double> OffAxleChainReference::slow_start(double t) const {
 
 Input OffAxleChainReference::chain(double t_motion, const double* beta, double* dbeta, double* stiffness) const {
   double w = 0.0, v = 0.0;
-  ref_->motion(t_motion, 0, {&w, 1}, {&v, 1});  // (ω_tN, v_tN)
+  ref_->motion(std::max(t_motion, 0.0), 0, {&w, 1}, {&v, 1});  // (ω_tN, v_tN); held before 0 (a grid's first node)
   for (int i = static_cast<int>(L_.size()); i >= 1; --i) {  // the reflection, segment i → i−1
     const double s = std::sin(beta[i - 1]), c = std::cos(beta[i - 1]), L = L_[i - 1];
     const double v_prev = v * c + L * w * s, w_prev = (v * s - L * w * c) / b_[i - 1];
@@ -80,51 +80,121 @@ void OffAxleChainReference::advance(double t, double h, std::vector<double>& bet
   }
 }
 
-OffAxleChainReference::OffAxleChainReference(const Reference& reference, std::vector<double> lengths,
-                                             std::vector<double> offsets, double span)
-    : ref_(&reference), L_(std::move(lengths)), b_(std::move(offsets)) {
+double OffAxleChainReference::start_point(double ts, int direction, double t0, double t1) const {
+  const double V = ref_->path_speed(), from = std::clamp(ts, t0, t1);
+  if (!(V > 0.0)) return ts;  // never at rest
+  const long n = static_cast<long>(std::ceil((t1 - t0) / dt_));
+  for (long k = 0; k <= n; ++k) {
+    const double t = std::clamp(from + direction * dt_ * static_cast<double>(k), t0, t1);
+    double w = 0.0, v = 0.0;
+    ref_->motion(t, 0, {&w, 1}, {&v, 1});
+    if (std::abs(v) >= 0.1 * V) return t;
+  }
+  return ts;
+}
+
+std::vector<double> OffAxleChainReference::gear_bounds(double span) const {
+  std::vector<double> bounds{0.0};
+  double sigma = ref_->sigma(0.0), before = 0.0;
+  const long n = static_cast<long>(std::ceil(span / dt_));
+  for (long k = 1; k <= n; ++k) {
+    const double t = std::min(dt_ * static_cast<double>(k), span);
+    if (ref_->sigma(t) != sigma) {
+      double a = before, b = t;
+      for (int j = 0; j < 40; ++j) {  // bisection: 1 ms / 2^40 ≈ 1e-15 s
+        const double m = 0.5 * (a + b);
+        (ref_->sigma(m) == sigma ? a : b) = m;
+      }
+      bounds.push_back(b);
+      sigma = ref_->sigma(t);
+    }
+    before = t;
+  }
+  bounds.push_back(span);
+  return bounds;
+}
+
+// The segment's grid starts where its integration does: at t0 forward; backward at t1 (a cusp),
+// or for the last segment at the first node ≥ span (the grid anchored at t0, as for one segment).
+OffAxleChainReference::Segment OffAxleChainReference::integrate(double t0, double t1, bool last) const {
   const int N = static_cast<int>(L_.size());
-  if (static_cast<int>(b_.size()) != N) throw std::invalid_argument("off-axle reference: one hitch offset per trailer");
-  const double sigma = reference.sigma(0.0);
-  for (double b : b_)
-    if (b == 0.0 || (sigma * b < 0) != (sigma * b_[0] < 0))
-      throw std::invalid_argument("off-axle reference: every hitch offset must be non-zero and of one sign");
-  direction_ = sigma * b_[0] < 0 ? 1 : -1;
-  span = std::min(span, reference.duration());
-  if (!(span > 0.0) || !std::isfinite(span)) throw std::invalid_argument("off-axle reference: a finite span > 0");
-  nodes_ = static_cast<long>(std::ceil(span / dt_ - 1e-9)) + 1;
-  const double t_start = direction_ > 0 ? 0.0 : dt_ * static_cast<double>(nodes_ - 1);
-  std::vector<double> beta = slow_start(t_start);
-  beta_.resize(N * nodes_);
-  dbeta_.resize(N * nodes_);
-  for (long j = 0; j < nodes_; ++j) {
-    const long k = direction_ > 0 ? j : nodes_ - 1 - j;
-    const double t = dt_ * static_cast<double>(k);
-    if (reference.sigma(t) != sigma)
-      throw std::invalid_argument("off-axle reference: a gear change (sigma switches by t = " + std::to_string(t) +
-                                  ") is not supported");
+  Segment g{t0, t1, t0, 0, ref_->sigma(t0) * b_[0] < 0 ? 1 : -1, {}, {}};
+  const long n = std::max(1L, static_cast<long>(std::ceil((t1 - t0) / dt_ - 1e-9)));
+  g.nodes = n + 1;
+  if (g.direction < 0 && !last) g.g0 = t1 - dt_ * static_cast<double>(n);
+  const double ts = g.direction > 0 ? g.g0 : g.g0 + dt_ * static_cast<double>(n);
+  std::vector<double> beta = slow_start(start_point(ts, g.direction, t0, t1));
+  g.beta.resize(N * g.nodes);
+  g.dbeta.resize(N * g.nodes);
+  for (long j = 0; j < g.nodes; ++j) {
+    const long k = g.direction > 0 ? j : g.nodes - 1 - j;
+    const double t = g.g0 + dt_ * static_cast<double>(k);
     for (double x : beta)
       if (!(std::abs(x) <= std::numbers::pi))
         throw std::invalid_argument("off-axle reference: beta_t leaves [-pi, pi] at t = " + std::to_string(t) +
                                     " (the start transient grows about L/b per joint: too many trailers for "
                                     "these hitch offsets)");
-    std::copy(beta.begin(), beta.end(), beta_.begin() + N * k);
-    chain(t, beta.data(), dbeta_.data() + N * k);
-    if (j + 1 < nodes_) advance(t, direction_ * dt_, beta);
+    std::copy(beta.begin(), beta.end(), g.beta.begin() + N * k);
+    chain(t, beta.data(), g.dbeta.data() + N * k);
+    if (j + 1 < g.nodes) advance(t, g.direction * dt_, beta);
+  }
+  return g;
+}
+
+OffAxleChainReference::OffAxleChainReference(const Reference& reference, std::vector<double> lengths,
+                                             std::vector<double> offsets, double span)
+    : ref_(&reference), L_(std::move(lengths)), b_(std::move(offsets)) {
+  const int N = static_cast<int>(L_.size());
+  if (static_cast<int>(b_.size()) != N) throw std::invalid_argument("off-axle reference: one hitch offset per trailer");
+  for (double b : b_)
+    if (b == 0.0 || (b < 0) != (b_[0] < 0))
+      throw std::invalid_argument("off-axle reference: every hitch offset must be non-zero and of one sign");
+  span = std::min(span, reference.duration());
+  if (!(span > 0.0) || !std::isfinite(span)) throw std::invalid_argument("off-axle reference: a finite span > 0");
+  const std::vector<double> bounds = gear_bounds(span);
+  for (std::size_t j = 0; j + 1 < bounds.size(); ++j)
+    segments_.push_back(integrate(bounds[j], bounds[j + 1], j + 2 == bounds.size()));
+  for (std::size_t j = 1; j < segments_.size(); ++j) {
+    const double t = segments_[j].t0;
+    Jump jump{t, std::vector<double>(N), std::vector<double>(N)};
+    interpolate(segments_[j - 1], t, jump.before.data());
+    interpolate(segments_[j], t, jump.after.data());
+    jumps_.push_back(std::move(jump));
   }
 }
 
-Input OffAxleChainReference::at(double t, double* beta) const {
+double OffAxleChainReference::Jump::size() const {
+  double d = 0.0;
+  for (std::size_t i = 0; i < before.size(); ++i) d = std::max(d, std::abs(after[i] - before[i]));
+  return d;
+}
+
+double OffAxleChainReference::span() const {
+  const Segment& g = segments_.back();
+  return g.g0 + dt_ * static_cast<double>(g.nodes - 1);
+}
+
+const OffAxleChainReference::Segment& OffAxleChainReference::segment_at(double t) const {
+  for (std::size_t j = segments_.size(); j-- > 1;)
+    if (t >= segments_[j].t0) return segments_[j];
+  return segments_.front();
+}
+
+void OffAxleChainReference::interpolate(const Segment& g, double t, double* beta) const {
   const int N = static_cast<int>(L_.size());
-  const double tc = std::clamp(t, 0.0, span());
-  const long k = std::min(static_cast<long>(tc / dt_), nodes_ - 2);
-  const double s = std::clamp(tc / dt_ - static_cast<double>(k), 0.0, 1.0), s2 = s * s, s3 = s2 * s;
+  const double tc = std::clamp(t, g.g0, g.g0 + dt_ * static_cast<double>(g.nodes - 1)), x = (tc - g.g0) / dt_;
+  const long k = std::min(static_cast<long>(x), g.nodes - 2);
+  const double s = std::clamp(x - static_cast<double>(k), 0.0, 1.0), s2 = s * s, s3 = s2 * s;
   const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = 3 * s2 - 2 * s3, h11 = s3 - s2;
-  const double* b0 = beta_.data() + N * k;
-  const double* d0 = dbeta_.data() + N * k;
+  const double* b0 = g.beta.data() + N * k;
+  const double* d0 = g.dbeta.data() + N * k;
   for (int i = 0; i < N; ++i)  // cubic Hermite between nodes k and k + 1
     beta[i] = h00 * b0[i] + h10 * dt_ * d0[i] + h01 * b0[N + i] + h11 * dt_ * d0[N + i];
-  std::vector<double> unused(N);
+}
+
+Input OffAxleChainReference::at(double t, double* beta) const {
+  interpolate(segment_at(t), t, beta);
+  std::vector<double> unused(L_.size());
   return chain(t, beta, unused.data());
 }
 

@@ -47,6 +47,8 @@ class FullReference {
   const Reference& last_trailer() const { return *ref_; }
   /// When the reference is at rest (∞ for one defined for all τ).
   double rest_time() const { return rest_time_; }
+  /// The off-axle chain's β_t (its gear segments, jumps), null for the standard flat map.
+  const OffAxleChainReference* chain() const { return chain_.get(); }
 
  private:
   ReferencePoint flat(double t) const;
