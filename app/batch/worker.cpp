@@ -117,7 +117,7 @@ nlohmann::ordered_json failed(const std::exception& e) {
 nlohmann::ordered_json simulate_run(const Config& c, const BatchRun& r, const BatchOptions& o) {
   try {
     const RunSetup setup = instantiate(c);
-    const RunSummary s = o.keep_runs ? run_to_folder(c, setup, r.out) : simulate(setup.loop());
+    const RunSummary s = o.keep_runs ? run_to_folder(c, setup, r.out, writer_thread(c, false)) : simulate(setup.loop());
     return summary_object(s, c.name);
   } catch (const InputError& e) {
     return refused(e);

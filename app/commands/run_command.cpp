@@ -26,7 +26,7 @@ int cmd_config(const std::string& command, const std::vector<std::string>& args)
     return 0;
   }
   const std::filesystem::path out = out_dir.empty() ? std::filesystem::path("results") / cfg.name : std::filesystem::path(out_dir);
-  const RunSummary s = run_to_folder(cfg, setup, out);
+  const RunSummary s = run_to_folder(cfg, setup, out, writer_thread(cfg, true));
   std::cout << summary_json(s, cfg.name);
   std::cerr << "results in " << out.string() << "/\n";
   return 0;

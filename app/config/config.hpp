@@ -25,6 +25,9 @@ class Node;
 
 namespace ntrailer {
 
+/// output.writer_thread: where the rows of timeseries.csv are formatted and written.
+enum class WriterThread { Auto, On, Off };
+
 struct PluginChoice {
   std::shared_ptr<const LoadedPlugin> plugin;
   ParameterValues params;
@@ -67,6 +70,7 @@ struct Config {
 
   SimulationOptions simulation;
   MeasurementNoise noise;
+  WriterThread writer_thread = WriterThread::Auto;  // output.writer_thread
   std::vector<std::filesystem::path> plugin_path;   // as given in the config (resolved)
   std::vector<std::filesystem::path> search_path;   // every folder searched for plugins, in order
 

@@ -491,6 +491,25 @@ std::vector<K> noise_keys() {
   return v;
 }
 
+std::vector<K> output_keys() {
+  auto given = [](const Config& c) { return c.writer_thread != WriterThread::Auto; };
+  std::vector<K> v;
+  v.push_back(map("output", "how the run's files are written (not what: the same bytes either way)")
+                  .def("all defaults").when(given));
+  v.push_back(plain("output.writer_thread", KeyKind::Choice,
+                    "format and write the rows of `timeseries.csv` (and compute their β_t) on a second thread, "
+                    "the simulation waiting only when a bounded queue of row blocks is full; `auto`: on for "
+                    "`ntrailer run` with two or more hardware threads, off in sweeps, compare and batch workers")
+                  .def("auto").when(given));
+  v.back().k.choices = {"auto", "true", "false"};
+  v.back().on_read([](const YamlView& x, ReadContext& c) {
+    const std::string w = x.choice({"auto", "true", "false"});
+    c.config.writer_thread = w == "auto" ? WriterThread::Auto : w == "true" ? WriterThread::On : WriterThread::Off;
+  });
+  v.back().emit([](YAML::Emitter& e, const Config& c) { e << (c.writer_thread == WriterThread::On ? "true" : "false"); });
+  return v;
+}
+
 std::vector<SchemaKey> build() {
   std::vector<K> v;
   v.push_back(plain("name", KeyKind::Text,
@@ -508,7 +527,7 @@ std::vector<SchemaKey> build() {
   v.push_back(real("horizon", [](auto& c) -> auto& { return c.simulation.horizon; },
                    "T, a multiple of h = `controller.sample_period` (checked); the run has T/h + 1 samples, at most 1e9")
                   .positive().unit("s"));
-  for (auto* part : {&plant_keys, &reference_keys, &controller_keys, &simulation_keys, &noise_keys})
+  for (auto* part : {&plant_keys, &reference_keys, &controller_keys, &simulation_keys, &noise_keys, &output_keys})
     for (K& k : part()) v.push_back(std::move(k));
   v.push_back(plain("plugin_path", KeyKind::Texts, "plugin folders, relative to **the config file's folder** (section 4)")
                   .def("[]").first());

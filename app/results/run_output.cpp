@@ -1,6 +1,7 @@
 #include "run_output.hpp"
 
 #include <cmath>
+#include <thread>
 
 namespace ntrailer {
 
@@ -30,7 +31,7 @@ void write_timeseries_row(CsvWriter& f, const LogRecord& r) {
 
 RunOutput::RunOutput(std::filesystem::path dir, int trailers, const std::string& resolved_config,
                      const std::vector<std::string>& signals, bool commanded, bool clock)
-    : dir_(std::move(dir)), lock_(dir_) {
+    : dir_(std::move(dir)), lock_(dir_), signals_(signals.size()), commanded_(commanded), clock_(clock) {
   // Remove what a previous run left, summary first: no stale file may look like this run's result.
   for (const char* f : {"summary.json", "timeseries.csv", "config.yaml"}) std::filesystem::remove(dir_ / f);
   write_atomically(dir_ / "config.yaml", resolved_config);
@@ -38,18 +39,34 @@ RunOutput::RunOutput(std::filesystem::path dir, int trailers, const std::string&
   csv_->row(timeseries_columns(trailers, signals, commanded, clock));
 }
 
-void RunOutput::record(const LogRecord& r) { write_timeseries_row(*csv_, r); }
+void RunOutput::write_on_thread(const Reference& ref, std::vector<double> lengths) {
+  const int N = static_cast<int>(lengths.size());
+  rows_ = std::make_unique<RowThread>(*csv_, RowLayout(N, signals_, commanded_, clock_), ref, std::move(lengths));
+}
+
+void RunOutput::record(const LogRecord& r) {
+  if (rows_) rows_->record(r);
+  else write_timeseries_row(*csv_, r);
+}
 
 void RunOutput::finish(const RunSummary& s, const std::string& name) {
+  if (rows_) rows_->close();
   csv_->close();
   std::filesystem::rename(dir_ / "timeseries.csv.partial", dir_ / "timeseries.csv");
   write_atomically(dir_ / "summary.json", summary_json(s, name));
 }
 
-RunSummary run_to_folder(const Config& c, const RunSetup& setup, const std::filesystem::path& out) {
+bool writer_thread(const Config& c, bool single_run) {
+  if (c.writer_thread == WriterThread::Auto) return single_run && std::thread::hardware_concurrency() >= 2;
+  return c.writer_thread == WriterThread::On;
+}
+
+RunSummary run_to_folder(const Config& c, const RunSetup& setup, const std::filesystem::path& out, bool threaded) {
   RunOutput writer(out, c.trailers(), to_yaml(c), setup.active().signal_names(), c.actuator.has_value(),
                    setup.governor.has_value());
-  const RunSummary s = simulate(setup.loop(), [&](const LogRecord& r) { writer.record(r); });
+  const ClosedLoop loop = setup.loop();
+  if (threaded) writer.write_on_thread(loop.reference, loop.plant.lengths());
+  const RunSummary s = simulate(loop, [&](const LogRecord& r) { writer.record(r); }, writer.beta_t());
   writer.finish(s, c.name);
   return s;
 }

@@ -5,6 +5,8 @@
 //   summary.json     the run's summary (written last, atomically; fields: summary_schema.hpp)
 // An interrupted run therefore never leaves a timeseries.csv or summary.json that looks complete.
 // The first failed write (e.g. a full disk) throws "cannot write FILE: REASON" and ends the run.
+// The rows are formatted and written either in the simulation's thread or, with the writer thread
+// (output.writer_thread, row_thread.hpp), on a second one: the same bytes either way.
 #pragma once
 
 #include <filesystem>
@@ -15,6 +17,7 @@
 #include "atomic_file.hpp"
 #include "config.hpp"
 #include "csv.hpp"
+#include "row_thread.hpp"
 #include "ntrailer/simulator.hpp"
 #include "summary_schema.hpp"
 
@@ -37,6 +40,12 @@ class RunOutput {
   RunOutput(const RunOutput&) = delete;
   RunOutput& operator=(const RunOutput&) = delete;
 
+  /// From now on the rows go to a writer thread, which computes their β_t from `ref` (the records
+  /// then come from simulate(…, LogBetaT::BySink)); `lengths`: L_1 … L_N of the plant.
+  void write_on_thread(const Reference& ref, std::vector<double> lengths);
+  /// Who computes the records' β_t: the loop, or the writer thread.
+  LogBetaT beta_t() const { return rows_ ? LogBetaT::BySink : LogBetaT::InRecord; }
+
   void record(const LogRecord& r);
   /// Closes the time series and writes the summary.
   void finish(const RunSummary& s, const std::string& name);
@@ -46,10 +55,18 @@ class RunOutput {
   std::filesystem::path dir_;
   FolderLock lock_;
   std::unique_ptr<CsvWriter> csv_;
+  std::size_t signals_;
+  bool commanded_, clock_;
+  std::unique_ptr<RowThread> rows_;  // the writer thread (none: rows written in record())
 };
 
+/// Whether a run of `c` writes its rows on a second thread (output.writer_thread): `auto` in a
+/// single run (`ntrailer run`, `single_run`) on a machine with two or more hardware threads.
+bool writer_thread(const Config& c, bool single_run);
+
 /// `ntrailer run`: simulates a resolved config and writes config.yaml, timeseries.csv and
-/// summary.json into `out`.
-RunSummary run_to_folder(const Config& c, const RunSetup& setup, const std::filesystem::path& out);
+/// summary.json into `out`; `threaded`: the rows on a writer thread (writer_thread()).
+RunSummary run_to_folder(const Config& c, const RunSetup& setup, const std::filesystem::path& out,
+                         bool threaded = false);
 
 }  // namespace ntrailer

@@ -114,7 +114,10 @@ ComputeTime StepTimes::result() const {
 
 std::optional<LoopStop> SampleLog::on_control(const LoopState& s) {
   if (!wants_signals(s.k())) return std::nullopt;
-  const std::vector<double> beta_t = beta_t_(s.reference_time());  // τ_k: = t_k without the governor
+  const double tau = s.reference_time();  // τ_k: = t_k without the governor
+  std::span<const double> beta_t;
+  if (by_ == LogBetaT::InRecord) beta_t = beta_t_.beta(tau);
+  else beta_t_.pass(tau);
   std::span<const double> beta_d = controller_.beta_desired(s.controller());
   if (beta_d.empty() && controller_.trailers() > 0) {  // a controller without joint set-points
     nan_beta_d_.assign(controller_.trailers(), std::numeric_limits<double>::quiet_NaN());
@@ -124,7 +127,7 @@ std::optional<LoopStop> SampleLog::on_control(const LoopState& s) {
   sink_(LogRecord{s.t(), s.continuous(), ref.q, beta_t, s.error(), s.input().omega0, s.input().v0, beta_d,
                   s.signal_names(), s.signals(),
                   commanded_ ? std::optional<ControlOutput>(s.commanded()) : std::nullopt,
-                  clock_ ? std::optional<LogRecord::Clock>({s.reference_time(), s.clock_rate()}) : std::nullopt});
+                  clock_ ? std::optional<LogRecord::Clock>({tau, s.clock_rate()}) : std::nullopt, tau});
   return std::nullopt;
 }
 

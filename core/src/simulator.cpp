@@ -21,7 +21,8 @@ double e_beta_norm(const ClosedLoop& loop, RestingChain& chain, const LoopState&
 
 }  // namespace
 
-RunRecorder::RunRecorder(const ClosedLoop& loop, const LogSink& log, double h, long steps, bool in_lanes)
+RunRecorder::RunRecorder(const ClosedLoop& loop, const LogSink& log, double h, long steps, bool in_lanes,
+                         LogBetaT by)
     : loop_(loop),
       wall0_(std::chrono::steady_clock::now()),
       metrics_(r_, loop.plant.trailers(), h, 0.75 * loop.options.horizon),
@@ -30,8 +31,7 @@ RunRecorder::RunRecorder(const ClosedLoop& loop, const LogSink& log, double h, l
       wall_(loop.options.wall_time_limit),
       every_(std::max(1L, std::lround(loop.options.log_period / h))),  // the log's and the metrics' decimation
       beta_t_(loop.reference, loop.plant.lengths()),
-      logger_(log, loop.controller, [this](double t) { return beta_t_.beta(t); },
-              every_, steps, loop.actuator.has_value(), loop.governor.has_value()),
+      logger_(log, loop.controller, beta_t_, every_, steps, loop.actuator.has_value(), loop.governor.has_value(), by),
       path_(loop.plant, every_),
       step_times_(in_lanes ? 0 : steps + 1) {
   observers_ = {&step_times_, &finite_, &metrics_, &inputs_,  // every step timed
@@ -77,7 +77,7 @@ RunSummary RunRecorder::finish(const LoopState& s, const std::optional<LoopStop>
   return r_;
 }
 
-RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
+RunSummary simulate(const ClosedLoop& loop, const LogSink& log, LogBetaT by) {
   const SimulationOptions& o = loop.options;
   const int N = loop.plant.trailers();
   if (static_cast<int>(loop.q0.size()) != N + 3) throw std::invalid_argument("simulate: q0 must have N+3 entries");
@@ -91,7 +91,7 @@ RunSummary simulate(const ClosedLoop& loop, const LogSink& log) {
                                         loop.governor});
   const double h = sampled.period();
   const long steps = std::lround(o.horizon / h);
-  RunRecorder recorder(loop, log, h, steps);
+  RunRecorder recorder(loop, log, h, steps, false, by);
   LoopState s = sampled.make_state(loop.q0);
   const std::optional<LoopStop> stop = sampled.run(s, steps, recorder.observers());
   return recorder.finish(s, stop);

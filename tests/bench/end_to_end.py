@@ -14,7 +14,9 @@ against the same bare runs. --breakdown adds, per binary, the same run with one 
 60 s (`simulation.log_period=60`: start-up and loop, no output; log_period is also the scenario
 metrics' off-tracking decimation, so that work drops out with the rows) and a 10-ms run (start-up only), and
 the bare loop's own start-up (`sim1_bare 0`: a 0-s horizon), so that the gap splits into start-up,
-simulation loop and output. docs/performance.md, "End to end".
+simulation loop and output. --sync adds, per binary, the run with the rows written in the simulation's
+thread (`output.writer_thread=false`; binaries without that key fail), so that the writer thread's
+wall and CPU are interleaved with the synchronous output's. docs/performance.md, "End to end".
 """
 import argparse
 import json
@@ -68,6 +70,7 @@ def main():
     ap.add_argument("--runs", type=int, default=31)
     ap.add_argument("--warmup", type=int, default=3)
     ap.add_argument("--breakdown", action="store_true")
+    ap.add_argument("--sync", action="store_true")
     a = ap.parse_args()
     bins = [os.path.realpath(b) for b in a.ntrailer]
     with tempfile.TemporaryDirectory() as tmp:
@@ -76,6 +79,10 @@ def main():
             check(a.bare, b, out)
         commands = [[a.bare]] + [[b, "run", CONFIG, "-o", out] for b in bins]
         labels = ["bare loop"] + bins
+        if a.sync:
+            for b in bins:
+                commands.append([b, "run", CONFIG, "-o", out, "--set", "output.writer_thread=false"])
+                labels.append(b + ", rows in the simulation's thread (output.writer_thread=false)")
         if a.breakdown:
             commands.append([a.bare, "0"])
             labels.append("bare loop, start-up only (0-s horizon)")

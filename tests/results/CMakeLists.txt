@@ -5,8 +5,10 @@ target_link_libraries(ntrailer_tracker_hanging PRIVATE ntrailer::sdk)
 set_target_properties(ntrailer_tracker_hanging PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${fixture_dir} CXX_VISIBILITY_PRESET hidden)
 
 add_executable(ntrailer_results_tests test_csv.cpp test_summary_schema.cpp test_results_db.cpp
-                                      test_resume_key.cpp)
+                                      test_resume_key.cpp
+                                      test_row_thread.cpp)
 target_link_libraries(ntrailer_results_tests PRIVATE ntrailer_batch GTest::gtest_main)
+target_compile_definitions(ntrailer_results_tests PRIVATE NTRAILER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(ntrailer_results_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 
 # docs/results.md's field reference is what the schema prints.

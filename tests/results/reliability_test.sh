@@ -13,6 +13,12 @@ mkdir -p "$tmp/full" && ln -s /dev/full "$tmp/full/timeseries.csv.partial"
 [ $rc -eq 1 ] && grep -q "cannot write $tmp/full/timeseries.csv.partial: No space left on device" "$tmp/full.log" \
   && ! grep -qi "double free" "$tmp/full.log" && ok "disk full: exit 1 with the reason" || bad "disk full: exit $rc: $(cat "$tmp/full.log")"
 [ ! -e "$tmp/full/summary.json" ] && [ ! -e "$tmp/full/timeseries.csv" ] && ok "disk full: no summary, no time series" || bad "disk full left files"
+# the same with the rows on the writer thread (output.writer_thread): the thread's error, no hang
+mkdir -p "$tmp/full-thread" && ln -s /dev/full "$tmp/full-thread/timeseries.csv.partial"
+timeout 60 "$bin" run "$src/configs/paper/sim2.yaml" --set output.writer_thread=true --out "$tmp/full-thread" > "$tmp/full-thread.log" 2>&1; rc=$?
+[ $rc -eq 1 ] && grep -q "cannot write $tmp/full-thread/timeseries.csv.partial: No space left on device" "$tmp/full-thread.log" \
+  && [ ! -e "$tmp/full-thread/summary.json" ] && ok "disk full, writer thread: exit 1 with the reason" \
+  || bad "disk full, writer thread: exit $rc: $(cat "$tmp/full-thread.log")"
 
 # --- #10 one writer per folder: a held lock refuses run, sweep, compare and merge (exit 2).
 cat > "$tmp/s.yaml" <<EOT

@@ -57,3 +57,18 @@ TEST(RestingChain, BeforeAnyMotionNothingIsHeld) {
   EXPECT_TRUE(std::isnan(chain.beta(0.0)[0]));  // the chain's own value: no moving value yet
   EXPECT_TRUE(std::isfinite(chain.beta(0.5)[0]));
 }
+
+// A run whose log computes β_t on the output thread only passes its logged times to the chain: the
+// held values at rest are bit for bit those of a chain asked at every one of those times.
+TEST(RestingChain, PassedTimesHoldWhatAskedTimesHold) {
+  const PathReference r = s_path();
+  const std::vector<double> L{0.25, 0.25, 0.25};
+  RestingChain asked(r, L), passed(r, L);
+  const double T = r.duration();
+  for (double t = 0.0; t < T + 0.5; t += 0.01) {
+    asked.beta(t);
+    passed.pass(t);
+  }
+  ASSERT_TRUE(std::isfinite(asked.beta(T + 1.0)[0]));
+  EXPECT_EQ(passed.beta(T + 1.0), asked.beta(T + 1.0));
+}

@@ -13,6 +13,7 @@
 
 #include "ntrailer/compute_time.hpp"
 #include "ntrailer/posture.hpp"
+#include "ntrailer/resting_chain.hpp"
 #include "ntrailer/run_summary.hpp"
 #include "ntrailer/sampled_loop.hpp"
 #include "ntrailer/step_clock.hpp"
@@ -97,12 +98,13 @@ class StepTimes final : public LoopObserver {
   std::vector<double> ticks_;
 };
 
-/// One logged sample (true state, not the noisy measurement).
+/// One logged sample (true state, not the noisy measurement). The spans point into the loop's
+/// state: valid during the sink's call only (an output stage on another thread copies the values).
 struct LogRecord {
   double t;
   std::span<const double> q;            // β_1..β_N, θ_N, x_N, y_N
   Posture<double> ref;                  // q̄_t
-  std::span<const double> beta_t;       // β_t1..β_tN (flatness)
+  std::span<const double> beta_t;       // β_t1..β_tN (flatness); empty with LogBetaT::BySink
   Posture<double> e;                    // ē = q̄_t − q̄ (5)
   double omega0, v0;                    // u_0 applied
   std::span<const double> beta_d;       // β_d1..β_dN
@@ -116,28 +118,38 @@ struct LogRecord {
     double tau, s;
   };
   std::optional<Clock> clock = {};
+  /// τ_k, the reference time of the sample (= t without the governor): where the sink evaluates
+  /// β_t itself (LogBetaT::BySink).
+  double tau = 0.0;
 };
 
 using LogSink = std::function<void(const LogRecord&)>;
 
+/// Who computes a logged row's β_t: SampleLog (LogRecord::beta_t), or the sink from LogRecord::tau
+/// with a RestingChain of its own (e.g. on an output thread; the run's own chain is then only
+/// passed the logged times, so e_beta_norm_final is the same either way).
+enum class LogBetaT { InRecord, BySink };
+
 /// Every `every`-th sample and the last one to `sink`, with the controller's signals.
 class SampleLog final : public LoopObserver {
  public:
-  /// `beta_t`: β_t1..β_tN of the reference at τ (flatness; τ = t without the governor). `commanded`:
+  /// `beta_t`: β_t1..β_tN of the reference at τ (flatness; τ = t without the governor), asked at
+  /// every logged τ, which it only passes (RestingChain::pass) with LogBetaT::BySink. `commanded`:
   /// log the command too; `clock`: log the reference clock τ, s (the time-scaling governor).
-  SampleLog(LogSink sink, const Controller& controller, std::function<std::vector<double>(double)> beta_t,
-            long every, long last, bool commanded = false, bool clock = false)
-      : sink_(std::move(sink)), controller_(controller), beta_t_(std::move(beta_t)), every_(every), last_(last),
-        commanded_(commanded), clock_(clock) {}
+  SampleLog(LogSink sink, const Controller& controller, RestingChain& beta_t, long every, long last,
+            bool commanded = false, bool clock = false, LogBetaT by = LogBetaT::InRecord)
+      : sink_(std::move(sink)), controller_(controller), beta_t_(beta_t), every_(every), last_(last),
+        commanded_(commanded), clock_(clock), by_(by) {}
   bool wants_signals(long k) const override { return k % every_ == 0 || k == last_; }
   std::optional<LoopStop> on_control(const LoopState& s) override;
 
  private:
   LogSink sink_;
   const Controller& controller_;
-  std::function<std::vector<double>(double)> beta_t_;
+  RestingChain& beta_t_;
   long every_, last_;
   bool commanded_, clock_;
+  LogBetaT by_;
   std::vector<double> nan_beta_d_;
 };
 

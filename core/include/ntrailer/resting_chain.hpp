@@ -7,8 +7,13 @@
 // while the reference moved towards it: the joints of the rest posture are the last moving values,
 // held. Before the reference has moved at all (a path starting from rest) nothing is held: the
 // chain's own values (NaN for N ≥ 2) until it moves.
+//
+// The held values are those of the last moving time seen, computed when first asked for: pass(t)
+// notes a time without computing the chain (a run whose log computes β_t elsewhere, on the output
+// thread), and a later beta() is what it would have been had beta(t) been called instead.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "ntrailer/reference.hpp"
@@ -21,12 +26,18 @@ class RestingChain {
   /// β_t1 … β_tN at t (non-decreasing from call to call): the chain where the reference moves, the
   /// last moving values where it is at rest.
   const std::vector<double>& beta(double t);
+  /// t seen as by beta(t), the chain not computed (only whether the reference moves at t).
+  void pass(double t);
 
  private:
+  bool at_rest(double t) const;
+
   const Reference& ref_;
   std::vector<double> lengths_;
-  std::vector<double> held_;    // the last moving values (empty: none yet)
-  std::vector<double> unheld_;  // the chain at rest before any motion
+  std::optional<double> moving_t_;  // the last moving time seen (none: no motion yet)
+  bool held_current_ = false;       // held_ is the chain at *moving_t_
+  std::vector<double> held_;        // the last moving values
+  std::vector<double> unheld_;      // the chain at rest before any motion
 };
 
 }  // namespace ntrailer

@@ -58,7 +58,9 @@ class RunRecorder {
  public:
   /// `in_lanes`: one lane of simulate_lanes, which times the steps of all its lanes once (no
   /// StepTimes here: the caller writes controller_step_*) and checks the guards on all lanes at once.
-  RunRecorder(const ClosedLoop& loop, const LogSink& log, double h, long steps, bool in_lanes = false);
+  /// `by`: who computes the log's β_t (LogBetaT).
+  RunRecorder(const ClosedLoop& loop, const LogSink& log, double h, long steps, bool in_lanes = false,
+              LogBetaT by = LogBetaT::InRecord);
   RunRecorder(const RunRecorder&) = delete;
   RunRecorder& operator=(const RunRecorder&) = delete;
   std::span<LoopObserver* const> observers() const { return observers_; }
@@ -88,6 +90,7 @@ class RunRecorder {
 };
 
 /// Throws std::invalid_argument when the parts do not fit (q0's size, N, the sample period).
-RunSummary simulate(const ClosedLoop& loop, const LogSink& log = {});
+/// `by`: LogBetaT::BySink leaves the rows' β_t to the sink (LogRecord::tau), e.g. an output thread.
+RunSummary simulate(const ClosedLoop& loop, const LogSink& log = {}, LogBetaT by = LogBetaT::InRecord);
 
 }  // namespace ntrailer

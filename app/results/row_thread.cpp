@@ -1,0 +1,67 @@
+#include "row_thread.hpp"
+
+#include <algorithm>
+
+#include "run_output.hpp"
+
+namespace ntrailer {
+
+RowThread::RowThread(CsvWriter& csv, RowLayout layout, const Reference& ref, std::vector<double> lengths,
+                     std::size_t rows_per_block, std::size_t queued_blocks)
+    : csv_(csv),
+      layout_(layout),
+      beta_t_(ref, std::move(lengths)),
+      block_size_(std::max<std::size_t>(rows_per_block, 1) * layout.width()),
+      queue_(std::max<std::size_t>(queued_blocks, 1)),
+      thread_([this] { run(); }) {
+  block_.reserve(block_size_);
+}
+
+RowThread::~RowThread() {
+  if (!thread_.joinable()) return;
+  queue_.stop();
+  thread_.join();
+}
+
+void RowThread::record(const LogRecord& r) {
+  layout_.append(r, block_);
+  if (block_.size() >= block_size_) hand_over();
+}
+
+void RowThread::hand_over() {
+  if (!queue_.push(std::move(block_))) std::rethrow_exception(error_);  // stopped: the thread failed
+  block_ = queue_.spare();
+  block_.reserve(block_size_);
+}
+
+void RowThread::close() {
+  if (!block_.empty()) hand_over();
+  queue_.close();
+  thread_.join();
+  if (error_) std::rethrow_exception(error_);
+}
+
+void RowThread::run() {
+  while (std::optional<std::vector<double>> block = queue_.pop()) {
+    try {
+      write_block(*block);
+    } catch (...) {
+      error_ = std::current_exception();
+      queue_.stop();
+      return;
+    }
+    queue_.recycle(std::move(*block));
+  }
+}
+
+void RowThread::write_block(std::vector<double>& block) {
+  const std::size_t w = layout_.width();
+  for (std::size_t at = 0; at + w <= block.size(); at += w) {
+    const std::span<double> row(block.data() + at, w);
+    const std::vector<double>& beta = beta_t_.beta(RowLayout::tau(row));  // τ_k, in the order of the run
+    std::copy(beta.begin(), beta.end(), layout_.beta_t(row).begin());
+    write_timeseries_row(csv_, layout_.view(row));
+  }
+}
+
+}  // namespace ntrailer

@@ -1,0 +1,55 @@
+// The rows of timeseries.csv formatted and written on a second thread (config key
+// output.writer_thread): the simulation thread copies each logged sample into a block of rows
+// (row_layout.hpp) and hands full blocks through a bounded queue (block_queue.hpp); the output
+// thread computes each row's β_t (the flatness chain on Jets, with a RestingChain of its own: the
+// reference is immutable and shared read-only, the chain's held values are the thread's), formats
+// the row (write_timeseries_row) and writes it with the run's CsvWriter, which only it touches
+// until close(). The loop waits only while the queue is full.
+//
+// Errors: the first failed write (a full disk) stops the thread; the simulation thread's next hand
+// over, or close(), throws that same error ("cannot write FILE: REASON"), so the run ends with it
+// as a synchronous run would, only a few blocks later; what was written stays in the file.
+#pragma once
+
+#include <exception>
+#include <thread>
+
+#include "block_queue.hpp"
+#include "csv.hpp"
+#include "ntrailer/resting_chain.hpp"
+#include "row_layout.hpp"
+
+namespace ntrailer {
+
+class RowThread {
+ public:
+  /// Starts the thread. `csv`, `ref` must outlive this object; `lengths`: L_1 … L_N of β_t's chain.
+  RowThread(CsvWriter& csv, RowLayout layout, const Reference& ref, std::vector<double> lengths,
+            std::size_t rows_per_block = 256, std::size_t queued_blocks = 8);
+  /// Abandons what is still queued and joins the thread (a run ended by an exception).
+  ~RowThread();
+  RowThread(const RowThread&) = delete;
+  RowThread& operator=(const RowThread&) = delete;
+
+  /// Copies r (its β_t left to the thread) into the current block; hands a full block over.
+  /// Throws the thread's write error once it has failed.
+  void record(const LogRecord& r);
+  /// Hands the last block over and waits until every row is written; throws the thread's error.
+  void close();
+
+ private:
+  void hand_over();
+  void run();  // the output thread
+  void write_block(std::vector<double>& block);
+
+  CsvWriter& csv_;
+  RowLayout layout_;
+  RestingChain beta_t_;  // the output thread's own
+  std::size_t block_size_;
+  BlockQueue queue_;
+  std::vector<double> block_;  // the simulation thread's block being filled
+  std::exception_ptr error_;   // set by the thread before it stops the queue
+  std::thread thread_;         // last: started once everything it reads is constructed
+};
+
+}  // namespace ntrailer
