@@ -16,7 +16,10 @@ metrics' off-tracking decimation, so that work drops out with the rows) and a 10
 the bare loop's own start-up (`sim1_bare 0`: a 0-s horizon), so that the gap splits into start-up,
 simulation loop and output. --sync adds, per binary, the run with the rows written in the simulation's
 thread (`output.writer_thread=false`; binaries without that key fail), so that the writer thread's
-wall and CPU are interleaved with the synchronous output's. docs/performance.md, "End to end".
+wall and CPU are interleaved with the synchronous output's. --threads R splits each binary's CPU
+time by thread with `perf record -e task-clock` (R runs each, one sample per 0.1 ms of a thread's
+CPU): the simulation thread's CPU is the run's critical path, the wall time it would take with a
+second core free, which a loaded machine's wall time does not show. docs/performance.md, "End to end".
 """
 import argparse
 import json
@@ -56,6 +59,27 @@ def check(bare, ntrailer, out):
             sys.exit(f"end_to_end: the bare loop's {name} {value} differs from {ntrailer}'s {s[name]} by {rel:.2e}")
 
 
+def thread_split(argv, runs, tmp):
+    """Median CPU ms of the process's first thread (the simulation) and of all others, from
+    perf's task-clock samples per thread (one per 0.1 ms)."""
+    data = os.path.join(tmp, "perf.data")
+    main_ms, other_ms = [], []
+    for _ in range(runs):
+        subprocess.run(["perf", "record", "-q", "-e", "task-clock", "-c", "100000", "-o", data, "--"] + argv,
+                       check=True, capture_output=True)
+        tids = subprocess.run(["perf", "script", "-i", data, "-F", "pid,tid"], check=True, capture_output=True,
+                              text=True).stdout.split("\n")
+        counts = {}
+        for line in tids:
+            f = line.split("/") if "/" in line else line.split()
+            if len(f) == 2:
+                counts[(f[0].strip(), f[1].strip())] = counts.get((f[0].strip(), f[1].strip()), 0) + 1
+        main = sum(n for (pid, tid), n in counts.items() if pid == tid)
+        main_ms.append(main * 0.1)
+        other_ms.append((sum(counts.values()) - main) * 0.1)
+    return statistics.median(main_ms), statistics.median(other_ms)
+
+
 def quartiles(xs):
     if len(xs) < 2:
         return xs[0], xs[0]
@@ -71,6 +95,7 @@ def main():
     ap.add_argument("--warmup", type=int, default=3)
     ap.add_argument("--breakdown", action="store_true")
     ap.add_argument("--sync", action="store_true")
+    ap.add_argument("--threads", type=int, default=0)
     a = ap.parse_args()
     bins = [os.path.realpath(b) for b in a.ntrailer]
     with tempfile.TemporaryDirectory() as tmp:
@@ -91,6 +116,8 @@ def main():
                 labels.append(b + ", no output (log_period=60)")
                 commands.append([b, "run", CONFIG, "-o", out, "--set", "horizon=0.01"])
                 labels.append(b + ", start-up only (horizon=0.01)")
+        if a.threads:
+            split = [thread_split(c, a.threads, tmp) for c in commands]
         for _ in range(a.warmup):
             for c in commands:
                 timed(c)
@@ -105,6 +132,10 @@ def main():
         wall = [w for w, _ in t]
         cpu = [c for _, c in t]
         print(f"  {label}\n      wall {statistics.median(wall) * 1e3:7.1f} ms   cpu {statistics.median(cpu) * 1e3:7.1f} ms")
+        if a.threads:
+            main_ms, other_ms = split[labels.index(label)]
+            print(f"      cpu by thread (perf, median of {a.threads}): simulation thread {main_ms:7.1f} ms "
+                  f"({main_ms / split[0][0]:.3f} x the bare loop's), others {other_ms:7.1f} ms")
         if t is times[0]:
             continue
         pair_wall = [x / y for x, y in zip(wall, bare_wall)]
