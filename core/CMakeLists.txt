@@ -6,6 +6,7 @@ add_library(ntrailer_core SHARED
   src/compute_time.cpp
   src/controller.cpp
   src/cubic_spline.cpp
+  src/edge_grid.cpp
   src/feasible_reference.cpp
   src/resting_chain.cpp
   src/footprint.cpp
@@ -26,6 +27,7 @@ add_library(ntrailer_core SHARED
   src/reference.cpp
   src/unicycle_reference.cpp
   src/sampled_loop.cpp
+  src/sampled_segments.cpp
   src/scenario_metrics.cpp
   src/simulator.cpp
   src/swept_path.cpp

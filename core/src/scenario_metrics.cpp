@@ -32,11 +32,11 @@ double total_length(const Plant& plant) {
 }
 }  // namespace
 
-PathMetrics::PathMetrics(const Plant& plant, long every)
-    : plant_(plant), every_(every), tolerance_(2e-5 * total_length(plant)), tractor_(tolerance_), trailer_(tolerance_) {}
+PathMetrics::PathMetrics(const SampledSegments& segments)
+    : segments_(segments), tolerance_(2e-5 * total_length(segments.plant())), tractor_(tolerance_), trailer_(tolerance_) {}
 
 std::optional<LoopStop> PathMetrics::on_sample(const LoopState& s) {
-  if (s.k() % every_ != 0) return std::nullopt;
+  if (!segments_.sampled(s.k())) return std::nullopt;
   const Posture<double>& e = s.error();
   const double th = s.reference().q.theta;
   const double d = std::sin(th) * e.x - std::cos(th) * e.y;
@@ -47,8 +47,8 @@ std::optional<LoopStop> PathMetrics::on_sample(const LoopState& s) {
 }
 
 std::optional<LoopStop> PathMetrics::on_control(const LoopState& s) {
-  if (s.k() % every_ != 0) return std::nullopt;
-  const std::vector<Posture<double>> seg = plant_.segments(s.continuous());
+  if (!segments_.sampled(s.k())) return std::nullopt;
+  const std::vector<Posture<double>>& seg = segments_.latest();
   const Posture<double>&tractor = seg.front(), &trailer = seg.back();
   const double v0 = s.input().v0;
   const int gear = v0 > 0.0 ? 1 : v0 < 0.0 ? -1 : gear_;
@@ -70,7 +70,7 @@ void PathMetrics::finish(RunSummary& out, double jackknife_limit, const Posture<
   out.cross_track_rms = std::sqrt(cross_sq_ / static_cast<double>(std::max(1L, samples_)));
   out.off_tracking_max = off_max_;
   out.jack_knife_margin = jackknife_limit - out.max_abs_beta;
-  out.completed = out.ok() && std::hypot(e_end.x, e_end.y) <= 0.1 * total_length(plant_);
+  out.completed = out.ok() && std::hypot(e_end.x, e_end.y) <= 0.1 * total_length(segments_.plant());
   out.time_lost = 0.0;
 }
 

@@ -32,14 +32,15 @@ RunRecorder::RunRecorder(const ClosedLoop& loop, const LogSink& log, double h, l
       beta_t_(loop.reference, loop.plant.lengths()),
       logger_(log, loop.controller, [this](double t) { return beta_t_.beta(t); },
               every_, steps, loop.actuator.has_value(), loop.governor.has_value()),
-      path_(loop.plant, every_),
+      segments_(loop.plant, every_),
+      path_(segments_),
       step_times_(in_lanes ? 0 : steps + 1) {
-  observers_ = {&step_times_, &finite_, &metrics_, &inputs_,  // every step timed
-                &path_,       &jack_knife_, &divergence_};
+  observers_ = {&step_times_, &finite_,     &metrics_,   &inputs_,  // every step timed
+                &segments_,   &path_,       &jack_knife_, &divergence_};
   if (in_lanes) observers_.erase(observers_.begin());
   if (loop.options.wall_time_limit > 0.0) observers_.push_back(&wall_);
   if (log) observers_.push_back(&logger_);
-  if (loop.footprint) observers_.push_back(&swept_.emplace(loop.plant, *loop.footprint, every_));
+  if (loop.footprint) observers_.push_back(&swept_.emplace(segments_, *loop.footprint));
   for (LoopObserver* o : observers_)
     if (o != &finite_ && o != &jack_knife_ && o != &divergence_) unguarded_.push_back(o);
 }

@@ -15,7 +15,8 @@ namespace bg = boost::geometry;
 using Point = bg::model::d2::point_xy<double>;
 using Segment = bg::model::segment<Point>;
 constexpr std::size_t kMaxSkipped = 64;  // a chord skips at most this many samples
-constexpr std::size_t kBlock = 16;       // chords per bounding box
+constexpr std::size_t kBlock = 16;       // chords per bounding box, boxes per group
+constexpr std::size_t kQuarter = 4;      // chords per quarter box
 
 struct Box {
   double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;
@@ -36,26 +37,49 @@ struct TracedPath::Index {
   double tolerance;
   std::vector<Segment> chords;              // finished chords, in order along the polyline
   std::vector<Box> boxes;                   // box b bounds chords [b·kBlock, (b + 1)·kBlock)
+  std::vector<Box> groups;                  // group g bounds boxes [g·kBlock, (g + 1)·kBlock)
+  std::vector<Box> quarters;                // quarter q bounds chords [q·kQuarter, (q + 1)·kQuarter)
   std::vector<std::array<double, 2>> open;  // the samples since the last vertex: the growing last chord
+  std::size_t hint = 0;                     // the last query's nearest box: where the path was
+
+  /// The box nearest to (x, y) by its squared distance, the lowest index among equals (boxes not
+  /// empty). A group's distance is never above its boxes' (min/max and the rounded differences are
+  /// monotone), so a group farther than the best box so far holds no better and no equal box
+  /// of a lower index than the best: the last query's box, measured first, makes most groups skip.
+  std::size_t nearest_box(double x, double y) {
+    std::size_t best = std::min(hint, boxes.size() - 1);
+    double best_d = boxes[best].distance2(x, y);
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      if (groups[g].distance2(x, y) > best_d) continue;
+      for (std::size_t b = g * kBlock; b < std::min(boxes.size(), (g + 1) * kBlock); ++b)
+        if (const double d = boxes[b].distance2(x, y); d < best_d || (d == best_d && b < best)) best = b, best_d = d;
+    }
+    return hint = best;
+  }
 
   /// The finished chord nearest to p by Boost.Geometry's comparable distance (what an R-tree's
   /// nearest query compares), and that distance; chords.size() when there is none. Exact: a box is
-  /// skipped only when it is farther than the best chord so far (with a margin for rounding).
-  std::pair<std::size_t, double> nearest(const Point& p) const {
+  /// skipped only when it is farther than the best chord so far (with a margin for rounding), and so
+  /// is a group of boxes or a quarter of a box. The nearest box is searched first, then the others in
+  /// order; the first chord of the least distance in that order wins.
+  std::pair<std::size_t, double> nearest(const Point& p) {
     std::size_t best = chords.size();
     double best_d = HUGE_VAL;
-    const auto visit = [&](std::size_t b) {
-      for (std::size_t i = b * kBlock; i < std::min(chords.size(), (b + 1) * kBlock); ++i)
-        if (const double d = bg::comparable_distance(p, chords[i]); d < best_d) best = i, best_d = d;
-    };
-    std::size_t first = 0;  // the nearest box first: its chords bound the others'
-    double first_d = HUGE_VAL;
-    for (std::size_t b = 0; b < boxes.size(); ++b)
-      if (const double d = boxes[b].distance2(p.x(), p.y()); d < first_d) first = b, first_d = d;
     if (boxes.empty()) return {best, best_d};
+    const auto visit = [&](std::size_t b) {  // a box's chords, a quarter skipped as a box is
+      for (std::size_t q = b * (kBlock / kQuarter); q < std::min(quarters.size(), (b + 1) * (kBlock / kQuarter)); ++q) {
+        if (quarters[q].distance2(p.x(), p.y()) > best_d * (1.0 + 1e-9)) continue;
+        for (std::size_t i = q * kQuarter; i < std::min(chords.size(), (q + 1) * kQuarter); ++i)
+          if (const double d = bg::comparable_distance(p, chords[i]); d < best_d) best = i, best_d = d;
+      }
+    };
+    const std::size_t first = nearest_box(p.x(), p.y());  // its chords bound the others'
     visit(first);
-    for (std::size_t b = 0; b < boxes.size(); ++b)
-      if (b != first && boxes[b].distance2(p.x(), p.y()) <= best_d * (1.0 + 1e-9)) visit(b);
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      if (groups[g].distance2(p.x(), p.y()) > best_d * (1.0 + 1e-9)) continue;
+      for (std::size_t b = g * kBlock; b < std::min(boxes.size(), (g + 1) * kBlock); ++b)
+        if (b != first && boxes[b].distance2(p.x(), p.y()) <= best_d * (1.0 + 1e-9)) visit(b);
+    }
     return {best, best_d};
   }
 };
@@ -72,14 +96,16 @@ void TracedPath::append(double x, double y) {
   // The chord to (x, y) would leave a sample too far: the chord to the previous sample is finished.
   const auto& a = d.open.front();
   const auto& b = d.open[d.open.size() - 2];
+  if (d.chords.size() % kBlock == 0 && d.boxes.size() % kBlock == 0) d.groups.emplace_back();
   if (d.chords.size() % kBlock == 0) d.boxes.emplace_back();
+  if (d.chords.size() % kQuarter == 0) d.quarters.emplace_back();
   d.chords.emplace_back(Point(a[0], a[1]), Point(b[0], b[1]));
-  d.boxes.back().add(d.chords.back());
+  for (Box* box : {&d.groups.back(), &d.boxes.back(), &d.quarters.back()}) box->add(d.chords.back());
   d.open.erase(d.open.begin(), d.open.end() - 2);
 }
 
 std::optional<double> TracedPath::abreast_distance(double x, double y) {
-  const Index& d = *index_;
+  Index& d = *index_;
   if (d.open.size() < 2) return std::nullopt;
   const Point p(x, y);
   const Segment last(Point(d.open.front()[0], d.open.front()[1]), Point(d.open.back()[0], d.open.back()[1]));

@@ -6,6 +6,7 @@
 #include "ntrailer/plant.hpp"
 #include "ntrailer/run_summary.hpp"
 #include "ntrailer/sampled_loop.hpp"
+#include "ntrailer/sampled_segments.hpp"
 #include "ntrailer/traced_path.hpp"
 
 namespace ntrailer {
@@ -37,8 +38,9 @@ class PathMetrics final : public LoopObserver {
   /// changes sign; v_0 = 0 keeps the gear) starts both traced paths again, so after a cusp the new
   /// leader is not compared with the path it drove before it.
   /// The traced paths are thinned to chords within 2·10⁻⁵ Σ L_i (traced_path.hpp): the off-tracking
-  /// is that close to the one of the polyline through every sample.
-  PathMetrics(const Plant& plant, long every);
+  /// is that close to the one of the polyline through every sample. `segments` (before this in
+  /// the observer list) gives the postures at the sampled times.
+  explicit PathMetrics(const SampledSegments& segments);
   std::optional<LoopStop> on_sample(const LoopState& s) override;
   std::optional<LoopStop> on_control(const LoopState& s) override;
   /// jack_knife_margin = limit − out.max_abs_beta (RunMetrics); time_lost = 0 (no governor);
@@ -46,8 +48,7 @@ class PathMetrics final : public LoopObserver {
   void finish(RunSummary& out, double jackknife_limit, const Posture<double>& e_end) const;
 
  private:
-  const Plant& plant_;
-  long every_;
+  const SampledSegments& segments_;
   double tolerance_;
   TracedPath tractor_, trailer_;  // since the last gear change
   int gear_ = 0;                  // sign of the last nonzero applied v_0 (0: none yet)

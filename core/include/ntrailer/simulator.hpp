@@ -81,6 +81,7 @@ class RunRecorder {
   RestingChain beta_t_;  // β_t of the log and of e_beta_norm_final, held at rest
   SampleLog logger_;
   InputMetrics inputs_;
+  SampledSegments segments_;  // the postures PathMetrics and SweptPath read
   PathMetrics path_;
   StepTimes step_times_;
   std::optional<SweptPath> swept_;

@@ -6,7 +6,7 @@
 //   swept_width_max  the max over the same samples of the width of the union along the normal of
 //                    the reference at q̄_t(t_k): the length of the piece of the normal line inside the
 //                    union that holds the reference point (or the piece nearest to it), from the
-//                    line's crossings with the union's boundary (an R-tree of its edges finds them).
+//                    line's crossings with the union's boundary (edge_grid.hpp finds them).
 #pragma once
 
 #include <vector>
@@ -15,21 +15,22 @@
 #include "ntrailer/plant.hpp"
 #include "ntrailer/run_summary.hpp"
 #include "ntrailer/sampled_loop.hpp"
+#include "ntrailer/sampled_segments.hpp"
 
 namespace ntrailer {
 
 class SweptPath final : public LoopObserver {
  public:
-  /// `footprint` has plant.trailers() + 1 segments.
-  SweptPath(const Plant& plant, Footprint footprint, long every);
+  /// `footprint` has plant.trailers() + 1 segments; `segments` (before this in the observer list)
+  /// gives their postures at the sampled times.
+  SweptPath(const SampledSegments& segments, Footprint footprint);
   std::optional<LoopStop> on_sample(const LoopState& s) override;
   /// Writes swept_area and swept_width_max (the union is computed here).
   void finish(RunSummary& out) const;
 
  private:
-  const Plant& plant_;
+  const SampledSegments& segments_;
   Footprint footprint_;
-  long every_;
   double reach_;      // half the length of the normal line: the vehicle's whole extent
   double tolerance_;  // of the swept region's outline (swept_region.hpp): 5e-4 × the narrowest width
   std::vector<std::vector<Posture<double>>> poses_;  // per segment, at the sampled times
