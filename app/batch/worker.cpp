@@ -132,6 +132,7 @@ nlohmann::ordered_json simulate_run(const Config& c, const BatchRun& r, const Ba
 struct Kept {
   PluginRegistry registry;
   std::unique_ptr<ParsedYaml> base;
+  ReadCache read;  // the last run's keys: a run that changes only leaves reads just those again
   bool log_opened = false;  // stderr points at the worker's log (runs without a folder)
 
   const ParsedYaml& parsed(const std::filesystem::path& file) {
@@ -158,7 +159,7 @@ Loaded load_run(long index, const BatchRun& r, const BatchOptions& o, Kept& kept
   try {
     std::string tree;
     run.config.emplace(load_config(kept.parsed(r.config), r.sets, {o.plugin_paths.begin(), o.plugin_paths.end()},
-                                   &kept.registry, [&](const YAML::Node& root) { tree = tree_text(root); }));
+                                   &kept.registry, [&](const YAML::Node& root) { tree = tree_text(root); }, &kept.read));
     key = resume_key(*run.config, tree, r, o);
   } catch (const InputError& e) {
     run.result = refused(e);
@@ -258,7 +259,7 @@ Worker start_worker(const std::vector<BatchRun>& runs, const BatchOptions& o) {
     ::dup2(devnull, STDIN_FILENO);
     ::dup2(devnull, STDOUT_FILENO);
     FILE* in = ::fdopen(down[0], "r");
-    Kept kept{PluginRegistry({o.plugin_paths.begin(), o.plugin_paths.end()}), nullptr, false};
+    Kept kept{PluginRegistry({o.plugin_paths.begin(), o.plugin_paths.end()}), nullptr, {}, false};
     std::vector<std::pair<long, std::string>> group;
     while (read_request(in, group))
       if (group.size() == 1) run_one(group[0].first, runs[group[0].first], o, kept, group[0].second, up[1]);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <algorithm>
+#include <set>
 #include <sstream>
 
 #include "ntrailer/error.hpp"
@@ -189,24 +190,34 @@ void emit_map(YAML::Emitter& e, const Config& c, const std::string& parent) {
 
 }  // namespace
 
+struct ReadCache::Last {
+  std::uint64_t base = 0;                       // ParsedYaml::id()
+  PluginRegistry* registry = nullptr;           // the registry the plugins were found in
+  std::vector<std::filesystem::path> extra;     // extra_plugin_paths
+  std::vector<std::string> overrides;
+  Config config;                                // the keys read, before resolve()
+  std::set<std::string> given;
+};
+ReadCache::ReadCache() = default;
+ReadCache::~ReadCache() = default;
+
 namespace {
 
-/// A config from its tree (overrides applied; `src` names the file and the overridden keys).
-Config read_config(const YAML::Node& root_node, const std::shared_ptr<const YamlSource>& src,
-                   const std::filesystem::path& file, const std::vector<std::filesystem::path>& extra_plugin_paths,
-                   PluginRegistry* reuse) {
-  const YamlView root(root_node, "", src);
-  Config c;
+/// The keys of the tree read into `ctx` (read_config without the cross-key rules); the registry used.
+/// `local` is the registry of the config's own search path when `reuse` does not search it.
+PluginRegistry& read_keys(const YamlView& root, const std::filesystem::path& file,
+                          const std::vector<std::filesystem::path>& extra_plugin_paths, PluginRegistry* reuse,
+                          std::optional<PluginRegistry>& local, ReadContext& ctx) {
+  Config& c = ctx.config;
   c.file = file;
-  ReadContext ctx{c, nullptr, {}};
   // plugin_path first: it decides where the plugins below are found.
   for (const SchemaKey& k : config_schema())
     if (k.read_first)
       if (const auto v = find(root, k.path)) k.read(*v, ctx);
   std::vector<std::filesystem::path> extra = extra_plugin_paths;
   extra.insert(extra.end(), c.plugin_path.begin(), c.plugin_path.end());
-  PluginRegistry local(extra);
-  PluginRegistry& reg = reuse && reuse->search_path() == local.search_path() ? *reuse : local;
+  local.emplace(extra);
+  PluginRegistry& reg = reuse && reuse->search_path() == local->search_path() ? *reuse : *local;
   c.search_path = reg.search_path();
   ctx.plugins = &reg;
   read_map(root, "", ctx);
@@ -214,6 +225,52 @@ Config read_config(const YAML::Node& root_node, const std::shared_ptr<const Yaml
     c.name = file.stem().string();
     if (const std::string why = validate_run_name(c.name); !why.empty())
       throw InputError(file.string() + ": name: the default name, the file's stem, " + why + "; give a name: key");
+  }
+  return reg;
+}
+
+/// A config from its tree (overrides applied; `src` names the file and the overridden keys).
+Config read_config(const YAML::Node& root_node, const std::shared_ptr<const YamlSource>& src,
+                   const std::filesystem::path& file, const std::vector<std::filesystem::path>& extra_plugin_paths,
+                   PluginRegistry* reuse) {
+  const YamlView root(root_node, "", src);
+  Config c;
+  ReadContext ctx{c, nullptr, {}};
+  std::optional<PluginRegistry> local;
+  read_keys(root, file, extra_plugin_paths, reuse, local, ctx);
+  resolve(c, root, ctx);
+  return c;
+}
+
+/// The schema keys, in schema order, of the overrides that differ from the last read's, if they
+/// are all leaves with the same key text (else none: the tree is read in full).
+std::optional<std::vector<const SchemaKey*>> changed_leaves(const std::vector<std::string>& now,
+                                                            const std::vector<std::string>& last) {
+  if (now.size() != last.size()) return std::nullopt;
+  std::vector<const SchemaKey*> leaves;
+  for (std::size_t i = 0; i < now.size(); ++i) {
+    if (now[i] == last[i]) continue;
+    const std::size_t eq = now[i].find('=');
+    const SchemaKey* k = eq == std::string::npos ? nullptr : find_key(now[i].substr(0, eq));
+    if (!k || !k->leaf || last[i].compare(0, eq + 1, now[i], 0, eq + 1) != 0) return std::nullopt;
+    leaves.push_back(k);
+  }
+  std::sort(leaves.begin(), leaves.end());  // config_schema() order: a fresh read meets the first bad one first
+  leaves.erase(std::unique(leaves.begin(), leaves.end()), leaves.end());
+  return leaves;
+}
+
+/// The config of `root` from the cache's last read when only leaves changed (none otherwise): the
+/// keys read before them and after them are those of the last read, since nothing they depend on changed.
+std::optional<Config> read_again(const ReadCache::Last& last, const YamlView& root, const std::vector<std::string>& overrides) {
+  const auto leaves = changed_leaves(overrides, last.overrides);
+  if (!leaves) return std::nullopt;
+  Config c = last.config;
+  ReadContext ctx{c, last.registry, last.given};
+  for (const SchemaKey* k : *leaves) {
+    const auto v = find(root, k->path);
+    if (!v) return std::nullopt;
+    k->read(*v, ctx);
   }
   resolve(c, root, ctx);
   return c;
@@ -230,11 +287,30 @@ Config load_config(const std::filesystem::path& file, const std::vector<std::str
 
 Config load_config(const ParsedYaml& base, const std::vector<std::string>& overrides,
                    const std::vector<std::filesystem::path>& extra_plugin_paths, PluginRegistry* reuse,
-                   const std::function<void(const YAML::Node&)>& read) {
+                   const std::function<void(const YAML::Node&)>& read, ReadCache* cache) {
   auto src = std::make_shared<YamlSource>();
   const ParsedYaml::Overridden tree(base, overrides, *src);
   if (read) read(tree.root());
-  return read_config(tree.root(), src, base.file(), extra_plugin_paths, reuse);
+  if (!cache || !reuse) return read_config(tree.root(), src, base.file(), extra_plugin_paths, reuse);
+  const YamlView root(tree.root(), "", src);
+  ReadCache::Last* last = cache->last.get();
+  if (last && last->base == base.id() && last->registry == reuse && last->extra == extra_plugin_paths)
+    if (auto c = read_again(*last, root, overrides)) return std::move(*c);
+  auto kept = std::make_unique<ReadCache::Last>();
+  ReadContext ctx{kept->config, nullptr, {}};
+  std::optional<PluginRegistry> local;
+  const bool reused = &read_keys(root, base.file(), extra_plugin_paths, reuse, local, ctx) == reuse;
+  Config c = kept->config;
+  resolve(c, root, ctx);
+  if (reused) {  // the plugins of a local registry would not outlive this call's registry
+    kept->base = base.id();
+    kept->registry = reuse;
+    kept->extra = extra_plugin_paths;
+    kept->overrides = overrides;
+    kept->given = std::move(ctx.given);
+    cache->last = std::move(kept);
+  }
+  return c;
 }
 
 std::string to_yaml(const Config& c) {

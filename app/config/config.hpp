@@ -83,13 +83,26 @@ Config load_config(const std::filesystem::path& file, const std::vector<std::str
                    const std::vector<std::filesystem::path>& extra_plugin_paths,
                    PluginRegistry* reuse = nullptr);  // a registry to reuse when its search path matches
 
+/// What load_config keeps of a read of a parsed base (the keys read, before the cross-key rules):
+/// a later run of the same base, registry and plugin paths whose overrides differ from that read's
+/// only in the values of leaf keys (SchemaKey::leaf: plant.initial.*, noise.seed) starts from it,
+/// reads those keys again and resolves as a fresh read does. A sweep's worker keeps one.
+class ReadCache {
+ public:
+  ReadCache();
+  ~ReadCache();
+  struct Last;  // config.cpp
+  std::unique_ptr<Last> last;
+};
+
 /// The same from a file parsed once (yaml_view.hpp): what a sweep's worker does at every run.
 /// `read`, when given, is shown the tree the config is read from (its overrides applied) before
-/// it is read: the worker's resume key hashes it (app/batch/resume_key.hpp).
+/// it is read: the worker's resume key hashes it (app/batch/resume_key.hpp). With `cache` (and
+/// `reuse`), a read that needs only its leaves again starts from the cache's last read.
 class ParsedYaml;
 Config load_config(const ParsedYaml& base, const std::vector<std::string>& overrides,
                    const std::vector<std::filesystem::path>& extra_plugin_paths, PluginRegistry* reuse = nullptr,
-                   const std::function<void(const YAML::Node&)>& read = {});
+                   const std::function<void(const YAML::Node&)>& read = {}, ReadCache* cache = nullptr);
 
 /// The fully resolved config (defaults, plugin versions and files included) as YAML text.
 std::string to_yaml(const Config& c);

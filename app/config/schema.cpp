@@ -86,6 +86,7 @@ struct K {
   K& count(std::string c) { k.count = std::move(c); return *this; }
   K& flow() { k.flow = true; return *this; }
   K& first() { k.read_first = true; return *this; }
+  K& leaf() { k.leaf = true; return *this; }
   K& when(std::function<bool(const Config&)> f) { k.written = std::move(f); return *this; }
   K& unless(std::string other) { k.required_unless = std::move(other); return *this; }
   K& on_read(std::function<void(const YamlView&, ReadContext&)> f) { k.read = std::move(f); return *this; }
@@ -299,7 +300,7 @@ std::vector<K> plant_keys() {
     read(x, c);
   });
   v.push_back(map("plant.initial", "the start q(0)").def("zeros"));
-  v.push_back(plain("plant.initial.beta", KeyKind::Reals, "β_1(0) … β_N(0)").count("N").unit("rad").def("zeros"));
+  v.push_back(plain("plant.initial.beta", KeyKind::Reals, "β_1(0) … β_N(0)").count("N").unit("rad").def("zeros").leaf());
   v.back().on_read([](const YamlView& x, ReadContext& c) {
     const auto beta = x.reals(c.config.lengths.size());
     std::copy(beta.begin(), beta.end(), c.config.q0.begin());
@@ -307,9 +308,9 @@ std::vector<K> plant_keys() {
   v.back().emit([](YAML::Emitter& e, const Config& c) {
     emit_list(e, std::vector<double>(c.q0.begin(), c.q0.begin() + c.trailers()));
   });
-  v.push_back(real("plant.initial.theta", [](auto& c) -> auto& { return c.q0[c.trailers()]; }, "θ_N(0)", "0").unit("rad"));
-  v.push_back(real("plant.initial.x", [](auto& c) -> auto& { return c.q0[c.trailers() + 1]; }, "x_N(0)", "0").unit("m"));
-  v.push_back(real("plant.initial.y", [](auto& c) -> auto& { return c.q0[c.trailers() + 2]; }, "y_N(0)", "0").unit("m"));
+  v.push_back(real("plant.initial.theta", [](auto& c) -> auto& { return c.q0[c.trailers()]; }, "θ_N(0)", "0").unit("rad").leaf());
+  v.push_back(real("plant.initial.x", [](auto& c) -> auto& { return c.q0[c.trailers() + 1]; }, "x_N(0)", "0").unit("m").leaf());
+  v.push_back(real("plant.initial.y", [](auto& c) -> auto& { return c.q0[c.trailers() + 2]; }, "y_N(0)", "0").unit("m").leaf());
   v.push_back(map("plant.initial.near_reference",
                   "instead of `beta`/`theta`/`x`/`y`: β(0) = β_t(0) from flatness, q̄(0) = q̄_t(0) + (theta, x, y)")
                   .def("–").when([](const Config&) { return false; }));
@@ -470,7 +471,7 @@ std::vector<K> simulation_keys() {
 std::vector<K> noise_keys() {
   std::vector<K> v;
   v.push_back(map("noise", "measurement noise (Fig. 7); it enters only the controller's measurement").def("no noise"));
-  v.push_back(plain("noise.seed", KeyKind::Integer, "seed of the noise generator").nonnegative().def("0"));
+  v.push_back(plain("noise.seed", KeyKind::Integer, "seed of the noise generator").nonnegative().def("0").leaf());
   v.back().on_read([](const YamlView& x, ReadContext& c) {
     const long seed = x.integer();
     if (seed < 0) x.fail("must be >= 0, got " + x.node().Scalar());

@@ -48,6 +48,10 @@ struct SchemaKey {
   std::string doc;
   bool flow = false;                  // Map: written as a flow map {…} in config.yaml
   bool read_first = false;            // read before every other key (plugin_path)
+  /// A leaf: its reader writes only its own value into Config, from its node and the keys above it
+  /// that are not leaves, and no other key's reader reads that value (resolving may: it runs again).
+  /// A sweep's worker reads only the leaves again between runs that differ only in them (ReadCache).
+  bool leaf = false;
   /// Reads the present value into the context's Config (for a Map: called before its keys).
   std::function<void(const YamlView&, ReadContext&)> read;
   /// Writes the value into config.yaml; none: never written (an alternative resolved into others).

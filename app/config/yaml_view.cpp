@@ -3,6 +3,7 @@
 #include <yaml-cpp/eventhandler.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -222,7 +223,12 @@ std::optional<std::pair<YAML::Node, std::size_t>> missing_key(const YAML::Node& 
 
 }  // namespace
 
-ParsedYaml::ParsedYaml(const std::string& file) : file_(file), text_(read_text(file)), root_(parse(text_, file)) {
+namespace {
+std::atomic<std::uint64_t> parsed_count{0};  // ParsedYaml objects made so far: their ids
+}  // namespace
+
+ParsedYaml::ParsedYaml(const std::string& file)
+    : file_(file), text_(read_text(file)), root_(parse(text_, file)), id_(++parsed_count) {
   if (!root_.IsMap()) throw InputError(file + ": the config must be a YAML map");
   check_keys(root_, [&](const YAML::Mark& m) { return file + ":" + position(m); }, "");
 }

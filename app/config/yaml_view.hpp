@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <initializer_list>
 #include <memory>
 #include <optional>
@@ -34,6 +35,8 @@ class ParsedYaml {
   /// Keys added in place so far: their nodes stay in the tree's memory until it is freed, so a
   /// long-lived user parses the file anew after many (a sweep's worker: every 10,000).
   std::size_t added() const { return added_; }
+  /// Unique to this object among all ParsedYaml of the process (a ReadCache knows its base by it).
+  std::uint64_t id() const { return id_; }
 
   /// The tree with KEY.PATH=VALUE overrides applied, while this object lives. An override by a
   /// scalar of an existing scalar, or of keys that are missing, is written into the parsed tree in
@@ -63,6 +66,7 @@ class ParsedYaml {
   std::string file_, text_;
   YAML::Node root_;
   mutable std::size_t added_ = 0;
+  std::uint64_t id_;
 };
 
 class YamlView {

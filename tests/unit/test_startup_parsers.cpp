@@ -174,3 +174,53 @@ TEST(ParsedBase, PlainNumbersAreTheScalarsYamlReads) {
     }
   }
 }
+
+// A worker's ReadCache: a run whose overrides differ from the last read only in leaf keys'
+// values (plant.initial.*, noise.seed) reads just those again and resolves as a fresh load does —
+// the resolved config, and the error of a bad leaf (the first in schema order when two are bad).
+// Any other difference (another key, another key set, a map value) reads the tree in full.
+TEST(ParsedBase, ARunThatChangesOnlyLeavesResolvesAsAFreshLoad) {
+  const std::string f = write(kGood);
+  const ParsedYaml base(f);
+  PluginRegistry registry;
+  ReadCache cache;
+  struct Run {
+    std::vector<std::string> sets;
+    bool again;  // read from the cache's last read
+  };
+  const std::vector<Run> runs = {
+      {{"horizon=1", "plant.initial.x=0.05", "noise.seed=1"}, false},
+      {{"horizon=1", "plant.initial.x=-0.07", "noise.seed=2"}, true},
+      {{"horizon=1", "plant.initial.x=abc", "noise.seed=3"}, true},       // the leaf's own error
+      {{"horizon=1", "plant.initial.x=0.1", "noise.seed=-4"}, true},
+      {{"horizon=1", "plant.initial.x=1e999", "noise.seed=x"}, true},     // two bad: x's error first
+      {{"horizon=1", "plant.initial.x=[1, 2]", "noise.seed=5"}, true},    // a list where a real is due
+      {{"horizon=1", "plant.initial.x=0.2", "noise.seed=6"}, true},
+      {{"horizon=2", "plant.initial.x=0.2", "noise.seed=6"}, false},      // another key's value
+      {{"horizon=2", "plant.initial.y=0.2", "noise.seed=6"}, false},      // another key
+      {{"horizon=2", "plant.initial.y=0.3", "noise.seed=6"}, true},
+      {{"horizon=2", "plant.initial.y=0.3"}, false},                      // another key set
+      {{"plant.initial.beta=[0.1, -0.1]", "plant.initial.theta=1"}, false},
+      {{"plant.initial.beta=[0.2, 0.1]", "plant.initial.theta=pi/4"}, true},
+      {{"plant.initial.beta=[0.2]", "plant.initial.theta=pi/4"}, true},    // beta: one per trailer
+      {{"plant.initial.beta=[0.2, 0.3]", "plant.initial.theta=pi/5"}, true},
+      {{"plant.initial.beta=[0.2, 0.3]", "plant.initial.theta=pi/5", "controller.gains.0=40"}, false},
+  };
+  for (const Run& run : runs) {
+    std::string fresh, again;
+    try {
+      fresh = to_yaml(load_config(f, run.sets, {}));
+    } catch (const InputError& e) {
+      fresh = std::string("error: ") + e.what();
+    }
+    const ReadCache::Last* before = cache.last.get();
+    try {
+      again = to_yaml(load_config(base, run.sets, {}, &registry, {}, &cache));
+    } catch (const InputError& e) {
+      again = std::string("error: ") + e.what();
+    }
+    EXPECT_EQ(again, fresh) << testing::PrintToString(run.sets);
+    EXPECT_EQ(cache.last.get() == before, run.again) << testing::PrintToString(run.sets);
+  }
+  EXPECT_EQ(to_yaml(load_config(base, {}, {}, &registry, {}, &cache)), to_yaml(load_config(f, {}, {})));
+}
