@@ -34,7 +34,7 @@ std::size_t not_simulated(ResultsDb& db) {
 }
 
 std::string write_aggregate(const std::filesystem::path& out, ResultsDb& db, const PointStats* points) {
-  const auto rows = db.rows();
+  const auto& rows = db.rows();
   const std::size_t t = column_index(db, "termination");
   std::map<std::string, std::size_t> counts;
   for (const auto& [id, row] : rows) ++counts[cell_text(row[t])];

@@ -177,6 +177,7 @@ bool ResultsDb::write_row(const char* verb, const std::string& id, const std::ve
     throw std::runtime_error(file_.string() + ": a row of " + std::to_string(values.size()) + " values for " +
                              std::to_string(columns_.size()) + " columns");
   begin_if_needed();
+  rows_.reset();
   std::unique_ptr<Statement>& prepared = prepared_[verb];
   if (!prepared) {
     std::string sql = std::string(verb) + " INTO runs VALUES (?";
@@ -210,6 +211,7 @@ std::size_t ResultsDb::keep_only(const std::set<std::string>& ids) {
   for (const auto& [id, values] : rows())
     if (!ids.count(id)) gone.push_back(id);
   begin_if_needed();
+  rows_.reset();
   for (const auto& id : gone) {
     Statement s(db_, "DELETE FROM runs WHERE id = ?");
     s.bind(1, id);
@@ -226,8 +228,9 @@ std::map<std::string, std::string> ResultsDb::text_column(const std::string& col
   return out;
 }
 
-std::vector<std::pair<std::string, std::vector<Cell>>> ResultsDb::rows() {
-  std::vector<std::pair<std::string, std::vector<Cell>>> out;
+const ResultsDb::Rows& ResultsDb::rows() {
+  if (rows_) return *rows_;
+  Rows& out = rows_.emplace();
   Statement s(db_, "SELECT * FROM runs ORDER BY id");
   while (s.step()) {
     auto& [id, values] = out.emplace_back(cell_text(s.cell(0)), std::vector<Cell>{});

@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <string>
 #include <string_view>
@@ -65,8 +66,11 @@ class ResultsDb {
 
   /// The text of one column per id (NULLs left out).
   std::map<std::string, std::string> text_column(const std::string& column);
-  /// Every row ordered by id: the id, then the values aligned with columns().
-  std::vector<std::pair<std::string, std::vector<Cell>>> rows();
+  using Rows = std::vector<std::pair<std::string, std::vector<Cell>>>;
+  /// Every row ordered by id: the id, then the values aligned with columns(). Read once until the
+  /// next write through this object (the folder's lock keeps other writers out): a sweep's end
+  /// reads them for runs.csv, the aggregate and the statistics.
+  const Rows& rows();
   /// Writes runs.csv (ordered by id, without the resume key) atomically.
   void export_csv(const std::filesystem::path& file);
 
@@ -83,6 +87,7 @@ class ResultsDb {
   bool in_transaction_ = false;
   double transaction_start_ = 0;  // steady clock, s
   std::map<std::string, std::unique_ptr<Statement>> prepared_;  // write_row's, by verb: prepared once
+  std::optional<Rows> rows_;  // rows() since the last write
 };
 
 }  // namespace ntrailer

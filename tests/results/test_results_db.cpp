@@ -60,6 +60,22 @@ TEST(ResultsDb, InsertNewRefusesADuplicate) {
   EXPECT_EQ(std::get<long long>(db.rows()[0].second[0]), 1);
 }
 
+// rows() is read once and kept until the next write through the object: every write shows.
+TEST(ResultsDb, RowsSeeEveryWrite) {
+  ResultsDb db(temp_db("d.db"), {{"v", ""}});
+  EXPECT_TRUE(db.rows().empty());
+  db.put("b", {1LL});
+  ASSERT_EQ(db.rows().size(), 1u);
+  db.put("b", {2LL});  // replaced
+  EXPECT_EQ(std::get<long long>(db.rows()[0].second[0]), 2);
+  EXPECT_TRUE(db.insert_new("a", {3LL}));
+  ASSERT_EQ(db.rows().size(), 2u);
+  EXPECT_EQ(db.rows()[0].first, "a");
+  EXPECT_EQ(db.keep_only({"b"}), 1u);
+  ASSERT_EQ(db.rows().size(), 1u);
+  EXPECT_EQ(db.rows()[0].first, "b");
+}
+
 TEST(ResultsDb, CellsFromText) {
   EXPECT_EQ(cell_from_text("4", ""), Cell{4LL});
   EXPECT_EQ(cell_from_text("4", "REAL"), Cell{4.0});
