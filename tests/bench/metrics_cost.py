@@ -4,7 +4,9 @@ binaries run interleaved, one process at a time, on the runs of that section; pe
 median CPU time (user + system of the child, from wait4) and its interquartile range over --runs
 repetitions. The metrics' cost of a binary is its median over the first binary's (give first a
 build without the metrics observers, e.g. simulator.cpp with InputMetrics, PathMetrics and
-SweptPath taken out of the observer list).
+SweptPath taken out of the observer list). A binary given as BINARY@LIBDIR runs with
+LD_LIBRARY_PATH=LIBDIR (ahead of its RUNPATH): another build's libntrailer_core.so, e.g. the one
+without the observers, under a binary of the same commit, when only that library was rebuilt.
 
 usage: tests/bench/metrics_cost.py [--runs 15] NONE_BINARY BINARY [BINARY ...]
 """
@@ -42,12 +44,28 @@ def runs(tmp):
             ("sim1 with the robot's plant.footprint", SIM1, ["plant.footprint=" + ROBOT])]
 
 
+def run_once(binary, args):
+    """The CPU time of one run of BINARY or BINARY@LIBDIR (module docstring)."""
+    path, _, libdir = binary.partition("@")
+    saved = os.environ.get("LD_LIBRARY_PATH")
+    if libdir:
+        os.environ["LD_LIBRARY_PATH"] = libdir
+    try:
+        return timed([os.path.realpath(path)] + args)[1]
+    finally:
+        if libdir:
+            if saved is None:
+                del os.environ["LD_LIBRARY_PATH"]
+            else:
+                os.environ["LD_LIBRARY_PATH"] = saved
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("binaries", nargs="+")
     ap.add_argument("--runs", type=int, default=15)
     a = ap.parse_args()
-    bins = [os.path.realpath(b) for b in a.binaries]
+    bins = a.binaries
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "out")
         cases = runs(tmp)
@@ -55,8 +73,7 @@ def main():
         for _ in range(a.runs):
             for c, (_, config, sets) in enumerate(cases):
                 for b in bins:
-                    argv = [b, "run", config, "-o", out] + [x for s in sets for x in ("--set", s)]
-                    cpu[(c, b)].append(timed(argv)[1])
+                    cpu[(c, b)].append(run_once(b, ["run", config, "-o", out] + [x for s in sets for x in ("--set", s)]))
     for c, (label, _, _) in enumerate(cases):
         base = statistics.median(cpu[(c, bins[0])])
         cells = []
