@@ -250,6 +250,42 @@ TEST(FullReference, OffAxleSim1StaysNearTheFlatMapAndLongChainsAreRefused) {
                std::invalid_argument);
 }
 
+/// The largest |β_t − β_t(flat)| of the off-axle reference (Sim1, N × 0.25 m, b = 0.01 m, started
+/// as `start`) over [0, 3) s and over [3, 30) s.
+std::pair<double, double> off_axle_sim1_deviation(int N, OffAxleStart start) {
+  const UnicycleReference ref = test::sim_reference(true, 30.0);
+  const std::vector<double> L(N, 0.25), b(N, 0.01);
+  const FullReference off(ref, L, b, 30.0, start), flat(ref, L);
+  std::pair<double, double> d{0.0, 0.0};
+  for (double t = 0.0; t <= 30.0; t += 0.01) {
+    const double e = (off.at(t).q - flat.at(t).q).cwiseAbs().maxCoeff();
+    (t < 3.0 ? d.first : d.second) = std::max(t < 3.0 ? d.first : d.second, e);
+  }
+  return d;
+}
+
+/// The first-order slow start leaves a start transient amplified about L/b per joint: for N = 5
+/// β_t swings 1.41 rad off the flat map within 3 s (0.024 after). The pre-roll starts the chain on
+/// its slow manifold: N = 5 within 0.03 rad from the start (measured 0.014), N = 3 too (0.011
+/// against 0.016); N = 10 stays refused (the chain's ≈ (L/b)^(N−1) amplification of RK4's and
+/// round-off's perturbations: docs/baselines.md §3a).
+TEST(FullReference, OffAxlePrerollRemovesTheStartTransient) {
+  for (int N : {3, 5}) {
+    const auto [first, late] = off_axle_sim1_deviation(N, OffAxleStart::slow_manifold);
+    const auto [pre_first, pre_late] = off_axle_sim1_deviation(N, OffAxleStart::preroll);
+    std::printf("[off-axle sim1 N=%d] max |beta_t - flat| over [0, 3) s: slow start %.4g, pre-roll %.4g; after: %.4g, %.4g\n",
+                N, first, pre_first, late, pre_late);
+    EXPECT_LT(pre_first, 0.03) << "N = " << N;
+    EXPECT_LT(pre_first, first) << "N = " << N;
+    EXPECT_NEAR(pre_late, late, 1e-6) << "N = " << N;  // the same bounded solution after the transient
+    if (N == 5) EXPECT_GT(first, 0.5);
+  }
+  const UnicycleReference ref = test::sim_reference(true, 30.0);
+  EXPECT_THROW(FullReference(ref, std::vector<double>(10, 0.25), std::vector<double>(10, 0.01), 30.0,
+                             OffAxleStart::preroll),
+               std::invalid_argument);
+}
+
 TEST(FullReference, OffAxleRefusesMixedOrMissingOffsets) {
   const UnicycleReference circle = test::sim_reference(false, 20.0);
   const std::vector<double> L(3, 0.25);

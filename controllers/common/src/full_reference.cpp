@@ -24,10 +24,10 @@ void log_jumps(const OffAxleChainReference& chain) {
 }  // namespace
 
 FullReference::FullReference(const Reference& reference, std::vector<double> lengths, std::vector<double> offsets,
-                             double span)
+                             double span, OffAxleStart start)
     : ref_(&reference), L_(std::move(lengths)), V_(reference.path_speed()), rest_time_(reference.duration()) {
   if (any_nonzero(offsets)) {
-    chain_ = std::make_shared<const OffAxleChainReference>(reference, L_, std::move(offsets), span);
+    chain_ = std::make_shared<const OffAxleChainReference>(reference, L_, std::move(offsets), span, start);
     log_jumps(*chain_);
   }
   if (!std::isfinite(rest_time_)) return;

@@ -35,9 +35,9 @@ class FullReference {
  public:
   /// `lengths`: the controller's model lengths L_i. The reference must outlive this object.
   /// `offsets`: the model's hitch offsets b_i (empty or all 0: the standard flat map; else the
-  /// off-axle chain's β_t over [0, span], see OffAxleChainReference).
+  /// off-axle chain's β_t over [0, span] started as `start` says, see OffAxleChainReference).
   FullReference(const Reference& reference, std::vector<double> lengths, std::vector<double> offsets = {},
-                double span = 0.0);
+                double span = 0.0, OffAxleStart start = OffAxleStart::slow_manifold);
   /// The same reference valid over [0, horizon] (Reference::extended), owned: a controller that
   /// previews beyond a run's horizon queries its own copy, the run's reference stays as it is.
   static FullReference extended(const Reference& reference, std::vector<double> lengths, double horizon,

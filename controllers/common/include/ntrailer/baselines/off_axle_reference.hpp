@@ -20,9 +20,18 @@
 // e^{−|v_{i−1}| t/b_i} at joint i but is amplified by about L/b per joint down the chain (ω_{i−1} is
 // divided by b_i), so long chains with small offsets have a large transient near the start
 // (docs/baselines.md).
+// OffAxleStart::preroll removes that transient for a reference that never comes to rest and is
+// integrated forward from 0: the chain is first integrated over a pre-roll [−4 s, 0] driven by the
+// reference's Taylor polynomial at 0 (degree 12) on [−1 s, 0], blended smoothly (C^∞, over 2 s of
+// its argument) into the constant motion it reaches there, and started on that constant motion's
+// exact steady state (a circle: ρ sin(β_i − φ) = b_i ω_i); the slowly varying input keeps the chain
+// on its slow manifold, so at 0 it starts there to all orders that matter (docs/baselines.md).
 // Stored per segment on a grid of 1 ms (classic RK4, substeps so that |v_{i−1}/b_i| h ≤ 0.1) with
 // β and β̇ at the nodes; between nodes β is the cubic Hermite interpolant (error O(Δ⁴ β⁗)) and u_t
 // follows from the reflection at the interpolated β and the exact reference motion.
+// The same amplification acts on every perturbation (RK4's, round-off's, the interpolant's): a
+// segment whose interpolant's rate at an interval's midpoint is off the chain's by more than
+// 1e-2 rad/s is refused (Sim1 at b/L = 0.04: N ≥ 6 with the slow start, N ≥ 7 with the pre-roll).
 #pragma once
 
 #include <vector>
@@ -32,12 +41,15 @@
 
 namespace ntrailer::baselines {
 
+/// How the integration is started (see above): the slow manifold to first order in b, or a pre-roll.
+enum class OffAxleStart { slow_manifold, preroll };
+
 class OffAxleChainReference {
  public:
   /// β_t over [0, span] (span capped at the reference's duration). Every b_i ≠ 0, all of one sign;
   /// else std::invalid_argument. The reference must outlive this.
   OffAxleChainReference(const Reference& reference, std::vector<double> lengths, std::vector<double> offsets,
-                        double span);
+                        double span, OffAxleStart start = OffAxleStart::slow_manifold);
 
   /// β_t(t) into beta (N entries) and the tractor's (ω_t0, v_t0); t clamped into the grid for β.
   Input at(double t, double* beta) const;
@@ -68,18 +80,25 @@ class OffAxleChainReference {
   void advance(double t, double h, std::vector<double>& beta) const;
   int substeps_for(double t, const std::vector<double>& beta) const;
   std::vector<double> slow_start(double t) const;
+  /// (ω_tN, v_tN) at t; before 0 the pre-roll's motion (if any), else the motion at 0.
+  void motion(double t, double& w, double& v) const;
+  /// β at 0 after the pre-roll (pw_, pv_ set).
+  std::vector<double> preroll() const;
   /// Where the slow start of a segment integrated from ts in `direction` is evaluated: ts, or near
   /// rest the first grid time towards the segment's inside with |v_tN| ≥ 0.1 V.
   double start_point(double ts, int direction, double t0, double t1) const;
   /// The gear segments' bounds over [0, span]: 0, the cusps (σ switches, to 1e-12 s), span.
   std::vector<double> gear_bounds(double span) const;
   Segment integrate(double t0, double t1, bool last) const;
+  /// Refuses (std::invalid_argument) a segment whose interpolant is no trajectory of the chain.
+  void check_consistency(const Segment& g) const;
   /// β of segment g at t (clamped into its grid): the cubic Hermite interpolant.
   void interpolate(const Segment& g, double t, double* beta) const;
   const Segment& segment_at(double t) const;
 
   const Reference* ref_;
   std::vector<double> L_, b_;
+  std::vector<double> pw_, pv_;  // the pre-roll's Taylor coefficients of ω_tN, v_tN at 0 (empty: none)
   double dt_ = 1e-3;
   std::vector<Segment> segments_;
   std::vector<Jump> jumps_;
