@@ -242,8 +242,19 @@ Config read_config(const YAML::Node& root_node, const std::shared_ptr<const Yaml
   return c;
 }
 
+/// The schema key that `key` is or lies below ("plant.initial.beta.0": plant.initial.beta), or nullptr.
+const SchemaKey* key_at_or_above(std::string key) {
+  for (;;) {
+    if (const SchemaKey* k = find_key(key)) return k;
+    const auto dot = key.rfind('.');
+    if (dot == std::string::npos) return nullptr;
+    key.resize(dot);
+  }
+}
+
 /// The schema keys, in schema order, of the overrides that differ from the last read's, if they
-/// are all leaves with the same key text (else none: the tree is read in full).
+/// are all leaves, or below one (a list's entry), with the same key text (else none: the tree is
+/// read in full).
 std::optional<std::vector<const SchemaKey*>> changed_leaves(const std::vector<std::string>& now,
                                                             const std::vector<std::string>& last) {
   if (now.size() != last.size()) return std::nullopt;
@@ -251,7 +262,7 @@ std::optional<std::vector<const SchemaKey*>> changed_leaves(const std::vector<st
   for (std::size_t i = 0; i < now.size(); ++i) {
     if (now[i] == last[i]) continue;
     const std::size_t eq = now[i].find('=');
-    const SchemaKey* k = eq == std::string::npos ? nullptr : find_key(now[i].substr(0, eq));
+    const SchemaKey* k = eq == std::string::npos ? nullptr : key_at_or_above(now[i].substr(0, eq));
     if (!k || !k->leaf || last[i].compare(0, eq + 1, now[i], 0, eq + 1) != 0) return std::nullopt;
     leaves.push_back(k);
   }

@@ -186,7 +186,7 @@ TEST(ParsedBase, ARunThatChangesOnlyLeavesResolvesAsAFreshLoad) {
   ReadCache cache;
   struct Run {
     std::vector<std::string> sets;
-    bool again;  // read from the cache's last read
+    bool again;  // the cache's last read kept (a read from it, or a full read that failed)
   };
   const std::vector<Run> runs = {
       {{"horizon=1", "plant.initial.x=0.05", "noise.seed=1"}, false},
@@ -205,6 +205,12 @@ TEST(ParsedBase, ARunThatChangesOnlyLeavesResolvesAsAFreshLoad) {
       {{"plant.initial.beta=[0.2]", "plant.initial.theta=pi/4"}, true},    // beta: one per trailer
       {{"plant.initial.beta=[0.2, 0.3]", "plant.initial.theta=pi/5"}, true},
       {{"plant.initial.beta=[0.2, 0.3]", "plant.initial.theta=pi/5", "controller.gains.0=40"}, false},
+      {{"plant.initial.beta.0=0.1", "plant.initial.beta.1=0.2"}, false},  // entries of a leaf list
+      {{"plant.initial.beta.0=-0.3", "plant.initial.beta.1=0.25"}, true},
+      {{"plant.initial.beta.0=-0.3", "plant.initial.beta.1=x"}, true},
+      {{"plant.initial.beta.0=-0.3", "plant.initial.beta.1.k=1"}, true},  // another key text: a full
+      {{"plant.initial.beta.0=-0.3", "plant.initial.beta.1=0.5"}, true},   // read, failed: cache kept
+      {{"plant.initial.beta.0=0.4", "plant.initial.beta.1=0.5"}, true},
   };
   for (const Run& run : runs) {
     std::string fresh, again;
