@@ -51,7 +51,9 @@ TEST(GearChange, FullReferenceIsATrajectoryThroughTheCusp) {
     worst = std::max(worst, e);
     if (d < 0) EXPECT_EQ(r.q.head(3).cwiseAbs().maxCoeff(), 0.0) << "d = " << d;  // straight: β_t = 0
     else EXPECT_NEAR(r.q[0], -0.0292, 1e-3) << "d = " << d;                       // the bay's curve
-    if (std::abs(d) <= 1e-3) EXPECT_LT(r.u.cwiseAbs().maxCoeff(), 1e-7) << "d = " << d;
+    if (std::abs(d) <= 1e-3) {
+      EXPECT_LT(r.u.cwiseAbs().maxCoeff(), 1e-7) << "d = " << d;
+    }
   }
   std::printf("[reverse docking] cusp at %.6f s, max |dq_t/dt - f(q_t, u_t)| %.3g\n", t1, worst);
   EXPECT_LT(worst, 1e-5);
@@ -92,7 +94,9 @@ TEST(GearChange, OffAxleReferenceIsATrajectoryOnEachSideOfTheCusp) {
                 "max |dq_t/dt - f| %.3g\n", b, jump.size(), jump.t, flat_jump, worst);
     EXPECT_LT(worst, 1e-5) << "b = " << b;
     EXPECT_LT(extra, 2.0 * std::abs(b)) << "b = " << b;
-    if (b == 0.005) EXPECT_LT(extra, 0.7 * previous);  // O(b)
+    if (b == 0.005) {
+      EXPECT_LT(extra, 0.7 * previous);  // O(b)
+    }
     previous = extra;
   }
 }
@@ -112,7 +116,9 @@ void expect_docks(const std::string& config, const std::string& controller, std:
               config.c_str(), controller.c_str(), sets.size() > 1 ? " (off-axle)" : "", r.completed, r.e_norm_final,
               r.max_abs_beta, r.max_abs_omega0, r.max_abs_v0);
   ASSERT_TRUE(r.ok()) << config << " " << controller;
-  if (complete) EXPECT_TRUE(r.completed) << config << " " << controller;
+  if (complete) {
+    EXPECT_TRUE(r.completed) << config << " " << controller;
+  }
   EXPECT_LT(r.e_norm_final, bounds.e_final) << config << " " << controller;
   EXPECT_LT(r.max_abs_beta, bounds.beta) << config << " " << controller;
   EXPECT_LT(r.max_abs_omega0, bounds.omega0) << config << " " << controller;

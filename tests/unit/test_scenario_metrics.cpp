@@ -2,6 +2,7 @@
 // (R_0 − R_N with R_{i−1}² = R_i² + L_i²), the cross-track offset of a shifted start, the traced
 // path's abreast rule and its thinning, the jack-knife margin, the swept region against dense footprints.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <boost/geometry.hpp>
 #include <cmath>
@@ -22,7 +23,7 @@ namespace {
 /// started on the reference (β(0) = β_t(0)) plus `offset`.
 RunSummary circle(int N, double omega, double v, const std::string& offset = "{theta: 0, x: 0, y: 0}",
                   double horizon = 12.0) {
-  const std::filesystem::path file = std::filesystem::temp_directory_path() / ("scenario_metrics_" + std::to_string(N) + ".yaml");
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / ("scenario_metrics_" + std::to_string(::getpid()) + "_" + std::to_string(N) + ".yaml");
   const double gains[] = {78.125, 31.25, 12.5, 5, 2};
   std::ostringstream y;
   y << "horizon: " << horizon << "\nplant: {lengths: [";
@@ -89,7 +90,7 @@ TEST(SweptPath, SteadyCircleSweepsTheAnnulusOfTheOuterCornerAndTheInnerEdge) {
   // Tractor and one trailer (L = 0.25 m), both 0.2 m wide, 0.1 m ahead of and behind the axle, one full
   // turn of radius R_1 = v/ω = 1 m (R_0 = sqrt(R_1² + L²)). A rectangle whose axle moves on radius R
   // sweeps the annulus from R − w/2 (its inner edge) to sqrt((R + w/2)² + f²) (its outer corners).
-  const std::filesystem::path file = std::filesystem::temp_directory_path() / "swept_annulus.yaml";
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / ("swept_annulus_" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(file) << "horizon: 23\nplant: {lengths: [0.25], initial: {near_reference: {theta: 0, x: 0, y: 0}},\n"
                          "  footprint: {width: [0.2, 0.2], front: [0.1, 0.1], rear: [0.1, 0.1]}}\n"
                          "reference: {omega: 0.3, v: 0.3}\nsimulation: {log_period: 0.005}\n"
