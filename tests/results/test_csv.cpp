@@ -9,18 +9,14 @@
 
 #include "atomic_file.hpp"
 #include "csv.hpp"
+#include "fresh_folder.hpp"
 #include "ntrailer/error.hpp"
 #include "run_output.hpp"
 
 using namespace ntrailer;
 
 namespace {
-std::filesystem::path temp(const std::string& name) {
-  auto d = std::filesystem::path(testing::TempDir()) / ("results_" + std::to_string(::getpid()) + "_" + name);
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
-}
+std::filesystem::path temp(const std::string& name) { return test::fresh_folder("results", name); }
 }  // namespace
 
 TEST(Csv, QuotesWhatNeedsQuotingAndReadsItBack) {

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "config.hpp"
+#include "fresh_folder.hpp"
 #include "ntrailer/error.hpp"
 #include "ntrailer/path_reference.hpp"
 #include "row_thread.hpp"
@@ -21,12 +22,7 @@ using namespace ntrailer;
 
 namespace {
 
-std::filesystem::path temp(const std::string& name) {
-  auto d = std::filesystem::path(testing::TempDir()) / ("rows_" + std::to_string(::getpid()) + "_" + name);
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
-}
+std::filesystem::path temp(const std::string& name) { return test::fresh_folder("rows", name); }
 
 std::string slurp(const std::filesystem::path& f) {
   std::ifstream in(f, std::ios::binary);
