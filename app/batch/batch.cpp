@@ -17,6 +17,7 @@
 #include "lane_groups.hpp"
 #include "progress.hpp"
 #include "summary_schema.hpp"
+#include "timeline.hpp"
 #include "worker.hpp"
 
 namespace ntrailer {
@@ -55,6 +56,8 @@ class Pool {
 
  private:
   void assign(Worker& w);
+  bool hand(Worker& w, std::vector<long>& slot);
+  bool left() const { return next_ < groups_.size() || !requeued_.empty(); }
   void record(long index, const nlohmann::json& result, const std::string& key);
   void on_message(Worker& w, const WorkerMessage& m);
   void retire(std::size_t k);
@@ -70,6 +73,8 @@ class Pool {
   std::vector<std::vector<long>> groups_;  // what one worker is handed at once (lane_groups)
   std::vector<Worker> workers_;
   std::size_t next_ = 0, done_ = 0;  // next_: the next group
+  std::vector<std::vector<long>> requeued_;  // groups queued ahead for a worker that died first
+  std::vector<pid_t> finished_;  // workers that finished their runs, not reaped yet
   BatchCount count_;
   Progress progress_;
   double last_export_ = now_s(), export_cost_ = 0;
@@ -77,19 +82,42 @@ class Pool {
   bool unexported_ = false;
 };
 
-void Pool::assign(Worker& w) {
-  w.current.clear();
-  w.keys.clear();
-  if (next_ >= groups_.size()) return;
-  w.current = groups_[next_++];
-  w.started = now_s();
+/// Sends the next group (one given back first) to `w` into `slot`; false when none is left or the
+/// worker is gone (noticed on its pipe; the group goes to the next one).
+bool Pool::hand(Worker& w, std::vector<long>& slot) {
+  if (!requeued_.empty()) {
+    slot = std::move(requeued_.back());
+    requeued_.pop_back();
+  } else if (next_ < groups_.size()) {
+    slot = groups_[next_++];
+  } else {
+    return false;
+  }
   std::string request;
-  for (const long i : w.current) {
+  for (const long i : slot) {
     if (!request.empty()) request += ' ';
     request.append(std::to_string(i)).append(" ").append(stored_[i].empty() ? "-" : stored_[i]);
   }
   request += '\n';
-  if (!write_all(w.to, request)) w.current.clear(), --next_;  // noticed as a dead worker; the runs go to the next one
+  timeline_mark("assign", slot.front());
+  if (write_all(w.to, request)) return true;
+  requeued_.push_back(std::move(slot));
+  slot.clear();
+  return false;
+}
+
+// A worker whose last group took under 50 ms (the round trip through the batch process, ~0.1 ms,
+// is then a share worth hiding) is handed its next group ahead while enough are left for every
+// worker to have one; longer runs are handed one at a time, so none waits behind a long run.
+void Pool::assign(Worker& w) {
+  if (w.current.empty()) {
+    w.keys.clear();
+    if (!w.queued.empty()) w.current.swap(w.queued);
+    else if (!hand(w, w.current)) return;
+    w.started = now_s();
+  }
+  const std::size_t groups_left = groups_.size() - next_ + requeued_.size();
+  if (w.queued.empty() && w.last_group >= 0 && w.last_group < 0.05 && groups_left >= workers_.size()) hand(w, w.queued);
 }
 
 void Pool::record(long index, const nlohmann::json& result, const std::string& key) {
@@ -119,17 +147,25 @@ void Pool::on_message(Worker& w, const WorkerMessage& m) {
     if (notices_.insert(m.payload).second) std::fprintf(stderr, "%s: %s\n", o_.label.c_str(), m.payload.c_str());
     return;
   }
+  timeline_mark("answer", m.index);
   if (m.type == 'R') record(m.index, nlohmann::json::parse(m.payload), w.keys[m.index]);
   else ++count_.kept;
   progress_.update(++done_);
   w.current.erase(it);
-  if (w.current.empty()) assign(w);
+  if (!w.current.empty()) return;
+  w.last_group = now_s() - w.started;
+  assign(w);
 }
 
 void Pool::retire(std::size_t k) {  // close a worker and reap it; a run it died on gets a failure row
   Worker& w = workers_[k];
   ::close(w.to);
   ::close(w.from);
+  if (w.current.empty() && !w.timed_out) {  // done: it exits on its own, reaped at the end (the others' answers do not wait)
+    finished_.push_back(w.pid);
+    workers_.erase(workers_.begin() + static_cast<long>(k));
+    return;
+  }
   int status = 0;
   ::waitpid(w.pid, &status, 0);
   for (const long run : w.current) {  // a group in lanes: each of its runs may have crashed it
@@ -147,6 +183,7 @@ void Pool::retire(std::size_t k) {  // close a worker and reap it; a run it died
     record(run, failure_object(why, termination), w.keys[run]);
     progress_.update(++done_);
   }
+  if (!w.queued.empty()) requeued_.push_back(std::move(w.queued));  // not begun: another worker runs it
   std::filesystem::remove(worker_log(o_, w.pid));
   workers_.erase(workers_.begin() + static_cast<long>(k));
 }
@@ -180,7 +217,7 @@ void Pool::kill_overdue() {
 }
 
 void Pool::export_now_and_then(bool final) {
-  if (o_.csv.empty() || !unexported_) return;
+  if (o_.csv.empty() || (!unexported_ && !final)) return;
   // Every 2 s, or less often when the export itself takes long (at most 1/50 of the time).
   if (!final && now_s() - last_export_ < std::max(2.0, 50 * export_cost_)) return;
   const double t0 = now_s();
@@ -200,7 +237,8 @@ BatchCount Pool::run() {
   progress_.update(0);
   std::vector<pollfd> fds;
   for (;;) {
-    while (workers_.size() < static_cast<std::size_t>(jobs) && next_ < groups_.size()) {  // (re)start workers
+    while (workers_.size() < static_cast<std::size_t>(jobs) && left()) {  // (re)start workers
+      timeline_mark("fork", static_cast<long>(workers_.size()));
       workers_.push_back(start_worker(runs_, o_));
       assign(workers_.back());
     }
@@ -215,8 +253,10 @@ BatchCount Pool::run() {
     db_.commit_if_due();
     export_now_and_then(false);
   }
+  timeline_mark("workers done");
   db_.commit();
   export_now_and_then(true);
+  for (const pid_t pid : finished_) ::waitpid(pid, nullptr, 0);
   progress_.update(done_, true);
   std::filesystem::remove_all(o_.scratch);
   return count_;

@@ -32,7 +32,7 @@ struct BatchOptions {
   bool keep_runs = false;         // write each run's folder (config.yaml, timeseries.csv, summary.json, stderr.log)
   double run_timeout = 0;         // wall-clock seconds per run (0: none); the worker is killed after it
   std::filesystem::path scratch;  // a folder for the workers' stderr (removed at the end)
-  std::filesystem::path csv;      // when set: runs.csv exported from the database every few seconds
+  std::filesystem::path csv;      // when set: runs.csv exported from the database every few seconds and at the end
   /// Runs per simulation in SIMD lanes (1: none; kLaneWidth: lane_groups.hpp) and the keys each
   /// lane has of its own (overrides under them do not change a run's shape).
   int lanes = 1;

@@ -10,6 +10,7 @@
 #include "csv.hpp"
 #include "ntrailer/error.hpp"
 #include "summary_schema.hpp"
+#include "timeline.hpp"
 
 namespace ntrailer {
 
@@ -112,22 +113,34 @@ std::vector<Column> schema_columns() {
 
 ResultsDb::ResultsDb(const std::filesystem::path& file, std::vector<Column> columns)
     : file_(file), columns_(std::move(columns)) {
-  if (sqlite3_open(file.c_str(), &db_) != SQLITE_OK) {
+  if (std::filesystem::exists(file)) open();  // an existing table is checked at once
+}
+
+void ResultsDb::open() {
+  if (db_) return;
+  const bool fresh = !std::filesystem::exists(file_);
+  timeline_mark("open db");
+  if (sqlite3_open(file_.c_str(), &db_) != SQLITE_OK) {
     const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
-    throw std::runtime_error("cannot open " + file.string() + ": " + why);
+    db_ = nullptr;
+    throw std::runtime_error("cannot open " + file_.string() + ": " + why);
   }
   try {
-    open_table();
-  } catch (...) {  // the destructor does not run for a constructor that throws
-    sqlite3_close(db_);
+    open_table(fresh);
+    timeline_mark("db opened");
+  } catch (...) {
+    in_transaction_ = false;
+    sqlite3_close(db_);  // (a transaction open is rolled back)
+    db_ = nullptr;
     throw;
   }
 }
 
-void ResultsDb::open_table() {
+void ResultsDb::open_table(bool fresh) {
   sqlite3_busy_timeout(db_, 10000);
   exec("PRAGMA synchronous=NORMAL");
+  if (fresh) begin_if_needed();  // created in the first rows' transaction: one sync to disk for both
   std::string create = "CREATE TABLE IF NOT EXISTS runs (id TEXT PRIMARY KEY";
   for (const Column& c : columns_) create += ", " + quoted(c.name) + (c.type.empty() ? "" : " " + c.type);
   exec(create + ")");
@@ -143,6 +156,7 @@ void ResultsDb::open_table() {
 
 ResultsDb::~ResultsDb() {
   try {
+    open();  // a batch without a row still leaves its (empty) table
     commit();
   } catch (...) {  // a destructor does not throw; the rows since the last commit are rerun on resume
   }
@@ -169,13 +183,16 @@ void ResultsDb::begin_if_needed() {
 void ResultsDb::commit() {
   if (!in_transaction_) return;
   in_transaction_ = false;
+  timeline_mark("commit");
   exec("COMMIT");
+  timeline_mark("committed");
 }
 
 bool ResultsDb::write_row(const char* verb, const std::string& id, const std::vector<Cell>& values) {
   if (values.size() != columns_.size())
     throw std::runtime_error(file_.string() + ": a row of " + std::to_string(values.size()) + " values for " +
                              std::to_string(columns_.size()) + " columns");
+  open();
   begin_if_needed();
   rows_.reset();
   std::unique_ptr<Statement>& prepared = prepared_[verb];
@@ -207,6 +224,7 @@ bool ResultsDb::insert_new(const std::string& id, const std::vector<Cell>& value
 }
 
 std::size_t ResultsDb::keep_only(const std::set<std::string>& ids) {
+  if (!db_) return 0;  // not created yet: no rows
   std::vector<std::string> gone;
   for (const auto& [id, values] : rows())
     if (!ids.count(id)) gone.push_back(id);
@@ -223,6 +241,7 @@ std::size_t ResultsDb::keep_only(const std::set<std::string>& ids) {
 
 std::map<std::string, std::string> ResultsDb::text_column(const std::string& column) {
   std::map<std::string, std::string> out;
+  if (!db_) return out;  // not created yet: no rows
   Statement s(db_, "SELECT id, " + quoted(column) + " FROM runs WHERE " + quoted(column) + " IS NOT NULL");
   while (s.step()) out[cell_text(s.cell(0))] = cell_text(s.cell(1));
   return out;
@@ -230,6 +249,7 @@ std::map<std::string, std::string> ResultsDb::text_column(const std::string& col
 
 const ResultsDb::Rows& ResultsDb::rows() {
   if (rows_) return *rows_;
+  open();
   Rows& out = rows_.emplace();
   Statement s(db_, "SELECT * FROM runs ORDER BY id");
   while (s.step()) {
@@ -241,6 +261,7 @@ const ResultsDb::Rows& ResultsDb::rows() {
 
 void ResultsDb::export_csv(const std::filesystem::path& file) {
   commit();
+  timeline_mark("export");
   CsvWriter csv;
   csv.text("id");
   for (const Column& c : columns_)
@@ -253,6 +274,7 @@ void ResultsDb::export_csv(const std::filesystem::path& file) {
     csv.end_row();
   }
   write_atomically(file, csv.str());
+  timeline_mark("exported");
 }
 
 }  // namespace ntrailer

@@ -45,7 +45,10 @@ inline constexpr const char* kResumeKey = "resume_key";
 class ResultsDb {
  public:
   /// Opens or creates `file` with table runs(id TEXT PRIMARY KEY, columns...). An existing table
-  /// with other columns is refused (InputError: a different kind of batch used this --out).
+  /// with other columns is refused (InputError: a different kind of batch used this --out). A
+  /// file that does not exist yet is created when the first row is written or the rows are read
+  /// (at the latest by the destructor), in the first rows' transaction: its creation, a sync to
+  /// disk of milliseconds, then overlaps a batch's first runs instead of preceding its workers.
   ResultsDb(const std::filesystem::path& file, std::vector<Column> columns);
   ~ResultsDb();
   ResultsDb(const ResultsDb&) = delete;
@@ -82,7 +85,8 @@ class ResultsDb {
 
   std::filesystem::path file_;
   std::vector<Column> columns_;
-  void open_table();  // creates or checks the table runs (the constructor's part after sqlite3_open)
+  void open();                  // opens (and creates) the file, if not yet
+  void open_table(bool fresh);  // creates or checks the table runs (open's part after sqlite3_open)
   sqlite3* db_ = nullptr;
   bool in_transaction_ = false;
   double transaction_start_ = 0;  // steady clock, s

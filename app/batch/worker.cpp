@@ -17,6 +17,7 @@
 #include "resume_key.hpp"
 #include "run_output.hpp"
 #include "summary_schema.hpp"
+#include "timeline.hpp"
 #include "yaml_view.hpp"
 
 namespace ntrailer {
@@ -188,9 +189,11 @@ void run_one(long index, const BatchRun& r, const BatchOptions& o, Kept& kept, c
   if (o.keep_runs) std::filesystem::create_directories(r.out);
   if (o.keep_runs) redirect_stderr(r.out / "stderr.log");
   else restart_worker_log(worker_log(o, ::getpid()), kept.log_opened);
+  timeline_mark("run", index);
   Loaded run = load_run(index, r, o, kept, stored, up);
   if (run.kept) return;
   send_result(index, run.config ? simulate_run(*run.config, r, o) : run.result, up);
+  timeline_mark("ran", index);
 }
 
 /// A group of runs of one shape (lane_groups.hpp), in the lanes of one simulation when they can;
@@ -255,15 +258,18 @@ Worker start_worker(const std::vector<BatchRun>& runs, const BatchOptions& o) {
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (::getppid() != parent) ::_exit(1);
     close_inherited({down[0], up[1]});
+    timeline_mark("worker");
     const int devnull = ::open("/dev/null", O_RDWR);
     ::dup2(devnull, STDIN_FILENO);
     ::dup2(devnull, STDOUT_FILENO);
     FILE* in = ::fdopen(down[0], "r");
     Kept kept{PluginRegistry({o.plugin_paths.begin(), o.plugin_paths.end()}), nullptr, {}, false};
     std::vector<std::pair<long, std::string>> group;
+    timeline_mark("worker ready");
     while (read_request(in, group))
       if (group.size() == 1) run_one(group[0].first, runs[group[0].first], o, kept, group[0].second, up[1]);
       else run_group(group, runs, o, kept, up[1]);
+    timeline_cpu();
     ::_exit(0);
   }
   ::close(down[0]);

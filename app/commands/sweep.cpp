@@ -36,6 +36,7 @@
 #include "ntrailer/lane_scalar.hpp"
 #include "ntrailer/plant_lanes.hpp"
 #include "sweep_spec.hpp"
+#include "timeline.hpp"
 
 namespace po = boost::program_options;
 
@@ -80,6 +81,7 @@ int parse_lanes(const std::string& lanes) {
 }  // namespace
 
 int cmd_sweep(const std::vector<std::string>& args) {
+  timeline_mark("sweep");
   std::string file, out, shard, lanes = "1";
   BatchOptions o;
   bool help = false, quiet = false;
@@ -112,17 +114,20 @@ int cmd_sweep(const std::vector<std::string>& args) {
   const auto [shard_i, shard_n] = parse_shard(shard);
   FolderLock lock(dir);
   const std::vector<BatchRun> runs = plan(spec, dir, shard_i, shard_n);
+  timeline_mark("planned");
   ResultsDb db(dir / "results.db", batch_columns(sweep_columns(spec)));
   finish_batch_options(o, dir);
   o.progress = !quiet;
   o.label = spec.name + (shard_n > 1 ? " shard " + shard : "");
   o.csv = dir / "runs.csv";
-  const BatchCount n = run_batch(runs, o, db);
-  db.export_csv(dir / "runs.csv");
+  const BatchCount n = run_batch(runs, o, db);  // its last act: runs.csv exported (o.csv)
   const PointStats points{grid_columns(spec), spec.success};  // with several runs per grid point
   std::cout << write_aggregate(dir, db, spec.samples > 1 ? &points : nullptr);
-  return batch_exit(n, db, std::to_string(runs.size()) + " of " + std::to_string(spec.runs) + " in this shard; rows in " +
-                               (dir / "results.db").string() + " and runs.csv");
+  timeline_mark("aggregated");
+  const int code = batch_exit(n, db, std::to_string(runs.size()) + " of " + std::to_string(spec.runs) +
+                                         " in this shard; rows in " + (dir / "results.db").string() + " and runs.csv");
+  timeline_cpu();
+  return code;
 }
 
 namespace {

@@ -20,6 +20,15 @@ from end_to_end import ROOT, quartiles, timed  # noqa: E402
 SIM2 = os.path.join(ROOT, "configs", "paper", "sim2.yaml")
 
 
+def write_spec(folder, samples):
+    """The sweep file of `samples` runs of 0.5 s of Sim2 (random plant.initial.x) in `folder`."""
+    spec = os.path.join(folder, "sweep.yaml")
+    with open(spec, "w") as f:
+        f.write(f"base: {SIM2}\nname: overhead\nseed: 1\nsamples: {samples}\n"
+                "random: {plant.initial.x: {uniform: [-0.1, 0.1]}}\nset: [horizon=0.5]\n")
+    return spec
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("ntrailer", nargs="*", default=[os.path.join(ROOT, "build", "bin", "ntrailer")])
@@ -28,10 +37,7 @@ def main():
     a = ap.parse_args()
     bins = [os.path.realpath(b) for b in a.ntrailer]
     with tempfile.TemporaryDirectory() as tmp:
-        spec = os.path.join(tmp, "sweep.yaml")
-        with open(spec, "w") as f:
-            f.write(f"base: {SIM2}\nname: overhead\nseed: 1\nsamples: {a.samples}\n"
-                    "random: {plant.initial.x: {uniform: [-0.1, 0.1]}}\nset: [horizon=0.5]\n")
+        spec = write_spec(tmp, a.samples)
         out = os.path.join(tmp, "out")
         commands = []
         for b in bins:

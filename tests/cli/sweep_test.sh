@@ -51,4 +51,17 @@ grep -q "invalid input: error: .*no tracker plugin 'nope'" "$tmp/crash/runs.csv"
 [ -s "$tmp/crash/runs/00000/timeseries.csv" ] && grep -q '"termination": "ok"' "$tmp/crash/runs/00000/summary.json" \
   && grep -q '"termination": "crashed"' "$tmp/crash/runs/00001/failure.json" && grep -q "no tracker plugin 'nope'" "$tmp/crash/runs/00002/stderr.log" \
   && ok "--keep-runs: run folders with summary, failure and stderr" || bad "--keep-runs folders: $(ls -R "$tmp/crash/runs" | head)"
+# Short runs are handed to a worker ahead: a worker that crashes on a run gives the run it was
+# handed next to a new worker (recorded as that run's own result, not as crashed).
+cat > "$tmp/ahead.yaml" <<EOT
+base: $src/configs/paper/sim2.yaml
+grid: {horizon: [1.01, 1.02, 1.03, 1.04, 1.05, 1.06], controller.tracker: [{plugin: vfo}, {plugin: vfo}, {plugin: throwing, params: {segfault: true}}]}
+EOT
+NTRAILER_BATCH_TIMELINE="$tmp/ahead.timeline" "$bin" sweep "$tmp/ahead.yaml" --out "$tmp/ahead" --plugin-path "$fixtures" --jobs 1 --quiet > "$tmp/ahead.log" 2>&1
+[ $? -eq 3 ] && [ "$(sqlite3 "$tmp/ahead/results.db" "select id from runs where termination = 'crashed' and status like 'crashed: signal 11%' order by id" | tr '\n' ' ')" = "00002 00005 00008 00011 00014 00017 " ] \
+  && [ "$(sqlite3 "$tmp/ahead/results.db" "select count(*) from runs where termination = 'ok'")" = 12 ] \
+  && ok "runs handed ahead: each crash is its own run's, the others ok" || bad "handed ahead: $(sqlite3 "$tmp/ahead/results.db" "select id, termination, status from runs")"
+# (the timeline shows a run handed out before the previous one was answered)
+awk '$3 == "assign" { a[$4] = NR } $3 == "answer" { b[$4] = NR } END { for (i in a) if ((i - 1) in b && a[i] < b[i - 1]) n++; exit !(n > 0) }' "$tmp/ahead.timeline" \
+  && ok "runs handed ahead (timeline)" || bad "no run handed ahead: $(head -40 "$tmp/ahead.timeline")"
 finish

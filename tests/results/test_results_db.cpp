@@ -105,3 +105,23 @@ TEST(Batch, KillComesAfterTheCoreLimitWhenThereIsOne) {
   }
   EXPECT_EQ(kill_after(0), 0);
 }
+
+TEST(ResultsDb, ANewFileIsCreatedWithItsFirstRows) {
+  const auto file = temp_db("fresh.db");
+  {
+    ResultsDb db(file, kColumns);
+    EXPECT_FALSE(std::filesystem::exists(file));  // nothing stored yet: no file, no rows
+    EXPECT_TRUE(db.text_column(kResumeKey).empty());
+    EXPECT_EQ(db.keep_only({}), 0u);
+    EXPECT_FALSE(std::filesystem::exists(file));
+    db.put("00000", {1LL, 0.5, 0.25, std::string("ok"), std::string("k")});
+    EXPECT_TRUE(std::filesystem::exists(file));
+    db.commit();
+    ResultsDb other(file, kColumns);  // the table and its row, committed together
+    EXPECT_EQ(other.text_column(kResumeKey), (std::map<std::string, std::string>{{"00000", "k"}}));
+  }
+  const auto empty = temp_db("empty.db");
+  { ResultsDb db(empty, kColumns); }  // a batch without a row still leaves its table
+  EXPECT_TRUE(ResultsDb(empty, kColumns).rows().empty());
+  EXPECT_THROW(ResultsDb(empty, {{"seed", "INTEGER"}}), InputError);
+}
