@@ -32,6 +32,7 @@ add_library(ntrailer_core SHARED
   src/simulator.cpp
   src/swept_path.cpp
   src/swept_region.cpp
+  src/swept_star.cpp
   src/trace_gears.cpp
   src/trace_reference.cpp
   src/traced_path.cpp

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "ntrailer/chord.hpp"
+#include "ntrailer/swept_star.hpp"
 
 namespace ntrailer {
 namespace {
@@ -77,6 +78,27 @@ Ring hull(const Footprint& f, int i, const Posture<double>& a, const Posture<dou
   Polygon h;
   bg::convex_hull(corners, h);
   return ring_of(h);
+}
+
+/// Whether body point {along, left} = c of a footprint lies inside the footprint at p, at least
+/// `margin` from its outline.
+bool holds(const Body& b, const Posture<double>& p, const Pt& c, double margin) {
+  const double dx = c[0] - p.x, dy = c[1] - p.y, co = std::cos(p.theta), si = std::sin(p.theta);
+  const double along = dx * co + dy * si, left = dy * co - dx * si;
+  return along >= -b.r + margin && along <= b.f - margin && std::abs(left) <= b.hw - margin;
+}
+
+/// The region of a run of turning-on-the-spot steps from poses[j0] (swept_region.hpp): the hull of
+/// each step's two footprints, as one star-shaped ring while the centre of the first footprint stays
+/// inside every footprint (by a quarter of the body's smaller half size); j0 is moved to the run's end.
+Ring spin_run(const Footprint& f, int i, const Body& b, std::span<const Posture<double>> poses, double limit, std::size_t& j0) {
+  const Point c = at(poses[j0], 0.5 * (b.f - b.r), 0.0);
+  const Pt centre{c.x(), c.y()};
+  const double margin = 0.25 * std::min(b.hw, 0.5 * (b.f + b.r));
+  std::vector<Ring> hulls{hull(f, i, poses[j0], poses[j0 + 1])};
+  for (++j0; j0 + 1 < poses.size() && classify(poses[j0], poses[j0 + 1], b, limit).spin && holds(b, poses[j0], centre, margin); ++j0)
+    hulls.push_back(hull(f, i, poses[j0], poses[j0 + 1]));
+  return hulls.size() == 1 ? hulls.front() : star_union(hulls, centre);
 }
 
 class Stretch {
@@ -171,8 +193,7 @@ std::vector<Ring> swept_region(const Footprint& f, int i, std::span<const Postur
   for (std::size_t j0 = 0; j0 + 1 < poses.size();) {
     const Step e = classify(poses[j0], poses[j0 + 1], body, limit);
     if (e.spin) {
-      out.push_back(hull(f, i, poses[j0], poses[j0 + 1]));
-      ++j0;
+      out.push_back(spin_run(f, i, body, poses, limit, j0));
       continue;
     }
     std::size_t j1 = j0 + 1;

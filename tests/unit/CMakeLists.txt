@@ -28,6 +28,7 @@ add_executable(ntrailer_unit_tests
   test_governor.cpp
   test_traced_path.cpp
   test_edge_grid.cpp
+  test_swept_star.cpp
   )
 target_link_libraries(ntrailer_unit_tests PRIVATE ntrailer_results GTest::gtest_main Threads::Threads)
 add_dependencies(ntrailer_unit_tests ntrailer_tracker_throwing fixture_bad_version fixture_not_a_plugin
