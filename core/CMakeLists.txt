@@ -28,6 +28,7 @@ add_library(ntrailer_core SHARED
   src/unicycle_reference.cpp
   src/sampled_loop.cpp
   src/sampled_segments.cpp
+  src/off_tracking.cpp
   src/scenario_metrics.cpp
   src/simulator.cpp
   src/swept_path.cpp

@@ -5,7 +5,7 @@
 namespace ntrailer {
 
 void RowLayout::append(const LogRecord& r, std::vector<double>& b) const {
-  b.insert(b.end(), {r.tau, r.t});
+  b.insert(b.end(), {r.tau, r.t, r.sampled ? 1.0 : 0.0});
   b.insert(b.end(), r.q.begin(), r.q.end());
   b.insert(b.end(), {r.ref.theta, r.ref.x, r.ref.y});
   if (r.beta_t.size() == N_) b.insert(b.end(), r.beta_t.begin(), r.beta_t.end());
@@ -27,6 +27,7 @@ LogRecord RowLayout::view(std::span<const double> row) const {
   LogRecord r{};
   r.tau = *p++;
   r.t = *p++;
+  r.sampled = *p++ != 0.0;
   r.q = take(N_ + 3);
   r.ref = {p[0], p[1], p[2]};
   p += 3;

@@ -7,10 +7,12 @@
 namespace ntrailer {
 
 RowThread::RowThread(CsvWriter& csv, RowLayout layout, const Reference& ref, std::vector<double> lengths,
-                     std::size_t rows_per_block, std::size_t queued_blocks)
+                     std::size_t rows_per_block, std::size_t queued_blocks, const Plant* off_tracking_of)
     : csv_(csv),
       layout_(layout),
       beta_t_(ref, std::move(lengths)),
+      plant_(off_tracking_of),
+      off_(plant_ ? std::optional<OffTracking>(std::in_place, *plant_) : std::nullopt),
       block_size_(std::max<std::size_t>(rows_per_block, 1) * layout.width()),
       queue_(std::max<std::size_t>(queued_blocks, 1)),
       thread_([this] { run(); }) {
@@ -60,7 +62,9 @@ void RowThread::write_block(std::vector<double>& block) {
     const std::span<double> row(block.data() + at, w);
     const std::vector<double>& beta = beta_t_.beta(RowLayout::tau(row));  // τ_k, in the order of the run
     std::copy(beta.begin(), beta.end(), layout_.beta_t(row).begin());
-    write_timeseries_row(csv_, layout_.view(row));
+    const LogRecord r = layout_.view(row);
+    write_timeseries_row(csv_, r);
+    if (off_ && r.sampled) off_->add(plant_->segments(r.q), r.v0);
   }
 }
 

@@ -4,7 +4,9 @@
 // thread computes each row's β_t (the flatness chain on Jets, with a RestingChain of its own: the
 // reference is immutable and shared read-only, the chain's held values are the thread's), formats
 // the row (write_timeseries_row) and writes it with the run's CsvWriter, which only it touches
-// until close(). The loop waits only while the queue is full.
+// until close(). The loop waits only while the queue is full. Given the plant, the thread also
+// measures the run's off-tracking (OffTracking of the rows with LogRecord::sampled: Plant::segments
+// of their q and their v_0, the values and order of the loop's PathMetrics), off the loop's thread.
 //
 // Errors: the first failed write (a full disk) stops the thread; the simulation thread's next hand
 // over, or close(), throws that same error ("cannot write FILE: REASON"), so the run ends with it
@@ -16,6 +18,7 @@
 
 #include "block_queue.hpp"
 #include "csv.hpp"
+#include "ntrailer/off_tracking.hpp"
 #include "ntrailer/resting_chain.hpp"
 #include "row_layout.hpp"
 
@@ -23,9 +26,11 @@ namespace ntrailer {
 
 class RowThread {
  public:
-  /// Starts the thread. `csv`, `ref` must outlive this object; `lengths`: L_1 … L_N of β_t's chain.
+  /// Starts the thread. `csv`, `ref` (and `off_tracking_of`) must outlive this object; `lengths`:
+  /// L_1 … L_N of β_t's chain; `off_tracking_of`: the plant whose off-tracking the thread measures
+  /// (none: not measured).
   RowThread(CsvWriter& csv, RowLayout layout, const Reference& ref, std::vector<double> lengths,
-            std::size_t rows_per_block = 256, std::size_t queued_blocks = 8);
+            std::size_t rows_per_block = 256, std::size_t queued_blocks = 8, const Plant* off_tracking_of = nullptr);
   /// Abandons what is still queued and joins the thread (a run ended by an exception).
   ~RowThread();
   RowThread(const RowThread&) = delete;
@@ -36,6 +41,8 @@ class RowThread {
   void record(const LogRecord& r);
   /// Hands the last block over and waits until every row is written; throws the thread's error.
   void close();
+  /// After close(): the off-tracking of the rows (OffTracking::max; none when not measured).
+  std::optional<double> off_tracking_max() const { return off_ ? off_->max() : std::nullopt; }
 
  private:
   void hand_over();
@@ -45,6 +52,8 @@ class RowThread {
   CsvWriter& csv_;
   RowLayout layout_;
   RestingChain beta_t_;  // the output thread's own
+  const Plant* plant_;
+  std::optional<OffTracking> off_;  // the output thread's own
   std::size_t block_size_;
   BlockQueue queue_;
   std::vector<double> block_;  // the simulation thread's block being filled

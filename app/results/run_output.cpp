@@ -39,9 +39,9 @@ RunOutput::RunOutput(std::filesystem::path dir, int trailers, const std::string&
   csv_->row(timeseries_columns(trailers, signals, commanded, clock));
 }
 
-void RunOutput::write_on_thread(const Reference& ref, std::vector<double> lengths) {
-  const int N = static_cast<int>(lengths.size());
-  rows_ = std::make_unique<RowThread>(*csv_, RowLayout(N, signals_, commanded_, clock_), ref, std::move(lengths));
+void RunOutput::write_on_thread(const Reference& ref, const Plant& plant) {
+  rows_ = std::make_unique<RowThread>(*csv_, RowLayout(plant.trailers(), signals_, commanded_, clock_), ref,
+                                      plant.lengths(), 256, 8, &plant);
 }
 
 void RunOutput::record(const LogRecord& r) {
@@ -49,11 +49,15 @@ void RunOutput::record(const LogRecord& r) {
   else write_timeseries_row(*csv_, r);
 }
 
-void RunOutput::finish(const RunSummary& s, const std::string& name) {
-  if (rows_) rows_->close();
+RunSummary RunOutput::finish(RunSummary s, const std::string& name) {
+  if (rows_) {
+    rows_->close();
+    s.off_tracking_max = rows_->off_tracking_max();
+  }
   csv_->close();
   std::filesystem::rename(dir_ / "timeseries.csv.partial", dir_ / "timeseries.csv");
   write_atomically(dir_ / "summary.json", summary_json(s, name));
+  return s;
 }
 
 bool writer_thread(const Config& c, bool single_run) {
@@ -65,10 +69,9 @@ RunSummary run_to_folder(const Config& c, const RunSetup& setup, const std::file
   RunOutput writer(out, c.trailers(), to_yaml(c), setup.active().signal_names(), c.actuator.has_value(),
                    setup.governor.has_value());
   const ClosedLoop loop = setup.loop();
-  if (threaded) writer.write_on_thread(loop.reference, loop.plant.lengths());
+  if (threaded) writer.write_on_thread(loop.reference, loop.plant);
   const RunSummary s = simulate(loop, [&](const LogRecord& r) { writer.record(r); }, writer.beta_t());
-  writer.finish(s, c.name);
-  return s;
+  return writer.finish(s, c.name);
 }
 
 }  // namespace ntrailer

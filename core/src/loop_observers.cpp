@@ -127,7 +127,8 @@ std::optional<LoopStop> SampleLog::on_control(const LoopState& s) {
   sink_(LogRecord{s.t(), s.continuous(), ref.q, beta_t, s.error(), s.input().omega0, s.input().v0, beta_d,
                   s.signal_names(), s.signals(),
                   commanded_ ? std::optional<ControlOutput>(s.commanded()) : std::nullopt,
-                  clock_ ? std::optional<LogRecord::Clock>({tau, s.clock_rate()}) : std::nullopt, tau});
+                  clock_ ? std::optional<LogRecord::Clock>({tau, s.clock_rate()}) : std::nullopt, tau,
+                  s.k() % every_ == 0});
   return std::nullopt;
 }
 

@@ -32,8 +32,9 @@ double total_length(const Plant& plant) {
 }
 }  // namespace
 
-PathMetrics::PathMetrics(const SampledSegments& segments)
-    : segments_(segments), tolerance_(2e-5 * total_length(segments.plant())), tractor_(tolerance_), trailer_(tolerance_) {}
+PathMetrics::PathMetrics(const SampledSegments& segments, bool off_tracking) : segments_(segments) {
+  if (off_tracking) off_.emplace(segments.plant());
+}
 
 std::optional<LoopStop> PathMetrics::on_sample(const LoopState& s) {
   if (!segments_.sampled(s.k())) return std::nullopt;
@@ -47,28 +48,14 @@ std::optional<LoopStop> PathMetrics::on_sample(const LoopState& s) {
 }
 
 std::optional<LoopStop> PathMetrics::on_control(const LoopState& s) {
-  if (!segments_.sampled(s.k())) return std::nullopt;
-  const std::vector<Posture<double>>& seg = segments_.latest();
-  const Posture<double>&tractor = seg.front(), &trailer = seg.back();
-  const double v0 = s.input().v0;
-  const int gear = v0 > 0.0 ? 1 : v0 < 0.0 ? -1 : gear_;
-  if (gear_ != 0 && gear != gear_) {  // a gear change: the leader's trace starts again
-    tractor_ = TracedPath(tolerance_);
-    trailer_ = TracedPath(tolerance_);
-  }
-  gear_ = gear;
-  tractor_.append(tractor.x, tractor.y);
-  trailer_.append(trailer.x, trailer.y);
-  const std::optional<double> d = gear_ >= 0 ? tractor_.abreast_distance(trailer.x, trailer.y)
-                                             : trailer_.abreast_distance(tractor.x, tractor.y);
-  if (d) off_max_ = std::max(off_max_.value_or(0.0), *d);
+  if (off_ && segments_.sampled(s.k())) off_->add(segments_.latest(), s.input().v0);
   return std::nullopt;
 }
 
 void PathMetrics::finish(RunSummary& out, double jackknife_limit, const Posture<double>& e_end) const {
   out.cross_track_max = cross_max_;
   out.cross_track_rms = std::sqrt(cross_sq_ / static_cast<double>(std::max(1L, samples_)));
-  out.off_tracking_max = off_max_;
+  out.off_tracking_max = off_ ? off_->max() : std::nullopt;
   out.jack_knife_margin = jackknife_limit - out.max_abs_beta;
   out.completed = out.ok() && std::hypot(e_end.x, e_end.y) <= 0.1 * total_length(segments_.plant());
   out.time_lost = 0.0;

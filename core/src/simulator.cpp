@@ -33,11 +33,12 @@ RunRecorder::RunRecorder(const ClosedLoop& loop, const LogSink& log, double h, l
       beta_t_(loop.reference, loop.plant.lengths()),
       logger_(log, loop.controller, beta_t_, every_, steps, loop.actuator.has_value(), loop.governor.has_value(), by),
       segments_(loop.plant, every_),
-      path_(segments_),
+      path_(segments_, !(log && by == LogBetaT::BySink)),  // BySink: the sink measures the off-tracking
       step_times_(in_lanes ? 0 : steps + 1) {
   observers_ = {&step_times_, &finite_,     &metrics_,   &inputs_,  // every step timed
                 &segments_,   &path_,       &jack_knife_, &divergence_};
   if (in_lanes) observers_.erase(observers_.begin());
+  if (log && by == LogBetaT::BySink && !loop.footprint) std::erase(observers_, &segments_);  // none reads them
   if (loop.options.wall_time_limit > 0.0) observers_.push_back(&wall_);
   if (log) observers_.push_back(&logger_);
   if (loop.footprint) observers_.push_back(&swept_.emplace(segments_, *loop.footprint));

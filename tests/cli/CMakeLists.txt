@@ -44,3 +44,7 @@ endif()
 add_test(NAME cli.lanes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lanes_test.sh $<TARGET_FILE:ntrailer> ${PROJECT_SOURCE_DIR}
          ${PROJECT_BINARY_DIR}/test-fixtures)
 set_tests_properties(cli.lanes PROPERTIES LABELS cli TIMEOUT 300)
+# The shared libraries a plain run loads: no SQLite or Ipopt (start-up, issue 14).
+add_test(NAME cli.startup_libraries COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/startup_libraries_test.sh
+         $<TARGET_FILE:ntrailer> ${PROJECT_SOURCE_DIR} ${NTRAILER_STATIC_THIRD_PARTY})
+set_tests_properties(cli.startup_libraries PROPERTIES LABELS cli)

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "config.hpp"
@@ -94,15 +95,18 @@ TEST(RowThread, SmallBlocksWriteTheSynchronousBytes) {
 }
 
 // Whole runs, threaded against synchronous: timeseries.csv byte for byte and the summary's values
-// (e_beta_norm_final needs the loop's chain passed at the logged times). Sim1 (no actuator) and the
-// lane change with the actuator and the governor (the command and the clock in the rows; the path
-// ends within the horizon, so β_t is held at the end).
+// (e_beta_norm_final needs the loop's chain passed at the logged times; the off-tracking, which the
+// thread measures from the rows, in the returned summary and in summary.json). Sim1 (no actuator, no
+// footprint: the loop computes no segments at all), the lane change with the actuator and the
+// governor (the command and the clock in the rows; the path ends within the horizon, so β_t is held
+// at the end) and the reverse docking past its cusp at 26.2 s (the gear change restarts the traces).
 TEST(RowThread, ThreadedRunsWriteTheSynchronousFiles) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> runs{
       {"configs/paper/sim1.yaml", {"horizon=3"}},
       {"configs/scenarios/lane-change-governor.yaml",  // faster, so that the path ends at τ = 10.2 s of t = 14 s
        {"reference.params.speed=0.5", "reference.params.acceleration=0.5", "reference.params.lateral_acceleration=0.5",
-        "horizon=14"}}};
+        "horizon=14"}},
+      {"configs/scenarios/reverse-docking.yaml", {"horizon=30"}}};
   for (const auto& [config, sets] : runs) {
     const auto d = temp("files");
     const RunSummary a = run(config, sets, d / "sync", false), b = run(config, sets, d / "thread", true);
@@ -113,7 +117,14 @@ TEST(RowThread, ThreadedRunsWriteTheSynchronousFiles) {
     EXPECT_EQ(a.e_norm_final, b.e_norm_final) << config;
     EXPECT_EQ(a.e_beta_norm_final, b.e_beta_norm_final) << config;
     EXPECT_EQ(a.e_norm_integral, b.e_norm_integral) << config;
-    EXPECT_TRUE(std::filesystem::exists(d / "thread" / "summary.json"));
+    ASSERT_TRUE(b.off_tracking_max) << config;
+    EXPECT_EQ(a.off_tracking_max, b.off_tracking_max) << config;
+    EXPECT_EQ(a.cross_track_max, b.cross_track_max) << config;
+    const auto off_tracking = [&](const char* run) {
+      return nlohmann::json::parse(slurp(d / run / "summary.json")).at("off_tracking_max");
+    };
+    EXPECT_EQ(off_tracking("thread"), *b.off_tracking_max) << config;
+    EXPECT_EQ(off_tracking("sync"), off_tracking("thread")) << config;
   }
 }
 
@@ -127,7 +138,8 @@ TEST(RowThread, FullDiskEndsTheRunWithTheWritersMessage) {
   std::string error;
   try {
     RunOutput out(d, 3, "name: x\n", {"a", "b"}, true);
-    out.write_on_thread(ref, {0.25, 0.25, 0.25});
+    const StandardNTrailer plant({0.25, 0.25, 0.25});
+    out.write_on_thread(ref, plant);
     ASSERT_EQ(out.beta_t(), LogBetaT::BySink);
     for (int i = 0; i < 1000000; ++i) out.record(recs.at(i % 2));
     out.finish(RunSummary{}, "x");

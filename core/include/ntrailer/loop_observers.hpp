@@ -121,13 +121,18 @@ struct LogRecord {
   /// τ_k, the reference time of the sample (= t without the governor): where the sink evaluates
   /// β_t itself (LogBetaT::BySink).
   double tau = 0.0;
+  /// One of the every-th samples, where the scenario metrics measure (false: the last sample,
+  /// logged besides them): the rows the sink measures the off-tracking of (LogBetaT::BySink).
+  bool sampled = true;
 };
 
 using LogSink = std::function<void(const LogRecord&)>;
 
 /// Who computes a logged row's β_t: SampleLog (LogRecord::beta_t), or the sink from LogRecord::tau
 /// with a RestingChain of its own (e.g. on an output thread; the run's own chain is then only
-/// passed the logged times, so e_beta_norm_final is the same either way).
+/// passed the logged times, so e_beta_norm_final is the same either way). BySink leaves the
+/// off-tracking to the sink too (OffTracking fed Plant::segments of the rows' q and their v_0 where
+/// LogRecord::sampled): the summary of simulate() then has no off_tracking_max, the sink's is the run's.
 enum class LogBetaT { InRecord, BySink };
 
 /// Every `every`-th sample and the last one to `sink`, with the controller's signals.

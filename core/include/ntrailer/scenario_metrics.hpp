@@ -3,11 +3,11 @@
 // writing its fields of RunSummary in finish().
 #pragma once
 
+#include "ntrailer/off_tracking.hpp"
 #include "ntrailer/plant.hpp"
 #include "ntrailer/run_summary.hpp"
 #include "ntrailer/sampled_loop.hpp"
 #include "ntrailer/sampled_segments.hpp"
-#include "ntrailer/traced_path.hpp"
 
 namespace ntrailer {
 
@@ -34,13 +34,10 @@ class InputMetrics final : public LoopObserver {
 ///                reference has no end: its end is the horizon's posture).
 class PathMetrics final : public LoopObserver {
  public:
-  /// The off-tracking is measured within a direction of travel: a gear change (the applied v_0
-  /// changes sign; v_0 = 0 keeps the gear) starts both traced paths again, so after a cusp the new
-  /// leader is not compared with the path it drove before it.
-  /// The traced paths are thinned to chords within 2·10⁻⁵ Σ L_i (traced_path.hpp): the off-tracking
-  /// is that close to the one of the polyline through every sample. `segments` (before this in
-  /// the observer list) gives the postures at the sampled times.
-  explicit PathMetrics(const SampledSegments& segments);
+  /// The off-tracking: OffTracking (off_tracking.hpp), fed here unless `off_tracking` is false (the
+  /// log's sink measures it from the logged rows, LogBetaT::BySink: off_tracking_max is then left
+  /// none). `segments` (before this in the observer list) gives the postures at the sampled times.
+  explicit PathMetrics(const SampledSegments& segments, bool off_tracking = true);
   std::optional<LoopStop> on_sample(const LoopState& s) override;
   std::optional<LoopStop> on_control(const LoopState& s) override;
   /// jack_knife_margin = limit − out.max_abs_beta (RunMetrics); time_lost = 0 (no governor);
@@ -49,10 +46,7 @@ class PathMetrics final : public LoopObserver {
 
  private:
   const SampledSegments& segments_;
-  double tolerance_;
-  TracedPath tractor_, trailer_;  // since the last gear change
-  int gear_ = 0;                  // sign of the last nonzero applied v_0 (0: none yet)
-  std::optional<double> off_max_;
+  std::optional<OffTracking> off_;  // none: measured by the log's sink
   long samples_ = 0;
   double cross_max_ = 0.0, cross_sq_ = 0.0;
 };

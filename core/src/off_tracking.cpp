@@ -1,0 +1,28 @@
+#include "ntrailer/off_tracking.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace ntrailer {
+
+OffTracking::OffTracking(const Plant& plant)
+    : tolerance_(2e-5 * std::accumulate(plant.lengths().begin(), plant.lengths().end(), 0.0)),
+      tractor_(tolerance_),
+      trailer_(tolerance_) {}
+
+void OffTracking::add(std::span<const Posture<double>> segments, double v0) {
+  const Posture<double>&tractor = segments.front(), &trailer = segments.back();
+  const int gear = v0 > 0.0 ? 1 : v0 < 0.0 ? -1 : gear_;
+  if (gear_ != 0 && gear != gear_) {  // a gear change: the leader's trace starts again
+    tractor_ = TracedPath(tolerance_);
+    trailer_ = TracedPath(tolerance_);
+  }
+  gear_ = gear;
+  tractor_.append(tractor.x, tractor.y);
+  trailer_.append(trailer.x, trailer.y);
+  const std::optional<double> d = gear_ >= 0 ? tractor_.abreast_distance(trailer.x, trailer.y)
+                                             : trailer_.abreast_distance(tractor.x, tractor.y);
+  if (d) max_ = std::max(max_.value_or(0.0), *d);
+}
+
+}  // namespace ntrailer
