@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """What the scenario metrics cost a run (docs/performance.md, "Scenario metrics"): several `ntrailer`
 binaries run interleaved, one process at a time, on the runs of that section; per binary and run the
-median CPU time (user + system of the child, from wait4) and its interquartile range over --runs
-repetitions. The metrics' cost of a binary is its median over the first binary's (give first a
+median CPU time (user + system of the child, from wait4) and wall time, each with its interquartile
+range over --runs repetitions. The metrics' cost of a binary is its median over the first binary's (give first a
 build without the metrics observers, e.g. simulator.cpp with InputMetrics, PathMetrics and
 SweptPath taken out of the observer list). A binary given as BINARY@LIBDIR runs with
 LD_LIBRARY_PATH=LIBDIR (ahead of its RUNPATH): another build's libntrailer_core.so, e.g. the one
@@ -45,13 +45,13 @@ def runs(tmp):
 
 
 def run_once(binary, args):
-    """The CPU time of one run of BINARY or BINARY@LIBDIR (module docstring)."""
+    """(wall s, CPU s) of one run of BINARY or BINARY@LIBDIR (module docstring)."""
     path, _, libdir = binary.partition("@")
     saved = os.environ.get("LD_LIBRARY_PATH")
     if libdir:
         os.environ["LD_LIBRARY_PATH"] = libdir
     try:
-        return timed([os.path.realpath(path)] + args)[1]
+        return timed([os.path.realpath(path)] + args)
     finally:
         if libdir:
             if saved is None:
@@ -69,20 +69,21 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "out")
         cases = runs(tmp)
-        cpu = {(c, b): [] for c in range(len(cases)) for b in bins}
+        times = {(c, b): [] for c in range(len(cases)) for b in bins}
         for _ in range(a.runs):
             for c, (_, config, sets) in enumerate(cases):
                 for b in bins:
-                    cpu[(c, b)].append(run_once(b, ["run", config, "-o", out] + [x for s in sets for x in ("--set", s)]))
-    for c, (label, _, _) in enumerate(cases):
-        base = statistics.median(cpu[(c, bins[0])])
-        cells = []
-        for b in bins:
-            xs = cpu[(c, b)]
-            lo, hi = quartiles(xs)
-            m = statistics.median(xs)
-            cells.append(f"{m * 1e3:.1f} ms ({lo * 1e3:.1f}-{hi * 1e3:.1f}) {100 * (m / base - 1):+.1f} %")
-        print(f"{label}: " + " | ".join(cells))
+                    times[(c, b)].append(run_once(b, ["run", config, "-o", out] + [x for s in sets for x in ("--set", s)]))
+    for kind, k in (("CPU", 1), ("wall", 0)):
+        for c, (label, _, _) in enumerate(cases):
+            base = statistics.median(t[k] for t in times[(c, bins[0])])
+            cells = []
+            for b in bins:
+                xs = [t[k] for t in times[(c, b)]]
+                lo, hi = quartiles(xs)
+                m = statistics.median(xs)
+                cells.append(f"{m * 1e3:.1f} ms ({lo * 1e3:.1f}-{hi * 1e3:.1f}) {100 * (m / base - 1):+.1f} %")
+            print(f"{kind}, {label}: " + " | ".join(cells))
     print("binaries: " + " | ".join(bins))
 
 
