@@ -90,13 +90,14 @@ bool holds(const Body& b, const Posture<double>& p, const Pt& c, double margin) 
 
 /// The region of a run of turning-on-the-spot steps from poses[j0] (swept_region.hpp): the hull of
 /// each step's two footprints, as one star-shaped ring while the centre of the first footprint stays
-/// inside every footprint (by a quarter of the body's smaller half size); j0 is moved to the run's end.
+/// inside every footprint (by a quarter of the body's smaller half size; a body of no length has no
+/// inside: a hull per step); j0 is moved to the run's end.
 Ring spin_run(const Footprint& f, int i, const Body& b, std::span<const Posture<double>> poses, double limit, std::size_t& j0) {
   const Point c = at(poses[j0], 0.5 * (b.f - b.r), 0.0);
   const Pt centre{c.x(), c.y()};
   const double margin = 0.25 * std::min(b.hw, 0.5 * (b.f + b.r));
   std::vector<Ring> hulls{hull(f, i, poses[j0], poses[j0 + 1])};
-  for (++j0; j0 + 1 < poses.size() && classify(poses[j0], poses[j0 + 1], b, limit).spin && holds(b, poses[j0], centre, margin); ++j0)
+  for (++j0; margin > 0 && j0 + 1 < poses.size() && classify(poses[j0], poses[j0 + 1], b, limit).spin && holds(b, poses[j0], centre, margin); ++j0)
     hulls.push_back(hull(f, i, poses[j0], poses[j0 + 1]));
   return hulls.size() == 1 ? hulls.front() : star_union(hulls, centre);
 }
