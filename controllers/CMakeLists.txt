@@ -56,6 +56,8 @@ if(NTRAILER_BUILD_TESTS)
     test/test_nmpc.cpp
     test/test_ipopt.cpp
     test/test_qp.cpp
+    test/test_qp_accuracy.cpp
+    test/qp_reference.cpp
     test/test_stage_qp.cpp
     test/test_tvlqr.cpp)
   target_link_libraries(ntrailer_baselines_tests PRIVATE ntrailer_baselines_ipopt GTest::gtest_main)

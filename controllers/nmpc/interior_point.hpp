@@ -24,9 +24,8 @@ struct QpOptions {
   /// driving μ down (by ≈ 200× an iteration, σ → 1e-17), the barrier weights of active rows pass
   /// 1e20 and the Newton directions lose their accuracy: the residual then grows by orders of
   /// magnitude and the QP ends at the iteration limit (tight rate bounds, docs/baselines.md §3).
-  /// A floor of tolerance / 10 stops μ there. Not the default: it moves the last iterates of QPs
-  /// that converge today (the recorded runs' bits).
-  double centring_floor = 0.0;
+  /// A floor of tolerance / 10 (the default) stops μ there.
+  double centring_floor = 1e-11;
 };
 
 struct QpResult {

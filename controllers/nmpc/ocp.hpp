@@ -13,8 +13,10 @@
 // forms (QpForm): condensed — the states eliminated (δS = G δU + g), a dense QP in δU (qp.hpp),
 // O(H³) — or stage-wise — states and inputs kept, the Newton systems by a Riccati recursion
 // (stage_qp.hpp), O(H). The two give the same interior-point iterates up to round-off, with or
-// without rate bounds: inputs within the QP's tolerance of each other (measured ≤ 1e-8). The cost
-// is quadratic, so Gauss–Newton is its exact Hessian.
+// without rate bounds; but condensing the unstable (reversing) prediction squares its growth in
+// the Hessian (cond₂ up to 1e15 at H = 80), so at long horizons only the stage-wise form's
+// round-off stays small: it is the default (docs/baselines.md §3). The cost is quadratic, so
+// Gauss–Newton is its exact Hessian.
 #pragma once
 
 #include <limits>
@@ -22,6 +24,7 @@
 
 #include "ntrailer/baselines/reference_lq.hpp"
 #include "nmpc/qp.hpp"
+#include "nmpc/stage_qp.hpp"
 
 namespace ntrailer::baselines {
 
@@ -47,7 +50,7 @@ struct OcpParameters {
   double omega_rate_max = std::numeric_limits<double>::infinity(),
          v_rate_max = std::numeric_limits<double>::infinity();  // [rad/s², m/s²]
   double beta_max = 2.6;  // jack-knife limit 2.8 − margin 0.2 [rad]
-  QpForm qp_form = QpForm::condensed;
+  QpForm qp_form = QpForm::riccati;  // the accurate one at long horizons (docs/baselines.md §3)
 };
 
 /// The shooting nodes and controls of one horizon starting at t0, with the reference on its grid.
@@ -58,6 +61,16 @@ struct Trajectory {
   Matrix xr;  // q_t(τ_k), n×(H+1)
   Matrix ur;  // u_t(τ_k), 2×H
   Matrix P;   // terminal weight (n×n)
+};
+
+/// One real-time iteration's QP in both forms (Ocp::qp_data), for the studies and tests of the
+/// forms' accuracy: the stage-wise QP is the original one (inputs and states, the linearised
+/// dynamics as equalities); the condensed one is in δU alone with δS = G δU + g.
+struct RtiQp {
+  StageQp stagewise;
+  Qp condensed;
+  Matrix G;
+  Vector g;
 };
 
 struct IterationStats {
@@ -87,6 +100,9 @@ class Ocp {
   IterationStats iterate(Trajectory& z, const Vector& q, const Input& u_prev, double dt_prev,
                          const QpOptions& qp = {}) const;
 
+  /// The QP that iterate() would solve at z, in both forms (nothing solved, z unchanged).
+  RtiQp qp_data(const Trajectory& z, const Vector& q, const Input& u_prev, double dt_prev) const;
+
   /// Whether omega_rate_max or v_rate_max is finite.
   bool has_rate_bounds() const;
   /// The bounds (lower, upper) on the first input u_0: the input box, intersected with
@@ -105,6 +121,8 @@ class Ocp {
                             const QpOptions& qo) const;
   rti::Step solve_stagewise(const Trajectory& z, const rti::Linearization& lin, const rti::InputBounds& b,
                             const QpOptions& qo) const;
+  Qp condensed_qp(const Trajectory& z, const Matrix& G, const Vector& g, const rti::InputBounds& b) const;
+  StageQp stagewise_qp(const Trajectory& z, const rti::Linearization& lin, const rti::InputBounds& b) const;
 
   FullModel model_;
   OcpParameters p_;

@@ -113,10 +113,23 @@ std::pair<Input, Input> Ocp::first_input_bounds(const Input& u_prev, double dt_p
   return {lo, hi};
 }
 
+RtiQp Ocp::qp_data(const Trajectory& z, const Vector& q, const Input& u_prev, double dt_prev) const {
+  const rti::Linearization lin = linearize(model_, z, q, p_.stage_dt, p_.substeps);
+  const rti::InputBounds b = input_bounds(z, u_prev, dt_prev);
+  Condensed c = condense(lin, state_size());
+  RtiQp r{stagewise_qp(z, lin, b), condensed_qp(z, c.G, c.g, b), std::move(c.G), std::move(c.g)};
+  return r;
+}
+
 rti::Step Ocp::solve_condensed(const Trajectory& z, const rti::Linearization& lin, const rti::InputBounds& b,
                                const QpOptions& qo) const {
+  const Condensed c = condense(lin, state_size());
+  const QpResult res = solve_qp(condensed_qp(z, c.G, c.g, b), qo);
+  return {res.x, c.G * res.x + c.g, res.iterations, res.converged};
+}
+
+Qp Ocp::condensed_qp(const Trajectory& z, const Matrix& G, const Vector& g, const rti::InputBounds& b) const {
   const int n = state_size(), N = model_.trailers(), H = p_.stages, nu = 2 * H;
-  const Condensed c = condense(lin, n);
   const Eigen::Map<const Vector> s(z.s.data(), n * (H + 1)), xr(z.xr.data(), n * (H + 1));
   const Eigen::Map<const Vector> u(z.u.data(), nu), ur(z.ur.data(), nu);
 
@@ -125,13 +138,13 @@ rti::Step Ocp::solve_condensed(const Trajectory& z, const rti::Linearization& li
   for (int k = 0; k < H; ++k) w.segment(n * k, n) = qdiag_;
   w.tail(n).setZero();  // the terminal node's weight P is a full matrix, added below
   for (int k = 0; k < H; ++k) wr.segment(2 * k, 2) = rdiag_;
-  const Vector rs = s + c.g - xr;
-  const Matrix WG = w.cwiseSqrt().asDiagonal() * c.G;
+  const Vector rs = s + g - xr;
+  const Matrix WG = w.cwiseSqrt().asDiagonal() * G;
   Qp qp;
   qp.H = 2.0 * WG.transpose() * WG;
   qp.H.diagonal() += 2.0 * wr;
-  qp.g = 2.0 * (c.G.transpose() * w.cwiseProduct(rs) + wr.cwiseProduct(u - ur));
-  const auto GH = c.G.bottomRows(n);
+  qp.g = 2.0 * (G.transpose() * w.cwiseProduct(rs) + wr.cwiseProduct(u - ur));
+  const auto GH = G.bottomRows(n);
   qp.H.noalias() += 2.0 * GH.transpose() * z.P * GH;
   qp.g.noalias() += 2.0 * GH.transpose() * (z.P * rs.tail(n));
   qp.lb = b.lb;
@@ -145,9 +158,9 @@ rti::Step Ocp::solve_condensed(const Trajectory& z, const rti::Linearization& li
   for (int k = 1; k <= H; ++k)
     for (int i = 0; i < N; ++i) {
       const int r = N * (k - 1) + i, row = n * k + i;
-      qp.C.row(r) = c.G.row(row);
-      qp.cl[r] = -p_.beta_max - (s[row] + c.g[row]);
-      qp.cu[r] = p_.beta_max - (s[row] + c.g[row]);
+      qp.C.row(r) = G.row(row);
+      qp.cl[r] = -p_.beta_max - (s[row] + g[row]);
+      qp.cu[r] = p_.beta_max - (s[row] + g[row]);
     }
   for (int k = 1; k < H && b.rates; ++k)
     for (int j = 0; j < 2; ++j) {
@@ -158,9 +171,7 @@ rti::Step Ocp::solve_condensed(const Trajectory& z, const rti::Linearization& li
       qp.cl[r] = -b.rate[j] * p_.stage_dt - du;
       qp.cu[r] = b.rate[j] * p_.stage_dt - du;
     }
-
-  const QpResult res = solve_qp(qp, qo);
-  return {res.x, c.G * res.x + c.g, res.iterations, res.converged};
+  return qp;
 }
 
 /// The stage-wise form: stage k holds δu_k and δs_{k+1}. With rate bounds the state is augmented by
@@ -170,6 +181,15 @@ rti::Step Ocp::solve_condensed(const Trajectory& z, const rti::Linearization& li
 /// stage 0's rate is in the first input's box): the condensed form's rows, start and Newton steps.
 rti::Step Ocp::solve_stagewise(const Trajectory& z, const rti::Linearization& lin, const rti::InputBounds& b,
                                const QpOptions& qo) const {
+  const int n = state_size(), H = p_.stages, nx = b.rates ? n + 2 : n;
+  const QpResult res = solve_stage_qp(stagewise_qp(z, lin, b), qo);
+  rti::Step step{res.x.head(2 * H), Vector(n * (H + 1)), res.iterations, res.converged};
+  step.ds.head(n) = lin.x0;
+  for (int k = 0; k < H; ++k) step.ds.segment(n * (k + 1), n) = res.x.segment(2 * H + nx * k, n);
+  return step;
+}
+
+StageQp Ocp::stagewise_qp(const Trajectory& z, const rti::Linearization& lin, const rti::InputBounds& b) const {
   const int n = state_size(), N = model_.trailers(), H = p_.stages, nx = b.rates ? n + 2 : n;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   StageQp qp;
@@ -207,11 +227,7 @@ rti::Step Ocp::solve_stagewise(const Trajectory& z, const rti::Linearization& li
     st.lg = -band - du;
     st.ug = band - du;
   }
-  const QpResult res = solve_stage_qp(qp, qo);
-  rti::Step step{res.x.head(2 * H), Vector(n * (H + 1)), res.iterations, res.converged};
-  step.ds.head(n) = lin.x0;
-  for (int k = 0; k < H; ++k) step.ds.segment(n * (k + 1), n) = res.x.segment(2 * H + nx * k, n);
-  return step;
+  return qp;
 }
 
 }  // namespace ntrailer::baselines

@@ -38,9 +38,14 @@ class NmpcPlugin final : public ControllerFactory {
     v.push_back(ParameterSpec::real("v_rate_max", 0.0, "|v̇_0| bound (0: none)", "m/s^2").at_least(0.0));
     v.push_back(ParameterSpec::text("solver", "rti", {"rti", "ipopt"},
                                     "rti: one Gauss-Newton SQP step per update; ipopt: converged by Ipopt"));
-    v.push_back(ParameterSpec::text("qp", "condensed", {"condensed", "riccati"},
-                                    "RTI QP form: condensed (dense, O(H^3)) or riccati (stage-wise, O(H)); "
-                                    "same steps to the QP tolerance (with rate bounds: the state augmented by the input)"));
+    v.push_back(ParameterSpec::text("qp", "riccati", {"riccati", "condensed"},
+                                    "RTI QP form: riccati (stage-wise, O(H); accurate at long horizons) or condensed "
+                                    "(dense, O(H^3); its Hessian's conditioning grows with the unstable prediction)"));
+    v.push_back(ParameterSpec::real("qp_tolerance", d.qp.tolerance, "interior point: tolerance on the scaled KKT residuals")
+                    .positive());
+    v.push_back(ParameterSpec::real("qp_centring_floor", d.qp.centring_floor,
+                                    "interior point: floor on the centring target σμ (0: Mehrotra's rule as is)")
+                    .at_least(0.0));
     v.push_back(ParameterSpec::real("beta_max", d.ocp.beta_max, "|β_i| bound: the jack-knife limit less a margin", "rad")
                     .positive());
     v.push_back(ParameterSpec::boolean("off_axle", true,
@@ -64,6 +69,8 @@ class NmpcPlugin final : public ControllerFactory {
     o.beta_max = v.real("beta_max");
     o.qp_form = v.text("qp") == "riccati" ? QpForm::riccati : QpForm::condensed;
     p_.update_period = v.real("update_period");
+    p_.qp.tolerance = v.real("qp_tolerance");
+    p_.qp.centring_floor = v.real("qp_centring_floor");
     off_axle_ = v.boolean("off_axle");
     if (v.text("solver") == "ipopt") p_.solver = std::make_shared<IpoptHorizonSolver>();
   }

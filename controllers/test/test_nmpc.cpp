@@ -152,12 +152,13 @@ TEST(Nmpc, RiccatiFormWithRateBoundsTakesTheCondensedFormsSteps) {
 /// Tight rates, 1 rad/s² and 0.3 m/s², at the default 20 ms period (51 updates, 1 s): with
 /// Mehrotra's rule as is, some QPs of both forms end at the iteration limit (the dual residual at
 /// its round-off floor just above the tolerance while μ is driven to 1e-25: QpOptions::centring_floor);
-/// with the centring target floored at tolerance / 10 every QP of both forms converges and the
-/// forms agree to 1e-7.
+/// with the centring target floored at tolerance / 10 (the default) every QP of both forms converges
+/// and the forms agree to 1e-7.
 TEST(Nmpc, TightRateBoundsConvergeWithTheCentringFloor) {
   NmpcParameters p;
   p.ocp.omega_rate_max = 1.0;
   p.ocp.v_rate_max = 0.3;
+  p.qp.centring_floor = 0.0;
   const FormComparison plain = riccati_against_condensed(p, 1.01);
   p.qp.centring_floor = 0.1 * p.qp.tolerance;
   const FormComparison floored = riccati_against_condensed(p, 1.01);
