@@ -18,7 +18,8 @@ and, inside `runs`: each worker's busy time (run -> ran), its waiting between a 
 the next it started (the round trip through the batch process), and its idle time at the tail;
 and the CPU time of the batch process and of each worker.
 
-usage: tests/bench/sweep_timeline.py [--runs 9] [--jobs 2] [--samples 200] [NTRAILER]
+usage: tests/bench/sweep_timeline.py [--runs 9] [--jobs 2] [--samples 200] [NTRAILER ...]  (several: interleaved;
+each needs the marks, i.e. a build with app/batch/timeline.hpp)
 docs/performance.md, "Sweep overhead".
 """
 import argparse
@@ -94,25 +95,28 @@ def phases(events, batch_pid):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("ntrailer", nargs="?", default=os.path.join(ROOT, "build", "bin", "ntrailer"))
+    ap.add_argument("ntrailer", nargs="*", default=[os.path.join(ROOT, "build", "bin", "ntrailer")])
     ap.add_argument("--runs", type=int, default=9)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--samples", type=int, default=200)
     a = ap.parse_args()
-    binary = os.path.realpath(a.ntrailer)
-    table = collections.defaultdict(list)
+    binaries = [os.path.realpath(b) for b in a.ntrailer]
+    tables = {b: collections.defaultdict(list) for b in binaries}
     with tempfile.TemporaryDirectory() as tmp:
         spec = write_spec(tmp, a.samples)
         for _ in range(a.runs):
-            out = tempfile.mkdtemp(dir=tmp)
-            events = one(binary, spec, os.path.join(out, "out"), a.jobs, os.path.join(tmp, "timeline.txt"))
-            batch = next(p for t, p, e, _ in events if e == "sweep")
-            for k, v in phases(events, batch).items():
-                table[k].append(v)
+            for binary in binaries:  # interleaved
+                out = tempfile.mkdtemp(dir=tmp)
+                events = one(binary, spec, os.path.join(out, "out"), a.jobs, os.path.join(tmp, "timeline.txt"))
+                batch = next(p for t, p, e, _ in events if e == "sweep")
+                for k, v in phases(events, batch).items():
+                    tables[binary][k].append(v)
     print(f"sweep timeline: {a.samples} x 0.5 s Sim2, --jobs {a.jobs}, {a.runs} repetitions "
           f"(load average {os.getloadavg()[0]:.2f}), ms, median (min-max)")
-    for k, v in table.items():
-        print(f"  {k:20s} {statistics.median(v):8.2f}   ({min(v):.2f}-{max(v):.2f})")
+    for binary, table in tables.items():
+        print(f"  {binary}")
+        for k, v in table.items():
+            print(f"    {k:20s} {statistics.median(v):8.2f}   ({min(v):.2f}-{max(v):.2f})")
 
 
 if __name__ == "__main__":
