@@ -4,6 +4,7 @@ find_package(SQLite3 REQUIRED)
 add_library(ntrailer_batch STATIC aggregate.cpp batch.cpp grid_values.cpp point_stats.cpp progress.cpp results_db.cpp
             resume_key.cpp sweep_spec.cpp worker.cpp
             lane_groups.cpp
-            timeline.cpp)
+            timeline.cpp
+            result_cells.cpp)
 target_include_directories(ntrailer_batch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ntrailer_batch PUBLIC ntrailer_results SQLite::SQLite3)

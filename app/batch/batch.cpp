@@ -16,6 +16,7 @@
 #include "atomic_file.hpp"
 #include "lane_groups.hpp"
 #include "progress.hpp"
+#include "result_cells.hpp"
 #include "summary_schema.hpp"
 #include "timeline.hpp"
 #include "worker.hpp"
@@ -58,7 +59,8 @@ class Pool {
   void assign(Worker& w);
   bool hand(Worker& w, std::vector<long>& slot);
   bool left() const { return next_ < groups_.size() || !requeued_.empty(); }
-  void record(long index, const nlohmann::json& result, const std::string& key);
+  void record(long index, const nlohmann::json& result, const std::string& key);  // + its failure.json
+  void record(long index, const std::vector<Cell>& cells, const std::string& key);  // cells: result_cells
   void on_message(Worker& w, const WorkerMessage& m);
   void retire(std::size_t k);
   void read_from(std::size_t k);
@@ -75,6 +77,7 @@ class Pool {
   std::size_t next_ = 0, done_ = 0;  // next_: the next group
   std::vector<std::vector<long>> requeued_;  // groups queued ahead for a worker that died first
   std::vector<pid_t> finished_;  // workers that finished their runs, not reaped yet
+  const std::size_t schema_columns_ = schema_columns().size();
   BatchCount count_;
   Progress progress_;
   double last_export_ = now_s(), export_cost_ = 0;
@@ -121,17 +124,25 @@ void Pool::assign(Worker& w) {
 }
 
 void Pool::record(long index, const nlohmann::json& result, const std::string& key) {
-  const BatchRun& r = runs_[index];
-  std::vector<Cell> row = r.columns;
+  std::vector<Cell> cells;
   for (const SummaryField& f : summary_fields())
-    if (f.column) row.push_back(cell_from_json(field_value(result, f)));
-  row.push_back(key.empty() ? Cell{} : Cell{key});
-  db_.put(r.id, row);
-  ++(stored_[index].empty() ? count_.fresh : count_.changed);
+    if (f.column) cells.push_back(cell_from_json(field_value(result, f)));
+  record(index, cells, key);
   if (o_.keep_runs && !simulated(result.value("termination", std::string(kError)))) {
+    const BatchRun& r = runs_[index];
     std::filesystem::create_directories(r.out);  // the reason beside the run's stderr.log
     write_atomically(r.out / "failure.json", result.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   }
+}
+
+void Pool::record(long index, const std::vector<Cell>& cells, const std::string& key) {
+  const BatchRun& r = runs_[index];
+  if (cells.size() != schema_columns_) throw std::runtime_error("batch: a worker's result has another number of cells");
+  std::vector<Cell> row = r.columns;
+  row.insert(row.end(), cells.begin(), cells.end());
+  row.push_back(key.empty() ? Cell{} : Cell{key});
+  db_.put(r.id, row);
+  ++(stored_[index].empty() ? count_.fresh : count_.changed);
   unexported_ = true;
 }
 
@@ -148,7 +159,8 @@ void Pool::on_message(Worker& w, const WorkerMessage& m) {
     return;
   }
   timeline_mark("answer", m.index);
-  if (m.type == 'R') record(m.index, nlohmann::json::parse(m.payload), w.keys[m.index]);
+  if (m.type == 'C') record(m.index, decode_cells(m.payload), w.keys[m.index]);
+  else if (m.type == 'R') record(m.index, nlohmann::json::parse(m.payload), w.keys[m.index]);
   else ++count_.kept;
   progress_.update(++done_);
   w.current.erase(it);

@@ -14,6 +14,7 @@
 
 #include "ntrailer/error.hpp"
 #include "lane_groups.hpp"
+#include "result_cells.hpp"
 #include "resume_key.hpp"
 #include "run_output.hpp"
 #include "summary_schema.hpp"
@@ -178,10 +179,14 @@ Loaded load_run(long index, const BatchRun& r, const BatchOptions& o, Kept& kept
   return run;
 }
 
-void send_result(long index, const nlohmann::ordered_json& result, int up) {
-  const std::string text = result.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+/// A result as its row's cells (C, result_cells.hpp: no JSON text written here nor parsed by the
+/// batch process); as summary.json's object (R) only when the batch process writes a failure.json.
+void send_result(long index, const nlohmann::ordered_json& result, const BatchOptions& o, int up) {
   std::fflush(stderr);
-  send(up, 'R', index, text);
+  if (o.keep_runs && !simulated(result.value("termination", std::string(kError))))
+    send(up, 'R', index, result.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+  else
+    send(up, 'C', index, encode_cells(result_cells(result)));
 }
 
 /// One run inside the worker, answered on `up`.
@@ -192,7 +197,7 @@ void run_one(long index, const BatchRun& r, const BatchOptions& o, Kept& kept, c
   timeline_mark("run", index);
   Loaded run = load_run(index, r, o, kept, stored, up);
   if (run.kept) return;
-  send_result(index, run.config ? simulate_run(*run.config, r, o) : run.result, up);
+  send_result(index, run.config ? simulate_run(*run.config, r, o) : run.result, o, up);
   timeline_mark("ran", index);
 }
 
@@ -213,9 +218,9 @@ void run_group(const std::vector<std::pair<long, std::string>>& group, const std
   if (!notice.empty()) send(up, 'N', todo.front().first, notice);
   std::size_t next = 0;
   for (const auto& [index, run] : todo) {
-    if (!run.config) send_result(index, run.result, up);
-    else if (!lanes.empty()) send_result(index, lanes[next++], up);
-    else send_result(index, simulate_run(*run.config, runs[index], o), up);
+    if (!run.config) send_result(index, run.result, o, up);
+    else if (!lanes.empty()) send_result(index, lanes[next++], o, up);
+    else send_result(index, simulate_run(*run.config, runs[index], o), o, up);
   }
 }
 

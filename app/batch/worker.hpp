@@ -3,7 +3,9 @@
 // run with messages "TYPE INDEX LENGTH\n" + LENGTH bytes (a group: every K or S first, then the Rs):
 //   K  the run's resume key (sent before it simulates, so a crash or a timeout is recorded with it)
 //   S  the stored key is still right: the run is kept (nothing else is sent for it)
-//   R  the run's result: summary.json's object, or a failure object {status, termination}
+//   C  the run's result as its row's cells (result_cells.hpp)
+//   R  the run's result as summary.json's object, or a failure object {status, termination}: only
+//      for a failure whose failure.json the batch process writes (--keep-runs)
 // It dies with the batch process (PR_SET_PDEATHSIG), so a killed batch leaves no stray runs.
 #pragma once
 

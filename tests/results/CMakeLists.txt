@@ -6,7 +6,8 @@ set_target_properties(ntrailer_tracker_hanging PROPERTIES LIBRARY_OUTPUT_DIRECTO
 
 add_executable(ntrailer_results_tests test_csv.cpp test_summary_schema.cpp test_results_db.cpp
                                       test_resume_key.cpp
-                                      test_row_thread.cpp)
+                                      test_row_thread.cpp
+                                      test_result_cells.cpp)
 target_link_libraries(ntrailer_results_tests PRIVATE ntrailer_batch GTest::gtest_main)
 target_compile_definitions(ntrailer_results_tests PRIVATE NTRAILER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(ntrailer_results_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
