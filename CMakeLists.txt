@@ -43,6 +43,17 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 add_link_options(LINKER:-O1 LINKER:--as-needed)
 set(NTRAILER_SHARED_LINK_OPTIONS LINKER:-Bsymbolic-functions)
 
+# Precompiled headers (docs/reliability.md, "Build time"): the big targets parse their heaviest
+# third-party headers (GoogleTest, Eigen, Boost, yaml-cpp, nlohmann/json) once per target instead of
+# once per file. Only without a compiler launcher: ccache cannot cache a compile that uses a
+# precompiled header, so a developer's ccache build keeps plain compiles (and its cache hits).
+option(NTRAILER_PCH "Precompile heavy third-party headers (ignored with a compiler launcher such as ccache)" ON)
+function(ntrailer_precompile_headers target)
+  if(NTRAILER_PCH AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()
+
 add_subdirectory(core)
 add_subdirectory(plugins)
 include(plugins/cmake/NtrailerPlugin.cmake)

@@ -21,6 +21,7 @@ add_library(ntrailer_baselines STATIC
   tvlqr/tvlqr.cpp)
 target_include_directories(ntrailer_baselines PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ntrailer_baselines PUBLIC ntrailer::core)
+ntrailer_precompile_headers(ntrailer_baselines <Eigen/Dense>)
 
 # The converged reference solver: the only target linking Ipopt (pkg-config ipopt, coinor-libipopt-dev).
 find_package(PkgConfig REQUIRED)
@@ -59,6 +60,7 @@ if(NTRAILER_BUILD_TESTS)
     test/test_stage_qp.cpp
     test/test_tvlqr.cpp)
   target_link_libraries(ntrailer_baselines_tests PRIVATE ntrailer_baselines_ipopt GTest::gtest_main)
+  ntrailer_precompile_headers(ntrailer_baselines_tests <gtest/gtest.h> <Eigen/Dense>)
   gtest_discover_tests(ntrailer_baselines_tests PROPERTIES LABELS "unit;baselines" DISCOVERY_TIMEOUT 30)
 
   # Controller conformance (tests/conformance/controller_conformance.cpp): one binary run against

@@ -37,6 +37,7 @@ set(NTRAILER_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/ntrailer)
 pybind11_add_module(_ntrailer NO_EXTRAS
   src/module.cpp src/adapter.cpp src/columns.cpp src/yaml_python.cpp src/py_tracker.cpp src/py_jet.cpp)
 target_link_libraries(_ntrailer PRIVATE ntrailer_results)
+ntrailer_precompile_headers(_ntrailer <pybind11/pybind11.h>)
 file(RELATIVE_PATH ntrailer_python_rpath ${CMAKE_INSTALL_PREFIX}/${NTRAILER_PYTHON_INSTALL_DIR}/ntrailer
      ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR})
 set_target_properties(_ntrailer PROPERTIES

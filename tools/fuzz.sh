@@ -13,8 +13,7 @@ shift || true
 harnesses=("$@")
 [ ${#harnesses[@]} -gt 0 ] || harnesses=(config sweep)
 command -v clang++ > /dev/null || { echo "fuzz.sh: clang++ not found (./setup.sh installs clang)"; exit 1; }
-launcher=()
-command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+source tools/compiler_launcher.sh
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DCMAKE_CXX_COMPILER=clang++ \
   -DNTRAILER_BUILD_FUZZERS=ON -DNTRAILER_BUILD_TESTS=OFF -DNTRAILER_BUILD_BENCHMARKS=OFF "${launcher[@]}" > /dev/null

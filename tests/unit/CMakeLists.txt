@@ -30,6 +30,7 @@ add_executable(ntrailer_unit_tests
   test_edge_grid.cpp
   )
 target_link_libraries(ntrailer_unit_tests PRIVATE ntrailer_results GTest::gtest_main Threads::Threads)
+ntrailer_precompile_headers(ntrailer_unit_tests <gtest/gtest.h> <boost/dll/shared_library.hpp>)
 add_dependencies(ntrailer_unit_tests ntrailer_tracker_throwing fixture_bad_version fixture_not_a_plugin
                  ntrailer_tracker_negative_state)
 target_compile_definitions(ntrailer_unit_tests PRIVATE
