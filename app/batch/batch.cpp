@@ -56,9 +56,14 @@ class Pool {
   BatchCount run();
 
  private:
+  static constexpr double kNap = 0.001;  // s (nap_now)
+  static constexpr double kAhead = 8;    // groups handed ahead at most (assign)
   void assign(Worker& w);
+  void start_next(Worker& w);
+  bool nap_now() const;
   bool hand(Worker& w, std::vector<long>& slot);
-  bool left() const { return next_ < groups_.size() || !requeued_.empty(); }
+  std::size_t groups_left() const { return groups_.size() - next_ + requeued_.size(); }
+  bool left() const { return groups_left() > 0; }
   void record(long index, const nlohmann::json& result, const std::string& key);  // + its failure.json
   void record(long index, const std::vector<Cell>& cells, const std::string& key);  // cells: result_cells
   void on_message(Worker& w, const WorkerMessage& m);
@@ -75,7 +80,7 @@ class Pool {
   std::vector<std::vector<long>> groups_;  // what one worker is handed at once (lane_groups)
   std::vector<Worker> workers_;
   std::size_t next_ = 0, done_ = 0;  // next_: the next group
-  std::vector<std::vector<long>> requeued_;  // groups queued ahead for a worker that died first
+  std::vector<std::vector<long>> requeued_;  // groups queued ahead for a worker that died first (next: back)
   std::vector<pid_t> finished_;  // workers that finished their runs, not reaped yet
   const std::size_t schema_columns_ = schema_columns().size();
   BatchCount count_;
@@ -83,6 +88,8 @@ class Pool {
   double last_export_ = now_s(), export_cost_ = 0;
   std::set<std::string> notices_;  // printed once each
   bool unexported_ = false;
+  long wakeups_ = 0;  // polls that returned (timeline: "wakeups")
+  std::vector<char> buffer_ = std::vector<char>(1 << 16);  // a read takes what a nap left in a pipe
 };
 
 /// Sends the next group (one given back first) to `w` into `slot`; false when none is left or the
@@ -109,18 +116,40 @@ bool Pool::hand(Worker& w, std::vector<long>& slot) {
   return false;
 }
 
-// A worker whose last group took under 50 ms (the round trip through the batch process, ~0.1 ms,
-// is then a share worth hiding) is handed its next group ahead while enough are left for every
-// worker to have one; longer runs are handed one at a time, so none waits behind a long run.
-void Pool::assign(Worker& w) {
-  if (w.current.empty()) {
-    w.keys.clear();
-    if (!w.queued.empty()) w.current.swap(w.queued);
-    else if (!hand(w, w.current)) return;
-    w.started = now_s();
+/// The next group of `w` becomes current: its first queued one, else a new one (none: idle).
+void Pool::start_next(Worker& w) {
+  w.keys.clear();
+  w.current.clear();
+  if (!w.queued.empty()) {
+    w.current = std::move(w.queued.front());
+    w.queued.pop_front();
+  } else if (!hand(w, w.current)) {
+    return;
   }
-  const std::size_t groups_left = groups_.size() - next_ + requeued_.size();
-  if (w.queued.empty() && w.last_group >= 0 && w.last_group < 0.05 && groups_left >= workers_.size()) hand(w, w.queued);
+  w.started = now_s();
+}
+
+// A worker whose groups take under 50 ms (the round trip through the batch process, ~0.1 ms, is
+// then a share worth hiding) is handed groups ahead: enough for three times the batch process's nap
+// (kNap), at most kAhead, and no more than every worker can have of what is left (the tail is
+// still shared out evenly); longer runs are handed one at a time, so none waits behind a long run.
+void Pool::assign(Worker& w) {
+  if (w.current.empty()) start_next(w);
+  if (w.current.empty() || w.last_group < 0 || w.last_group >= 0.05) return;
+  const auto want = static_cast<std::size_t>(std::clamp(std::ceil(3 * kNap / std::max(w.last_group, 1e-6)), 1.0, kAhead));
+  std::vector<long> slot;
+  while (w.queued.size() < want && groups_left() >= workers_.size() * (w.queued.size() + 1) && hand(w, slot))
+    w.queued.push_back(std::move(slot));
+}
+
+// The batch process naps while every worker has work queued for twice the nap: the answers
+// then wait in the pipes and are taken a few at a time, instead of waking the batch process (and
+// with 2 jobs on 2 cores, pre-empting a worker) at every message.
+bool Pool::nap_now() const {
+  if (workers_.empty()) return false;
+  for (const Worker& w : workers_)
+    if (w.current.empty() || w.last_group < 0 || w.queued.size() * w.last_group < 2 * kNap) return false;
+  return true;
 }
 
 void Pool::record(long index, const nlohmann::json& result, const std::string& key) {
@@ -165,8 +194,8 @@ void Pool::on_message(Worker& w, const WorkerMessage& m) {
   progress_.update(++done_);
   w.current.erase(it);
   if (!w.current.empty()) return;
-  w.last_group = now_s() - w.started;
-  assign(w);
+  ++w.finished_in_read;
+  start_next(w);
 }
 
 void Pool::retire(std::size_t k) {  // close a worker and reap it; a run it died on gets a failure row
@@ -195,19 +224,28 @@ void Pool::retire(std::size_t k) {  // close a worker and reap it; a run it died
     record(run, failure_object(why, termination), w.keys[run]);
     progress_.update(++done_);
   }
-  if (!w.queued.empty()) requeued_.push_back(std::move(w.queued));  // not begun: another worker runs it
+  for (auto it = w.queued.rbegin(); it != w.queued.rend(); ++it)  // not begun: other workers run them, in order
+    requeued_.push_back(std::move(*it));
   std::filesystem::remove(worker_log(o_, w.pid));
   workers_.erase(workers_.begin() + static_cast<long>(k));
 }
 
 void Pool::read_from(std::size_t k) {
   Worker& w = workers_[k];
-  char buf[8192];
-  const ssize_t n = ::read(w.from, buf, sizeof buf);
+  const ssize_t n = ::read(w.from, buffer_.data(), buffer_.size());
   if (n <= 0) return retire(k);  // the worker is gone: crashed on its run (a segfault, abort, ...) or killed
 
-  w.received.append(buf, static_cast<std::size_t>(n));
+  w.received.append(buffer_.data(), static_cast<std::size_t>(n));
+  w.finished_in_read = 0;
   while (auto m = take_message(w.received)) on_message(w, *m);
+  if (w.finished_in_read > 0) {  // how long a group takes it: the time since its last read, shared out
+    const double t = now_s(), took = (t - w.read_at) / static_cast<double>(w.finished_in_read);
+    // A read that came late (the batch process descheduled) only inflates it: it may grow by half
+    // per read (groups that really got longer), not jump.
+    w.last_group = w.last_group < 0 ? took : std::min(took, 1.5 * w.last_group);
+    w.read_at = t;
+  }
+  assign(w);
   if (w.current.empty()) retire(k);  // nothing left for it
 }
 
@@ -252,13 +290,16 @@ BatchCount Pool::run() {
     while (workers_.size() < static_cast<std::size_t>(jobs) && left()) {  // (re)start workers
       timeline_mark("fork", static_cast<long>(workers_.size()));
       workers_.push_back(start_worker(runs_, o_));
+      workers_.back().read_at = now_s();
       assign(workers_.back());
     }
     if (workers_.empty()) break;
+    if (nap_now()) std::this_thread::sleep_for(std::chrono::duration<double>(kNap));
     fds.clear();
     for (const Worker& w : workers_) fds.push_back({w.from, POLLIN, 0});
     if (::poll(fds.data(), fds.size(), poll_timeout_ms()) < 0 && errno != EINTR)
       throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
+    ++wakeups_;
     for (std::size_t k = workers_.size(); k-- > 0;)
       if (k < fds.size() && fds[k].revents) read_from(k);
     kill_overdue();
@@ -266,6 +307,7 @@ BatchCount Pool::run() {
     export_now_and_then(false);
   }
   timeline_mark("workers done");
+  timeline_mark("wakeups", wakeups_);
   db_.commit();
   export_now_and_then(true);
   for (const pid_t pid : finished_) ::waitpid(pid, nullptr, 0);

@@ -11,6 +11,7 @@
 
 #include <sys/types.h>
 
+#include <deque>
 #include <map>
 #include <optional>
 #include <string>
@@ -26,13 +27,15 @@ struct Worker {
   /// The runs (indexes in runs) it is on and has not answered yet: one, or a group of runs that
   /// share the lanes of one simulation (BatchOptions::lanes); empty when idle.
   std::vector<long> current;
-  /// The group sent to it to do next (a worker of short runs is handed its next group ahead, so it
-  /// does not wait for the batch process between two): empty when none. It starts the group when
-  /// it has answered every run of `current`; when it dies first, the group goes to another worker.
-  std::vector<long> queued;
+  /// The groups sent to it to do next, in order (a worker of short runs is handed groups ahead, so
+  /// it does not wait for the batch process between two): empty when none. It starts the first
+  /// when it has answered every run of `current`; when it dies first, they go to other workers.
+  std::deque<std::vector<long>> queued;
   std::map<long, std::string> keys;  // their resume keys, once sent
-  double started = 0;       // when the current runs were assigned (steady clock, s)
-  double last_group = -1;   // how long its last group took (s; -1 before its first)
+  double started = 0;       // when the current runs became current (steady clock, s)
+  double last_group = -1;   // how long a group takes it (s; over its last read; -1 before its first)
+  double read_at = 0;       // when the batch process last took a finished group of it (s)
+  std::size_t finished_in_read = 0;  // groups it finished in the answers of the current read
   bool timed_out = false;   // killed for exceeding the run timeout
   std::string received;     // bytes read but not yet taken
 };

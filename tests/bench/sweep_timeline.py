@@ -16,7 +16,9 @@ spawn of the process to its reaping, into phases (milliseconds, medians over --r
 
 and, inside `runs`: each worker's busy time (run -> ran), its waiting between a run it answered and
 the next it started (the round trip through the batch process), and its idle time at the tail;
-and the CPU time of the batch process and of each worker.
+and the CPU time of the batch process and of each worker; with a build that marks them, their
+page faults and context switches (waits: voluntary, preempted: involuntary) and the batch
+process's wake-ups (polls that returned).
 
 usage: tests/bench/sweep_timeline.py [--runs 9] [--jobs 2] [--samples 200] [NTRAILER ...]  (several: interleaved;
 each needs the marks, i.e. a build with app/batch/timeline.hpp)
@@ -90,6 +92,14 @@ def phases(events, batch_pid):
     out["idle at the tail"] = max(tail)
     out["cpu, batch process"] = cpu[batch_pid]
     out["cpu per worker"] = statistics.mean(cpu[w] for w in workers)
+    for name, what in (("minflt", "page faults"), ("nvcsw", "waits"), ("nivcsw", "preempted")):
+        counts = {p: v for t, p, e, v in events if e == name}  # builds since sweep5 (timeline_cpu)
+        if counts:
+            out[f"{what}, batch process"] = counts[batch_pid]
+            out[f"{what} per worker"] = statistics.mean(counts[w] for w in workers)
+    wakeups = [v for t, p, e, v in events if e == "wakeups"]
+    if wakeups:
+        out["batch wake-ups"] = wakeups[0]
     return out
 
 
