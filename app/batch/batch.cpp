@@ -134,6 +134,7 @@ void Pool::start_next(Worker& w) {
 // (kNap), at most kAhead, and no more than every worker can have of what is left (the tail is
 // still shared out evenly); longer runs are handed one at a time, so none waits behind a long run.
 void Pool::assign(Worker& w) {
+  if (w.timed_out) return;  // killed: retired when its pipe closes
   if (w.current.empty()) start_next(w);
   if (w.current.empty() || w.last_group < 0 || w.last_group >= 0.05) return;
   const auto want = static_cast<std::size_t>(std::clamp(std::ceil(3 * kNap / std::max(w.last_group, 1e-6)), 1.0, kAhead));
