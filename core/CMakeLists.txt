@@ -18,6 +18,7 @@ add_library(ntrailer_core SHARED
   src/linearization.cpp
   src/loop_observers.cpp
   src/loop_state.cpp
+  src/step_times.cpp
   src/parameters.cpp
   src/plant.cpp
   src/path_reference.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
+#include <typeinfo>
 
 #include "ntrailer/error.hpp"
 #include "ntrailer/path_clock.hpp"
@@ -49,9 +50,9 @@ class CascadeController::State final : public ControllerState {
 };
 
 CascadeController::State& CascadeController::state_of(ControllerState& s) {
-  auto* p = dynamic_cast<State*>(&s);
-  if (!p) throw std::invalid_argument("CascadeController: a state made by another controller");
-  return *p;
+  // State is final: its typeid is the whole check, cheaper than a dynamic_cast at every step.
+  if (typeid(s) != typeid(State)) throw std::invalid_argument("CascadeController: a state made by another controller");
+  return static_cast<State&>(s);
 }
 const CascadeController::State& CascadeController::state_of(const ControllerState& s) {
   return state_of(const_cast<ControllerState&>(s));

@@ -100,18 +100,6 @@ void RunMetrics::finish(double e_norm_final) {
   if (r_.ok() && e_norm_final < 1e-2) r_.settle_time_1e2 = last_above_ < 0 ? 0.0 : last_above_ + h_;
 }
 
-std::optional<LoopStop> StepTimes::on_control(const LoopState& s) {
-  ticks_.push_back(static_cast<double>(s.step_ticks()));
-  return std::nullopt;
-}
-
-ComputeTime StepTimes::result() const {
-  const double per_tick = rate_.seconds_per_tick();
-  std::vector<double> seconds = ticks_;
-  for (double& x : seconds) x *= per_tick;
-  return ComputeTime::of(std::move(seconds));
-}
-
 std::optional<LoopStop> SampleLog::on_control(const LoopState& s) {
   if (!wants_signals(s.k())) return std::nullopt;
   const double tau = s.reference_time();  // τ_k: = t_k without the governor

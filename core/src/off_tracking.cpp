@@ -1,12 +1,13 @@
 #include "ntrailer/off_tracking.hpp"
 
 #include <algorithm>
-#include <numeric>
+
+#include "ntrailer/plant_length.hpp"
 
 namespace ntrailer {
 
 OffTracking::OffTracking(const Plant& plant)
-    : tolerance_(2e-5 * std::accumulate(plant.lengths().begin(), plant.lengths().end(), 0.0)),
+    : tolerance_(2e-5 * total_length(plant)),
       tractor_(tolerance_),
       trailer_(tolerance_) {}
 

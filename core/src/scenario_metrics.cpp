@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "ntrailer/plant_length.hpp"
+
 namespace ntrailer {
 
 std::optional<LoopStop> InputMetrics::on_control(const LoopState& s) {
@@ -23,14 +25,6 @@ void InputMetrics::finish(RunSummary& out) const {
   out.v0_rms = std::sqrt(v_sq_ / n);
   out.saturated_fraction = static_cast<double>(saturated_) / n;
 }
-
-namespace {
-double total_length(const Plant& plant) {
-  double length = 0.0;
-  for (double L : plant.lengths()) length += L;
-  return length;
-}
-}  // namespace
 
 PathMetrics::PathMetrics(const SampledSegments& segments, bool off_tracking) : segments_(segments) {
   if (off_tracking) off_.emplace(segments.plant());

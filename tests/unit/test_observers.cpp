@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <vector>
 
 #include "config.hpp"
 #include "ntrailer/error.hpp"
@@ -130,4 +132,36 @@ TEST(Observers, ComputeTimeIsTheUpperMedianAndTheMaximum) {
   EXPECT_EQ(c.max_s, 4.0);
   EXPECT_EQ(c.total_s, 10.0);
   EXPECT_EQ(ComputeTime::of({}).max_s, 0.0);
+}
+
+// StepTimes counts the short steps per tick value and lists the long ones: its median and maximum
+// are ComputeTime::of's over every step's seconds to the bit, wherever the median falls.
+TEST(Observers, StepTimesSummariseAsComputeTimeOfEverySecond) {
+  const double per_tick = 3.7e-10;  // an irregular rate: the products round
+  std::uint64_t x = 88172645463325252ull;  // xorshift: short steps, a few long, odd and even counts
+  const auto next = [&] { return x ^= x << 13, x ^= x >> 7, x ^= x << 17; };
+  for (const double long_share : {0.0, 0.2, 0.7, 1.0})
+    for (const int n : {1, 2, 999, 1000}) {
+      StepTimes times(n);
+      std::vector<double> seconds;
+      std::uint64_t sum = 0;
+      for (int i = 0; i < n; ++i) {
+        const bool is_long = static_cast<double>(next() % 1000) < 1000.0 * long_share;
+        const std::uint64_t ticks = is_long ? StepTimes::kBins + next() % 100000 : next() % StepTimes::kBins;
+        times.add(ticks);
+        sum += ticks;
+        seconds.push_back(static_cast<double>(ticks) * per_tick);
+      }
+      const ComputeTime want = ComputeTime::of(seconds), got = times.result(per_tick);
+      EXPECT_EQ(got.median_s, want.median_s) << n << " steps, " << long_share << " long";
+      EXPECT_EQ(got.max_s, want.max_s) << n << " steps, " << long_share << " long";
+      EXPECT_EQ(got.total_s, static_cast<double>(sum) * per_tick);  // Σ ticks × s per tick: the
+      EXPECT_NEAR(got.total_s, want.total_s, 1e-12 * want.total_s);  // sum of the seconds but rounded once
+      EXPECT_EQ(times.count(), static_cast<std::size_t>(n));
+    }
+  StepTimes none(0);  // no counts: every step is listed
+  none.add(5);
+  none.add(3);
+  EXPECT_EQ(none.result(1.0).median_s, 5.0);
+  EXPECT_EQ(none.result(1.0).max_s, 5.0);
 }

@@ -16,7 +16,7 @@
 #include "ntrailer/resting_chain.hpp"
 #include "ntrailer/run_summary.hpp"
 #include "ntrailer/sampled_loop.hpp"
-#include "ntrailer/step_clock.hpp"
+#include "ntrailer/step_times.hpp"
 
 namespace ntrailer {
 
@@ -82,20 +82,6 @@ class RunMetrics final : public LoopObserver {
   int N_;
   double h_, tail_from_;
   double last_above_ = -1.0;  // last sample time with ‖ē‖ ≥ 1e-2
-};
-
-/// The time of every controller step (LoopState::step_ticks) from construction on, summarised in
-/// seconds by result().
-class StepTimes final : public LoopObserver {
- public:
-  explicit StepTimes(long expected_steps) { ticks_.reserve(static_cast<std::size_t>(expected_steps)); }
-  std::optional<LoopStop> on_control(const LoopState& s) override;
-  ComputeTime result() const;
-  std::size_t count() const { return ticks_.size(); }
-
- private:
-  TickRate rate_;
-  std::vector<double> ticks_;
 };
 
 /// One logged sample (true state, not the noisy measurement). The spans point into the loop's
