@@ -181,8 +181,11 @@ Loaded load_run(long index, const BatchRun& r, const BatchOptions& o, Kept& kept
 
 /// A result as its row's cells (C, result_cells.hpp: no JSON text written here nor parsed by the
 /// batch process); as summary.json's object (R) only when the batch process writes a failure.json.
+/// The run's notices go first, each as an N.
 void send_result(long index, const nlohmann::ordered_json& result, const BatchOptions& o, int up) {
   std::fflush(stderr);
+  if (const auto n = result.find("notices"); n != result.end() && n->is_array())  // the batch prints each once
+    for (const auto& text : *n) send(up, 'N', index, std::string("note: ").append(text.get_ref<const std::string&>()));
   if (o.keep_runs && !simulated(result.value("termination", std::string(kError))))
     send(up, 'R', index, result.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   else

@@ -1,6 +1,7 @@
 #include "config.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <algorithm>
 #include <set>
 #include <sstream>
@@ -340,7 +341,7 @@ const Controller& RunSetup::active() const {
 }
 
 ClosedLoop RunSetup::loop() const {
-  return ClosedLoop{*plant, *reference, active(), q0, options, noise, actuator, footprint, governor};
+  return ClosedLoop{*plant, *reference, active(), q0, options, noise, actuator, footprint, governor, notices.get()};
 }
 
 namespace {
@@ -350,7 +351,7 @@ void instantiate_plugin_controller(const Config& c, RunSetup& r) {
     r.factory = PluginRegistry::make<ControllerFactory>(c.controller_plugin.plugin, c.controller_plugin.params);
     r.whole_vehicle = r.factory->make(
         ControllerContext{c.model_lengths, c.simulation.sample_period, r.reference.get(), c.simulation.horizon,
-                          c.actuator.value_or(ActuatorLimits{}), c.hitch_offsets});
+                          c.actuator.value_or(ActuatorLimits{}), c.hitch_offsets, r.notices.get()});
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {  // a combination the declared bounds cannot express
@@ -363,6 +364,8 @@ void instantiate_plugin_controller(const Config& c, RunSetup& r) {
 
 RunSetup instantiate(const Config& c) {
   RunSetup r;
+  r.notices = std::make_unique<RunNotices>(
+      [name = c.name](const std::string& text) { std::fprintf(stderr, "%s: note: %s\n", name.c_str(), text.c_str()); });
   if (c.plant_model == "off_axle") r.plant = std::make_unique<OffAxleNTrailer>(c.lengths, c.hitch_offsets);
   else r.plant = std::make_unique<StandardNTrailer>(c.lengths);
   r.reference = c.built_reference ? c.built_reference

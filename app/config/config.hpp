@@ -126,6 +126,9 @@ struct RunSetup {
   std::optional<ActuatorLimits> actuator;
   std::optional<Footprint> footprint;
   std::optional<GovernorParameters> governor;  // plant.actuator.governor when enabled
+  /// The run's notices (run_notices.hpp): each printed once on stderr as "NAME: note: TEXT" (NAME:
+  /// the config's name) and reported in summary.json's `notices`.
+  std::unique_ptr<RunNotices> notices;
 };
 RunSetup instantiate(const Config& c);
 

@@ -22,6 +22,7 @@ const char* to_string(FieldType t) {
     case FieldType::Real: return "real";
     case FieldType::Integer: return "integer";
     case FieldType::RealList: return "list of reals";
+    case FieldType::TextList: return "list of texts";
   }
   return "text";
 }
@@ -32,6 +33,7 @@ const char* sql_type(FieldType t) {
     case FieldType::Real: return "REAL";
     case FieldType::Integer: return "INTEGER";
     case FieldType::RealList: return "TEXT";
+    case FieldType::TextList: return "TEXT";
   }
   return "TEXT";
 }
@@ -129,6 +131,9 @@ const std::vector<SummaryField>& summary_fields() {
        false, [](S s, N) { return maybe(s.controller_step_max_s); }},
       {"wall_s", T::Real, "s", "wall-clock time of the simulation (not a result: differs between identical runs)",
        true, "%.3f", false, [](S s, N) { return real(s.wall_s); }},
+      {"notices", T::TextList, "", "the run's notices, each once, in the order they came (e.g. `off-axle reference: "
+       "beta_t jumps by … rad at the cusp t = … s`; printed on stderr as `NAME: note: …`); [] for most runs; in "
+       "results.db / runs.csv the array's JSON text", true, nullptr, false, [](S s, N) { return json(s.notices); }},
   };
   return fields;
 }

@@ -13,7 +13,7 @@
 
 namespace ntrailer {
 
-enum class FieldType { Text, Real, Integer, RealList };
+enum class FieldType { Text, Real, Integer, RealList, TextList };
 
 /// The spelling of a type in the docs and in SQL (TEXT, REAL, INTEGER; a list is not a column).
 const char* to_string(FieldType t);

@@ -5,6 +5,7 @@
 // wall time of every step kept for controller_step_median_s / controller_step_max_s.
 #pragma once
 
+#include <cstdio>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -27,7 +28,9 @@ class BaselineController final : public Controller {
         law_(std::move(law)),
         h_(c.sample_period),
         ref_(FullReference::extended(*c.reference, c.lengths, c.horizon + lookahead + 1.0,
-                                     law_.model().hitch_offsets())) {}
+                                     law_.model().hitch_offsets())) {
+    notify_jumps(c);
+  }
 
   struct State final : ControllerState {
     State(typename Law::State s, int N) : ControllerState(0), law(std::move(s)), beta_t(N) {}
@@ -69,6 +72,19 @@ class BaselineController final : public Controller {
   const Law& law() const { return law_; }
 
  private:
+  /// One notice per cusp where the off-axle β_t jumps between two gear segments (each segment is
+  /// integrated in its own stable direction, off_axle_reference.hpp).
+  void notify_jumps(const ControllerContext& c) const {
+    if (!ref_.chain()) return;
+    for (const OffAxleChainReference::Jump& j : ref_.chain()->jumps()) {
+      char text[200], key[64];
+      std::snprintf(text, sizeof text, "off-axle reference: beta_t jumps by %.3g rad at the cusp t = %.6f s (each gear "
+                    "segment integrated in its own stable direction)", j.size(), j.t);
+      std::snprintf(key, sizeof key, "off_axle_reference.jump@%.6f", j.t);
+      notify(c, key, text);
+    }
+  }
+
   std::string name_;
   Law law_;
   double h_;

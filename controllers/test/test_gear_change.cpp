@@ -156,5 +156,29 @@ TEST(GearChange, OffAxleNmpcAndTvlqrPassTheCuspAndCompleteReverseDocking) {
   expect_docks(kDocking, kTvlqr, {off_axle[0], off_axle[1]}, Bounds{0.05, 0.6, 12.0});
 }
 
+/// The off-axle reference's jump at the cusp is a notice on the run's channel (ControllerContext::
+/// notices, run_notices.hpp): once for the run, in its summary; none on the standard plant. A key
+/// emitted again is dropped.
+TEST(GearChange, OffAxleCuspJumpIsOneNoticeOfTheRun) {
+  const std::vector<std::string> sets = {"horizon=16", "controller={plugin: tvlqr, sample_period: 0.01}"};
+  std::vector<std::string> off_axle = sets;
+  off_axle.insert(off_axle.end(), {"plant.model=off_axle", "plant.hitch_offsets=[0.01, 0.01, 0.01]"});
+  const RunSetup s = instantiate(load_config(kDocking, off_axle, {}));
+  ASSERT_EQ(s.notices->texts().size(), 1u);
+  EXPECT_EQ(s.notices->texts()[0].rfind("off-axle reference: beta_t jumps by ", 0), 0u) << s.notices->texts()[0];
+  EXPECT_NE(s.notices->texts()[0].find("at the cusp t = 26.178"), std::string::npos) << s.notices->texts()[0];
+  EXPECT_EQ(simulate(s.loop()).notices, s.notices->texts());
+  const RunSetup standard = instantiate(load_config(kDocking, sets, {}));
+  EXPECT_TRUE(standard.notices->texts().empty());
+  EXPECT_TRUE(simulate(standard.loop()).notices.empty());
+  int printed = 0;
+  RunNotices n([&](const std::string&) { ++printed; });
+  EXPECT_TRUE(n.emit("k", "first"));
+  EXPECT_FALSE(n.emit("k", "second"));
+  EXPECT_TRUE(n.emit("other", "third"));
+  EXPECT_EQ(n.texts(), (std::vector<std::string>{"first", "third"}));
+  EXPECT_EQ(printed, 2);
+}
+
 }  // namespace
 }  // namespace ntrailer::baselines

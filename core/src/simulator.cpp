@@ -75,6 +75,7 @@ RunSummary RunRecorder::finish(const LoopState& s, const std::optional<LoopStop>
     r_.controller_step_median_s = c.median_s;
     r_.controller_step_max_s = c.max_s;
   }
+  if (loop_.notices) r_.notices = loop_.notices->texts();
   r_.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
   return r_;
 }

@@ -48,3 +48,7 @@ set_tests_properties(cli.lanes PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli.startup_libraries COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/startup_libraries_test.sh
          $<TARGET_FILE:ntrailer> ${PROJECT_SOURCE_DIR} ${NTRAILER_STATIC_THIRD_PARTY})
 set_tests_properties(cli.startup_libraries PROPERTIES LABELS cli)
+# The run-notice channel: the off-axle reference's cusp note in summary.json, on stderr once, in a sweep's rows (issue 12).
+add_test(NAME cli.notices COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/notices_test.sh $<TARGET_FILE:ntrailer> ${PROJECT_SOURCE_DIR}
+         ${PROJECT_BINARY_DIR}/test-fixtures)
+set_tests_properties(cli.notices PROPERTIES LABELS cli TIMEOUT 120)

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -14,13 +13,6 @@ namespace {
 bool any_nonzero(const std::vector<double>& b) {
   return std::any_of(b.begin(), b.end(), [](double x) { return x != 0.0; });
 }
-
-/// One note on stderr per cusp where the off-axle β_t jumps between two gear segments.
-void log_jumps(const OffAxleChainReference& chain) {
-  for (const OffAxleChainReference::Jump& j : chain.jumps())
-    std::fprintf(stderr, "ntrailer: note: off-axle reference: beta_t jumps by %.3g rad at the cusp t = %.6f s (each gear "
-                 "segment integrated in its own stable direction)\n", j.size(), j.t);
-}
 }  // namespace
 
 FullReference::FullReference(const Reference& reference, std::vector<double> lengths, std::vector<double> offsets,
@@ -28,7 +20,6 @@ FullReference::FullReference(const Reference& reference, std::vector<double> len
     : ref_(&reference), L_(std::move(lengths)), V_(reference.path_speed()), rest_time_(reference.duration()) {
   if (any_nonzero(offsets)) {
     chain_ = std::make_shared<const OffAxleChainReference>(reference, L_, std::move(offsets), span, start);
-    log_jumps(*chain_);
   }
   if (!std::isfinite(rest_time_)) return;
   if (held_near_rest()) {  // a path driven to rest: the configuration held from where |v_tN| = 0.1 V

@@ -41,6 +41,7 @@ struct RunSummary {
   // Median and maximum wall time of the controller's steps (none before the first step).
   std::optional<double> controller_step_median_s, controller_step_max_s;
   double wall_s = 0.0;
+  std::vector<std::string> notices;  // the run's notices (run_notices.hpp), in the order they came
   bool ok() const { return termination == Termination::Ok; }
 };
 

@@ -15,6 +15,7 @@
 #include "ntrailer/plant.hpp"
 #include "ntrailer/reference.hpp"
 #include "ntrailer/resting_chain.hpp"
+#include "ntrailer/run_notices.hpp"
 #include "ntrailer/run_summary.hpp"
 #include "ntrailer/sampled_loop.hpp"
 #include "ntrailer/scenario_metrics.hpp"
@@ -49,6 +50,8 @@ struct ClosedLoop {
   /// plant.actuator.governor: the time-scaling governor on the reference clock (needs `actuator`);
   /// none: the reference runs on t.
   std::optional<GovernorParameters> governor = {};
+  /// The run's notice channel (run_notices.hpp): its texts become RunSummary::notices; null: none.
+  const RunNotices* notices = nullptr;
 };
 
 /// The observers of one run of `loop` (early ends, metrics, step times, the log) and the summary

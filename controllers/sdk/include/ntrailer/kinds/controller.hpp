@@ -1,4 +1,4 @@
-// Plugin kind "controller" (interface "ntrailer.controller/3"): a whole-vehicle controller
+// Plugin kind "controller" (interface "ntrailer.controller/4"): a whole-vehicle controller
 // (ntrailer/controller.hpp) beside the built-in SCM cascade. A plugin object is made from its
 // parameters alone, so the plugin is a factory: make() builds the Controller for one run's
 // context — the controller's model of the lengths (and hitch offsets), the loop's sample period and the run's
@@ -21,6 +21,7 @@
 #include "ntrailer/error.hpp"
 #include "ntrailer/plugin_sdk.hpp"
 #include "ntrailer/reference.hpp"
+#include "ntrailer/run_notices.hpp"
 
 namespace ntrailer {
 
@@ -34,7 +35,15 @@ struct ControllerContext {
                                                 // controller that plans may respect them
   std::vector<double> hitch_offsets;            // b_i of the controller's model of the chain (the
                                                 // config's plant.hitch_offsets; empty: standard (2))
+  RunNotices* notices = nullptr;                // the run's notice channel (run_notices.hpp; outlives
+                                                // the controller; null: nobody listens): a note for
+                                                // the user, e.g. the off-axle β_t's jump at a cusp
 };
+
+/// Emits a notice on the context's channel, if it has one.
+inline void notify(const ControllerContext& c, const std::string& key, std::string text) {
+  if (c.notices) c.notices->emit(key, std::move(text));
+}
 
 class BOOST_SYMBOL_VISIBLE ControllerFactory {
  public:
@@ -47,7 +56,7 @@ template <>
 struct PluginKindTraits<ControllerFactory> {
   static constexpr const char* kKind = "controller";
   /// Bump the number when ControllerFactory, Controller or what they pass change.
-  static constexpr const char* kInterface = "ntrailer.controller/3";
+  static constexpr const char* kInterface = "ntrailer.controller/4";
   static InterfaceLayout layout() {
     return {sizeof(ControllerContext), sizeof(ControllerInput), sizeof(ControlOutput), sizeof(ReferenceSample<double>),
             sizeof(Jet), static_cast<std::uint32_t>(Jet::kMaxOrder)};
