@@ -1,6 +1,7 @@
 #include "ntrailer/swept_region.hpp"
 
 #include <algorithm>
+#include <array>
 #include <boost/geometry.hpp>
 #include <cmath>
 #include <numbers>
@@ -165,13 +166,50 @@ std::vector<Posture<double>> thinned(std::span<const Posture<double>> poses, dou
   return kept;
 }
 
-/// The ribbons of the leading edges of a stretch (all of its steps alike: `e`). The end edge's
-/// ribbon and the side half that shares its leading corner are one polygon (they are adjacent
-/// strips: M–C and C–C'), the other side half is a second one.
-bool ribbons(const Stretch& s, const Step& e, const Body& b, std::vector<Ring>& out) {
+/// Whether the piece between samples j and j + 1 of the ribbon between the traces of body points u
+/// and w lies in the footprint at an earlier sample k ≥ k0 of the stretch (the quadrilateral of its
+/// four corners in the convex rectangle): then it is swept already. k moves forward from the last
+/// sample that held one (the covering samples move on with j), at most 64 of them per piece.
+bool covered(std::span<const Posture<double>> poses, const Body& b, const Pt& u, const Pt& w, std::size_t j, std::size_t& k0) {
+  std::array<Pt, 4> q;
+  for (int c = 0; c < 4; ++c) {
+    const Point p = at(poses[j + c / 2], c % 2 ? w[0] : u[0], c % 2 ? w[1] : u[1]);
+    q[c] = {p.x(), p.y()};
+  }
+  const auto holds_all = [&](std::size_t k) { return std::all_of(q.begin(), q.end(), [&](const Pt& c) { return holds(b, poses[k], c, 0.0); }); };
+  for (std::size_t k = std::max(k0, j > 64 ? j - 64 : 0); k < j; ++k)
+    if (holds_all(k)) return k0 = k, true;
+  return false;
+}
+
+/// The ribbon of the trailing end's side half (body points u, w): only its pieces that no earlier
+/// footprint of the stretch holds (covered()), one polygon per run of such pieces. Past the first
+/// ≈ 2·atan(r/(|R| + w/2)) of a turn that half moves over ground the leading end's half swept before
+/// (docs/scenarios.md), so most of the ribbon lies inside footprints the region holds already.
+bool trailing_ribbon(std::span<const Posture<double>> poses, double tolerance, const Body& b, const Pt& u, const Pt& w, std::vector<Ring>& out) {
+  std::size_t k0 = 0;
+  for (std::size_t j = 0; j + 1 < poses.size();) {
+    if (covered(poses, b, u, w, j, k0)) {
+      ++j;
+      continue;
+    }
+    std::size_t end = j + 1;  // the run of pieces not held: samples j … end
+    while (end + 1 < poses.size() && !covered(poses, b, u, w, end, k0)) ++end;
+    if (!Stretch(poses.subspan(j, end - j + 1), tolerance).ribbon(u, w, nullptr, out)) return false;
+    j = end + 1;  // the piece (end, end + 1) is held
+  }
+  return true;
+}
+
+/// The ribbons of the leading edges of a stretch (all of its samples `poses` alike: `e`). The end
+/// edge's ribbon and the side half that shares its leading corner are one polygon (they are
+/// adjacent strips: M–C and C–C'), the other side half's ribbon is trimmed to the pieces no earlier
+/// footprint holds (trailing_ribbon()).
+bool ribbons(std::span<const Posture<double>> poses, double tolerance, const Step& e, const Body& b, std::vector<Ring>& out) {
   const double lead_side = e.turn > 0 ? b.hw : -b.hw;  // the side whose front half leads
   const Pt front_half{0.0, lead_side}, front_corner{b.f, lead_side}, rear_half{0.0, -lead_side}, rear_corner{-b.r, -lead_side};
   if (e.lead == 0) return true;
+  const Stretch s(poses, tolerance);
   const double end = e.lead > 0 ? b.f : -b.r;
   const Pt near{end, e.lead > 0 ? lead_side : -lead_side}, far{end, e.lead > 0 ? -lead_side : lead_side};
   const bool joined = e.lead > 0 ? e.front_side : e.rear_side;  // the half at the leading end
@@ -179,7 +217,8 @@ bool ribbons(const Stretch& s, const Step& e, const Body& b, std::vector<Ring>& 
   if (!(joined ? s.ribbon(e.lead > 0 ? front_half : rear_half, far, &near, out) : s.ribbon(near, far, nullptr, out)))
     return false;
   if (!other) return true;
-  return e.lead > 0 ? s.ribbon(rear_half, rear_corner, nullptr, out) : s.ribbon(front_half, front_corner, nullptr, out);
+  return e.lead > 0 ? trailing_ribbon(poses, tolerance, b, rear_half, rear_corner, out)
+                    : trailing_ribbon(poses, tolerance, b, front_half, front_corner, out);
 }
 
 }  // namespace
@@ -206,7 +245,7 @@ std::vector<Ring> swept_region(const Footprint& f, int i, std::span<const Postur
     const std::span<const Posture<double>> part = poses.subspan(j0, j1 - j0 + 1);
     const std::vector<Posture<double>> kept = thinned(part, reach, 0.25 * tolerance);
     const std::size_t before = out.size();
-    if (!ribbons(Stretch(kept, tolerance), e, body, out)) {  // not simple: the sampled footprints
+    if (!ribbons(kept, tolerance, e, body, out)) {  // not simple: the sampled footprints
       out.resize(before);
       for (const Posture<double>& p : part.subspan(1)) out.push_back(rectangle(f, i, p));
     }

@@ -185,6 +185,25 @@ TEST(SweptRegion, MatchesTheUnionOfDenselySampledFootprints) {
   EXPECT_LT(bg::area(only_ribbons), tol * perimeter);  // …and nothing far from them is added
 }
 
+TEST(SweptRegion, TrailingSideRibbonKeepsOnlyGroundNoEarlierFootprintHolds) {
+  // A steady forward circle (R = 1 m, one π/2 stretch after another), the robot's body: past the
+  // first 2·atan(r/(R + w/2)) ≈ 0.09 rad of each stretch the right-rear half only crosses ground
+  // one earlier footprint holds, so its ribbon adds few vertices: against the same body without a
+  // rear overhang (no such ribbon), under a tenth more (untrimmed: two more traces beside the
+  // front's three). The region stays the union of the dense footprints (the test above trims too).
+  auto v = +[](double) { return 0.2; };
+  auto w = +[](double) { return 0.2; };
+  const std::vector<Posture<double>> poses = drive(60, 0.01, v, w);  // 1.9 turns
+  const auto vertices = [&](const Footprint& f) {
+    std::size_t n = 0;
+    for (const Ring& r : swept_region(f, 0, poses, 1e-4)) n += r.size();
+    return n;
+  };
+  const std::size_t with = vertices({{0.15}, {0.2}, {0.05}}), without = vertices({{0.15}, {0.2}, {0.0}});
+  EXPECT_GT(with, without);               // the first stretch's bulge beside the first footprint
+  EXPECT_LT(with, without + without / 10) << with << " against " << without;
+}
+
 TEST(TracedPath, ThinnedToChordsWithinTheTolerance) {
   TracedPath all, thinned(1e-4);
   for (int k = 0; k <= 2000; ++k) {  // a half circle of radius 1, every 1.6 mrad (chord error 3e-7)
