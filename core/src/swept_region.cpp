@@ -166,35 +166,54 @@ std::vector<Posture<double>> thinned(std::span<const Posture<double>> poses, dou
   return kept;
 }
 
-/// Whether the piece between samples j and j + 1 of the ribbon between the traces of body points u
-/// and w lies in the footprint at an earlier sample k ≥ k0 of the stretch (the quadrilateral of its
-/// four corners in the convex rectangle): then it is swept already. k moves forward from the last
-/// sample that held one (the covering samples move on with j), at most 64 of them per piece.
-bool covered(std::span<const Posture<double>> poses, const Body& b, const Pt& u, const Pt& w, std::size_t j, std::size_t& k0) {
-  std::array<Pt, 4> q;
-  for (int c = 0; c < 4; ++c) {
-    const Point p = at(poses[j + c / 2], c % 2 ? w[0] : u[0], c % 2 ? w[1] : u[1]);
-    q[c] = {p.x(), p.y()};
-  }
-  const auto holds_all = [&](std::size_t k) { return std::all_of(q.begin(), q.end(), [&](const Pt& c) { return holds(b, poses[k], c, 0.0); }); };
+/// A stretch's samples as seen by the trailing side half's pieces: per sample the axle midpoint and
+/// the heading's cosine and sine (the footprint), and the two body points' positions (the traces).
+struct Trail {
+  std::vector<std::array<double, 4>> frame;  // x, y, cos θ, sin θ
+  std::vector<std::array<Pt, 2>> ends;       // u, w
+};
+
+/// Whether the piece between samples j and j + 1 of the ribbon of the trailing side half lies in
+/// the footprint at an earlier sample k ≥ k0 of the stretch (the quadrilateral of its four corners
+/// in the convex rectangle): then it is swept already. k moves forward from the last sample that
+/// held one (the covering samples move on with j), at most 64 of them per piece.
+bool covered(const Trail& t, const Body& b, std::size_t j, std::size_t& k0) {
+  const auto holds_all = [&](const std::array<double, 4>& f) {
+    for (std::size_t i = j; i <= j + 1; ++i)
+      for (const Pt& c : t.ends[i]) {
+        const double dx = c[0] - f[0], dy = c[1] - f[1], along = dx * f[2] + dy * f[3], left = dy * f[2] - dx * f[3];
+        if (along < -b.r || along > b.f || std::abs(left) > b.hw) return false;
+      }
+    return true;
+  };
   for (std::size_t k = std::max(k0, j > 64 ? j - 64 : 0); k < j; ++k)
-    if (holds_all(k)) return k0 = k, true;
+    if (holds_all(t.frame[k])) return k0 = k, true;
   return false;
 }
 
-/// The ribbon of the trailing end's side half (body points u, w): only its pieces that no earlier
-/// footprint of the stretch holds (covered()), one polygon per run of such pieces. Past the first
-/// ≈ 2·atan(r/(|R| + w/2)) of a turn that half moves over ground the leading end's half swept before
-/// (docs/scenarios.md), so most of the ribbon lies inside footprints the region holds already.
+/// The ribbon of the trailing end's side half (body points u on the axle, w at the trailing end):
+/// only its pieces that no earlier footprint of the stretch holds (covered()), one polygon per run
+/// of such pieces. On a steady turn that half crosses, past the first 2·atan(ℓ_t/(|R| + w/2)) of
+/// heading, ground the leading end's side half swept before, if the trailing end's reach ℓ_t is at
+/// most the leading end's ℓ (docs/scenarios.md); with ℓ_t > ℓ its end corner sweeps new ground all
+/// along, and the whole ribbon is kept without looking.
 bool trailing_ribbon(std::span<const Posture<double>> poses, double tolerance, const Body& b, const Pt& u, const Pt& w, std::vector<Ring>& out) {
+  const double trailing = std::abs(w[0]), leading = w[0] < 0 ? b.f : b.r;
+  if (trailing > leading) return Stretch(poses, tolerance).ribbon(u, w, nullptr, out);
+  Trail t;
+  for (const Posture<double>& p : poses) {
+    t.frame.push_back({p.x, p.y, std::cos(p.theta), std::sin(p.theta)});
+    const Point a = at(p, u[0], u[1]), c = at(p, w[0], w[1]);
+    t.ends.push_back({Pt{a.x(), a.y()}, Pt{c.x(), c.y()}});
+  }
   std::size_t k0 = 0;
   for (std::size_t j = 0; j + 1 < poses.size();) {
-    if (covered(poses, b, u, w, j, k0)) {
+    if (covered(t, b, j, k0)) {
       ++j;
       continue;
     }
     std::size_t end = j + 1;  // the run of pieces not held: samples j … end
-    while (end + 1 < poses.size() && !covered(poses, b, u, w, end, k0)) ++end;
+    while (end + 1 < poses.size() && !covered(t, b, end, k0)) ++end;
     if (!Stretch(poses.subspan(j, end - j + 1), tolerance).ribbon(u, w, nullptr, out)) return false;
     j = end + 1;  // the piece (end, end + 1) is held
   }

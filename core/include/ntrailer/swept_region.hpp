@@ -10,7 +10,9 @@
 // those ribbons (at most three). Per stretch: one rectangle and ≤ 3 ribbons instead of a rectangle
 // per sample. A stretch ends where the leading edges change, after π/2 of heading (keeps each ribbon
 // a simple polygon) or at a step with |R| ≤ w/2 (turning about a point inside the body), which is
-// covered by the convex hull of its two footprints instead.
+// covered by the convex hull of its two footprints instead. The trailing end's side half mostly
+// crosses ground the leading end's side half swept before: its ribbon keeps only the pieces (between
+// two samples) that no earlier footprint of the stretch holds.
 //
 // Accuracy: each trace is the polyline through the sampled positions (chord error ρ(ωΔt)²/8 for a
 // point at radius ρ from the turning centre), thinned to the longest chords within `tolerance`; a
