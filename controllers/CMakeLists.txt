@@ -85,10 +85,13 @@ if(NTRAILER_BUILD_TESTS)
 
   # `compare` with whole-vehicle controllers (a run without tracker or estimators): every run is
   # simulated (exit 0; 3 when one crashed, as it did while resume_key read the absent tracker).
+  # It starts from an empty --out each time: a folder left by an earlier build would be resumed
+  # (nothing simulated) or, after a results-schema change, refused.
   add_test(NAME cli.compare_baselines
-           COMMAND ntrailer compare ${PROJECT_SOURCE_DIR}/configs/baselines/sim2-tvlqr-near.yaml
-                   ${PROJECT_SOURCE_DIR}/configs/baselines/sim2-nmpc.yaml --set horizon=1 --no-plot -j 2
-                   --out ${CMAKE_CURRENT_BINARY_DIR}/compare_baselines)
+           COMMAND sh -c "rm -rf \"$2\" && exec \"$1\" compare \"$3\" \"$4\" --set horizon=1 --no-plot -j 2 --out \"$2\""
+                   sh $<TARGET_FILE:ntrailer> ${CMAKE_CURRENT_BINARY_DIR}/compare_baselines
+                   ${PROJECT_SOURCE_DIR}/configs/baselines/sim2-tvlqr-near.yaml
+                   ${PROJECT_SOURCE_DIR}/configs/baselines/sim2-nmpc.yaml)
   set_tests_properties(cli.compare_baselines PROPERTIES LABELS "cli;baselines" TIMEOUT 120)
 
   if(TARGET ntrailer_controller_nmpc)

@@ -2,8 +2,10 @@
 // Sim1 reference in the local loop (core's StandardNTrailer, h = 1 ms, 4 RK4 substeps, 60 s),
 // one markdown row each: ‖ē‖ tail max over [45, 60] s, settle time (‖ē‖ < 1e-2 for good), input
 // peaks, jack-knife margin 2.8 − max|β|, and the controller's compute time (median and max over
-// the 1 ms steps; mean per update for NMPC). Usage: baselines_table [row-filter]
+// the 1 ms steps; mean per update for NMPC); a controller that throws gets a "failed: why" row and
+// the table goes on. Usage: baselines_table [row-filter]
 #include <cstdio>
+#include <exception>
 #include <functional>
 #include <string>
 
@@ -98,6 +100,13 @@ int main(int argc, char** argv) {
       {"NMPC RTI 20 ms", n10, nmpc({})},    {"NMPC RTI, limits off", sim2, nmpc(wide)},
       {"NMPC RTI, limits off", sim2n, nmpc(wide)},
       {"NMPC Ipopt 100 ms", sim2, nmpc(ip)}, {"NMPC Ipopt 100 ms", sim1, nmpc(ip)}};
-  for (const auto& [name, c, f] : rows)
-    if (filter.empty() || (name + " " + c.name).find(filter) != std::string::npos) row(name, c, f);
+  for (const auto& [name, c, f] : rows) {
+    if (!filter.empty() && (name + " " + c.name).find(filter) == std::string::npos) continue;
+    try {
+      row(name, c, f);
+    } catch (const std::exception& e) {  // a controller that fails (e.g. a non-finite QP block) is its row's result
+      std::printf("| %s | %s | failed: %s | — | — | — | — | — | |\n", name.c_str(), c.name.c_str(), e.what());
+      std::fflush(stdout);
+    }
+  }
 }
