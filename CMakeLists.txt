@@ -54,6 +54,25 @@ function(ntrailer_precompile_headers target)
   endif()
 endfunction()
 
+# Unity builds (docs/reliability.md, "Build time: unity builds"): each target's files are compiled
+# in batches of 8 (CMake's UNITY_BUILD), so that the headers and the inline and template code they
+# share are parsed and compiled once per batch instead of once per file. Like the precompiled
+# headers, only without a compiler launcher by default (a developer's ccache build keeps one compile
+# per file, so an edit recompiles one file and not its batch); -DNTRAILER_UNITY=ON forces it there.
+# A file whose file-local names clash with another file's of its batch is kept out of the batches
+# with ntrailer_no_unity(FILE...); files with their own compile options are kept out by CMake.
+if(CMAKE_CXX_COMPILER_LAUNCHER)
+  set(ntrailer_unity_default OFF)
+else()
+  set(ntrailer_unity_default ON)
+endif()
+option(NTRAILER_UNITY "Unity builds (batches of 8 files per target); off by default with a compiler launcher" ${ntrailer_unity_default})
+set(CMAKE_UNITY_BUILD ${NTRAILER_UNITY})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+function(ntrailer_no_unity)
+  set_source_files_properties(${ARGN} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endfunction()
+
 add_subdirectory(core)
 add_subdirectory(plugins)
 include(plugins/cmake/NtrailerPlugin.cmake)

@@ -63,6 +63,7 @@ if(NTRAILER_BUILD_TESTS)
     test/test_tvlqr.cpp)
   target_link_libraries(ntrailer_baselines_tests PRIVATE ntrailer_baselines_ipopt GTest::gtest_main)
   ntrailer_precompile_headers(ntrailer_baselines_tests <gtest/gtest.h> <Eigen/Dense>)
+  ntrailer_no_unity(test/test_qp.cpp test/test_stage_qp.cpp)  # unity builds (CMakeLists.txt): kInf as test_ipopt.cpp
   gtest_discover_tests(ntrailer_baselines_tests PROPERTIES LABELS "unit;baselines" DISCOVERY_TIMEOUT 30)
 
   # Controller conformance (tests/conformance/controller_conformance.cpp): one binary run against

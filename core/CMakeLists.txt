@@ -62,3 +62,4 @@ endif()
 install(TARGETS ntrailer_core EXPORT ntrailerTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+ntrailer_no_unity(src/unicycle_reference.cpp)  # unity builds (CMakeLists.txt): kNodes, kWeights as path_reference.cpp

@@ -6,6 +6,7 @@ add_library(ntrailer_batch STATIC aggregate.cpp batch.cpp grid_values.cpp point_
             lane_groups.cpp
             timeline.cpp
             result_cells.cpp)
+ntrailer_no_unity(results_db.cpp)  # unity builds (CMakeLists.txt): now_s() as another file
 target_include_directories(ntrailer_batch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ntrailer_batch PUBLIC ntrailer_results SQLite::SQLite3)
 ntrailer_precompile_headers(ntrailer_batch <nlohmann/json.hpp> <boost/dll/shared_library.hpp>)

@@ -15,6 +15,8 @@ target_link_libraries(ntrailer_bench PRIVATE ntrailer_results ntrailer_baselines
 target_compile_definitions(ntrailer_bench PRIVATE
   NTRAILER_SIM1_CONFIG="${PROJECT_SOURCE_DIR}/configs/paper/sim1.yaml")
 set_target_properties(ntrailer_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+# One compile per file (unity builds, CMakeLists.txt): its files share file-local names (sim1_reference(), registry()).
+set_target_properties(ntrailer_bench PROPERTIES UNITY_BUILD OFF)
 
 # The plugins the benchmarks load through PluginRegistry (build/lib/ntrailer/plugins).
 get_property(_bench_trackers GLOBAL PROPERTY NTRAILER_tracker_PLUGINS)

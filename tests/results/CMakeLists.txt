@@ -10,6 +10,7 @@ add_executable(ntrailer_results_tests test_csv.cpp test_summary_schema.cpp test_
                                       test_result_cells.cpp)
 target_link_libraries(ntrailer_results_tests PRIVATE ntrailer_batch GTest::gtest_main)
 ntrailer_precompile_headers(ntrailer_results_tests <gtest/gtest.h> <nlohmann/json.hpp>)
+ntrailer_no_unity(test_row_thread.cpp)  # unity builds (CMakeLists.txt): temp() as another test file
 target_compile_definitions(ntrailer_results_tests PRIVATE NTRAILER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(ntrailer_results_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 

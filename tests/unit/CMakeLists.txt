@@ -32,6 +32,7 @@ add_executable(ntrailer_unit_tests
   )
 target_link_libraries(ntrailer_unit_tests PRIVATE ntrailer_results GTest::gtest_main Threads::Threads)
 ntrailer_precompile_headers(ntrailer_unit_tests <gtest/gtest.h> <boost/dll/shared_library.hpp>)
+ntrailer_no_unity(test_observers.cpp test_resting_chain.cpp)  # unity builds (CMakeLists.txt): kSim2, s_path() as other files
 add_dependencies(ntrailer_unit_tests ntrailer_tracker_throwing fixture_bad_version fixture_not_a_plugin
                  ntrailer_tracker_negative_state)
 target_compile_definitions(ntrailer_unit_tests PRIVATE
