@@ -64,3 +64,4 @@ install(TARGETS ntrailer_core EXPORT ntrailerTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 ntrailer_no_unity(src/unicycle_reference.cpp)  # unity builds (CMakeLists.txt): kNodes, kWeights as path_reference.cpp
+ntrailer_no_unity(src/traced_path.cpp)  # unity builds: its file-local Box is a member type of TracedPath::Index (-Wsubobject-linkage outside the main file)

@@ -278,7 +278,9 @@ TEST(FullReference, OffAxlePrerollRemovesTheStartTransient) {
     EXPECT_LT(pre_first, 0.03) << "N = " << N;
     EXPECT_LT(pre_first, first) << "N = " << N;
     EXPECT_NEAR(pre_late, late, 1e-6) << "N = " << N;  // the same bounded solution after the transient
-    if (N == 5) EXPECT_GT(first, 0.5);
+    if (N == 5) {
+      EXPECT_GT(first, 0.5);
+    }
   }
   const UnicycleReference ref = test::sim_reference(true, 30.0);
   EXPECT_THROW(FullReference(ref, std::vector<double>(10, 0.25), std::vector<double>(10, 0.01), 30.0,

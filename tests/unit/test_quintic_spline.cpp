@@ -77,7 +77,9 @@ TEST(QuinticSpline, AGivenStartJetWithTwoFreeKnots) {
   EXPECT_NEAR(derivative(p.back(), u.back() - u[u.size() - 2], 3), 0.0, 1e-9);
   for (std::size_t i = 0; i + 1 < p.size(); ++i) {
     const double h = u[i + 1] - u[i];
-    if (!free[i + 1]) EXPECT_NEAR(derivative(p[i], h, 0), f[i + 1], 1e-12) << i;
+    if (!free[i + 1]) {
+      EXPECT_NEAR(derivative(p[i], h, 0), f[i + 1], 1e-12) << i;
+    }
     for (int k = 0; k <= 4; ++k)
       EXPECT_NEAR(derivative(p[i], h, k), derivative(p[i + 1], 0.0, k), 1e-10 * std::pow(10.0, k))
           << "knot " << i + 1 << ", derivative " << k;

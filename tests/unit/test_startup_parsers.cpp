@@ -121,7 +121,7 @@ TEST(ParsedBase, EveryRunResolvesAsAFreshLoad) {
       {}};
   for (const auto& sets : runs)
     EXPECT_EQ(to_yaml(load_config(base, sets, {})), to_yaml(load_config(f, sets, {}))) << testing::PrintToString(sets);
-  for (const std::vector<std::string> sets : {std::vector<std::string>{"horizon=-1"}, {"horizon=x"}, {"plant.initial.x"},
+  for (const std::vector<std::string>& sets : {std::vector<std::string>{"horizon=-1"}, {"horizon=x"}, {"plant.initial.x"},
                                               {"controller.gains.5=1"}, {"horizon.x=1"}, {"horizon=[1"}, {"plant.initial.theta='pi/3'"}, {"noise.seed=-1"},
                                               {"noise.x.y=1"}, {"controller.gains.0.x=1"},
                                               {"plant.initial.x=0.1", "controller.tracker.params.k_a=-2"}}) {

@@ -33,7 +33,7 @@ struct ControllerContext {
   double horizon = 0.0;                         // the run's horizon T
   ActuatorLimits actuator{};                    // plant.actuator's bounds (all ∞ without it): a
                                                 // controller that plans may respect them
-  std::vector<double> hitch_offsets;            // b_i of the controller's model of the chain (the
+  std::vector<double> hitch_offsets{};          // b_i of the controller's model of the chain (the
                                                 // config's plant.hitch_offsets; empty: standard (2))
   RunNotices* notices = nullptr;                // the run's notice channel (run_notices.hpp; outlives
                                                 // the controller; null: nobody listens): a note for
