@@ -17,6 +17,7 @@ add_library(ntrailer_baselines STATIC
   nmpc/ocp.cpp
   nmpc/ocp_qp.cpp
   nmpc/qp.cpp
+  nmpc/sqp.cpp
   nmpc/stage_qp.cpp
   tvlqr/tvlqr.cpp)
 target_include_directories(ntrailer_baselines PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/include ${CMAKE_CURRENT_SOURCE_DIR})
@@ -55,6 +56,8 @@ if(NTRAILER_BUILD_TESTS)
   add_executable(ntrailer_baselines_tests
     test/test_full_model.cpp
     test/test_nmpc.cpp
+    test/test_nmpc_start.cpp
+    test/test_nmpc_limits_off.cpp
     test/test_ipopt.cpp
     test/test_qp.cpp
     test/test_qp_accuracy.cpp
@@ -98,6 +101,7 @@ if(NTRAILER_BUILD_TESTS)
   if(TARGET ntrailer_controller_nmpc)
     add_executable(ntrailer_controller_plugin_tests
       test/test_controller_plugins.cpp
+      test/test_nmpc_start_params.cpp
       test/test_gear_change.cpp)
     target_link_libraries(ntrailer_controller_plugin_tests PRIVATE ntrailer_config ntrailer_baselines ntrailer_controller_sdk GTest::gtest_main)
     target_include_directories(ntrailer_controller_plugin_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

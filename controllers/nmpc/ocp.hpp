@@ -80,6 +80,13 @@ struct IterationStats {
   double step_norm = 0.0; // max |δu|
 };
 
+/// One Gauss–Newton step's direction at a horizon (Ocp::direction): δU, δS and the stats of the QP
+/// that gave it (gap_norm: the gaps at the horizon, step_norm: max |δU|).
+struct SqpDirection {
+  Vector du, ds;  // 2H, n(H+1)
+  IterationStats stats;
+};
+
 class Ocp {
  public:
   /// `model`: the prediction model (standard, or off-axle with the model's hitch offsets).
@@ -99,6 +106,11 @@ class Ocp {
   /// ignored when the rates are unbounded), dt_prev the time since it was applied.
   IterationStats iterate(Trajectory& z, const Vector& q, const Input& u_prev, double dt_prev,
                          const QpOptions& qp = {}) const;
+
+  /// The step iterate() takes at z, z unchanged; apply(z, d, α): z ← z + α·d (α = 1: iterate()'s).
+  SqpDirection direction(const Trajectory& z, const Vector& q, const Input& u_prev, double dt_prev,
+                         const QpOptions& qp = {}) const;
+  void apply(Trajectory& z, const SqpDirection& d, double alpha = 1.0) const;
 
   /// The QP that iterate() would solve at z, in both forms (nothing solved, z unchanged).
   RtiQp qp_data(const Trajectory& z, const Vector& q, const Input& u_prev, double dt_prev) const;

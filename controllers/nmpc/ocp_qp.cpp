@@ -74,13 +74,24 @@ Condensed condense(const rti::Linearization& lin, int n) {
 
 IterationStats Ocp::iterate(Trajectory& z, const Vector& q, const Input& u_prev, double dt_prev,
                             const QpOptions& qo) const {
-  const int n = state_size(), H = p_.stages;
+  const SqpDirection d = direction(z, q, u_prev, dt_prev, qo);
+  apply(z, d);
+  return d.stats;
+}
+
+SqpDirection Ocp::direction(const Trajectory& z, const Vector& q, const Input& u_prev, double dt_prev,
+                            const QpOptions& qo) const {
   const rti::Linearization lin = linearize(model_, z, q, p_.stage_dt, p_.substeps);
   const rti::InputBounds b = input_bounds(z, u_prev, dt_prev);
-  const rti::Step st = p_.qp_form == QpForm::riccati ? solve_stagewise(z, lin, b, qo) : solve_condensed(z, lin, b, qo);
-  Eigen::Map<Vector>(z.u.data(), 2 * H) += st.du;
-  Eigen::Map<Vector>(z.s.data(), n * (H + 1)) += st.ds;
-  return {st.iterations, st.converged, lin.gap, st.du.cwiseAbs().maxCoeff()};
+  rti::Step st = p_.qp_form == QpForm::riccati ? solve_stagewise(z, lin, b, qo) : solve_condensed(z, lin, b, qo);
+  IterationStats stats{st.iterations, st.converged, lin.gap, st.du.cwiseAbs().maxCoeff()};
+  return {std::move(st.du), std::move(st.ds), stats};
+}
+
+void Ocp::apply(Trajectory& z, const SqpDirection& d, double alpha) const {
+  const int n = state_size(), H = p_.stages;
+  Eigen::Map<Vector>(z.u.data(), 2 * H) += alpha * d.du;  // α = 1: the RTI's update bit for bit (1·x = x)
+  Eigen::Map<Vector>(z.s.data(), n * (H + 1)) += alpha * d.ds;
 }
 
 rti::InputBounds Ocp::input_bounds(const Trajectory& z, const Input& u_prev, double dt_prev) const {

@@ -1,6 +1,7 @@
 // Controller plugin `nmpc`: multiple-shooting NMPC on the full kinematics, one real-time iteration
 // every update_period with the input held in between (nmpc.hpp, docs/baselines.md), or with
-// solver: ipopt the horizon solved to convergence at every update (the accuracy reference, slow).
+// solver: ipopt the horizon solved to convergence at every update (the accuracy reference, slow);
+// start_iterations > 1 or line_search: the RTI's robust start (sqp.hpp).
 // Rate bounds of 0 mean "none". With hitch offsets in the context (an off-axle plant) the
 // prediction model is the off-axle chain unless off_axle: false. The only plugin linking Ipopt.
 #include <algorithm>
@@ -9,6 +10,7 @@
 
 #include "nmpc/ipopt_ocp.hpp"
 #include "nmpc/nmpc.hpp"
+#include "nmpc/sqp.hpp"
 #include "plugin/baseline_controller.hpp"
 #include "plugin/weight_parameters.hpp"
 
@@ -51,6 +53,16 @@ class NmpcPlugin final : public ControllerFactory {
     v.push_back(ParameterSpec::boolean("off_axle", true,
                                        "predict with the context's hitch offsets (plant.hitch_offsets): the off-axle "
                                        "chain and its reference; false: the standard model (2)"));
+    const SqpOptions st;
+    v.push_back(ParameterSpec::integer("start_iterations", st.iterations,
+                                       "rti: Gauss-Newton steps per update at most while the step is large (1: one, "
+                                       "the real-time iteration; docs/baselines.md §3, the robust start)")
+                    .at_least(1).at_most(100));
+    v.push_back(ParameterSpec::real("start_tolerance", st.tolerance,
+                                    "rti: another step only while the last one's max |δu| or its shooting gaps exceed this")
+                    .at_least(0.0));
+    v.push_back(ParameterSpec::boolean("line_search", st.line_search,
+                                       "rti: each step by Armijo backtracking on the l1 exact-penalty merit of the gaps"));
     return v;
   }
   explicit NmpcPlugin(const ParameterValues& v) {
@@ -72,7 +84,10 @@ class NmpcPlugin final : public ControllerFactory {
     p_.qp.tolerance = v.real("qp_tolerance");
     p_.qp.centring_floor = v.real("qp_centring_floor");
     off_axle_ = v.boolean("off_axle");
+    const SqpOptions start{static_cast<int>(v.integer("start_iterations")), v.real("start_tolerance"),
+                           v.boolean("line_search")};
     if (v.text("solver") == "ipopt") p_.solver = std::make_shared<IpoptHorizonSolver>();
+    else if (start.iterations > 1 || start.line_search) p_.solver = std::make_shared<SqpHorizonSolver>(start, p_.qp);
   }
   /// The plan never asks more than the tractor can do: each input bound is the smaller of the
   /// parameter and plant.actuator's (a constraint of the QP, not a clip afterwards). The actuator's

@@ -141,5 +141,50 @@ TEST(QpAccuracy, DISABLED_Study) {
   }
 }
 
+/// The study behind docs/baselines.md §5, "Why sim2-offaxle-nmpc's transient at H = 20 is
+/// ill-conditioned" (seconds: run with --gtest_also_run_disabled_tests): along the off-axle Sim2 of
+/// configs/baselines/sim2-offaxle-nmpc.yaml (the defaults: H = 20, 20 ms, the Riccati form, floor
+/// 1e-11; the off-axle chain as plant and model), per update cond₂ of the condensed Hessian and the
+/// Riccati blocks R̄_k (as `conditioning` above), and how far each QP's first input moves when only
+/// the centring floor changes (1e-11 → 3e-11) — one QP's sensitivity, against the closed loop's
+/// ×10 per 0.1 s between the two runs.
+TEST(QpAccuracy, DISABLED_OffAxleConditioning) {
+  const std::vector<double> L(3, 0.25), b(3, 0.01);
+  const FullModel model(L, b);
+  const UnicycleReference ref = test::sim_reference(false, 40.0);
+  const FullReference full(ref, L, b, 40.0);
+  const NmpcParameters p;
+  const NmpcController c(model, p);
+  NmpcController::State s = c.make_state();
+  const std::vector<double> q0 = test::sim_start(false, 3);
+  Vector q = Eigen::Map<const Vector>(q0.data(), static_cast<Eigen::Index>(q0.size()));
+  QpOptions other = p.qp;
+  other.centring_floor = 3e-11;
+  Conditioning worst;
+  double worst_du = 0.0;
+  for (int k = 0; k < 500; ++k) {
+    const double t = k * p.update_period;
+    NmpcController::State w = s;
+    const double dt_prev = w.started ? t - w.t_applied : std::numeric_limits<double>::infinity();
+    const Trajectory z = w.started ? c.ocp().shifted(w.z, t, full, w.terminal) : c.ocp().initial_guess(t, q, full, w.terminal);
+    const RtiQp qp = c.ocp().qp_data(z, q, w.held, dt_prev);
+    const Conditioning cd = conditioning(qp);
+    const QpResult a = solve_stage_qp(qp.stagewise, p.qp), o = solve_stage_qp(qp.stagewise, other);
+    const double du = (a.x.head(2) - o.x.head(2)).cwiseAbs().maxCoeff();
+    int at_bound = 0;
+    for (int j = 0; j < 2 * p.ocp.stages; ++j)
+      at_bound += std::min(a.x[j] - qp.stagewise.stages[j / 2].lbu[j % 2], qp.stagewise.stages[j / 2].ubu[j % 2] - a.x[j]) < 1e-6;
+    std::printf("offaxle t %5.2f: cond condensed %.3g, max|G| %.3g, max cond R̄ %.3g, max ‖P‖ %.3g; floor 1e-11 → 3e-11: "
+                "|Δu_0| %.3g (%d / %d iterations); inputs at a bound %d of %d\n",
+                t, cd.condensed, cd.G, cd.riccati, cd.P, du, a.iterations, o.iterations, at_bound, 2 * p.ocp.stages);
+    worst = {std::max(worst.condensed, cd.condensed), std::max(worst.G, cd.G), std::max(worst.riccati, cd.riccati),
+             std::max(worst.P, cd.P)};
+    worst_du = std::max(worst_du, du);
+    q = rk4_step(model, q, c.step(s, t, q, full), p.update_period, 20);
+  }
+  std::printf("offaxle worst: cond condensed %.3g, max|G| %.3g, max cond R̄ %.3g, max ‖P‖ %.3g, |Δu_0| %.3g\n",
+              worst.condensed, worst.G, worst.riccati, worst.P, worst_du);
+}
+
 }  // namespace
 }  // namespace ntrailer::baselines

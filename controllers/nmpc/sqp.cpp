@@ -1,0 +1,111 @@
+#include "nmpc/sqp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "ntrailer/baselines/discretization.hpp"
+
+namespace ntrailer::baselines {
+namespace {
+
+constexpr double kArmijo = 1e-4;     // η of N&W (18.28)
+constexpr double kRho = 0.5;         // ρ of N&W (18.36)
+constexpr int kMaxHalvings = 10;     // α ≥ 2⁻¹⁰
+
+/// Σ max(0, x − hi) + max(0, lo − x) over the entries.
+double excess(const Eigen::ArrayXd& x, const Eigen::ArrayXd& lo, const Eigen::ArrayXd& hi) {
+  return ((x - hi).max(0.0) + (lo - x).max(0.0)).sum();
+}
+
+double rows_violation(const Ocp& ocp, const Trajectory& z, const Input& u_prev, double dt_prev) {
+  const OcpParameters& p = ocp.parameters();
+  const int H = p.stages, N = ocp.model().trailers();
+  const Eigen::Array2d umax(p.omega_max, p.v_max), band = Eigen::Array2d(p.omega_rate_max, p.v_rate_max) * p.stage_dt;
+  const std::pair<Input, Input> first = ocp.first_input_bounds(u_prev, dt_prev);
+  double v = excess(z.u.col(0).array(), first.first.array(), first.second.array());
+  for (int k = 1; k < H; ++k) {
+    v += excess(z.u.col(k).array(), -umax, umax);
+    if (ocp.has_rate_bounds()) v += excess((z.u.col(k) - z.u.col(k - 1)).array(), -band, band);
+  }
+  const Eigen::ArrayXd beta = z.s.rightCols(H).topRows(N).reshaped().array();
+  return v + excess(beta, Eigen::ArrayXd::Constant(beta.size(), -p.beta_max),
+                     Eigen::ArrayXd::Constant(beta.size(), p.beta_max));
+}
+
+/// z + α d without touching z.
+Trajectory moved(const Ocp& ocp, const Trajectory& z, const SqpDirection& d, double alpha) {
+  Trajectory t = z;
+  ocp.apply(t, d, alpha);
+  return t;
+}
+
+/// The line search above (sqp.hpp); μ carried across the update's steps (it only grows). Returns
+/// the accepted α, or 0 when none of 1 … 2⁻¹⁰ meets Armijo's condition.
+MeritStep line_search(const Ocp& ocp, const Trajectory& z, const SqpDirection& d, const Vector& q, const Input& u_prev,
+                      double dt_prev, double& mu) {
+  const auto violation = [&](const Trajectory& t) { return merit_violation(ocp, t, q, u_prev, dt_prev); };
+  const double J = ocp.cost(z), Jp = ocp.cost(moved(ocp, z, d, 1.0)), Jm = ocp.cost(moved(ocp, z, d, -1.0));
+  const double slope = 0.5 * (Jp - Jm), curvature = std::max(0.0, 0.5 * (Jp + Jm) - J), v = violation(z);
+  if (v > 0.0) mu = std::max(mu, (slope + curvature) / ((1.0 - kRho) * v));
+  MeritStep m{J + mu * v, 0.0, 1.0, mu};
+  const double D = slope - mu * v;
+  for (int i = 0; i <= kMaxHalvings; ++i, m.alpha *= 0.5) {
+    const Trajectory t = moved(ocp, z, d, m.alpha);
+    m.after = ocp.cost(t) + mu * violation(t);
+    if (m.after <= m.before + kArmijo * m.alpha * std::min(D, 0.0)) return m;
+  }
+  m.alpha = 0.0;
+  m.after = m.before;
+  return m;
+}
+
+}  // namespace
+
+double merit_violation(const Ocp& ocp, const Trajectory& z, const Vector& q, const Input& u_prev, double dt_prev) {
+  const OcpParameters& p = ocp.parameters();
+  double v = (z.s.col(0) - q).lpNorm<1>();
+  for (int k = 0; k < p.stages; ++k)
+    v += (rk4_step(ocp.model(), z.s.col(k), z.u.col(k), p.stage_dt, p.substeps) - z.s.col(k + 1)).lpNorm<1>();
+  return v + rows_violation(ocp, z, u_prev, dt_prev);
+}
+
+SqpReport sqp_iterate(const Ocp& ocp, Trajectory& z, const Vector& q, const Input& u_prev, double dt_prev,
+                      const QpOptions& qp, const SqpOptions& o) {
+  SqpReport r;
+  r.stats.qp_converged = true;
+  const Matrix u0 = z.u;
+  double mu = 0.0;
+  for (int i = 0; i < o.iterations; ++i) {
+    const SqpDirection d = ocp.direction(z, q, u_prev, dt_prev, qp);
+    r.stats.qp_iterations += d.stats.qp_iterations;
+    r.stats.qp_converged = r.stats.qp_converged && d.stats.qp_converged;
+    if (i == 0) r.stats.gap_norm = d.stats.gap_norm;
+    double alpha = 1.0;
+    if (o.line_search) {
+      r.merit.push_back(line_search(ocp, z, d, q, u_prev, dt_prev, mu));
+      alpha = r.merit.back().alpha;
+      if (alpha == 0.0) {
+        r.line_search_failed = true;
+        break;
+      }
+    }
+    ocp.apply(z, d, alpha);
+    ++r.iterations;
+    if (alpha == 1.0 && d.stats.step_norm <= o.tolerance && d.stats.gap_norm <= o.tolerance) break;
+  }
+  r.stats.step_norm = (z.u - u0).cwiseAbs().maxCoeff();
+  return r;
+}
+
+SqpHorizonSolver::SqpHorizonSolver(SqpOptions o, QpOptions qp) : o_(o), qp_(qp) {
+  if (o_.iterations < 1 || !(o_.tolerance >= 0.0))
+    throw std::invalid_argument("nmpc: start_iterations >= 1 and start_tolerance >= 0 required");
+}
+
+IterationStats SqpHorizonSolver::solve(const Ocp& ocp, Trajectory& z, const Vector& q, const Input& u_prev,
+                                       double dt_prev, std::any&) const {
+  return sqp_iterate(ocp, z, q, u_prev, dt_prev, qp_, o_).stats;
+}
+
+}  // namespace ntrailer::baselines
