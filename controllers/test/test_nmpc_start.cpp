@@ -3,8 +3,12 @@
 // per update folds the chain, several line-searched steps per update converge.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <ctime>
 #include <limits>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "nmpc/sqp.hpp"
 #include "scenarios.hpp"
@@ -107,6 +111,57 @@ TEST(NmpcStart, ConvergesFromAFoldedStartWhereTheRtiJackknifes) {
     EXPECT_LT(m->max_abs_beta, 0.81);
   }
   EXPECT_NEAR(riccati.e_norm_final, condensed.e_norm_final, 1e-6);
+}
+
+/// The robust start's solver, recording each update's Gauss–Newton steps and CPU time.
+class TimedSqp final : public HorizonSolver {
+ public:
+  TimedSqp(SqpOptions o, std::vector<std::pair<int, double>>& log) : o_(o), log_(log) {}
+  IterationStats solve(const Ocp& ocp, Trajectory& z, const Vector& q, const Input& u_prev, double dt_prev,
+                       std::any&) const override {
+    const std::clock_t c0 = std::clock();
+    const SqpReport r = sqp_iterate(ocp, z, q, u_prev, dt_prev, {}, o_);
+    log_.emplace_back(r.iterations, double(std::clock() - c0) / CLOCKS_PER_SEC);
+    return r.stats;
+  }
+
+ private:
+  SqpOptions o_;
+  std::vector<std::pair<int, double>>& log_;
+};
+
+/// The study behind docs/baselines.md §3's cost of the robust start (seconds; run with
+/// --gtest_also_run_disabled_tests): Sim2 from the paper's start (default bounds) and backward-folded
+/// (raised bounds), 20 ms updates over 20 s; per update the Gauss–Newton steps and the solver's CPU time.
+TEST(NmpcStart, DISABLED_CostPerUpdate) {
+  const std::vector<double> L(3, 0.25);
+  for (const bool folded : {false, true})
+    for (const SqpOptions o : {SqpOptions{1, 1e-2, false}, SqpOptions{10, 1e-2, true}, SqpOptions{50, 1e-6, true}}) {
+      const UnicycleReference ref = folded ? UnicycleReference(Profile{0, 0, 0, 0}, Profile{-0.2, 0, 0, 0}, {test::kPi, 0.0, 0.0}, 40.0)
+                                           : test::sim_reference(false, 40.0);
+      const FullReference full(ref, L, {}, 40.0);
+      std::vector<std::pair<int, double>> log;
+      NmpcParameters p;
+      if (folded) p.ocp.omega_max = 10.0, p.ocp.v_max = 5.0;
+      p.solver = std::make_shared<TimedSqp>(o, log);
+      const NmpcController c(FullModel(L), p);
+      NmpcController::State s = c.make_state();
+      LoopOptions lo;
+      lo.horizon = 20.0;
+      const std::vector<double> q0 = folded ? std::vector<double>{0, 0, 0.8, test::kPi, 0, 0} : test::sim_start(false, 3);
+      run_local_loop(StandardNTrailer(L), full, q0, lo, [&](double t, const Vector& q) { return c.step(s, t, q, full); });
+      double total = 0.0, worst = 0.0, first = 0.0;
+      int steps = 0, most = 0;
+      for (std::size_t k = 0; k < log.size(); ++k) {
+        total += log[k].second, steps += log[k].first;
+        worst = std::max(worst, log[k].second), most = std::max(most, log[k].first);
+        if (k < 50) first = std::max(first, log[k].second);
+      }
+      std::printf("[cost %s, {%d, %g, %d}] %zu updates: %.2f steps per update (most %d), CPU mean %.3g ms, max %.3g ms "
+                  "(first second %.3g ms)\n",
+                  folded ? "backward-folded 10/5" : "sim2", o.iterations, o.tolerance, int(o.line_search), log.size(),
+                  double(steps) / log.size(), most, 1e3 * total / log.size(), 1e3 * worst, 1e3 * first);
+    }
 }
 
 }  // namespace
