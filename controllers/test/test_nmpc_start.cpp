@@ -116,23 +116,26 @@ TEST(NmpcStart, ConvergesFromAFoldedStartWhereTheRtiJackknifes) {
 /// The robust start's solver, recording each update's Gauss–Newton steps and CPU time.
 class TimedSqp final : public HorizonSolver {
  public:
-  TimedSqp(SqpOptions o, std::vector<std::pair<int, double>>& log) : o_(o), log_(log) {}
+  TimedSqp(SqpOptions o, std::vector<std::pair<int, double>>& log, int& failed) : o_(o), log_(log), failed_(failed) {}
   IterationStats solve(const Ocp& ocp, Trajectory& z, const Vector& q, const Input& u_prev, double dt_prev,
                        std::any&) const override {
     const std::clock_t c0 = std::clock();
     const SqpReport r = sqp_iterate(ocp, z, q, u_prev, dt_prev, {}, o_);
     log_.emplace_back(r.iterations, double(std::clock() - c0) / CLOCKS_PER_SEC);
+    failed_ += r.line_search_failed;
     return r.stats;
   }
 
  private:
   SqpOptions o_;
   std::vector<std::pair<int, double>>& log_;
+  int& failed_;
 };
 
 /// The study behind docs/baselines.md §3's cost of the robust start (seconds; run with
 /// --gtest_also_run_disabled_tests): Sim2 from the paper's start (default bounds) and backward-folded
-/// (raised bounds), 20 ms updates over 20 s; per update the Gauss–Newton steps and the solver's CPU time.
+/// (raised bounds), 20 ms updates over 20 s; per update the Gauss–Newton steps and the solver's CPU time,
+/// and the updates whose line search found no α.
 TEST(NmpcStart, DISABLED_CostPerUpdate) {
   const std::vector<double> L(3, 0.25);
   for (const bool folded : {false, true})
@@ -141,9 +144,10 @@ TEST(NmpcStart, DISABLED_CostPerUpdate) {
                                            : test::sim_reference(false, 40.0);
       const FullReference full(ref, L, {}, 40.0);
       std::vector<std::pair<int, double>> log;
+      int failed = 0;
       NmpcParameters p;
       if (folded) p.ocp.omega_max = 10.0, p.ocp.v_max = 5.0;
-      p.solver = std::make_shared<TimedSqp>(o, log);
+      p.solver = std::make_shared<TimedSqp>(o, log, failed);
       const NmpcController c(FullModel(L), p);
       NmpcController::State s = c.make_state();
       LoopOptions lo;
@@ -158,9 +162,9 @@ TEST(NmpcStart, DISABLED_CostPerUpdate) {
         if (k < 50) first = std::max(first, log[k].second);
       }
       std::printf("[cost %s, {%d, %g, %d}] %zu updates: %.2f steps per update (most %d), CPU mean %.3g ms, max %.3g ms "
-                  "(first second %.3g ms)\n",
+                  "(first second %.3g ms); line search failed in %d updates\n",
                   folded ? "backward-folded 10/5" : "sim2", o.iterations, o.tolerance, int(o.line_search), log.size(),
-                  double(steps) / log.size(), most, 1e3 * total / log.size(), 1e3 * worst, 1e3 * first);
+                  double(steps) / log.size(), most, 1e3 * total / log.size(), 1e3 * worst, 1e3 * first, failed);
     }
 }
 
