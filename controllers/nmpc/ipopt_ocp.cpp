@@ -20,13 +20,14 @@ constexpr Number kInf = 2e19;  // beyond Ipopt's nlp_*_bound_inf (1e19): no boun
 class OcpNlp final : public Ipopt::TNLP {
  public:
   OcpNlp(const Ocp& ocp, const Trajectory& guess, const Vector& q, const PreviousInput& previous,
-         const IpoptMultipliers* warm)
+         const IpoptMultipliers* warm, const IpoptOptions& o)
       : ocp_(ocp),
         p_(ocp.parameters()),
         z_(guess),
         q_(q),
         previous_(previous),
         warm_(warm),
+        o_(o),
         n_(ocp.state_size()),
         H_(p_.stages),
         rate_rows_(ocp.has_rate_bounds() ? 2 * (H_ - 1) : 0) {}
@@ -37,7 +38,7 @@ class OcpNlp final : public Ipopt::TNLP {
     n = n_ * (H_ + 1) + 2 * H_;
     m = n_ * H_ + rate_rows_;
     nnz_jac = H_ * (n_ * n_ + n_ + 2 * n_) + 2 * rate_rows_;
-    nnz_h = 0;
+    nnz_h = hessian_exact() ? H_ * block_entries(n_ + 2) + block_entries(n_) : 0;
     style = C_STYLE;
     return true;
   }
@@ -148,6 +149,40 @@ class OcpNlp final : public Ipopt::TNLP {
     return true;
   }
 
+  // The Lagrangian's Hessian σ∇²J + Σ_k λ_kᵀ∇²F_k (the rate rows are linear): per stage k < H the
+  // lower triangle of the dense block on (s_k, u_k) — σ·2 diag(Q, R) plus ∇²(λ_kᵀF)(s_k, u_k)
+  // (rk4_step_weighted_hessian) — then σ(P + Pᵀ) on s_H. Within a block s_k's columns precede u_k's
+  // in w, so the block's lower triangle is w's.
+  bool eval_h(Index, const Number* x, bool, Number sigma, Index, const Number* lambda, bool, Index, Index* row,
+              Index* col, Number* val) override {
+    const int uoff = n_ * (H_ + 1);
+    auto index = [&](int k, int a) { return a < n_ ? n_ * k + a : uoff + 2 * k + (a - n_); };
+    Index e = 0;
+    if (val == nullptr) {
+      for (int k = 0; k <= H_; ++k)
+        for (int a = 0; a < (k < H_ ? n_ + 2 : n_); ++a)
+          for (int b = 0; b <= a; ++b) row[e] = index(k, a), col[e++] = index(k, b);
+      return true;
+    }
+    const Trajectory z = with(x);
+    const Vector qd = p_.weights.Q(n_ - 3).diagonal(), rd = p_.weights.R().diagonal();
+    for (int k = 0; k <= H_; ++k) {
+      Matrix block = Matrix::Zero(k < H_ ? n_ + 2 : n_, k < H_ ? n_ + 2 : n_);
+      if (k < H_) {
+        const Eigen::Map<const Vector> lk(lambda + n_ * k, n_);
+        if ((lk.array() != 0.0).any()) 
+          block = rk4_step_weighted_hessian(ocp_.model(), z.s.col(k), z.u.col(k), p_.stage_dt, p_.substeps, lk);
+        block.diagonal().head(n_) += 2.0 * sigma * qd;
+        block.diagonal().tail(2) += 2.0 * sigma * rd;
+      } else {
+        block = sigma * (z.P + z.P.transpose());
+      }
+      for (int a = 0; a < block.rows(); ++a)
+        for (int b = 0; b <= a; ++b) val[e++] = block(a, b);
+    }
+    return true;
+  }
+
   void finalize_solution(Ipopt::SolverReturn status, Index nv, const Number* x, const Number* zl, const Number* zu,
                          Index m, const Number*, const Number* lambda, Number obj, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
@@ -159,6 +194,8 @@ class OcpNlp final : public Ipopt::TNLP {
   }
 
  private:
+  bool hessian_exact() const { return o_.hessian == IpoptHessian::exact; }
+  static Index block_entries(int size) { return size * (size + 1) / 2; }
   /// The variable u_kj of rate row r = 2(k − 1) + j (its partner u_{k−1,j} two columns before).
   int rate_column(int r) const { return n_ * (H_ + 1) + 2 + r; }
   /// The guess with its nodes and controls replaced by x.
@@ -175,6 +212,7 @@ class OcpNlp final : public Ipopt::TNLP {
   Vector q_;
   PreviousInput previous_;
   const IpoptMultipliers* warm_;
+  IpoptOptions o_;
   int n_, H_, rate_rows_;
 };
 
@@ -198,12 +236,13 @@ IpoptMultipliers shifted(const IpoptMultipliers& m, int n, int H, int by) {
 
 IpoptSolution solve_with_ipopt(const Ocp& ocp, const Trajectory& guess, const Vector& q, const IpoptOptions& o,
                                const IpoptMultipliers* warm, const PreviousInput& previous) {
-  Ipopt::SmartPtr<OcpNlp> nlp = new OcpNlp(ocp, guess, q, previous, warm);
+  Ipopt::SmartPtr<OcpNlp> nlp = new OcpNlp(ocp, guess, q, previous, warm, o);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetNumericValue("tol", o.tolerance);
   app->Options()->SetIntegerValue("max_iter", o.max_iterations);
   app->Options()->SetIntegerValue("print_level", o.print_level);
-  app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+  app->Options()->SetStringValue("hessian_approximation",
+                                 o.hessian == IpoptHessian::exact ? "exact" : "limited-memory");
   app->Options()->SetStringValue("sb", "yes");  // no banner
   if (warm != nullptr) {
     app->Options()->SetStringValue("warm_start_init_point", "yes");

@@ -5,8 +5,11 @@
 // bounds as variable bounds; the input-rate bounds −rate·Δ ≤ u_k − u_{k−1} ≤ rate·Δ (k = 1 … H−1)
 // as linear inequality constraints (Jacobian entries ±1), the first input's rate against the input
 // applied before intersected into u_0's bounds (Ocp::first_input_bounds, as the RTI does); the
-// Hessian of the Lagrangian by Ipopt's limited-memory quasi-Newton update (the cost is quadratic,
-// the constraint curvature is what L-BFGS learns). Only this file (and the nmpc plugin) link Ipopt.
+// Hessian of the Lagrangian exact (the default): the cost's constant block-diagonal 2 diag(Q, R),
+// P + Pᵀ plus Σ_k λ_kᵀ∇²F_k on each stage's (s_k, u_k) (discretization.hpp,
+// rk4_step_weighted_hessian: one dense (n+2)×(n+2) lower triangle per stage), or Ipopt's
+// limited-memory quasi-Newton update (L-BFGS learns the constraint curvature; many more
+// iterations). Only this file (and the nmpc plugin) link Ipopt.
 #pragma once
 
 #include <limits>
@@ -16,10 +19,14 @@
 
 namespace ntrailer::baselines {
 
+/// The Lagrangian's Hessian: exact (eval_h) or Ipopt's limited-memory BFGS.
+enum class IpoptHessian { exact, limited_memory };
+
 struct IpoptOptions {
   double tolerance = 1e-8;  // Ipopt's tol (L-BFGS stalls near 1e-9 on these problems)
   int max_iterations = 1000;
   int print_level = 0;
+  IpoptHessian hessian = IpoptHessian::exact;
 };
 
 /// Ipopt's multipliers: of the lower and upper variable bounds (w's layout) and of the constraints

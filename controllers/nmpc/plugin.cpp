@@ -38,6 +38,9 @@ class NmpcPlugin final : public ControllerFactory {
     v.push_back(ParameterSpec::real("v_rate_max", 0.0, "|v̇_0| bound (0: none)", "m/s^2").at_least(0.0));
     v.push_back(ParameterSpec::text("solver", "rti", {"rti", "ipopt"},
                                     "rti: one Gauss-Newton SQP step per update; ipopt: converged by Ipopt"));
+    v.push_back(ParameterSpec::text("ipopt_hessian", "exact", {"exact", "limited-memory"},
+                                    "solver ipopt: the Lagrangian's Hessian exact (second-order RK4 sensitivities) "
+                                    "or Ipopt's limited-memory BFGS"));
     v.push_back(ParameterSpec::text("qp", "riccati", {"riccati", "condensed"},
                                     "RTI QP form: riccati (stage-wise, O(H); accurate at long horizons) or condensed "
                                     "(dense, O(H^3); its Hessian's conditioning grows with the unstable prediction)"));
@@ -72,7 +75,9 @@ class NmpcPlugin final : public ControllerFactory {
     p_.qp.tolerance = v.real("qp_tolerance");
     p_.qp.centring_floor = v.real("qp_centring_floor");
     off_axle_ = v.boolean("off_axle");
-    if (v.text("solver") == "ipopt") p_.solver = std::make_shared<IpoptHorizonSolver>();
+    IpoptOptions ipopt;
+    ipopt.hessian = v.text("ipopt_hessian") == "exact" ? IpoptHessian::exact : IpoptHessian::limited_memory;
+    if (v.text("solver") == "ipopt") p_.solver = std::make_shared<IpoptHorizonSolver>(ipopt);
   }
   /// The plan never asks more than the tractor can do: each input bound is the smaller of the
   /// parameter and plant.actuator's (a constraint of the QP, not a clip afterwards). The actuator's

@@ -1,7 +1,9 @@
 // The real-time iteration's problem solved two ways on a short horizon (H = 10, Δ = 0.1 s):
 // Gauss–Newton SQP (the RTI step repeated without shifting) and Ipopt agree on the optimal cost;
 // warm-starting Ipopt from the previous horizon shifted (primal and dual) takes fewer iterations than
-// a cold start; with input-rate bounds both keep them and agree.
+// a cold start; with input-rate bounds both keep them and agree. The exact Hessian of the
+// Lagrangian: each stage's ∇²(λᵀF) against central differences of the exact gradient (A, B)ᵀλ, and
+// Ipopt with it against Ipopt with L-BFGS (the same optimum, fewer iterations).
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -98,6 +100,64 @@ TEST(NmpcIpopt, RateBoundsHoldAndSqpAndIpoptAgree) {
   EXPECT_LT(ocp.infeasibility(z, q), 1e-10);
   EXPECT_NEAR(J, s.cost, 1e-6 * std::max(1.0, J));
   EXPECT_LT((z.u - s.z.u).cwiseAbs().maxCoeff(), 1e-4);
+}
+
+/// ∇²(λᵀF) of one RK4 stage map (Δ = 0.1 s, 2 substeps, off the reference: β up to 0.3 rad, both
+/// inputs nonzero) against central differences of the exact gradient g(z) = (A, B)ᵀλ with step
+/// 1e-5: truncation h²/6·|∂³(λᵀF)| ≈ 2e-11·O(1) and round-off ε|g|/h ≈ 1e-11·O(1), so 1e-8 absolute
+/// on entries of order 1 (the Hessian's largest entry is checked to be of that order).
+void expect_hessian_matches_differences(const FullModel& m) {
+  const int n = m.state_size();
+  Vector x(n), lambda(n);
+  for (int i = 0; i < n; ++i) x[i] = 0.3 * std::sin(1.3 * i + 0.2), lambda[i] = std::cos(0.9 * i) - 0.3;
+  const Input u(0.35, -0.6);
+  const auto gradient = [&](const Vector& z) {
+    const DiscreteStep d = rk4_step_sensitivity(m, z.head(n), z.tail<2>(), 0.1, 2);
+    Matrix J(n, n + 2);
+    J << d.A, d.B;
+    return Vector(J.transpose() * lambda);
+  };
+  Vector z(n + 2);
+  z << x, u;
+  const Matrix H = rk4_step_weighted_hessian(m, x, u, 0.1, 2, lambda);
+  const double h = 1e-5;
+  double worst = 0.0;
+  for (int j = 0; j < n + 2; ++j) {
+    Vector zp = z, zm = z;
+    zp[j] += h;
+    zm[j] -= h;
+    worst = std::max(worst, ((gradient(zp) - gradient(zm)) / (2 * h) - H.col(j)).cwiseAbs().maxCoeff());
+  }
+  std::printf("[nmpc ipopt hessian] N = %d: max |H| %.3g, max |H - FD| %.3g\n", m.trailers(), H.cwiseAbs().maxCoeff(),
+              worst);
+  EXPECT_GT(H.cwiseAbs().maxCoeff(), 0.1);
+  EXPECT_LT(worst, 1e-8);
+  EXPECT_EQ(H, H.transpose());
+}
+
+TEST(NmpcIpopt, StageHessianMatchesDifferencesOfTheExactGradient) {
+  expect_hessian_matches_differences(FullModel(std::vector<double>(3, 0.25)));
+  expect_hessian_matches_differences(FullModel(std::vector<double>(10, 0.25)));
+  expect_hessian_matches_differences(FullModel({0.25, 0.3, 0.2}, {0.05, -0.04, 0.06}));
+}
+
+/// Ipopt with the exact Hessian and with L-BFGS from the same cold start reach the same optimum
+/// (1e-6 relative, as above); the exact one in fewer iterations.
+TEST(NmpcIpopt, ExactHessianTakesFewerIterationsThanLbfgs) {
+  const Problem pr;
+  StageCache cache;
+  const Vector q = pr.start(5.0);
+  const Trajectory guess = pr.ocp.initial_guess(5.0, q, pr.full, cache);
+  IpoptOptions lbfgs;
+  lbfgs.hessian = IpoptHessian::limited_memory;
+  const IpoptSolution exact = solve_with_ipopt(pr.ocp, guess, q);
+  const IpoptSolution learnt = solve_with_ipopt(pr.ocp, guess, q, lbfgs);
+  ASSERT_TRUE(exact.solved) << "status " << exact.status;
+  ASSERT_TRUE(learnt.solved) << "status " << learnt.status;
+  std::printf("[nmpc ipopt hessian] cold start, H = 10: exact %d iterations (cost %.12g), L-BFGS %d (%.12g)\n",
+              exact.iterations, exact.cost, learnt.iterations, learnt.cost);
+  EXPECT_LT(exact.iterations, learnt.iterations);
+  EXPECT_NEAR(exact.cost, learnt.cost, 1e-6 * std::max(1.0, exact.cost));
 }
 
 TEST(NmpcIpopt, WarmStartReducesIterations) {

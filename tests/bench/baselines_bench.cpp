@@ -4,7 +4,8 @@
 // terminal LQ recursion — what one 20 ms update costs), the same at N = 3 with input-rate bounds
 // (BM_NmpcRtiStepRates: 3 rad/s², 1 m/s², from the paper's Sim2 start where they are active), the
 // TV-LQR gain update and its per-sample law, and Ipopt's converged solve of a short horizon (second
-// argument 1: with the rate bounds). The closed loop runs on the nominal model along the Sim1
+// argument 1: with the rate bounds; third: the Hessian exact 0 or L-BFGS 1), the next stage's solve
+// cold or warm, and one stage's exact Hessian block. The closed loop runs on the nominal model along the Sim1
 // reference from 2 cm beside it (typical QP work).
 #include <benchmark/benchmark.h>
 
@@ -128,28 +129,77 @@ void BM_TvlqrSample(benchmark::State& state) {
 }
 BENCHMARK(BM_TvlqrSample)->Arg(3)->Arg(10)->Unit(benchmark::kMicrosecond);
 
-void BM_IpoptSolve(benchmark::State& state) {
-  const std::vector<double> L(3, 0.25);
-  const UnicycleReference ref = sim1_reference();
-  const FullReference full(ref, L);
+/// Ipopt's problem at N = 3 from Sim1's reference at t = 5 s, displaced by 0.15 m and 0.2 rad:
+/// H stages, with the rate bounds (1 rad/s², 0.5 m/s²) or not.
+struct IpoptProblem {
+  std::vector<double> L = std::vector<double>(3, 0.25);
+  UnicycleReference ref = sim1_reference();
+  FullReference full{ref, L};
   OcpParameters p;
-  p.stages = static_cast<int>(state.range(0));
-  if (state.range(1) != 0) p.omega_rate_max = 1.0, p.v_rate_max = 0.5;
-  const Ocp ocp(L, p);
-  StageCache cache;
-  Vector q = full.at(5.0).q;
-  q[3] += 0.2;
-  q[4] += 0.15;
-  const Trajectory guess = ocp.initial_guess(5.0, q, full, cache);
-  const PreviousInput prev{full.at(4.9).u, 0.1};  // the first input's rate against the reference's
+  Ocp ocp;
+  mutable StageCache cache;
+  Vector q;
+  IpoptProblem(int stages, bool rates) : p(parameters(stages, rates)), ocp(L, p), q(full.at(5.0).q) {
+    q[3] += 0.2;
+    q[4] += 0.15;
+  }
+  static OcpParameters parameters(int stages, bool rates) {
+    OcpParameters p;
+    p.stages = stages;
+    if (rates) p.omega_rate_max = 1.0, p.v_rate_max = 0.5;
+    return p;
+  }
+};
+
+IpoptOptions with_hessian(int64_t limited_memory) {
+  IpoptOptions o;
+  o.hessian = limited_memory != 0 ? IpoptHessian::limited_memory : IpoptHessian::exact;
+  return o;
+}
+
+/// Arguments: H, rate bounds (1) or not (0), the Hessian exact (0) or L-BFGS (1); cold from the reference.
+void BM_IpoptSolve(benchmark::State& state) {
+  const IpoptProblem pr(static_cast<int>(state.range(0)), state.range(1) != 0);
+  const Trajectory guess = pr.ocp.initial_guess(5.0, pr.q, pr.full, pr.cache);
+  const PreviousInput prev{pr.full.at(4.9).u, 0.1};  // the first input's rate against the reference's
+  const IpoptOptions o = with_hessian(state.range(2));
   int iterations = 0;
   for (auto _ : state) {
-    const IpoptSolution s = solve_with_ipopt(ocp, guess, q, {}, nullptr, prev);
+    const IpoptSolution s = solve_with_ipopt(pr.ocp, guess, pr.q, o, nullptr, prev);
     iterations = s.iterations;
     benchmark::DoNotOptimize(s.cost);
   }
   state.counters["iterations"] = iterations;
 }
-BENCHMARK(BM_IpoptSolve)->ArgsProduct({{10, 20}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_IpoptSolve)->ArgsProduct({{10, 20}, {0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
+
+/// The next stage's problem (t = 5.1 s, the plant moved on under the first optimal input), exact
+/// Hessian: cold from the reference (second argument 0) or from the shifted primal–dual solution (1).
+void BM_IpoptNextStage(benchmark::State& state) {
+  const IpoptProblem pr(static_cast<int>(state.range(0)), false);
+  const IpoptSolution first = solve_with_ipopt(pr.ocp, pr.ocp.initial_guess(5.0, pr.q, pr.full, pr.cache), pr.q);
+  const Vector q1 = rk4_step(pr.ocp.model(), pr.q, first.z.u.col(0), 0.1, 4);
+  const bool warm = state.range(1) != 0;
+  const Trajectory guess =
+      warm ? pr.ocp.shifted(first.z, 5.1, pr.full, pr.cache) : pr.ocp.initial_guess(5.1, q1, pr.full, pr.cache);
+  const IpoptMultipliers duals = shifted(first.multipliers, pr.ocp.state_size(), pr.p.stages, 1);
+  int iterations = 0;
+  for (auto _ : state) {
+    const IpoptSolution s = solve_with_ipopt(pr.ocp, guess, q1, {}, warm ? &duals : nullptr);
+    iterations = s.iterations;
+    benchmark::DoNotOptimize(s.cost);
+  }
+  state.counters["iterations"] = iterations;
+}
+BENCHMARK(BM_IpoptNextStage)->ArgsProduct({{10, 20}, {0, 1}})->Unit(benchmark::kMillisecond);
+
+/// One stage's ∇²(λᵀF) (Δ = 0.1 s, 2 substeps) at N trailers: what eval_h costs per stage.
+void BM_StageHessian(benchmark::State& state) {
+  const FullModel m(std::vector<double>(static_cast<size_t>(state.range(0)), 0.25));
+  const int n = m.state_size();
+  const Vector x = Vector::Constant(n, 0.2), lambda = Vector::Constant(n, 0.5);
+  for (auto _ : state) benchmark::DoNotOptimize(rk4_step_weighted_hessian(m, x, Input(0.3, -0.2), 0.1, 2, lambda));
+}
+BENCHMARK(BM_StageHessian)->Arg(3)->Arg(10)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

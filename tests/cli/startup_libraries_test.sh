@@ -15,7 +15,8 @@ loaded=$(cat "$out"/ld.* | sed -n 's/.*file=\([^ ]*\) .*\[0\];  generating link 
 echo "$loaded" | grep -q "libntrailer_tracker_vfo.so" || { echo "FAIL: no plugin in the loader's list:"; echo "$loaded"; exit 1; }
 forbidden='sqlite|ipopt'
 [[ $STATIC == ON ]] && forbidden+='|yaml-cpp|program_options'
-if bad=$(echo "$loaded" | grep -E "$forbidden"); then
+# Matched on the file names only: a build folder whose path contains a forbidden word is no failure.
+if bad=$(echo "$loaded" | grep -E "/[^/]*($forbidden)[^/]*$"); then
   echo "FAIL: a plain run loads $bad"
   exit 1
 fi

@@ -1,5 +1,7 @@
 #include "ntrailer/baselines/discretization.hpp"
 
+#include "ntrailer/baselines/dual.hpp"
+
 namespace ntrailer::baselines {
 
 Vector rk4_step(const FullModel& m, const Vector& x0, const Input& u, double dt, int substeps) {
@@ -16,15 +18,17 @@ Vector rk4_step(const FullModel& m, const Vector& x0, const Input& u, double dt,
 }
 
 namespace {
-/// One RK4 step of length h of the state and of its sensitivity S = [∂x/∂x_0, ∂x/∂u] (n×(n+2)).
-void rk4_substep(const FullModel& m, Vector& x, Matrix& S, const Input& u, double h) {
-  Vector k[4];
-  Matrix dk[4], A, B;
+/// One RK4 step of length h of the state and of its sensitivity S = [∂x/∂x_0, ∂x/∂u] (n×(n+2)),
+/// over the scalar T (double; Dual for the tangent of both along one direction).
+template <class T>
+void rk4_substep(const FullModel& m, VectorOf<T>& x, MatrixOf<T>& S, const InputOf<T>& u, double h) {
+  VectorOf<T> k[4];
+  MatrixOf<T> dk[4], A, B;
   static constexpr double c[4] = {0.0, 0.5, 0.5, 1.0};
   for (int j = 0; j < 4; ++j) {
-    const Vector xj = j == 0 ? x : Vector(x + c[j] * h * k[j - 1]);
-    const Matrix Sj = j == 0 ? S : Matrix(S + c[j] * h * dk[j - 1]);
-    m.derivative(xj, u, k[j], A, B);
+    const VectorOf<T> xj = j == 0 ? x : VectorOf<T>(x + c[j] * h * k[j - 1]);
+    const MatrixOf<T> Sj = j == 0 ? S : MatrixOf<T>(S + c[j] * h * dk[j - 1]);
+    m.jacobians<T>(xj, u, k[j], A, B);
     dk[j] = A * Sj;
     dk[j].rightCols(2) += B;  // u enters every stage directly
   }
@@ -39,8 +43,31 @@ DiscreteStep rk4_step_sensitivity(const FullModel& m, const Vector& x0, const In
   Vector x = x0;
   Matrix S = Matrix::Zero(n, n + 2);
   S.leftCols(n).setIdentity();
-  for (int s = 0; s < substeps; ++s) rk4_substep(m, x, S, u, h);
+  for (int s = 0; s < substeps; ++s) rk4_substep<double>(m, x, S, u, h);
   return {x, S.leftCols(n), S.rightCols(2)};
+}
+
+// Column j of ∇²(λᵀF) = λᵀ ∂S/∂z_j: the sensitivity recursion run on dual numbers seeded with
+// z_j's unit tangent (forward over the exact first-order sensitivities), n + 2 passes.
+Matrix rk4_step_weighted_hessian(const FullModel& m, const Vector& x0, const Input& u, double dt, int substeps,
+                                 const Vector& lambda) {
+  const int n = m.state_size();
+  const double h = dt / substeps;
+  Matrix Hs(n + 2, n + 2);
+  for (int j = 0; j < n + 2; ++j) {
+    VectorOf<Dual> x = x0.cast<Dual>();
+    InputOf<Dual> ud = u.cast<Dual>();
+    (j < n ? x[j] : ud[j - n]).derivatives()[0] = 1.0;
+    MatrixOf<Dual> S = MatrixOf<Dual>::Zero(n, n + 2);
+    S.leftCols(n).setIdentity();
+    for (int s = 0; s < substeps; ++s) rk4_substep<Dual>(m, x, S, ud, h);
+    for (int c = 0; c < n + 2; ++c) {
+      double column = 0.0;
+      for (int i = 0; i < n; ++i) column += lambda[i] * S(i, c).derivatives()[0];
+      Hs(c, j) = column;
+    }
+  }
+  return 0.5 * (Hs + Hs.transpose());  // symmetric to round-off: its symmetric part
 }
 
 }  // namespace ntrailer::baselines

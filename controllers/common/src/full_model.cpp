@@ -1,5 +1,7 @@
 #include "ntrailer/baselines/full_model.hpp"
 
+#include "ntrailer/baselines/dual.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -38,21 +40,35 @@ void FullModel::derivative(const Vector& x, const Input& u, Vector& dx) const {
   posture_rates(x, N, w_prev, v_prev, dx);
 }
 
+void FullModel::derivative(const Vector& x, const Input& u, Vector& dx, Matrix& A, Matrix& B) const {
+  jacobians<double>(x, u, dx, A, B);
+}
+
+template <class T>
+void FullModel::jacobians(const VectorOf<T>& x, const InputOf<T>& u, VectorOf<T>& dx, MatrixOf<T>& A,
+                          MatrixOf<T>& B) const {
+  if (off_axle()) return jacobians_off_axle<T>(x, u, dx, A, B);
+  jacobians_standard<T>(x, u, dx, A, B);
+}
+
 // Forward pass along (2) with the gradients of v_{i−1} with respect to z = (β_1..β_N, v_0):
 //   ∂v_i = cos β_i ∂v_{i−1} − v_{i−1} sin β_i e_{β_i},   ∂ω_i = (sin β_i ∂v_{i−1} + v_{i−1} cos β_i e_{β_i}) / L_i.
 // ω_0 enters only β̇_1 (∂β̇_1/∂ω_0 = 1).
-void FullModel::derivative(const Vector& x, const Input& u, Vector& dx, Matrix& A, Matrix& B) const {
-  if (off_axle()) return derivative_off_axle(x, u, dx, A, B);
+template <class T>
+void FullModel::jacobians_standard(const VectorOf<T>& x, const InputOf<T>& u, VectorOf<T>& dx, MatrixOf<T>& A,
+                                   MatrixOf<T>& B) const {
+  using std::cos, std::sin;
   const int N = trailers(), n = N + 3;
   dx.resize(n);
   A.setZero(n, n);
   B.setZero(n, 2);
-  Eigen::VectorXd dv = Eigen::VectorXd::Zero(N + 1), dw_prev = Eigen::VectorXd::Zero(N + 1), dw(N + 1);
+  VectorOf<T> dv = VectorOf<T>::Zero(N + 1), dw_prev = VectorOf<T>::Zero(N + 1), dw(N + 1);
   dv[N] = 1.0;  // ∂v_0/∂v_0 (index N of z is v_0)
-  double w_prev = u[0], v_prev = u[1];
+  T w_prev = u[0], v_prev = u[1];
   for (int i = 1; i <= N; ++i) {
-    const double s = std::sin(x[i - 1]), c = std::cos(x[i - 1]), invL = 1.0 / L_[i - 1];
-    const double w = v_prev * s * invL;
+    const T s = sin(x[i - 1]), c = cos(x[i - 1]);
+    const double invL = 1.0 / L_[i - 1];
+    const T w = v_prev * s * invL;
     dw = (s * invL) * dv;
     dw[i - 1] += v_prev * c * invL;
     // β̇_i = ω_{i−1} − ω_i
@@ -67,7 +83,7 @@ void FullModel::derivative(const Vector& x, const Input& u, Vector& dx, Matrix& 
     dw_prev = dw;
   }
   B(0, 0) = 1.0;
-  const double st = std::sin(x[N]), ct = std::cos(x[N]);
+  const T st = sin(x[N]), ct = cos(x[N]);
   dx[N] = w_prev;
   dx[N + 1] = v_prev * ct;
   dx[N + 2] = v_prev * st;
@@ -100,18 +116,22 @@ void FullModel::derivative_off_axle(const Vector& x, const Input& u, Vector& dx)
 //   ∂v_i = cos β_i ∂v_{i−1} + b_i sin β_i ∂ω_{i−1} − L_i ω_i e_{β_i}
 // (v_{i−1} cos β_i + b_i ω_{i−1} sin β_i = v_i and −v_{i−1} sin β_i + b_i ω_{i−1} cos β_i = −L_i ω_i).
 // With b_i ≠ 0, ω_0 reaches every joint and the posture, not only β̇_1.
-void FullModel::derivative_off_axle(const Vector& x, const Input& u, Vector& dx, Matrix& A, Matrix& B) const {
+template <class T>
+void FullModel::jacobians_off_axle(const VectorOf<T>& x, const InputOf<T>& u, VectorOf<T>& dx, MatrixOf<T>& A,
+                                   MatrixOf<T>& B) const {
+  using std::cos, std::sin;
   const int N = trailers(), n = N + 3;
   dx.resize(n);
   A.setZero(n, n);
   B.setZero(n, 2);
-  Eigen::VectorXd dw_prev = Eigen::VectorXd::Zero(N + 2), dv = Eigen::VectorXd::Zero(N + 2), dw(N + 2);
+  VectorOf<T> dw_prev = VectorOf<T>::Zero(N + 2), dv = VectorOf<T>::Zero(N + 2), dw(N + 2);
   dw_prev[N] = 1.0;  // ∂ω_0/∂ω_0
   dv[N + 1] = 1.0;   // ∂v_0/∂v_0
-  double w_prev = u[0], v_prev = u[1];
+  T w_prev = u[0], v_prev = u[1];
   for (int i = 1; i <= N; ++i) {
-    const double s = std::sin(x[i - 1]), c = std::cos(x[i - 1]), b = b_[i - 1], L = L_[i - 1];
-    const double w = (v_prev * s - b * w_prev * c) / L, v = v_prev * c + b * w_prev * s;
+    const T s = sin(x[i - 1]), c = cos(x[i - 1]);
+    const double b = b_[i - 1], L = L_[i - 1];
+    const T w = (v_prev * s - b * w_prev * c) / L, v = v_prev * c + b * w_prev * s;
     dw = (s * dv - (b * c) * dw_prev) / L;
     dw[i - 1] += v / L;
     dv = c * dv + (b * s) * dw_prev;
@@ -123,7 +143,7 @@ void FullModel::derivative_off_axle(const Vector& x, const Input& u, Vector& dx,
     v_prev = v;
     dw_prev = dw;
   }
-  const double st = std::sin(x[N]), ct = std::cos(x[N]);
+  const T st = sin(x[N]), ct = cos(x[N]);
   dx[N] = w_prev;
   dx[N + 1] = v_prev * ct;
   dx[N + 2] = v_prev * st;
@@ -136,5 +156,9 @@ void FullModel::derivative_off_axle(const Vector& x, const Input& u, Vector& dx,
   B.row(N + 1) = ct * dv.tail(2).transpose();
   B.row(N + 2) = st * dv.tail(2).transpose();
 }
+
+template void FullModel::jacobians<double>(const Vector&, const Input&, Vector&, Matrix&, Matrix&) const;
+template void FullModel::jacobians<Dual>(const VectorOf<Dual>&, const InputOf<Dual>&, VectorOf<Dual>&,
+                                         MatrixOf<Dual>&, MatrixOf<Dual>&) const;
 
 }  // namespace ntrailer::baselines

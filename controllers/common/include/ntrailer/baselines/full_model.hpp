@@ -8,7 +8,10 @@
 // O(N²), the sparsity of the chain (v_i depends on β_1..β_i only) used directly. Chosen over the
 // project's Jet (a series in one variable τ, not a gradient) and over Eigen's AutoDiffScalar (a
 // dynamic gradient per scalar: heap vectors in the innermost loop, ~N× slower here); checked
-// against central differences in controllers/test/test_full_model.cpp.
+// against central differences in controllers/test/test_full_model.cpp. The Jacobian code is written
+// over a generic scalar (jacobians<T>): T = double is the code above, T = Dual (a dual number: value
+// and one tangent) gives the Jacobians' directional derivative, the second derivatives of f that the
+// exact Hessian of the Ipopt path needs (discretization.hpp, rk4_step_weighted_hessian).
 #pragma once
 
 #include <Eigen/Dense>
@@ -19,6 +22,12 @@ namespace ntrailer::baselines {
 using Vector = Eigen::VectorXd;
 using Matrix = Eigen::MatrixXd;
 using Input = Eigen::Vector2d;  // (ω_0, v_0)
+template <class T>
+using VectorOf = Eigen::Matrix<T, Eigen::Dynamic, 1>;
+template <class T>
+using MatrixOf = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
+template <class T>
+using InputOf = Eigen::Matrix<T, 2, 1>;
 
 class FullModel {
  public:
@@ -37,10 +46,17 @@ class FullModel {
   void derivative(const Vector& x, const Input& u, Vector& dx) const;
   /// ẋ = f(x, u) and its Jacobians A (n×n), B (n×2).
   void derivative(const Vector& x, const Input& u, Vector& dx, Matrix& A, Matrix& B) const;
+  /// The same over the scalar T: double (derivative() above, the same operations) or Dual
+  /// (ntrailer/baselines/dual.hpp); instantiated for those two in full_model.cpp.
+  template <class T>
+  void jacobians(const VectorOf<T>& x, const InputOf<T>& u, VectorOf<T>& dx, MatrixOf<T>& A, MatrixOf<T>& B) const;
 
  private:
   void derivative_off_axle(const Vector& x, const Input& u, Vector& dx) const;
-  void derivative_off_axle(const Vector& x, const Input& u, Vector& dx, Matrix& A, Matrix& B) const;
+  template <class T>
+  void jacobians_standard(const VectorOf<T>& x, const InputOf<T>& u, VectorOf<T>& dx, MatrixOf<T>& A, MatrixOf<T>& B) const;
+  template <class T>
+  void jacobians_off_axle(const VectorOf<T>& x, const InputOf<T>& u, VectorOf<T>& dx, MatrixOf<T>& A, MatrixOf<T>& B) const;
 
   std::vector<double> L_, b_;
 };
