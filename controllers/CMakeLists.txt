@@ -26,7 +26,9 @@ ntrailer_precompile_headers(ntrailer_baselines <Eigen/Dense>)
 # The converged reference solver: the only target linking Ipopt (pkg-config ipopt, coinor-libipopt-dev).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-add_library(ntrailer_baselines_ipopt STATIC nmpc/ipopt_ocp.cpp)
+add_library(ntrailer_baselines_ipopt STATIC
+  nmpc/ipopt_ocp.cpp
+  nmpc/ipopt_optimality.cpp)
 target_link_libraries(ntrailer_baselines_ipopt PUBLIC ntrailer_baselines PRIVATE PkgConfig::IPOPT)
 
 # The plugin kind "controller" (ntrailer/kinds/controller.hpp), installed with the SDK.

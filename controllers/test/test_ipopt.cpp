@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "nmpc/ipopt_ocp.hpp"
+#include "nmpc/ipopt_optimality.hpp"
 #include "ntrailer/baselines/discretization.hpp"
 #include "scenarios.hpp"
 #include "ntrailer/unicycle_reference.hpp"
@@ -158,6 +159,80 @@ TEST(NmpcIpopt, ExactHessianTakesFewerIterationsThanLbfgs) {
               exact.iterations, exact.cost, learnt.iterations, learnt.cost);
   EXPECT_LT(exact.iterations, learnt.iterations);
   EXPECT_NEAR(exact.cost, learnt.cost, 1e-6 * std::max(1.0, exact.cost));
+}
+
+/// The H = 10 problem's Ipopt solution meets the optimality conditions: the KKT residual within
+/// Ipopt's tolerance (1e-8 scaled; 1e-6 absolute here), and the exact Hessian reduced to the null
+/// space of the active constraints positive definite (the ω bound active on u_0): a strict local minimum.
+TEST(NmpcIpopt, SolutionMeetsTheSecondOrderConditions) {
+  const Problem pr;
+  StageCache cache;
+  const Vector q = pr.start(5.0);
+  const IpoptSolution s = solve_with_ipopt(pr.ocp, pr.ocp.initial_guess(5.0, q, pr.full, cache), q);
+  ASSERT_TRUE(s.solved);
+  const OptimalityCheck c = optimality_check(pr.ocp, s, q);
+  std::printf("[nmpc ipopt kkt] stationarity %.3g, feasibility %.3g, %d active bounds, null space %d, reduced "
+              "Hessian eigenvalues %.3g ... %.3g\n",
+              c.stationarity, c.feasibility, c.active_bounds, c.null_space, c.reduced_eigenvalues.minCoeff(),
+              c.reduced_eigenvalues.maxCoeff());
+  EXPECT_LT(c.stationarity, 1e-6);
+  EXPECT_LT(c.feasibility, 1e-8);
+  EXPECT_GE(c.active_bounds, 1);
+  EXPECT_EQ(c.null_space, 2 * pr.p.stages - c.active_bounds);
+  EXPECT_GT(c.reduced_eigenvalues.minCoeff(), 0.0);
+}
+
+/// Solves the problem from `guess` with either Hessian and prints each answer and its optimality
+/// conditions; returns the costs (exact, L-BFGS).
+std::pair<double, double> solve_both_ways(const Ocp& ocp, const Trajectory& guess, const Vector& q, const char* name) {
+  IpoptOptions lbfgs;
+  lbfgs.hessian = IpoptHessian::limited_memory;
+  std::pair<double, double> costs;
+  for (const IpoptOptions& o : {IpoptOptions{}, lbfgs}) {
+    const IpoptSolution s = solve_with_ipopt(ocp, guess, q, o);
+    const OptimalityCheck c = optimality_check(ocp, s, q);
+    const bool exact = o.hessian == IpoptHessian::exact;
+    (exact ? costs.first : costs.second) = s.cost;
+    std::printf("[nmpc ipopt fold] %s, %s: status %s, %d iterations, cost %.10g, u_0 (%.4g, %.4g), min beta_3 %.4f; "
+                "stationarity %.3g, %d active bounds, null space %d, reduced eigenvalues %.4g %.4g ... %.4g "
+                "(%ld negative)\n",
+                name, exact ? "exact" : "L-BFGS", s.status.c_str(), s.iterations, s.cost, s.z.u(0, 0), s.z.u(1, 0),
+                s.z.s.row(2).minCoeff(), c.stationarity, c.active_bounds, c.null_space, c.reduced_eigenvalues[0],
+                c.reduced_eigenvalues[1], c.reduced_eigenvalues.maxCoeff(),
+                static_cast<long>((c.reduced_eigenvalues.array() < 0).count()));
+  }
+  return costs;
+}
+
+/// Sim2 from the paper's start (configs/baselines/sim2-nmpc.yaml: H = 20, Δ = 0.1 s, 100 terminal
+/// stages, bounds 2, 1, 2.6). (1) The first update, cold from the reference, with either Hessian.
+/// (2) The L-BFGS closed loop of docs/baselines.md §5 (fifth session) held the chain folded at
+/// 10 s, β_3 on its bound −2.6, v_0 ≈ 5e-12: its state at 10 s (its timeseries, 17 digits); the
+/// problem there from the folded plan (nodes held at q, u = 0) and from the reference, either
+/// Hessian, each answer's optimality conditions. Run by hand (≈ 5 s: the L-BFGS solves).
+TEST(NmpcIpopt, DISABLED_Sim2FoldStudy) {
+  const std::vector<double> L(3, 0.25);
+  const UnicycleReference ref = test::sim_reference(false, 60.0);
+  const FullReference full(ref, L);
+  const Ocp ocp(L, OcpParameters{});
+  StageCache cache;
+  const std::vector<double> start = test::sim_start(false, 3);
+  const Vector q0 = Eigen::Map<const Vector>(start.data(), 6);
+  const auto [first_exact, first_lbfgs] = solve_both_ways(ocp, ocp.initial_guess(0.0, q0, full, cache), q0, "t = 0");
+  Vector q(6);
+  q << 0.008499668843594781, -0.560478578458606, -2.6000000259997864, 2.4244216377867667, -0.889689500953149,
+      -0.06574292859446883;
+  Trajectory folded = ocp.initial_guess(10.0, q, full, cache);
+  folded.s = q.replicate(1, folded.s.cols());
+  folded.s.row(2) = folded.s.row(2).cwiseMax(-ocp.parameters().beta_max);
+  folded.u.setZero();
+  const auto [fold_exact, fold_lbfgs] = solve_both_ways(ocp, folded, q, "t = 10 from the folded plan");
+  const auto [ref_exact, ref_lbfgs] = solve_both_ways(ocp, ocp.initial_guess(10.0, q, full, cache), q, "t = 10 from the reference");
+  EXPECT_NEAR(fold_exact, fold_lbfgs, 1e-6 * fold_exact);
+  EXPECT_NEAR(ref_exact, ref_lbfgs, 1e-6 * ref_exact);
+  EXPECT_LT(fold_exact, ref_exact);  // the fold is the better of the two minima found at 10 s
+  // At the first update the two Hessians end in different strict local minima, L-BFGS in the lower one.
+  EXPECT_GT(first_exact, first_lbfgs * (1 + 1e-6));
 }
 
 TEST(NmpcIpopt, WarmStartReducesIterations) {
