@@ -40,6 +40,12 @@ struct Problem {
   }
 };
 
+/// Ipopt on the problem at t from q, cold from the reference.
+IpoptSolution solve_cold(const Problem& pr, double t, const Vector& q, const IpoptOptions& o = {}) {
+  StageCache cache;
+  return solve_with_ipopt(pr.ocp, pr.ocp.initial_guess(t, q, pr.full, cache), q, o);
+}
+
 Trajectory sqp(const Ocp& ocp, Trajectory z, const Vector& q, int& iterations, const PreviousInput& prev = {}) {
   for (iterations = 1; iterations <= 50; ++iterations)
     if (ocp.iterate(z, q, prev.u, prev.dt).step_norm < 1e-12) break;
@@ -146,13 +152,11 @@ TEST(NmpcIpopt, StageHessianMatchesDifferencesOfTheExactGradient) {
 /// (1e-6 relative, as above); the exact one in fewer iterations.
 TEST(NmpcIpopt, ExactHessianTakesFewerIterationsThanLbfgs) {
   const Problem pr;
-  StageCache cache;
   const Vector q = pr.start(5.0);
-  const Trajectory guess = pr.ocp.initial_guess(5.0, q, pr.full, cache);
   IpoptOptions lbfgs;
   lbfgs.hessian = IpoptHessian::limited_memory;
-  const IpoptSolution exact = solve_with_ipopt(pr.ocp, guess, q);
-  const IpoptSolution learnt = solve_with_ipopt(pr.ocp, guess, q, lbfgs);
+  const IpoptSolution exact = solve_cold(pr, 5.0, q);
+  const IpoptSolution learnt = solve_cold(pr, 5.0, q, lbfgs);
   ASSERT_TRUE(exact.solved) << "status " << exact.status;
   ASSERT_TRUE(learnt.solved) << "status " << learnt.status;
   std::printf("[nmpc ipopt hessian] cold start, H = 10: exact %d iterations (cost %.12g), L-BFGS %d (%.12g)\n",
@@ -166,9 +170,8 @@ TEST(NmpcIpopt, ExactHessianTakesFewerIterationsThanLbfgs) {
 /// space of the active constraints positive definite (the ω bound active on u_0): a strict local minimum.
 TEST(NmpcIpopt, SolutionMeetsTheSecondOrderConditions) {
   const Problem pr;
-  StageCache cache;
   const Vector q = pr.start(5.0);
-  const IpoptSolution s = solve_with_ipopt(pr.ocp, pr.ocp.initial_guess(5.0, q, pr.full, cache), q);
+  const IpoptSolution s = solve_cold(pr, 5.0, q);
   ASSERT_TRUE(s.solved);
   const OptimalityCheck c = optimality_check(pr.ocp, s, q);
   std::printf("[nmpc ipopt kkt] stationarity %.3g, feasibility %.3g, %d active bounds, null space %d, reduced "
@@ -239,7 +242,7 @@ TEST(NmpcIpopt, WarmStartReducesIterations) {
   const Problem pr;
   StageCache cache;
   const Vector q0 = pr.start(5.0);
-  const IpoptSolution first = solve_with_ipopt(pr.ocp, pr.ocp.initial_guess(5.0, q0, pr.full, cache), q0);
+  const IpoptSolution first = solve_cold(pr, 5.0, q0);
   ASSERT_TRUE(first.solved);
   // The plant moves on by one stage under the optimal first input; the next problem at t = 5.1.
   const Vector q1 = rk4_step(pr.ocp.model(), q0, first.z.u.col(0), 0.1, 4);
