@@ -52,6 +52,7 @@ class Pool {
     for (std::size_t i = 0; i < runs.size(); ++i)
       if (const auto it = stored.find(runs[i].id); it != stored.end()) stored_[i] = it->second;
     groups_ = lane_groups(runs, o.lanes, o.lane_keys);
+    if (!o.csv.empty()) db.format_csv_lines();  // each row's runs.csv line formatted during the runs
   }
   BatchCount run();
 
@@ -171,7 +172,7 @@ void Pool::record(long index, const std::vector<Cell>& cells, const std::string&
   std::vector<Cell> row = r.columns;
   row.insert(row.end(), cells.begin(), cells.end());
   row.push_back(key.empty() ? Cell{} : Cell{key});
-  db_.put(r.id, row);
+  db_.put(r.id, std::move(row));
   ++(stored_[index].empty() ? count_.fresh : count_.changed);
   unexported_ = true;
 }
@@ -238,7 +239,9 @@ void Pool::read_from(std::size_t k) {
 
   w.received.append(buffer_.data(), static_cast<std::size_t>(n));
   w.finished_in_read = 0;
-  while (auto m = take_message(w.received)) on_message(w, *m);
+  std::size_t taken = 0;
+  while (auto m = take_message(w.received, taken)) on_message(w, *m);
+  w.received.erase(0, taken);
   if (w.finished_in_read > 0) {  // how long a group takes it: the time since its last read, shared out
     const double t = now_s(), took = (t - w.read_at) / static_cast<double>(w.finished_in_read);
     // A read that came late (the batch process descheduled) only inflates it: it may grow by half

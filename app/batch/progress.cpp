@@ -25,7 +25,9 @@ void Progress::update(std::size_t done, bool final) {
   const auto now = std::chrono::steady_clock::now();
   const double el = std::chrono::duration<double>(now - t0_).count();
   const double eta = done ? el / done * (total_ - done) : 0.0;
-  if (tty_) {
+  if (tty_) {  // redrawn at most 10 times a second (a line per run was a write per run)
+    if (!final && done > 0 && done < total_ && std::chrono::duration<double>(now - last_).count() < 0.1) return;
+    last_ = now;
     const int width = 30, fill = static_cast<int>(width * done / total_);
     std::fprintf(stderr, "\r%s [%s%s] %zu/%zu %5.1f%% elapsed %s ETA %s ", label_.c_str(),
                  std::string(fill, '#').c_str(), std::string(width - fill, '.').c_str(), done, total_,

@@ -3,6 +3,7 @@
 #include <sqlite3.h>
 
 #include <charconv>
+#include <cmath>
 #include <chrono>
 #include <stdexcept>
 
@@ -96,6 +97,19 @@ Cell cell_from_text(std::string_view text, std::string_view type) {
   return std::string(text);
 }
 
+bool stored_cell(Cell& c, std::string_view type) {
+  if (const auto* d = std::get_if<double>(&c)) {
+    if (std::isnan(*d)) c = std::monostate{};  // SQLite binds a NaN as NULL
+    else if (type == "REAL" && *d == 0) c = 0.0;  // stored as the integer 0: read back +0
+    return type != "INTEGER" && type != "TEXT";
+  }
+  if (const auto* i = std::get_if<long long>(&c)) {
+    if (type == "REAL") c = static_cast<double>(*i);
+    return type != "TEXT";
+  }
+  return !std::holds_alternative<std::string>(c) || type == "TEXT" || type.empty();
+}
+
 Cell cell_from_json(const nlohmann::json& v) {
   if (v.is_null()) return std::monostate{};
   if (v.is_number_integer()) return v.get<long long>();
@@ -114,6 +128,7 @@ std::vector<Column> schema_columns() {
 ResultsDb::ResultsDb(const std::filesystem::path& file, std::vector<Column> columns)
     : file_(file), columns_(std::move(columns)) {
   if (std::filesystem::exists(file)) open();  // an existing table is checked at once
+  else rows_.emplace();  // a new file: no rows yet
 }
 
 void ResultsDb::open() {
@@ -184,34 +199,63 @@ void ResultsDb::commit() {
   if (!in_transaction_) return;
   in_transaction_ = false;
   timeline_mark("commit");
-  exec("COMMIT");
+  try {
+    exec("COMMIT");
+  } catch (...) {  // the rows kept here may not be in the file: read again (and no export follows)
+    rows_.reset();
+    lines_.clear();
+    throw;
+  }
   timeline_mark("committed");
 }
 
-bool ResultsDb::write_row(const char* verb, const std::string& id, const std::vector<Cell>& values) {
+bool ResultsDb::write_row(const char* verb, const std::string& id, std::vector<Cell>& values) {
   if (values.size() != columns_.size())
     throw std::runtime_error(file_.string() + ": a row of " + std::to_string(values.size()) + " values for " +
                              std::to_string(columns_.size()) + " columns");
   open();
   begin_if_needed();
-  rows_.reset();
-  std::unique_ptr<Statement>& prepared = prepared_[verb];
-  if (!prepared) {
+  auto found = prepared_.find(std::string_view(verb));
+  if (found == prepared_.end()) {
     std::string sql = std::string(verb) + " INTO runs VALUES (?";
     for (std::size_t i = 0; i < columns_.size(); ++i) sql += ", ?";
-    prepared = std::make_unique<Statement>(db_, sql + ")");
+    found = prepared_.emplace(verb, std::make_unique<Statement>(db_, sql + ")")).first;
   }
-  Statement& s = *prepared;
+  Statement& s = *found->second;
   s.reset();
   s.bind(1, id);
   for (std::size_t i = 0; i < values.size(); ++i) s.bind(static_cast<int>(i) + 2, values[i]);
-  s.step();
+  try {
+    s.step();
+  } catch (...) {
+    rows_.reset();  // whatever the file has now is read again
+    lines_.erase(id);
+    throw;
+  }
   s.reset();  // not left pending on the connection (COMMIT)
   return sqlite3_changes(db_) == 1;
 }
 
-void ResultsDb::put(const std::string& id, const std::vector<Cell>& values) {
-  write_row("INSERT OR REPLACE", id, values);
+void ResultsDb::remember(const std::string& id, std::vector<Cell>&& values) {
+  bool exact = true;
+  for (std::size_t i = 0; i < values.size(); ++i) exact = stored_cell(values[i], columns_[i].type) && exact;
+  if (!exact) {  // a conversion of SQLite's own: the row is read back
+    rows_.reset();
+    lines_.erase(id);
+    return;
+  }
+  if (format_lines_) lines_[id] = csv_line(id, values);
+  else lines_.erase(id);
+  if (rows_) (*rows_)[id] = std::move(values);
+}
+
+void ResultsDb::put(const std::string& id, std::vector<Cell> values) {
+  if (write_row("INSERT OR REPLACE", id, values)) {
+    remember(id, std::move(values));
+  } else {  // (a replace always changes one row)
+    rows_.reset();
+    lines_.erase(id);
+  }
   commit_if_due();
 }
 
@@ -219,8 +263,10 @@ void ResultsDb::commit_if_due() {
   if (in_transaction_ && now_s() - transaction_start_ >= 0.25) commit();
 }
 
-bool ResultsDb::insert_new(const std::string& id, const std::vector<Cell>& values) {
-  return write_row("INSERT OR IGNORE", id, values);
+bool ResultsDb::insert_new(const std::string& id, std::vector<Cell> values) {
+  if (!write_row("INSERT OR IGNORE", id, values)) return false;
+  remember(id, std::move(values));
+  return true;
 }
 
 std::size_t ResultsDb::keep_only(const std::set<std::string>& ids) {
@@ -229,11 +275,17 @@ std::size_t ResultsDb::keep_only(const std::set<std::string>& ids) {
   for (const auto& [id, values] : rows())
     if (!ids.count(id)) gone.push_back(id);
   begin_if_needed();
-  rows_.reset();
   for (const auto& id : gone) {
     Statement s(db_, "DELETE FROM runs WHERE id = ?");
     s.bind(1, id);
-    s.step();
+    try {
+      s.step();
+    } catch (...) {
+      rows_.reset();
+      throw;
+    }
+    if (rows_) rows_->erase(id);
+    lines_.erase(id);
   }
   commit();
   return gone.size();
@@ -248,32 +300,50 @@ std::map<std::string, std::string> ResultsDb::text_column(const std::string& col
 }
 
 const ResultsDb::Rows& ResultsDb::rows() {
+  open();  // (a new file is created by reading its rows too)
   if (rows_) return *rows_;
-  open();
   Rows& out = rows_.emplace();
-  Statement s(db_, "SELECT * FROM runs ORDER BY id");
+  Statement s(db_, "SELECT * FROM runs");
   while (s.step()) {
-    auto& [id, values] = out.emplace_back(cell_text(s.cell(0)), std::vector<Cell>{});
+    std::vector<Cell>& values = out[cell_text(s.cell(0))];
     for (std::size_t i = 0; i < columns_.size(); ++i) values.push_back(s.cell(static_cast<int>(i) + 1));
   }
   return out;
 }
 
+std::string ResultsDb::csv_line(const std::string& id, const std::vector<Cell>& values) const {
+  CsvWriter csv;  // each cell as csv.text(cell_text(cell)) writes it, without the text in between
+  csv.text(id);
+  for (std::size_t i = 0; i < columns_.size(); ++i) {
+    if (columns_[i].name == kResumeKey) continue;
+    const Cell& c = values[i];
+    if (const auto* v = std::get_if<long long>(&c)) csv.integer(*v);
+    else if (const auto* d = std::get_if<double>(&c)) csv.number(*d);
+    else if (const auto* t = std::get_if<std::string>(&c)) csv.text(*t);
+    else csv.empty();
+  }
+  csv.end_row();
+  return csv.take();
+}
+
 void ResultsDb::export_csv(const std::filesystem::path& file) {
   commit();
   timeline_mark("export");
-  CsvWriter csv;
-  csv.text("id");
+  CsvWriter header;
+  header.text("id");
   for (const Column& c : columns_)
-    if (c.name != kResumeKey) csv.text(c.name);
-  csv.end_row();
-  for (const auto& [id, values] : rows()) {
-    csv.text(id);
-    for (std::size_t i = 0; i < columns_.size(); ++i)
-      if (columns_[i].name != kResumeKey) csv.text(cell_text(values[i]));
-    csv.end_row();
+    if (c.name != kResumeKey) header.text(c.name);
+  header.end_row();
+  std::string text = header.str();
+  const Rows& all = rows();
+  auto line = lines_.begin();  // both ordered by id; a row without its line yet gets it here
+  for (const auto& [id, values] : all) {
+    while (line != lines_.end() && line->first < id) ++line;
+    if (line == lines_.end() || line->first != id) line = lines_.emplace_hint(line, id, csv_line(id, values));
+    text += line->second;
+    ++line;
   }
-  write_atomically(file, csv.str());
+  write_atomically(file, text);
   timeline_mark("exported");
 }
 

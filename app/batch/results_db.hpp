@@ -31,6 +31,11 @@ std::string cell_text(const Cell& c);
 Cell cell_from_text(std::string_view text, std::string_view type);
 /// A cell from a JSON value (null, number, string; anything else as its JSON text).
 Cell cell_from_json(const nlohmann::json& v);
+/// `c` as a column of SQL type `type` stores it, i.e. as reading it back gives it: a NaN is NULL,
+/// an integer in a REAL column a real, a real zero in a REAL column +0 (SQLite keeps an integral
+/// real there as an integer). False for a conversion not reproduced here (a number in a TEXT
+/// column, text in a REAL or INTEGER one, a real in an INTEGER one): then read it back instead.
+bool stored_cell(Cell& c, std::string_view type);
 
 struct Column {
   std::string name;
@@ -59,27 +64,35 @@ class ResultsDb {
 
   /// Writes a row (values aligned with columns()), replacing one with the same id. Rows are
   /// grouped into transactions: commit_if_due() commits one open for 0.25 s, commit() any.
-  void put(const std::string& id, const std::vector<Cell>& values);
+  void put(const std::string& id, std::vector<Cell> values);
   void commit_if_due();
   /// Adds a row; false (and nothing written) if the id is already there.
-  bool insert_new(const std::string& id, const std::vector<Cell>& values);
+  bool insert_new(const std::string& id, std::vector<Cell> values);
   void commit();
   /// Deletes every row whose id is not in `ids`; returns how many.
   std::size_t keep_only(const std::set<std::string>& ids);
 
   /// The text of one column per id (NULLs left out).
   std::map<std::string, std::string> text_column(const std::string& column);
-  using Rows = std::vector<std::pair<std::string, std::vector<Cell>>>;
-  /// Every row ordered by id: the id, then the values aligned with columns(). Read once until the
-  /// next write through this object (the folder's lock keeps other writers out): a sweep's end
-  /// reads them for runs.csv, the aggregate and the statistics.
+  using Rows = std::map<std::string, std::vector<Cell>>;
+  /// Every row by id: the values aligned with columns(), as reading them back gives them (the
+  /// column's affinity applied, stored_cell). Read from the file once (a new file: none), then
+  /// kept up to date by the writes through this object (the folder's lock keeps other writers
+  /// out): a sweep's end takes them for runs.csv, the aggregate and the statistics without
+  /// reading the table again.
   const Rows& rows();
-  /// Writes runs.csv (ordered by id, without the resume key) atomically.
+  /// Writes runs.csv (ordered by id, without the resume key) atomically, after a commit: it never
+  /// has a row the file lacks.
   void export_csv(const std::filesystem::path& file);
+  /// runs.csv will be exported: each row's line is formatted as the row is written (during a
+  /// batch's runs), so an export only joins the lines.
+  void format_csv_lines() { format_lines_ = true; }
 
  private:
   void exec(const std::string& sql);
-  bool write_row(const char* verb, const std::string& id, const std::vector<Cell>& values);
+  bool write_row(const char* verb, const std::string& id, std::vector<Cell>& values);
+  void remember(const std::string& id, std::vector<Cell>&& values);  // the written row in rows_ (and its line)
+  std::string csv_line(const std::string& id, const std::vector<Cell>& values) const;
   void begin_if_needed();
   class Statement;  // a prepared statement (results_db.cpp)
 
@@ -90,8 +103,10 @@ class ResultsDb {
   sqlite3* db_ = nullptr;
   bool in_transaction_ = false;
   double transaction_start_ = 0;  // steady clock, s
-  std::map<std::string, std::unique_ptr<Statement>> prepared_;  // write_row's, by verb: prepared once
-  std::optional<Rows> rows_;  // rows() since the last write
+  std::map<std::string, std::unique_ptr<Statement>, std::less<>> prepared_;  // write_row's, by verb: prepared once
+  std::optional<Rows> rows_;  // rows(): every row as stored (none: read at the next rows())
+  std::map<std::string, std::string> lines_;  // runs.csv's line of a row, by id (formatted once)
+  bool format_lines_ = false;  // format_csv_lines()
 };
 
 }  // namespace ntrailer

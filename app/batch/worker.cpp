@@ -47,19 +47,20 @@ std::filesystem::path worker_log(const BatchOptions& o, pid_t pid) {
   return o.scratch / ("worker-" + std::to_string(pid) + ".log");
 }
 
-std::optional<WorkerMessage> take_message(std::string& received) {
-  const std::size_t nl = received.find('\n');
-  if (nl == std::string::npos) return std::nullopt;
-  const char* const end = received.data() + nl;
-  WorkerMessage m{received[0], -1, {}};
+std::optional<WorkerMessage> take_message(std::string_view received, std::size_t& at) {
+  const std::string_view rest = received.substr(at);
+  const std::size_t nl = rest.find('\n');
+  if (nl == std::string_view::npos) return std::nullopt;
+  const char* const end = rest.data() + nl;
+  WorkerMessage m{rest[0], -1, {}};
   std::size_t length = 0;
-  const auto a = std::from_chars(received.data() + std::min<std::size_t>(2, nl), end, m.index);
-  if (nl < 2 || received[1] != ' ' || a.ec != std::errc() || a.ptr == end || *a.ptr != ' ' ||
+  const auto a = std::from_chars(rest.data() + std::min<std::size_t>(2, nl), end, m.index);
+  if (nl < 2 || rest[1] != ' ' || a.ec != std::errc() || a.ptr == end || *a.ptr != ' ' ||
       std::from_chars(a.ptr + 1, end, length).ec != std::errc())
     throw std::runtime_error("batch: unexpected answer from a worker");
-  if (received.size() < nl + 1 + length) return std::nullopt;
-  m.payload = received.substr(nl + 1, length);
-  received.erase(0, nl + 1 + length);
+  if (rest.size() < nl + 1 + length) return std::nullopt;
+  m.payload = rest.substr(nl + 1, length);
+  at += nl + 1 + length;
   return m;
 }
 

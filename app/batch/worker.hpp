@@ -15,6 +15,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "batch.hpp"
@@ -46,8 +47,9 @@ struct WorkerMessage {
   std::string payload;
 };
 
-/// Takes a complete message off the front of `received`, if there is one.
-std::optional<WorkerMessage> take_message(std::string& received);
+/// Takes the complete message at `at` of `received`, if there is one, and moves `at` past it (the
+/// bytes taken are dropped once per read, not once per message).
+std::optional<WorkerMessage> take_message(std::string_view received, std::size_t& at);
 
 /// Whether the core ends a run at `simulation.wall_time_limit` (SimulationOptions::wall_time_limit):
 /// then a batch's --run-timeout is handed to each run and the worker's kill is only a backstop.

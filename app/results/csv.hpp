@@ -8,6 +8,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace ntrailer {
@@ -37,6 +38,8 @@ class CsvWriter {
   void close();
   /// What was written into memory (the in-memory writer only).
   const std::string& str() const { return buffer_; }
+  /// The same, moved out (the in-memory writer then starts empty).
+  std::string take() { return std::exchange(buffer_, {}); }
   const std::filesystem::path& file() const { return file_; }
 
  private:

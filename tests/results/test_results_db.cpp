@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -57,23 +59,96 @@ TEST(ResultsDb, InsertNewRefusesADuplicate) {
   EXPECT_TRUE(db.insert_new("a", {1LL}));
   EXPECT_FALSE(db.insert_new("a", {2LL}));
   db.commit();
-  EXPECT_EQ(std::get<long long>(db.rows()[0].second[0]), 1);
+  EXPECT_EQ(std::get<long long>(db.rows().at("a")[0]), 1);
 }
 
-// rows() is read once and kept until the next write through the object: every write shows.
+// rows() is read once and kept up to date by the writes through the object: every write shows.
 TEST(ResultsDb, RowsSeeEveryWrite) {
   ResultsDb db(temp_db("d.db"), {{"v", ""}});
   EXPECT_TRUE(db.rows().empty());
   db.put("b", {1LL});
   ASSERT_EQ(db.rows().size(), 1u);
   db.put("b", {2LL});  // replaced
-  EXPECT_EQ(std::get<long long>(db.rows()[0].second[0]), 2);
+  EXPECT_EQ(std::get<long long>(db.rows().at("b")[0]), 2);
   EXPECT_TRUE(db.insert_new("a", {3LL}));
   ASSERT_EQ(db.rows().size(), 2u);
-  EXPECT_EQ(db.rows()[0].first, "a");
+  EXPECT_EQ(db.rows().begin()->first, "a");
   EXPECT_EQ(db.keep_only({"b"}), 1u);
   ASSERT_EQ(db.rows().size(), 1u);
-  EXPECT_EQ(db.rows()[0].first, "b");
+  EXPECT_EQ(db.rows().begin()->first, "b");
+}
+
+namespace {
+/// A cell's kind and bits (a real's sign of zero included), for comparing rows exactly.
+std::string bits(const Cell& c) {
+  if (const auto* d = std::get_if<double>(&c)) {
+    std::uint64_t u;
+    std::memcpy(&u, d, sizeof u);
+    return "real " + std::to_string(u);
+  }
+  if (const auto* i = std::get_if<long long>(&c)) return "integer " + std::to_string(*i);
+  if (const auto* t = std::get_if<std::string>(&c)) return "text " + *t;
+  return "null";
+}
+std::vector<std::vector<std::string>> all_bits(const ResultsDb::Rows& rows) {
+  std::vector<std::vector<std::string>> out;
+  for (const auto& [id, values] : rows) {
+    out.push_back({id});
+    for (const Cell& c : values) out.back().push_back(bits(c));
+  }
+  return out;
+}
+}  // namespace
+
+// The rows kept in memory (and the runs.csv formatted from them while the rows came) are what
+// reading the file back gives, bit for bit: SQLite's conversions by column type (a NaN is NULL,
+// an integer in a REAL column a real, a real zero there +0; the ones not reproduced, e.g. a number
+// in a TEXT column, make the object read the table back).
+TEST(ResultsDb, KeptRowsAreWhatTheFileGivesBack) {
+  const auto file = temp_db("kept.db");
+  const double nan = std::nan(""), inf = HUGE_VAL;
+  const std::vector<Column> columns{{"i", "INTEGER"}, {"x", ""}, {"r", "REAL"}, {"t", "TEXT"}, {kResumeKey, "TEXT"}};
+  const std::vector<std::vector<Cell>> kinds{
+      {7LL, -0.0, -0.0, std::string("a,\"b\""), std::string("k")},
+      {Cell{}, nan, nan, Cell{}, Cell{}},
+      {-3LL, 5LL, 5LL, std::string("\n"), Cell{}},
+      {9223372036854775807LL, 1e300, 9007199254740993LL, std::string(""), Cell{}},
+      {0LL, -inf, inf, std::string("x"), Cell{}},
+      {1LL, 0.1, 1e20, std::string("y"), Cell{}},
+      {2LL, std::string("1.5"), 2.5, std::string("z"), Cell{}},  // text in an untyped column: kept as text
+      {3LL, 2.0, 4.0, 12LL, Cell{}},    // a number in a TEXT column: read back
+      {4.0, 1LL, 0.5, std::string("w"), Cell{}},  // a real in an INTEGER column: read back
+      {5LL, 1LL, std::string("12"), std::string("v"), Cell{}},  // text in a REAL column: read back
+  };
+  const auto csv = file.parent_path() / "kept.csv";
+  ResultsDb db(file, columns);
+  db.format_csv_lines();
+  for (std::size_t k = 0; k < kinds.size(); ++k) {
+    db.put("r" + std::to_string(k), kinds[k]);
+    if (k < 6) continue;  // the first 7 kept as they are: compared once; each conversion on its own
+    db.commit();
+    const auto kept = all_bits(db.rows());
+    db.export_csv(csv);
+    std::ifstream in(csv);
+    std::stringstream text;
+    text << in.rdbuf();
+    ResultsDb other(file, columns);  // read from the file
+    EXPECT_EQ(kept, all_bits(other.rows())) << "after row " << k;
+    CsvWriter reference;  // runs.csv of the rows read back, cell by cell through cell_text
+    reference.row({"id", "i", "x", "r", "t"});
+    for (const auto& [id, values] : other.rows()) {
+      reference.text(id);
+      for (std::size_t i = 0; i + 1 < values.size(); ++i) reference.text(cell_text(values[i]));
+      reference.end_row();
+    }
+    EXPECT_EQ(text.str(), reference.str()) << "after row " << k;
+  }
+  db.put("r0", {8LL, 1.5, -0.0, std::string("again"), Cell{}});  // replaced
+  EXPECT_EQ(db.keep_only({"r0", "r2"}), kinds.size() - 2);
+  db.commit();
+  EXPECT_EQ(all_bits(db.rows()), all_bits(ResultsDb(file, columns).rows()));
+  ASSERT_EQ(db.rows().size(), 2u);
+  EXPECT_EQ(std::get<long long>(db.rows().at("r0")[0]), 8);
 }
 
 TEST(ResultsDb, CellsFromText) {
