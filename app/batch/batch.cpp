@@ -66,7 +66,7 @@ class Pool {
   std::size_t groups_left() const { return groups_.size() - next_ + requeued_.size(); }
   bool left() const { return groups_left() > 0; }
   void record(long index, const nlohmann::json& result, const std::string& key);  // + its failure.json
-  void record(long index, const std::vector<Cell>& cells, const std::string& key);  // cells: result_cells
+  void record_cells(long index, std::string_view cells, const std::string& key);  // cells: encode_cells
   void on_message(Worker& w, const WorkerMessage& m);
   void retire(std::size_t k);
   void read_from(std::size_t k);
@@ -158,7 +158,7 @@ void Pool::record(long index, const nlohmann::json& result, const std::string& k
   std::vector<Cell> cells;
   for (const SummaryField& f : summary_fields())
     if (f.column) cells.push_back(cell_from_json(field_value(result, f)));
-  record(index, cells, key);
+  record_cells(index, encode_cells(cells), key);
   if (o_.keep_runs && !simulated(result.value("termination", std::string(kError)))) {
     const BatchRun& r = runs_[index];
     std::filesystem::create_directories(r.out);  // the reason beside the run's stderr.log
@@ -166,11 +166,14 @@ void Pool::record(long index, const nlohmann::json& result, const std::string& k
   }
 }
 
-void Pool::record(long index, const std::vector<Cell>& cells, const std::string& key) {
+void Pool::record_cells(long index, std::string_view cells, const std::string& key) {
   const BatchRun& r = runs_[index];
-  if (cells.size() != schema_columns_) throw std::runtime_error("batch: a worker's result has another number of cells");
-  std::vector<Cell> row = r.columns;
-  row.insert(row.end(), cells.begin(), cells.end());
+  std::vector<Cell> row;
+  row.reserve(r.columns.size() + schema_columns_ + 1);
+  row = r.columns;
+  decode_cells(cells, row);  // after the run's own columns
+  if (row.size() != r.columns.size() + schema_columns_)
+    throw std::runtime_error("batch: a worker's result has another number of cells");
   row.push_back(key.empty() ? Cell{} : Cell{key});
   db_.put(r.id, std::move(row));
   ++(stored_[index].empty() ? count_.fresh : count_.changed);
@@ -182,15 +185,16 @@ void Pool::on_message(Worker& w, const WorkerMessage& m) {
   const auto it = std::find(w.current.begin(), w.current.end(), m.index);
   if (it == w.current.end()) throw std::runtime_error("batch: a worker answered for another run");
   if (m.type == 'K') {
-    w.keys[m.index] = m.payload;
+    w.keys[m.index].assign(m.payload);
     return;
   }
   if (m.type == 'N') {  // a notice for the user (e.g. why runs did not go into lanes), each text once
-    if (notices_.insert(m.payload).second) std::fprintf(stderr, "%s: %s\n", o_.label.c_str(), m.payload.c_str());
+    if (notices_.emplace(m.payload).second)
+      std::fprintf(stderr, "%s: %.*s\n", o_.label.c_str(), static_cast<int>(m.payload.size()), m.payload.data());
     return;
   }
   timeline_mark("answer", m.index);
-  if (m.type == 'C') record(m.index, decode_cells(m.payload), w.keys[m.index]);
+  if (m.type == 'C') record_cells(m.index, m.payload, w.keys[m.index]);
   else if (m.type == 'R') record(m.index, nlohmann::json::parse(m.payload), w.keys[m.index]);
   else ++count_.kept;
   progress_.update(++done_);

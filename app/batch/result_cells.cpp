@@ -68,6 +68,11 @@ std::string encode_cells(const std::vector<Cell>& cells) {
 
 std::vector<Cell> decode_cells(std::string_view in) {
   std::vector<Cell> cells;
+  decode_cells(in, cells);
+  return cells;
+}
+
+void decode_cells(std::string_view in, std::vector<Cell>& cells) {
   while (!in.empty()) {
     const char tag = take<char>(in);
     if (tag == kNull) cells.emplace_back();
@@ -82,7 +87,6 @@ std::vector<Cell> decode_cells(std::string_view in) {
       throw std::runtime_error("batch: a worker's result cells have an unknown tag");
     }
   }
-  return cells;
 }
 
 }  // namespace ntrailer

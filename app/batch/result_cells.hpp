@@ -23,5 +23,7 @@ std::vector<Cell> result_cells(const nlohmann::ordered_json& summary);
 /// The layout above, and back; decode_cells throws std::runtime_error on bytes not in it.
 std::string encode_cells(const std::vector<Cell>& cells);
 std::vector<Cell> decode_cells(std::string_view bytes);
+/// The same, appended to `cells` (a row's own columns before them).
+void decode_cells(std::string_view bytes, std::vector<Cell>& cells);
 
 }  // namespace ntrailer

@@ -37,19 +37,21 @@ class ResultsDb::Statement {
   ~Statement() { sqlite3_finalize(s_); }
   Statement(const Statement&) = delete;
   Statement& operator=(const Statement&) = delete;
+  /// Binds `c` without a copy: it must outlive the next step().
   void bind(int i, const Cell& c) {
     int rc = SQLITE_OK;
     if (const auto* v = std::get_if<long long>(&c)) rc = sqlite3_bind_int64(s_, i, *v);
     else if (const auto* d = std::get_if<double>(&c)) rc = sqlite3_bind_double(s_, i, *d);
-    else if (const auto* t = std::get_if<std::string>(&c)) rc = sqlite3_bind_text(s_, i, t->data(), static_cast<int>(t->size()), SQLITE_TRANSIENT);
+    else if (const auto* t = std::get_if<std::string>(&c)) rc = sqlite3_bind_text(s_, i, t->data(), static_cast<int>(t->size()), SQLITE_STATIC);
     else rc = sqlite3_bind_null(s_, i);
     if (rc != SQLITE_OK) throw std::runtime_error(std::string("results database: ") + sqlite3_errmsg(db_));
   }
-  /// Ready to run again: bindings cleared.
-  void reset() {
-    sqlite3_reset(s_);
-    sqlite3_clear_bindings(s_);
+  void bind_text(int i, std::string_view t) {  // (also without a copy)
+    if (sqlite3_bind_text(s_, i, t.data(), static_cast<int>(t.size()), SQLITE_STATIC) != SQLITE_OK)
+      throw std::runtime_error(std::string("results database: ") + sqlite3_errmsg(db_));
   }
+  /// Ready to run again (the bindings kept: a text bound stays the caller's until the next step).
+  void reset() { sqlite3_reset(s_); }
   /// Steps once: true while a row is available.
   bool step() {
     const int rc = sqlite3_step(s_);
@@ -223,7 +225,7 @@ bool ResultsDb::write_row(const char* verb, const std::string& id, std::vector<C
   }
   Statement& s = *found->second;
   s.reset();
-  s.bind(1, id);
+  s.bind_text(1, id);
   for (std::size_t i = 0; i < values.size(); ++i) s.bind(static_cast<int>(i) + 2, values[i]);
   try {
     s.step();
@@ -277,7 +279,7 @@ std::size_t ResultsDb::keep_only(const std::set<std::string>& ids) {
   begin_if_needed();
   for (const auto& id : gone) {
     Statement s(db_, "DELETE FROM runs WHERE id = ?");
-    s.bind(1, id);
+    s.bind_text(1, id);
     try {
       s.step();
     } catch (...) {

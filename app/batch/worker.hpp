@@ -44,7 +44,7 @@ struct Worker {
 struct WorkerMessage {
   char type;
   long index;
-  std::string payload;
+  std::string_view payload;  // into the bytes read (valid until they are dropped)
 };
 
 /// Takes the complete message at `at` of `received`, if there is one, and moves `at` past it (the
