@@ -7,12 +7,14 @@
 namespace ntrailer {
 
 RowThread::RowThread(CsvWriter& csv, RowLayout layout, const Reference& ref, std::vector<double> lengths,
-                     std::size_t rows_per_block, std::size_t queued_blocks, const Plant* off_tracking_of)
+                     std::size_t rows_per_block, std::size_t queued_blocks, const Plant* off_tracking_of,
+                     const std::optional<Footprint>& footprint)
     : csv_(csv),
       layout_(layout),
       beta_t_(ref, std::move(lengths)),
       plant_(off_tracking_of),
       off_(plant_ ? std::optional<OffTracking>(std::in_place, *plant_) : std::nullopt),
+      swept_(plant_ && footprint ? std::optional<SweptPath>(std::in_place, *plant_, *footprint) : std::nullopt),
       block_size_(std::max<std::size_t>(rows_per_block, 1) * layout.width()),
       queue_(std::max<std::size_t>(queued_blocks, 1)),
       thread_([this] { run(); }) {
@@ -21,6 +23,7 @@ RowThread::RowThread(CsvWriter& csv, RowLayout layout, const Reference& ref, std
 
 RowThread::~RowThread() {
   if (!thread_.joinable()) return;
+  abandoned_ = true;  // before stop(): the thread sees it once pop() returns none
   queue_.stop();
   thread_.join();
 }
@@ -54,6 +57,12 @@ void RowThread::run() {
     }
     queue_.recycle(std::move(*block));
   }
+  if (!swept_ || abandoned_) return;
+  try {
+    swept_->finish(swept_result_);  // the queue closed: every row is in
+  } catch (...) {
+    error_ = std::current_exception();
+  }
 }
 
 void RowThread::write_block(std::vector<double>& block) {
@@ -64,7 +73,10 @@ void RowThread::write_block(std::vector<double>& block) {
     std::copy(beta.begin(), beta.end(), layout_.beta_t(row).begin());
     const LogRecord r = layout_.view(row);
     write_timeseries_row(csv_, r);
-    if (off_ && r.sampled) off_->add(plant_->segments(r.q), r.v0);
+    if (!plant_ || !r.sampled) continue;
+    const std::vector<Posture<double>> segments = plant_->segments(r.q);
+    if (off_) off_->add(segments, r.v0);
+    if (swept_) swept_->add(segments, r.ref);
   }
 }
 

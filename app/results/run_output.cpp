@@ -39,9 +39,9 @@ RunOutput::RunOutput(std::filesystem::path dir, int trailers, const std::string&
   csv_->row(timeseries_columns(trailers, signals, commanded, clock));
 }
 
-void RunOutput::write_on_thread(const Reference& ref, const Plant& plant) {
+void RunOutput::write_on_thread(const Reference& ref, const Plant& plant, const std::optional<Footprint>& footprint) {
   rows_ = std::make_unique<RowThread>(*csv_, RowLayout(plant.trailers(), signals_, commanded_, clock_), ref,
-                                      plant.lengths(), 256, 8, &plant);
+                                      plant.lengths(), 256, 8, &plant, footprint);
 }
 
 void RunOutput::record(const LogRecord& r) {
@@ -53,6 +53,8 @@ RunSummary RunOutput::finish(RunSummary s, const std::string& name) {
   if (rows_) {
     rows_->close();
     s.off_tracking_max = rows_->off_tracking_max();
+    s.swept_area = rows_->swept_area();
+    s.swept_width_max = rows_->swept_width_max();
   }
   csv_->close();
   std::filesystem::rename(dir_ / "timeseries.csv.partial", dir_ / "timeseries.csv");
@@ -69,7 +71,7 @@ RunSummary run_to_folder(const Config& c, const RunSetup& setup, const std::file
   RunOutput writer(out, c.trailers(), to_yaml(c), setup.active().signal_names(), c.actuator.has_value(),
                    setup.governor.has_value());
   const ClosedLoop loop = setup.loop();
-  if (threaded) writer.write_on_thread(loop.reference, loop.plant);
+  if (threaded) writer.write_on_thread(loop.reference, loop.plant, loop.footprint);
   const RunSummary s = simulate(loop, [&](const LogRecord& r) { writer.record(r); }, writer.beta_t());
   return writer.finish(s, c.name);
 }

@@ -40,16 +40,16 @@ class RunOutput {
   RunOutput(const RunOutput&) = delete;
   RunOutput& operator=(const RunOutput&) = delete;
 
-  /// From now on the rows go to a writer thread, which computes their β_t from `ref` and the
-  /// off-tracking of `plant` (the records then come from simulate(…, LogBetaT::BySink)); both must
-  /// outlive finish().
-  void write_on_thread(const Reference& ref, const Plant& plant);
+  /// From now on the rows go to a writer thread, which computes their β_t from `ref`, the
+  /// off-tracking of `plant` and, given a `footprint`, the swept path (the records then come from
+  /// simulate(…, LogBetaT::BySink)); `ref` and `plant` must outlive finish().
+  void write_on_thread(const Reference& ref, const Plant& plant, const std::optional<Footprint>& footprint = std::nullopt);
   /// Who computes the records' β_t: the loop, or the writer thread.
   LogBetaT beta_t() const { return rows_ ? LogBetaT::BySink : LogBetaT::InRecord; }
 
   void record(const LogRecord& r);
-  /// Closes the time series and writes the summary: `s` with the writer thread's off_tracking_max
-  /// (LogBetaT::BySink), which it returns.
+  /// Closes the time series and writes the summary: `s` with the writer thread's off_tracking_max,
+  /// swept_area and swept_width_max (LogBetaT::BySink), which it returns.
   RunSummary finish(RunSummary s, const std::string& name);
   const std::filesystem::path& dir() const { return dir_; }
 

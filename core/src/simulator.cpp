@@ -38,10 +38,11 @@ RunRecorder::RunRecorder(const ClosedLoop& loop, const LogSink& log, double h, l
   observers_ = {&step_times_, &finite_,     &metrics_,   &inputs_,  // every step timed
                 &segments_,   &path_,       &jack_knife_, &divergence_};
   if (in_lanes) observers_.erase(observers_.begin());
-  if (log && by == LogBetaT::BySink && !loop.footprint) std::erase(observers_, &segments_);  // none reads them
+  const bool by_sink = log && by == LogBetaT::BySink;  // the sink measures the off-tracking and the swept path
+  if (by_sink) std::erase(observers_, &segments_);    // none reads them
   if (loop.options.wall_time_limit > 0.0) observers_.push_back(&wall_);
   if (log) observers_.push_back(&logger_);
-  if (loop.footprint) observers_.push_back(&swept_.emplace(segments_, *loop.footprint));
+  if (loop.footprint && !by_sink) observers_.push_back(&swept_.emplace(segments_, *loop.footprint));
   for (LoopObserver* o : observers_)
     if (o != &finite_ && o != &jack_knife_ && o != &divergence_) unguarded_.push_back(o);
 }

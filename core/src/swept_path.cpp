@@ -116,19 +116,21 @@ double width_at(Probe& probe, const Point& p, double nx, double ny, bool inside,
 
 }  // namespace
 
-SweptPath::SweptPath(const SampledSegments& segments, Footprint footprint)
-    : segments_(segments), footprint_(std::move(footprint)), reach_(0.0), poses_(footprint_.segments()) {
-  for (double L : segments.plant().lengths()) reach_ += L;
+SweptPath::SweptPath(const Plant& plant, Footprint footprint)
+    : footprint_(std::move(footprint)), reach_(0.0), poses_(footprint_.segments()) {
+  for (double L : plant.lengths()) reach_ += L;
   for (int i = 0; i < footprint_.segments(); ++i)
     reach_ += footprint_.front[i] + footprint_.rear[i] + footprint_.width[i];
   tolerance_ = 5e-4 * *std::min_element(footprint_.width.begin(), footprint_.width.end());
 }
 
-std::optional<LoopStop> SweptPath::on_sample(const LoopState& s) {
-  if (!segments_.sampled(s.k())) return std::nullopt;
-  const std::vector<Posture<double>>& seg = segments_.latest();
-  for (int i = 0; i < footprint_.segments(); ++i) poses_[i].push_back(seg[i]);
-  reference_.push_back(s.reference().q);
+void SweptPath::add(std::span<const Posture<double>> segments, const Posture<double>& reference) {
+  for (int i = 0; i < footprint_.segments(); ++i) poses_[i].push_back(segments[i]);
+  reference_.push_back(reference);
+}
+
+std::optional<LoopStop> SweptSampler::on_sample(const LoopState& s) {
+  if (segments_.sampled(s.k())) swept_.add(segments_.latest(), s.reference().q);
   return std::nullopt;
 }
 

@@ -96,8 +96,9 @@ TEST(RowThread, SmallBlocksWriteTheSynchronousBytes) {
 
 // Whole runs, threaded against synchronous: timeseries.csv byte for byte and the summary's values
 // (e_beta_norm_final needs the loop's chain passed at the logged times; the off-tracking, which the
-// thread measures from the rows, in the returned summary and in summary.json). Sim1 (no actuator, no
-// footprint: the loop computes no segments at all), the lane change with the actuator and the
+// thread measures from the rows, in the returned summary and in summary.json; so the swept path of
+// the runs with a footprint). Sim1 (no actuator, no footprint: the loop computes no segments at
+// all), the lane change with the actuator and the
 // governor (the command and the clock in the rows; the path ends within the horizon, so β_t is held
 // at the end) and the reverse docking past its cusp at 26.2 s (the gear change restarts the traces).
 TEST(RowThread, ThreadedRunsWriteTheSynchronousFiles) {
@@ -120,11 +121,16 @@ TEST(RowThread, ThreadedRunsWriteTheSynchronousFiles) {
     ASSERT_TRUE(b.off_tracking_max) << config;
     EXPECT_EQ(a.off_tracking_max, b.off_tracking_max) << config;
     EXPECT_EQ(a.cross_track_max, b.cross_track_max) << config;
-    const auto off_tracking = [&](const char* run) {
-      return nlohmann::json::parse(slurp(d / run / "summary.json")).at("off_tracking_max");
+    const auto summary = [&](const char* run, const char* key) {
+      return nlohmann::json::parse(slurp(d / run / "summary.json")).at(key);
     };
+    const auto off_tracking = [&](const char* run) { return summary(run, "off_tracking_max"); };
     EXPECT_EQ(off_tracking("thread"), *b.off_tracking_max) << config;
     EXPECT_EQ(off_tracking("sync"), off_tracking("thread")) << config;
+    ASSERT_EQ(a.swept_area.has_value(), config != runs[0].first) << config;  // the scenarios have footprints
+    EXPECT_EQ(a.swept_area, b.swept_area) << config;
+    EXPECT_EQ(a.swept_width_max, b.swept_width_max) << config;
+    for (const char* key : {"swept_area", "swept_width_max"}) EXPECT_EQ(summary("sync", key), summary("thread", key)) << config;
   }
 }
 

@@ -118,7 +118,9 @@ using LogSink = std::function<void(const LogRecord&)>;
 /// with a RestingChain of its own (e.g. on an output thread; the run's own chain is then only
 /// passed the logged times, so e_beta_norm_final is the same either way). BySink leaves the
 /// off-tracking to the sink too (OffTracking fed Plant::segments of the rows' q and their v_0 where
-/// LogRecord::sampled): the summary of simulate() then has no off_tracking_max, the sink's is the run's.
+/// LogRecord::sampled): the summary of simulate() then has no off_tracking_max, the sink's is the run's;
+/// and so the swept path with a footprint (SweptPath fed those segments and the rows' q̄_t): no
+/// swept_area, swept_width_max in simulate()'s summary.
 enum class LogBetaT { InRecord, BySink };
 
 /// Every `every`-th sample and the last one to `sink`, with the controller's signals.

@@ -89,7 +89,7 @@ class RunRecorder {
   SampledSegments segments_;  // the postures PathMetrics and SweptPath read
   PathMetrics path_;
   StepTimes step_times_;
-  std::optional<SweptPath> swept_;
+  std::optional<SweptSampler> swept_;  // none: no footprint, or the sink measures it (LogBetaT::BySink)
   std::vector<LoopObserver*> observers_, unguarded_;
 };
 

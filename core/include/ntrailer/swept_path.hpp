@@ -9,6 +9,7 @@
 //                    line's crossings with the union's boundary (edge_grid.hpp finds them).
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "ntrailer/footprint.hpp"
@@ -19,22 +20,40 @@
 
 namespace ntrailer {
 
-class SweptPath final : public LoopObserver {
+/// The samples of one run and, at its end, the swept path: fed by the loop (SweptSampler) or, with
+/// the rows of timeseries.csv on a writer thread (app/results/row_thread.hpp), by that thread from
+/// the logged rows (LogRecord::sampled: Plant::segments of their q and their q̄_t), which computes
+/// the segments' postures for the off-tracking anyway: the same values in the same order, so the
+/// same swept_area and swept_width_max to the bit.
+class SweptPath {
  public:
-  /// `footprint` has plant.trailers() + 1 segments; `segments` (before this in the observer list)
-  /// gives their postures at the sampled times.
-  SweptPath(const SampledSegments& segments, Footprint footprint);
-  std::optional<LoopStop> on_sample(const LoopState& s) override;
+  /// `footprint` has plant.trailers() + 1 segments.
+  SweptPath(const Plant& plant, Footprint footprint);
+  /// One sample: `segments` tractor first … last trailer (Plant::segments), `reference` q̄_t.
+  void add(std::span<const Posture<double>> segments, const Posture<double>& reference);
   /// Writes swept_area and swept_width_max (the union is computed here).
   void finish(RunSummary& out) const;
 
  private:
-  const SampledSegments& segments_;
   Footprint footprint_;
   double reach_;      // half the length of the normal line: the vehicle's whole extent
   double tolerance_;  // of the swept region's outline (swept_region.hpp): 5e-4 × the narrowest width
   std::vector<std::vector<Posture<double>>> poses_;  // per segment, at the sampled times
   std::vector<Posture<double>> reference_;           // q̄_t at the sampled times
+};
+
+/// The loop's feed of a SweptPath: the postures of `segments` (before this in the observer list)
+/// and q̄_t at its sampled times.
+class SweptSampler final : public LoopObserver {
+ public:
+  SweptSampler(const SampledSegments& segments, Footprint footprint)
+      : segments_(segments), swept_(segments.plant(), std::move(footprint)) {}
+  std::optional<LoopStop> on_sample(const LoopState& s) override;
+  void finish(RunSummary& out) const { swept_.finish(out); }
+
+ private:
+  const SampledSegments& segments_;
+  SweptPath swept_;
 };
 
 }  // namespace ntrailer
