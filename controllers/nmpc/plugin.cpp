@@ -87,10 +87,10 @@ class NmpcPlugin final : public ControllerFactory {
     p_.qp.tolerance = v.real("qp_tolerance");
     p_.qp.centring_floor = v.real("qp_centring_floor");
     off_axle_ = v.boolean("off_axle");
-    const SqpOptions start{static_cast<int>(v.integer("start_iterations")), v.real("start_tolerance"),
-                           v.boolean("line_search")};
     IpoptOptions ipopt;
     ipopt.hessian = v.text("ipopt_hessian") == "exact" ? IpoptHessian::exact : IpoptHessian::limited_memory;
+    const SqpOptions start{static_cast<int>(v.integer("start_iterations")), v.real("start_tolerance"),
+                           v.boolean("line_search")};
     if (v.text("solver") == "ipopt") p_.solver = std::make_shared<IpoptHorizonSolver>(ipopt);
     else if (start.iterations > 1 || start.line_search) p_.solver = std::make_shared<SqpHorizonSolver>(start, p_.qp);
   }
