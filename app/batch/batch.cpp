@@ -66,7 +66,7 @@ class Pool {
   std::size_t groups_left() const { return groups_.size() - next_ + requeued_.size(); }
   bool left() const { return groups_left() > 0; }
   void record(long index, const nlohmann::json& result, const std::string& key);  // + its failure.json
-  void record_cells(long index, std::string_view cells, const std::string& key);  // cells: encode_cells
+  void record_cells(long index, std::string_view result, const std::string& key);  // result: encode_result
   void on_message(Worker& w, const WorkerMessage& m);
   void retire(std::size_t k);
   void read_from(std::size_t k);
@@ -158,7 +158,7 @@ void Pool::record(long index, const nlohmann::json& result, const std::string& k
   std::vector<Cell> cells;
   for (const SummaryField& f : summary_fields())
     if (f.column) cells.push_back(cell_from_json(field_value(result, f)));
-  record_cells(index, encode_cells(cells), key);
+  record_cells(index, encode_result(cells), key);
   if (o_.keep_runs && !simulated(result.value("termination", std::string(kError)))) {
     const BatchRun& r = runs_[index];
     std::filesystem::create_directories(r.out);  // the reason beside the run's stderr.log
@@ -166,16 +166,16 @@ void Pool::record(long index, const nlohmann::json& result, const std::string& k
   }
 }
 
-void Pool::record_cells(long index, std::string_view cells, const std::string& key) {
+void Pool::record_cells(long index, std::string_view result, const std::string& key) {
   const BatchRun& r = runs_[index];
   std::vector<Cell> row;
   row.reserve(r.columns.size() + schema_columns_ + 1);
   row = r.columns;
-  decode_cells(cells, row);  // after the run's own columns
+  const std::string_view text = decode_result(result, row);  // after the run's own columns
   if (row.size() != r.columns.size() + schema_columns_)
     throw std::runtime_error("batch: a worker's result has another number of cells");
   row.push_back(key.empty() ? Cell{} : Cell{key});
-  db_.put(r.id, std::move(row));
+  db_.put(r.id, std::move(row), text, r.columns.size());
   ++(stored_[index].empty() ? count_.fresh : count_.changed);
   unexported_ = true;
 }

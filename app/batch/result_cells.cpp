@@ -5,6 +5,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "csv.hpp"
 #include "summary_schema.hpp"
 
 namespace ntrailer {
@@ -64,6 +65,28 @@ std::string encode_cells(const std::vector<Cell>& cells) {
     }
   }
   return out;
+}
+
+std::string encode_result(std::vector<Cell> cells) {
+  static const std::vector<Column> columns = schema_columns();
+  bool exact = cells.size() == columns.size();
+  for (std::size_t i = 0; i < cells.size() && i < columns.size(); ++i) exact = stored_cell(cells[i], columns[i].type) && exact;
+  const std::string bytes = encode_cells(cells);
+  std::string out;
+  put<std::uint32_t>(out, static_cast<std::uint32_t>(bytes.size()));
+  out += bytes;
+  if (!exact) return out;
+  CsvWriter csv;
+  csv.empty();  // the row's fields before these (the batch process's)
+  for (const Cell& c : cells) write_cell(csv, c);
+  return out += csv.str();
+}
+
+std::string_view decode_result(std::string_view in, std::vector<Cell>& cells) {
+  const auto n = take<std::uint32_t>(in);
+  if (in.size() < n) throw std::runtime_error("batch: a worker's result cells are cut short");
+  decode_cells(in.substr(0, n), cells);
+  return in.substr(n);
 }
 
 std::vector<Cell> decode_cells(std::string_view in) {

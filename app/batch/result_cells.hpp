@@ -26,4 +26,13 @@ std::vector<Cell> decode_cells(std::string_view bytes);
 /// The same, appended to `cells` (a row's own columns before them).
 void decode_cells(std::string_view bytes, std::vector<Cell>& cells);
 
+/// A result's message C: its cells as the table stores them (stored_cell by the schema's column
+/// types) in the layout above, after their length (4 bytes), then their runs.csv text (write_cell,
+/// each cell after a ','; none when a cell is one stored_cell does not reproduce): the worker
+/// formats its row, and the batch process neither converts nor formats it.
+std::string encode_result(std::vector<Cell> cells);
+/// The cells of a message C appended to `cells`; returns their runs.csv text (a view into `bytes`,
+/// empty when there is none).
+std::string_view decode_result(std::string_view bytes, std::vector<Cell>& cells);
+
 }  // namespace ntrailer

@@ -238,7 +238,7 @@ bool ResultsDb::write_row(const char* verb, const std::string& id, std::vector<C
   return sqlite3_changes(db_) == 1;
 }
 
-void ResultsDb::remember(const std::string& id, std::vector<Cell>&& values) {
+void ResultsDb::remember(const std::string& id, std::vector<Cell>&& values, std::string_view tail, std::size_t from) {
   bool exact = true;
   for (std::size_t i = 0; i < values.size(); ++i) exact = stored_cell(values[i], columns_[i].type) && exact;
   if (!exact) {  // a conversion of SQLite's own: the row is read back
@@ -246,14 +246,14 @@ void ResultsDb::remember(const std::string& id, std::vector<Cell>&& values) {
     lines_.erase(id);
     return;
   }
-  if (format_lines_) lines_[id] = csv_line(id, values);
+  if (format_lines_) lines_[id] = csv_line(id, values, tail, from);
   else lines_.erase(id);
   if (rows_) (*rows_)[id] = std::move(values);
 }
 
-void ResultsDb::put(const std::string& id, std::vector<Cell> values) {
+void ResultsDb::put(const std::string& id, std::vector<Cell> values, std::string_view tail, std::size_t from) {
   if (write_row("INSERT OR REPLACE", id, values)) {
-    remember(id, std::move(values));
+    remember(id, std::move(values), tail, from);
   } else {  // (a replace always changes one row)
     rows_.reset();
     lines_.erase(id);
@@ -313,19 +313,24 @@ const ResultsDb::Rows& ResultsDb::rows() {
   return out;
 }
 
-std::string ResultsDb::csv_line(const std::string& id, const std::vector<Cell>& values) const {
-  CsvWriter csv;  // each cell as csv.text(cell_text(cell)) writes it, without the text in between
+void write_cell(CsvWriter& csv, const Cell& c) {
+  if (const auto* v = std::get_if<long long>(&c)) csv.integer(*v);
+  else if (const auto* d = std::get_if<double>(&c)) csv.number(*d);
+  else if (const auto* t = std::get_if<std::string>(&c)) csv.text(*t);
+  else csv.empty();
+}
+
+std::string ResultsDb::csv_line(const std::string& id, const std::vector<Cell>& values, std::string_view tail,
+                                std::size_t from) const {
+  CsvWriter csv;
   csv.text(id);
-  for (std::size_t i = 0; i < columns_.size(); ++i) {
-    if (columns_[i].name == kResumeKey) continue;
-    const Cell& c = values[i];
-    if (const auto* v = std::get_if<long long>(&c)) csv.integer(*v);
-    else if (const auto* d = std::get_if<double>(&c)) csv.number(*d);
-    else if (const auto* t = std::get_if<std::string>(&c)) csv.text(*t);
-    else csv.empty();
-  }
-  csv.end_row();
-  return csv.take();
+  const std::size_t end = tail.empty() ? columns_.size() : from;  // the tail has the rest
+  for (std::size_t i = 0; i < end; ++i)
+    if (columns_[i].name != kResumeKey) write_cell(csv, values[i]);
+  std::string line = csv.take();
+  line.reserve(line.size() + tail.size() + 1);
+  line.append(tail) += '\n';
+  return line;
 }
 
 void ResultsDb::export_csv(const std::filesystem::path& file) {

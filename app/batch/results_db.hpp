@@ -37,6 +37,10 @@ Cell cell_from_json(const nlohmann::json& v);
 /// column, text in a REAL or INTEGER one, a real in an INTEGER one): then read it back instead.
 bool stored_cell(Cell& c, std::string_view type);
 
+class CsvWriter;
+/// A cell as runs.csv writes it: csv.text(cell_text(c)) without the text in between.
+void write_cell(CsvWriter& csv, const Cell& c);
+
 struct Column {
   std::string name;
   std::string type;  // TEXT, REAL, INTEGER, or "" (any)
@@ -64,7 +68,9 @@ class ResultsDb {
 
   /// Writes a row (values aligned with columns()), replacing one with the same id. Rows are
   /// grouped into transactions: commit_if_due() commits one open for 0.25 s, commit() any.
-  void put(const std::string& id, std::vector<Cell> values);
+  /// `tail`, when given, is the runs.csv text of values[from...] (each cell after a ',', as
+  /// write_cell writes the stored cell: a worker formats its result's cells so) for the row's line.
+  void put(const std::string& id, std::vector<Cell> values, std::string_view tail = {}, std::size_t from = 0);
   void commit_if_due();
   /// Adds a row; false (and nothing written) if the id is already there.
   bool insert_new(const std::string& id, std::vector<Cell> values);
@@ -91,8 +97,10 @@ class ResultsDb {
  private:
   void exec(const std::string& sql);
   bool write_row(const char* verb, const std::string& id, std::vector<Cell>& values);
-  void remember(const std::string& id, std::vector<Cell>&& values);  // the written row in rows_ (and its line)
-  std::string csv_line(const std::string& id, const std::vector<Cell>& values) const;
+  // The written row in rows_ and its line (its tail as put() has it, if any).
+  void remember(const std::string& id, std::vector<Cell>&& values, std::string_view tail = {}, std::size_t from = 0);
+  std::string csv_line(const std::string& id, const std::vector<Cell>& values, std::string_view tail = {},
+                       std::size_t from = 0) const;
   void begin_if_needed();
   class Statement;  // a prepared statement (results_db.cpp)
 

@@ -158,6 +158,7 @@ std::vector<BatchRun> plan(const SweepSpec& s, const std::filesystem::path& out,
   const int width = std::max<int>(5, static_cast<int>(std::to_string(total).size()));
   std::vector<BatchRun> p;
   p.reserve(total / shard_n + 1);
+  const std::filesystem::path runs_dir = out / "runs";  // (a path is parsed again at each /)
   for (std::size_t k = shard_i; k < total; k += shard_n) {
     BatchRun& b = p.emplace_back();
     const std::uint64_t seed = splitmix64(s.seed ^ splitmix64(k)) >> 1;  // fits a YAML integer
@@ -165,7 +166,7 @@ std::vector<BatchRun> plan(const SweepSpec& s, const std::filesystem::path& out,
     const std::string id = std::to_string(k);
     b.id = std::string(width - id.size(), '0') + id;
     b.config = s.base;
-    b.out = out / "runs" / b.id;
+    b.out = runs_dir / b.id;
     b.sets = s.sets;
     b.columns.push_back(static_cast<long long>(seed));
     std::size_t g_index = k / static_cast<std::size_t>(s.samples);

@@ -180,8 +180,9 @@ Loaded load_run(long index, const BatchRun& r, const BatchOptions& o, Kept& kept
   return run;
 }
 
-/// A result as its row's cells (C, result_cells.hpp: no JSON text written here nor parsed by the
-/// batch process); as summary.json's object (R) only when the batch process writes a failure.json.
+/// A result as its row's cells and their runs.csv text (C, result_cells.hpp: no JSON text written
+/// here nor parsed by the batch process, and the formatting done here, in parallel); as
+/// summary.json's object (R) only when the batch process writes a failure.json.
 /// The run's notices go first, each as an N.
 void send_result(long index, const nlohmann::ordered_json& result, const BatchOptions& o, int up) {
   std::fflush(stderr);
@@ -190,7 +191,7 @@ void send_result(long index, const nlohmann::ordered_json& result, const BatchOp
   if (o.keep_runs && !simulated(result.value("termination", std::string(kError))))
     send(up, 'R', index, result.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   else
-    send(up, 'C', index, encode_cells(result_cells(result)));
+    send(up, 'C', index, encode_result(result_cells(result)));
 }
 
 /// One run inside the worker, answered on `up`.

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "batch.hpp"
+#include "csv.hpp"
 #include "result_cells.hpp"
 #include "summary_schema.hpp"
 
@@ -80,4 +81,38 @@ TEST(ResultCells, BytesNotInTheLayoutAreRefused) {
     EXPECT_THROW(decode_cells(std::string_view(bytes).substr(0, n)), std::runtime_error) << n << " bytes";
   }
   EXPECT_THROW(decode_cells(std::string(1, '\x07')), std::runtime_error);
+}
+
+// Message C: the cells as the table stores them, and their runs.csv text formatted by the worker,
+// the same text the batch process writes for the stored cells; none when a cell is one the table
+// would convert in a way not reproduced (here: text in a REAL column), so the batch process falls
+// back to formatting what the table gives back.
+TEST(ResultCells, ResultMessageHasTheStoredCellsAndTheirText) {
+  const auto columns = schema_columns();
+  const auto check = [&](const nlohmann::ordered_json& object, bool with_text) {
+    const std::vector<Cell> cells = result_cells(object);
+    std::vector<Cell> back{Cell{7LL}};  // a row's own column before them
+    const std::string bytes = encode_result(cells);
+    const std::string_view text = decode_result(bytes, back);
+    ASSERT_EQ(back.size(), cells.size() + 1);
+    EXPECT_TRUE(same(back[0], Cell{7LL}));
+    CsvWriter expected;
+    expected.empty();
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      Cell stored = cells[i];
+      stored_cell(stored, columns[i].type);
+      EXPECT_TRUE(same(back[i + 1], stored)) << "column " << i;
+      expected.text(cell_text(stored));
+    }
+    EXPECT_EQ(text, with_text ? expected.str() : std::string()) << object.dump();
+  };
+  nlohmann::ordered_json ok = failure_object("a,\"b\"", "ok");
+  ok["t_end"] = 3;             // an integer in a REAL column: a real
+  ok["e_norm_final"] = -0.0;  // a real zero in a REAL column: +0
+  ok["e_norm_tail_max"] = std::nan("");
+  check(ok, true);
+  check(every_kind(), false);
+  std::vector<Cell> row;
+  const std::string bytes = encode_result({Cell{1.5}});
+  EXPECT_THROW(decode_result(std::string_view(bytes).substr(0, 6), row), std::runtime_error);
 }
