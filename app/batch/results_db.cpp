@@ -137,7 +137,9 @@ void ResultsDb::open() {
   if (db_) return;
   const bool fresh = !std::filesystem::exists(file_);
   timeline_mark("open db");
-  if (sqlite3_open(file_.c_str(), &db_) != SQLITE_OK) {
+  // One thread uses the connection: no mutex around each call (a row's 40 binds and its step).
+  if (sqlite3_open_v2(file_.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX, nullptr) !=
+      SQLITE_OK) {
     const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     db_ = nullptr;
