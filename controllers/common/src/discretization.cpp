@@ -2,6 +2,8 @@
 
 #include "ntrailer/baselines/dual.hpp"
 
+#include <type_traits>
+
 namespace ntrailer::baselines {
 
 Vector rk4_step(const FullModel& m, const Vector& x0, const Input& u, double dt, int substeps) {
@@ -29,7 +31,11 @@ void rk4_substep(const FullModel& m, VectorOf<T>& x, MatrixOf<T>& S, const Input
     const VectorOf<T> xj = j == 0 ? x : VectorOf<T>(x + c[j] * h * k[j - 1]);
     const MatrixOf<T> Sj = j == 0 ? S : MatrixOf<T>(S + c[j] * h * dk[j - 1]);
     m.jacobians<T>(xj, u, k[j], A, B);
-    dk[j] = A * Sj;
+    // On dual numbers the coefficient-wise product: Eigen's blocked GEMM instantiated for Dual is
+    // most of this file's compile time (7 → 134 s under ASan) for (N+3)×(N+5) blocks it does not
+    // speed up. On doubles the product is the one the RTI's numbers were recorded with.
+    if constexpr (std::is_same_v<T, double>) dk[j] = A * Sj;
+    else dk[j] = A.lazyProduct(Sj);
     dk[j].rightCols(2) += B;  // u enters every stage directly
   }
   x += (h / 6.0) * (k[0] + 2.0 * k[1] + 2.0 * k[2] + k[3]);
