@@ -61,7 +61,11 @@ NTRAILER_BATCH_TIMELINE="$tmp/ahead.timeline" "$bin" sweep "$tmp/ahead.yaml" --o
 [ $? -eq 3 ] && [ "$(sqlite3 "$tmp/ahead/results.db" "select id from runs where termination = 'crashed' and status like 'crashed: signal 11%' order by id" | tr '\n' ' ')" = "00002 00005 00008 00011 00014 00017 " ] \
   && [ "$(sqlite3 "$tmp/ahead/results.db" "select count(*) from runs where termination = 'ok'")" = 12 ] \
   && ok "runs handed ahead: each crash is its own run's, the others ok" || bad "handed ahead: $(sqlite3 "$tmp/ahead/results.db" "select id, termination, status from runs")"
-# (the timeline shows a run handed out before the previous one was answered)
-awk '$3 == "assign" { a[$4] = NR } $3 == "answer" { b[$4] = NR } END { for (i in a) if ((i - 1) in b && a[i] < b[i - 1]) n++; exit !(n > 0) }' "$tmp/ahead.timeline" \
+# (the timeline shows a run first handed out before the batch process knew the previous one had
+# ended: its answer, or for a run its worker crashed on, the fork of the worker that replaced it;
+# under ASan the runs are slow and the runs handed ahead may be just those after a crash)
+awk '$3 == "run" && !($4 in r) { r[$4] = NR } $3 == "assign" && !($4 in a) { a[$4] = NR }
+     $3 == "answer" && !($4 in e) { e[$4] = NR } $3 == "fork" { for (k in r) if (!(k in e)) e[k] = NR }
+     END { for (i in a) if ((i - 1) in e && a[i] < e[i - 1]) n++; exit !(n > 0) }' "$tmp/ahead.timeline" \
   && ok "runs handed ahead (timeline)" || bad "no run handed ahead: $(head -40 "$tmp/ahead.timeline")"
 finish
