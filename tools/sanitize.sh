@@ -8,6 +8,14 @@
 # the two number checks (golden: every config's bits; docs.numbers) to the release suite: they run
 # the configs the unit and CLI tests already run here, and took 2.9 of its 4.5 min under ASan.
 # -O1 (not -O2): the ASan build is most of .ci/run's time, and -O1 is what ASan's docs suggest.
+# Left to the release suite too, as too long for what they add here (`heavy` below): three closed
+# loops of the baselines that run 12-56 s under ASan (0.8-4.5 s in Release), whose code the shorter
+# baseline tests run here as well (docs/reliability.md §8 names, for each, the test that covers it):
+#   GearChange.NmpcAndTvlqrCompleteReverseDocking        (56 s; the cusp: GearChange.OffAxleNmpcAndTvlqr…
+#                                                          and GearChange.TheExactBetaDotDocks… stay)
+#   Nmpc.OffAxleModelTracksAnOffAxlePlantBetter           (16 s; ControllerPlugins.NmpcPredictsWithThePlantsHitchOffsets)
+#   Tvlqr.TenTrailersOnSim1OutlastTheCascadeButJackKnife  (12 s; Nmpc.TenTrailersTrackSim1, Tvlqr.Sim1Converges)
+# A name in the list that no longer names a test is an error (the list cannot go stale silently).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
@@ -26,8 +34,15 @@ costs=Testing/Temporary/CTestCostData.txt
 if [ -f "build/$costs" ] && [ ! -f "build-asan/$costs" ]; then
   mkdir -p "build-asan/$(dirname "$costs")" && cp "build/$costs" "build-asan/$costs"
 fi
+heavy=(GearChange.NmpcAndTvlqrCompleteReverseDocking Nmpc.OffAxleModelTracksAnOffAxlePlantBetter
+       Tvlqr.TenTrailersOnSim1OutlastTheCascadeButJackKnife)
+for t in "${heavy[@]}"; do
+  ctest --test-dir build-asan -N -R "^${t//./[.]}\$" | grep -q '^Total Tests: 1$' \
+    || { echo "sanitize.sh: '$t' (the list heavy) names no test"; exit 1; }
+done
+excluded=$(IFS='|'; echo "sweep|golden|docs.numbers|${heavy[*]}")
 status=0
-ctest --test-dir build-asan --output-on-failure -j 2 -LE cluster -E '^(sweep|golden|docs[.]numbers)$' "$@" || status=1
+ctest --test-dir build-asan --output-on-failure -j 2 -LE cluster -E "^(${excluded//./[.]})\$" "$@" || status=1
 ASAN_OPTIONS="$ASAN_OPTIONS:handle_segv=0" ctest --test-dir build-asan --output-on-failure -R '^sweep$' "$@" || status=1
 [ $status -eq 0 ] && echo "sanitize.sh: ASan + UBSan suite green" || echo "sanitize.sh: FAILED"
 exit $status
