@@ -354,6 +354,10 @@ void instantiate_plugin_controller(const Config& c, RunSetup& r) {
                           c.actuator.value_or(ActuatorLimits{}), c.hitch_offsets, r.notices.get()});
   } catch (const InputError&) {
     throw;
+  } catch (const ControllerInputError& e) {  // a parameter refused beside the others: at its place
+    const auto at = c.controller_plugin.where.find(e.key);
+    throw InputError((at != c.controller_plugin.where.end() ? at->second : c.file.string() + ": controller.params." + e.key) +
+                     ": " + e.what() + " (controller '" + c.controller_plugin.plugin->descriptor->name + "')");
   } catch (const std::exception& e) {  // a combination the declared bounds cannot express
     throw InputError(c.file.string() + ": controller: " + e.what() + " (controller '" +
                      c.controller_plugin.plugin->descriptor->name + "')");

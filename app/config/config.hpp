@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -31,6 +32,9 @@ enum class WriterThread { Auto, On, Off };
 struct PluginChoice {
   std::shared_ptr<const LoadedPlugin> plugin;
   ParameterValues params;
+  /// Where each given parameter was written (YamlView::where: "file:line:col: key.path" or "--set …"),
+  /// for a refusal the plugin makes later (a controller's ControllerInputError names the key).
+  std::map<std::string, std::string> where;
 };
 
 struct Config {

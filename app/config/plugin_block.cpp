@@ -69,6 +69,7 @@ PluginChoice load_plugin(const YamlView& name, const PluginKindId& kind, PluginR
 void read_plugin_params(const YamlView& params, PluginChoice& c, const PluginKindId& kind) {
   const auto& specs = c.plugin->descriptor->parameters;
   c.params = resolve_parameters(specs, read_params(params, specs, kind, c.plugin->descriptor->name), params.where());
+  for (const auto& [key, located] : params.entries()) c.where[key] = located.where();
 }
 
 void check_plugin_version(const YamlView& ver, const PluginChoice& c) {  // a resolved config pins versions

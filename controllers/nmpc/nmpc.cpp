@@ -9,8 +9,8 @@
 
 namespace ntrailer::baselines {
 
-NmpcController::NmpcController(FullModel model, NmpcParameters p)
-    : ocp_(std::move(model), p.ocp), p_(p) {
+NmpcController::NmpcController(FullModel model, NmpcParameters p, RunNotices* notices)
+    : ocp_(std::move(model), p.ocp), p_(p), notices_(notices) {
   if (!(p_.update_period > 0.0)) throw std::invalid_argument("nmpc: update_period must be > 0");
 }
 
@@ -44,6 +44,20 @@ HorizonSize size_of(const Trajectory& z, int N) {
 
 }  // namespace
 
+/// The robust start's line search found no α (sqp.hpp): the update went on with the steps before
+/// it. Counted in the state; the first of a run is a notice (one key: later ones are dropped).
+void NmpcController::note_line_search_failure(State& s, double t) const {
+  ++s.line_search_failures;
+  if (notices_ == nullptr) return;
+  char text[300];
+  std::snprintf(text, sizeof text,
+                "nmpc: the robust start's line search found no step at the update of t = %.6g s (no alpha >= 2^-10 "
+                "met Armijo's condition on the l1 merit; the update kept the steps before it); noted once per run "
+                "(docs/baselines.md section 3, the robust start)",
+                t);
+  notices_->emit("nmpc.line_search_failed", text);
+}
+
 Input NmpcController::step(State& s, double t, const Vector& q, const FullReference& ref) const {
   if (s.started && t < s.next_update - 1e-9 * p_.update_period) return s.held;
   const double dt_prev = s.started ? t - s.t_applied : std::numeric_limits<double>::infinity();
@@ -60,6 +74,7 @@ Input NmpcController::step(State& s, double t, const Vector& q, const FullRefere
     update_failed(before, previous, "the plan's first input is not finite (its QP " +
                                         std::string(s.last.qp_converged ? "converged" : "not converged") + " after " +
                                         std::to_string(s.last.qp_iterations) + " iterations)");
+  if (s.last.line_search_failed) note_line_search_failure(s, t);
   s.held = s.z.u.col(0);
   s.t_applied = t;
   s.next_update = t + p_.update_period;

@@ -1,13 +1,16 @@
 // The NMPC baseline as a sampled controller: a real-time iteration (one Gauss–Newton SQP step of
 // the Ocp, warm-started from the previous horizon shifted in time) every update period, its first
 // input held in between (multi-rate: e.g. 20 ms updates inside the 1 ms loop). The object is
-// immutable; a run's horizon, held input and counters live in NmpcController::State.
+// immutable; a run's horizon, held input and counters live in NmpcController::State. What the user
+// should know but that does not end the run (the robust start's failed line search) goes to the
+// run's notices (ntrailer/run_notices.hpp), when the controller was given them.
 #pragma once
 
 #include <any>
 #include <memory>
 
 #include "nmpc/ocp.hpp"
+#include "ntrailer/run_notices.hpp"
 
 namespace ntrailer::baselines {
 
@@ -30,8 +33,9 @@ struct NmpcParameters {
 
 class NmpcController {
  public:
-  /// `model`: the prediction model (from the lengths alone: the standard N-trailer).
-  NmpcController(FullModel model, NmpcParameters p);
+  /// `model`: the prediction model (from the lengths alone: the standard N-trailer). `notices`: the
+  /// run's notice channel (ControllerContext::notices; it outlives the controller; null: none).
+  NmpcController(FullModel model, NmpcParameters p, RunNotices* notices = nullptr);
 
   struct State {
     bool started = false;
@@ -42,6 +46,7 @@ class NmpcController {
     Input held = Input::Zero();
     long updates = 0;
     long qp_iterations = 0;  // summed over the updates
+    long line_search_failures = 0;  // updates whose line search found no step (the first is a notice)
     IterationStats last;
     std::any solver_memory;
   };
@@ -55,8 +60,11 @@ class NmpcController {
   const NmpcParameters& parameters() const { return p_; }
 
  private:
+  void note_line_search_failure(State& s, double t) const;
+
   Ocp ocp_;
   NmpcParameters p_;
+  RunNotices* notices_ = nullptr;
 };
 
 }  // namespace ntrailer::baselines

@@ -78,6 +78,7 @@ struct IterationStats {
   bool qp_converged = false;
   double gap_norm = 0.0;  // max |F(s_k, u_k) − s_{k+1}| before the step
   double step_norm = 0.0; // max |δu|
+  bool line_search_failed = false;  // the robust start's line search found no step (sqp.hpp); else false
 };
 
 /// One Gauss–Newton step's direction at a horizon (Ocp::direction): δU, δS and the stats of the QP

@@ -3,10 +3,16 @@
 // solver: ipopt the horizon solved to convergence at every update (the accuracy reference, slow);
 // start_iterations > 1 or line_search: the RTI's robust start (sqp.hpp).
 // Rate bounds of 0 mean "none". With hitch offsets in the context (an off-axle plant) the
-// prediction model is the off-axle chain unless off_axle: false. The only plugin linking Ipopt.
+// prediction model is the off-axle chain unless off_axle: false. A parameter the chosen solver does
+// not read, set away from its default, is refused by make() at its key (not_applying). The only
+// plugin linking Ipopt.
 #include <algorithm>
 #include <limits>
 #include <ntrailer/sdk.hpp>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "nmpc/ipopt_ocp.hpp"
 #include "nmpc/nmpc.hpp"
@@ -39,33 +45,39 @@ class NmpcPlugin final : public ControllerFactory {
     v.push_back(ParameterSpec::real("omega_rate_max", 0.0, "|ω̇_0| bound (0: none)", "rad/s^2").at_least(0.0));
     v.push_back(ParameterSpec::real("v_rate_max", 0.0, "|v̇_0| bound (0: none)", "m/s^2").at_least(0.0));
     v.push_back(ParameterSpec::text("solver", "rti", {"rti", "ipopt"},
-                                    "rti: one Gauss-Newton SQP step per update; ipopt: converged by Ipopt"));
+                                    "rti: one Gauss-Newton SQP step per update; ipopt: converged by Ipopt (a parameter "
+                                    "of the other solver set away from its default is refused)"));
     v.push_back(ParameterSpec::text("ipopt_hessian", "exact", {"exact", "limited-memory"},
-                                    "solver ipopt: the Lagrangian's Hessian exact (second-order RK4 sensitivities) "
+                                    "solver ipopt only: the Lagrangian's Hessian exact (second-order RK4 sensitivities) "
                                     "or Ipopt's limited-memory BFGS"));
     v.push_back(ParameterSpec::text("qp", "riccati", {"riccati", "condensed"},
-                                    "RTI QP form: riccati (stage-wise, O(H); accurate at long horizons) or condensed "
-                                    "(dense, O(H^3); its Hessian's conditioning grows with the unstable prediction)"));
-    v.push_back(ParameterSpec::real("qp_tolerance", d.qp.tolerance, "interior point: tolerance on the scaled KKT residuals")
+                                    "solver rti only: the QP's form, riccati (stage-wise, O(H); accurate at long horizons) "
+                                    "or condensed (dense, O(H^3); its Hessian's conditioning grows with the unstable "
+                                    "prediction)"));
+    v.push_back(ParameterSpec::real("qp_tolerance", d.qp.tolerance,
+                                    "solver rti only: the QP's interior point, tolerance on the scaled KKT residuals")
                     .positive());
     v.push_back(ParameterSpec::real("qp_centring_floor", d.qp.centring_floor,
-                                    "interior point: floor on the centring target σμ (0: Mehrotra's rule as is)")
+                                    "solver rti only: the QP's interior point, floor on the centring target σμ (0: "
+                                    "Mehrotra's rule as is)")
                     .at_least(0.0));
     v.push_back(ParameterSpec::real("beta_max", d.ocp.beta_max, "|β_i| bound: the jack-knife limit less a margin", "rad")
                     .positive());
     v.push_back(ParameterSpec::boolean("off_axle", true,
                                        "predict with the context's hitch offsets (plant.hitch_offsets): the off-axle "
-                                       "chain and its reference; false: the standard model (2)"));
+                                       "chain and its reference; false (an off-axle plant only): the standard model (2)"));
     const SqpOptions st;
     v.push_back(ParameterSpec::integer("start_iterations", st.iterations,
-                                       "rti: Gauss-Newton steps per update at most while the step is large (1: one, "
-                                       "the real-time iteration; docs/baselines.md §3, the robust start)")
+                                       "solver rti only: Gauss-Newton steps per update at most while the step is large "
+                                       "(1: one, the real-time iteration; docs/baselines.md §3, the robust start)")
                     .at_least(1).at_most(100));
     v.push_back(ParameterSpec::real("start_tolerance", st.tolerance,
-                                    "rti: another step only while the last one's max |δu| or its shooting gaps exceed this")
+                                    "solver rti with start_iterations > 1 only: another step only while the last one's "
+                                    "max |δu| or its shooting gaps exceed this")
                     .at_least(0.0));
     v.push_back(ParameterSpec::boolean("line_search", st.line_search,
-                                       "rti: each step by Armijo backtracking on the l1 exact-penalty merit of the gaps"));
+                                       "solver rti only: each step by Armijo backtracking on the l1 exact-penalty merit of "
+                                       "the gaps (no step found: a run notice)"));
     return v;
   }
   explicit NmpcPlugin(const ParameterValues& v) {
@@ -93,6 +105,29 @@ class NmpcPlugin final : public ControllerFactory {
                            v.boolean("line_search")};
     if (v.text("solver") == "ipopt") p_.solver = std::make_shared<IpoptHorizonSolver>(ipopt);
     else if (start.iterations > 1 || start.line_search) p_.solver = std::make_shared<SqpHorizonSolver>(start, p_.qp);
+    refused_ = not_applying(v);
+  }
+  /// The first parameter set away from its default that the chosen solver does not read
+  /// (docs/baselines.md §3, "Parameters that do not apply"): make() refuses it at its key. Its
+  /// default is accepted: it is what the solver does anyway, and a resolved config.yaml lists every
+  /// parameter, so it reruns as it is.
+  static std::optional<ControllerInputError> not_applying(const ParameterValues& v) {
+    const bool ipopt = v.text("solver") == "ipopt";
+    std::vector<std::pair<std::string, std::string>> rules;  // (parameter, where it applies)
+    if (ipopt) {
+      for (const char* k : {"qp", "qp_tolerance", "qp_centring_floor", "start_iterations", "start_tolerance", "line_search"})
+        rules.emplace_back(k, "applies to solver: rti only (solver: ipopt solves the horizon by Ipopt)");
+    } else {
+      rules.emplace_back("ipopt_hessian", "applies to solver: ipopt only (this is solver: rti)");
+      if (v.integer("start_iterations") == 1)
+        rules.emplace_back("start_tolerance", "applies only with start_iterations > 1 (one Gauss-Newton step per "
+                                              "update takes no further step)");
+    }
+    for (const ParameterSpec& s : parameters())
+      for (const auto& [key, why] : rules)
+        if (s.name == key && v.all().at(key) != *s.default_value)
+          return ControllerInputError(key, why + "; remove it or set it to its default " + to_string(*s.default_value));
+    return std::nullopt;
   }
   /// The plan never asks more than the tractor can do: each input bound is the smaller of the
   /// parameter and plant.actuator's (a constraint of the QP, not a clip afterwards). The actuator's
@@ -106,6 +141,10 @@ class NmpcPlugin final : public ControllerFactory {
     return p;
   }
   std::unique_ptr<Controller> make(const ControllerContext& c) const override {
+    if (refused_) throw *refused_;
+    if (!off_axle_ && c.hitch_offsets.empty())
+      throw ControllerInputError("off_axle", "applies only to an off-axle plant (plant.hitch_offsets): on the standard "
+                                             "plant the prediction is the standard model already");
     check_context(c, kName);
     const double ratio = p_.update_period / c.sample_period;
     if (std::abs(ratio - std::round(ratio)) > 1e-6 || ratio < 0.5)
@@ -114,12 +153,13 @@ class NmpcPlugin final : public ControllerFactory {
     const OcpParameters& o = p.ocp;
     FullModel model(c.lengths, off_axle_ ? c.hitch_offsets : std::vector<double>{});
     return std::make_unique<BaselineController<NmpcController>>(
-        kName, NmpcController(std::move(model), p), c, (o.stages + o.terminal_stages + 1) * o.stage_dt + p.update_period);
+        kName, NmpcController(std::move(model), p, c.notices), c, (o.stages + o.terminal_stages + 1) * o.stage_dt + p.update_period);
   }
 
  private:
   NmpcParameters p_;
   bool off_axle_ = true;
+  std::optional<ControllerInputError> refused_;
 };
 
 }  // namespace ntrailer::baselines

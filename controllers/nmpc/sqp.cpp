@@ -86,7 +86,7 @@ SqpReport sqp_iterate(const Ocp& ocp, Trajectory& z, const Vector& q, const Inpu
       r.merit.push_back(line_search(ocp, z, d, q, u_prev, dt_prev, mu));
       alpha = r.merit.back().alpha;
       if (alpha == 0.0) {
-        r.line_search_failed = true;
+        r.stats.line_search_failed = true;
         break;
       }
     }

@@ -38,9 +38,9 @@ struct MeritStep {
 };
 
 struct SqpReport {
-  IterationStats stats;  // QP iterations summed; gap_norm: the first step's; step_norm: max |Δu| of the update
+  IterationStats stats;  // QP iterations summed; gap_norm: the first step's; step_norm: max |Δu| of the update;
+                         // line_search_failed: no α ≥ 2⁻¹⁰ met Armijo's condition, the update stopped there
   int iterations = 0;    // Gauss–Newton steps taken
-  bool line_search_failed = false;  // no α ≥ 2⁻¹⁰ met Armijo's condition: the update stopped there
   std::vector<MeritStep> merit;     // one per line-searched step
 };
 
@@ -51,7 +51,8 @@ double merit_violation(const Ocp& ocp, const Trajectory& z, const Vector& q, con
 SqpReport sqp_iterate(const Ocp& ocp, Trajectory& z, const Vector& q, const Input& u_prev, double dt_prev,
                       const QpOptions& qp, const SqpOptions& o);
 
-/// The controller's solver with the robust start (nmpc.hpp): sqp_iterate at every update.
+/// The controller's solver with the robust start (nmpc.hpp): sqp_iterate at every update. A failed
+/// line search is in the stats it returns; the controller makes it a run notice (NmpcController).
 class SqpHorizonSolver final : public HorizonSolver {
  public:
   SqpHorizonSolver(SqpOptions o, QpOptions qp);

@@ -71,6 +71,42 @@ TEST(NmpcStart, LineSearchNeverIncreasesTheMerit) {
   EXPECT_GT(shortened, 0);
 }
 
+/// A line search that finds no step (no α ≥ 2⁻¹⁰ meets Armijo's condition) is reported, and the
+/// controller makes it a notice of the run, once. With start_tolerance 0 an update iterates until
+/// φ_μ no longer decreases: from Sim2's paper start with the default bounds (2 rad/s, 1 m/s) the
+/// line search fails in the first update, after 58 steps (measured: in each of the first 10 updates,
+/// 20 ms apart, 439 steps in all; with the raised bounds of Sim2Start in 1 of 10).
+TEST(NmpcStart, AFailedLineSearchIsReportedAndIsOneNoticeOfTheRun) {
+  Sim2Start c;
+  c.p = OcpParameters{};  // the default bounds
+  const Ocp ocp(FullModel(c.L), c.p);
+  StageCache cache;
+  const SqpOptions o{100, 0.0, true};
+  Trajectory z = ocp.initial_guess(0.0, c.q, c.full, cache);
+  const SqpReport r = sqp_iterate(ocp, z, c.q, Input::Zero(), kNoInputBefore, {}, o);
+  std::printf("[nmpc start] the line search failed after %d steps (merit %.17g)\n", r.iterations, r.merit.back().before);
+  EXPECT_TRUE(r.stats.line_search_failed);
+  EXPECT_LT(r.iterations, o.iterations);
+  EXPECT_EQ(r.merit.back().alpha, 0.0);
+  EXPECT_TRUE(z.u.allFinite() && z.s.allFinite());
+
+  NmpcParameters p;
+  p.ocp = c.p;
+  p.solver = std::make_shared<SqpHorizonSolver>(o, p.qp);
+  RunNotices notices;
+  const NmpcController controller(FullModel(c.L), p, &notices);
+  NmpcController::State s = controller.make_state();
+  for (int k = 0; k < 3; ++k) controller.step(s, k * p.update_period, c.q, c.full);
+  EXPECT_GE(s.line_search_failures, 1);
+  ASSERT_EQ(notices.texts().size(), 1u);  // once per run, however many updates failed
+  EXPECT_EQ(notices.texts()[0].rfind("nmpc: the robust start's line search found no step at the update of t = 0 s", 0), 0u)
+      << notices.texts()[0];
+  const NmpcController quiet(FullModel(c.L), p);  // no channel: counted only
+  NmpcController::State q = quiet.make_state();
+  quiet.step(q, 0.0, c.q, c.full);
+  EXPECT_EQ(q.line_search_failures, 1);
+}
+
 /// backward-folded's start (docs/scenarios.md: reversing along a line, β_3(0) = 0.8 rad) with the
 /// scenario study's raised bounds, an update every 0.1 s for 4 s (short, for ctest): one
 /// Gauss–Newton step per update jack-knifes at 3.66 s; ten line-searched steps per update while
@@ -122,7 +158,7 @@ class TimedSqp final : public HorizonSolver {
     const std::clock_t c0 = std::clock();
     const SqpReport r = sqp_iterate(ocp, z, q, u_prev, dt_prev, {}, o_);
     log_.emplace_back(r.iterations, double(std::clock() - c0) / CLOCKS_PER_SEC);
-    failed_ += r.line_search_failed;
+    failed_ += r.stats.line_search_failed;
     return r.stats;
   }
 

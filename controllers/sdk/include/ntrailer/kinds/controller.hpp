@@ -13,7 +13,9 @@
 
 #include <boost/config.hpp>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ntrailer/actuator.hpp"
@@ -45,10 +47,20 @@ inline void notify(const ControllerContext& c, const std::string& key, std::stri
   if (c.notices) c.notices->emit(key, std::move(text));
 }
 
+/// A parameter the controller refuses in combination with the others or with the context (e.g. a
+/// parameter of a solver other than the chosen one): `key` names it, so the config reports it at
+/// its place, file:line:col: controller.params.<key>. Thrown by make().
+struct BOOST_SYMBOL_VISIBLE ControllerInputError : std::invalid_argument {
+  ControllerInputError(std::string key, const std::string& message)
+      : std::invalid_argument(message), key(std::move(key)) {}
+  std::string key;
+};
+
 class BOOST_SYMBOL_VISIBLE ControllerFactory {
  public:
   virtual ~ControllerFactory() = default;
-  /// Throws std::invalid_argument when the context does not suit the controller.
+  /// Throws std::invalid_argument when the context does not suit the controller; ControllerInputError
+  /// for a parameter it refuses.
   virtual std::unique_ptr<Controller> make(const ControllerContext& context) const = 0;
 };
 
