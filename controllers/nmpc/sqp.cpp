@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "ntrailer/baselines/discretization.hpp"
@@ -40,20 +41,32 @@ Trajectory moved(const Ocp& ocp, const Trajectory& z, const SqpDirection& d, dou
   return t;
 }
 
-/// The line search above (sqp.hpp); μ carried across the update's steps (it only grows). Returns
-/// the accepted α, or 0 when none of 1 … 2⁻¹⁰ meets Armijo's condition.
+/// J and v at a horizon, the two parts of φ_μ.
+struct MeritParts {
+  double cost = 0.0, violation = 0.0;
+};
+
+/// The line search above (sqp.hpp); μ carried across the update's steps (it only grows). `at`: J and
+/// v of z on entry, those of the accepted z + αd on return (the next step's z: not evaluated again).
+/// Returns the accepted α, or 0 when none of 1 … 2⁻¹⁰ meets Armijo's condition.
 MeritStep line_search(const Ocp& ocp, const Trajectory& z, const SqpDirection& d, const Vector& q, const Input& u_prev,
-                      double dt_prev, double& mu) {
+                      double dt_prev, double& mu, MeritParts& at) {
   const auto violation = [&](const Trajectory& t) { return merit_violation(ocp, t, q, u_prev, dt_prev); };
-  const double J = ocp.cost(z), Jp = ocp.cost(moved(ocp, z, d, 1.0)), Jm = ocp.cost(moved(ocp, z, d, -1.0));
-  const double slope = 0.5 * (Jp - Jm), curvature = std::max(0.0, 0.5 * (Jp + Jm) - J), v = violation(z);
+  const Trajectory full = moved(ocp, z, d, 1.0);  // also the first trial's (α = 1)
+  const double J = at.cost, Jp = ocp.cost(full), Jm = ocp.cost(moved(ocp, z, d, -1.0));
+  const double slope = 0.5 * (Jp - Jm), curvature = std::max(0.0, 0.5 * (Jp + Jm) - J), v = at.violation;
   if (v > 0.0) mu = std::max(mu, (slope + curvature) / ((1.0 - kRho) * v));
   MeritStep m{J + mu * v, 0.0, 1.0, mu};
   const double D = slope - mu * v;
   for (int i = 0; i <= kMaxHalvings; ++i, m.alpha *= 0.5) {
-    const Trajectory t = moved(ocp, z, d, m.alpha);
-    m.after = ocp.cost(t) + mu * violation(t);
-    if (m.after <= m.before + kArmijo * m.alpha * std::min(D, 0.0)) return m;
+    Trajectory shorter;
+    const Trajectory& t = i == 0 ? full : (shorter = moved(ocp, z, d, m.alpha));
+    const MeritParts trial{i == 0 ? Jp : ocp.cost(t), violation(t)};
+    m.after = trial.cost + mu * trial.violation;
+    if (m.after <= m.before + kArmijo * m.alpha * std::min(D, 0.0)) {
+      at = trial;
+      return m;
+    }
   }
   m.alpha = 0.0;
   m.after = m.before;
@@ -76,6 +89,7 @@ SqpReport sqp_iterate(const Ocp& ocp, Trajectory& z, const Vector& q, const Inpu
   r.stats.qp_converged = true;
   const Matrix u0 = z.u;
   double mu = 0.0;
+  std::optional<MeritParts> at;  // J and v of z, once a line search has evaluated them
   for (int i = 0; i < o.iterations; ++i) {
     const SqpDirection d = ocp.direction(z, q, u_prev, dt_prev, qp);
     r.stats.qp_iterations += d.stats.qp_iterations;
@@ -83,7 +97,8 @@ SqpReport sqp_iterate(const Ocp& ocp, Trajectory& z, const Vector& q, const Inpu
     if (i == 0) r.stats.gap_norm = d.stats.gap_norm;
     double alpha = 1.0;
     if (o.line_search) {
-      r.merit.push_back(line_search(ocp, z, d, q, u_prev, dt_prev, mu));
+      if (!at) at = MeritParts{ocp.cost(z), merit_violation(ocp, z, q, u_prev, dt_prev)};
+      r.merit.push_back(line_search(ocp, z, d, q, u_prev, dt_prev, mu, *at));
       alpha = r.merit.back().alpha;
       if (alpha == 0.0) {
         r.stats.line_search_failed = true;
