@@ -31,7 +31,9 @@ class OcpNlp final : public Ipopt::TNLP {
         o_(o),
         n_(ocp.state_size()),
         H_(p_.stages),
-        rate_rows_(ocp.has_rate_bounds() ? 2 * (H_ - 1) : 0) {}
+        rate_rows_(ocp.has_rate_bounds() ? 2 * (H_ - 1) : 0),
+        qd_(p_.weights.Q(n_ - 3).diagonal()),
+        rd_(p_.weights.R().diagonal()) {}
 
   IpoptSolution solution;
 
@@ -106,14 +108,13 @@ class OcpNlp final : public Ipopt::TNLP {
 
   bool eval_grad_f(Index, const Number* x, bool, Number* g) override {
     const Trajectory z = with(x);
-    const Vector qd = p_.weights.Q(n_ - 3).diagonal(), rd = p_.weights.R().diagonal();
     for (int k = 0; k <= H_; ++k) {
       const Vector e = z.s.col(k) - z.xr.col(k);
-      const Vector gk = k < H_ ? Vector(2.0 * qd.cwiseProduct(e)) : Vector(2.0 * z.P * e);
+      const Vector gk = k < H_ ? Vector(2.0 * qd_.cwiseProduct(e)) : Vector(2.0 * z.P * e);
       Eigen::Map<Vector>(g + n_ * k, n_) = gk;
     }
     for (int k = 0; k < H_; ++k)
-      Eigen::Map<Vector>(g + n_ * (H_ + 1) + 2 * k, 2) = 2.0 * rd.cwiseProduct(z.u.col(k) - z.ur.col(k));
+      Eigen::Map<Vector>(g + n_ * (H_ + 1) + 2 * k, 2) = 2.0 * rd_.cwiseProduct(z.u.col(k) - z.ur.col(k));
     return true;
   }
 
@@ -174,15 +175,14 @@ class OcpNlp final : public Ipopt::TNLP {
       return true;
     }
     const Trajectory z = with(x);
-    const Vector qd = p_.weights.Q(n_ - 3).diagonal(), rd = p_.weights.R().diagonal();
     for (int k = 0; k <= H_; ++k) {
       Matrix block = Matrix::Zero(k < H_ ? n_ + 2 : n_, k < H_ ? n_ + 2 : n_);
       if (k < H_) {
         const Eigen::Map<const Vector> lk(lambda + n_ * k, n_);
-        if ((lk.array() != 0.0).any()) 
+        if ((lk.array() != 0.0).any())
           block = rk4_step_weighted_hessian(ocp_.model(), z.s.col(k), z.u.col(k), p_.stage_dt, p_.substeps, lk);
-        block.diagonal().head(n_) += 2.0 * sigma * qd;
-        block.diagonal().tail(2) += 2.0 * sigma * rd;
+        block.diagonal().head(n_) += 2.0 * sigma * qd_;
+        block.diagonal().tail(2) += 2.0 * sigma * rd_;
       } else {
         block = sigma * (z.P + z.P.transpose());
       }
@@ -223,6 +223,7 @@ class OcpNlp final : public Ipopt::TNLP {
   const IpoptMultipliers* warm_;
   IpoptOptions o_;
   int n_, H_, rate_rows_;
+  Vector qd_, rd_;  // the diagonals of Q and R (built once: every callback reads them)
 };
 
 }  // namespace ntrailer::baselines::detail
