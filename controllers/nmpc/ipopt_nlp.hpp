@@ -54,36 +54,23 @@ class OcpNlp final : public Ipopt::TNLP {
     return true;
   }
 
+  /// The variables' bounds and the rows' sides from the OCP's one description (Ocp::constraint_rows):
+  /// s_0 fixed to q, β_i(s_k) on the nodes, the inputs' box (u_0's with its rate), the gaps = 0, then
+  /// the rate rows.
   bool get_bounds_info(Index, Number* xl, Number* xu, Index m, Number* gl, Number* gu) override {
-    const int N = n_ - 3;
+    const ConstraintRows rows = ocp_.constraint_rows(previous_.u, previous_.dt);
+    const int N = n_ - 3, uoff = n_ * (H_ + 1);
     for (int k = 0; k <= H_; ++k)
       for (int i = 0; i < n_; ++i) {
         const int j = n_ * k + i;
         if (k == 0) xl[j] = xu[j] = q_[i];  // s_0 = q
-        else if (i < N) xl[j] = -p_.beta_max, xu[j] = p_.beta_max;
+        else if (i < N) xl[j] = side(rows.joint_lo(i, k - 1)), xu[j] = side(rows.joint_hi(i, k - 1));
         else xl[j] = -kInf, xu[j] = kInf;
       }
-    for (int k = 0; k < H_; ++k) {
-      const int j = n_ * (H_ + 1) + 2 * k;
-      xl[j] = std::isfinite(p_.omega_max) ? -p_.omega_max : -kInf;
-      xu[j] = std::isfinite(p_.omega_max) ? p_.omega_max : kInf;
-      xl[j + 1] = std::isfinite(p_.v_max) ? -p_.v_max : -kInf;
-      xu[j + 1] = std::isfinite(p_.v_max) ? p_.v_max : kInf;
-    }
-    if (ocp_.has_rate_bounds()) {  // u_0 against the input applied before: its bounds (as the RTI's)
-      const std::pair<Input, Input> first = ocp_.first_input_bounds(previous_.u, previous_.dt);
-      for (int j = 0; j < 2; ++j) {
-        xl[n_ * (H_ + 1) + j] = std::isfinite(first.first[j]) ? first.first[j] : -kInf;
-        xu[n_ * (H_ + 1) + j] = std::isfinite(first.second[j]) ? first.second[j] : kInf;
-      }
-    }
+    for (int j = 0; j < 2 * H_; ++j) xl[uoff + j] = side(rows.input_lo(j)), xu[uoff + j] = side(rows.input_hi(j));
     for (Index i = 0; i < n_ * H_; ++i) gl[i] = gu[i] = 0.0;
-    const double band[2] = {p_.omega_rate_max * p_.stage_dt, p_.v_rate_max * p_.stage_dt};
-    for (Index i = n_ * H_; i < m; ++i) {  // −rate·Δ ≤ u_k − u_{k−1} ≤ rate·Δ, k = 1 … H−1
-      const double b = band[(i - n_ * H_) % 2];
-      gl[i] = std::isfinite(b) ? -b : -kInf;
-      gu[i] = std::isfinite(b) ? b : kInf;
-    }
+    for (Index i = n_ * H_; i < m; ++i)  // −rate·Δ ≤ u_k − u_{k−1} ≤ rate·Δ, k = 1 … H−1: row 2(k − 1) + j
+      gl[i] = side(rows.rate_lo(i - n_ * H_)), gu[i] = side(rows.rate_hi(i - n_ * H_));
     return true;
   }
 
@@ -204,6 +191,8 @@ class OcpNlp final : public Ipopt::TNLP {
 
  private:
   bool hessian_exact() const { return o_.hessian == IpoptHessian::exact; }
+  /// A side of a row as Ipopt takes it: ±∞ beyond its nlp_*_bound_inf.
+  static Number side(double b) { return std::isfinite(b) ? b : (b > 0 ? kInf : -kInf); }
   static Index block_entries(int size) { return size * (size + 1) / 2; }
   /// The variable u_kj of rate row r = 2(k − 1) + j (its partner u_{k−1,j} two columns before).
   int rate_column(int r) const { return n_ * (H_ + 1) + 2 + r; }

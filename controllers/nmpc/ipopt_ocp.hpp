@@ -4,7 +4,7 @@
 // constraints with their exact sparse Jacobian (RK4 sensitivities), |β_i(s_k)| ≤ β_max and the input
 // bounds as variable bounds; the input-rate bounds −rate·Δ ≤ u_k − u_{k−1} ≤ rate·Δ (k = 1 … H−1)
 // as linear inequality constraints (Jacobian entries ±1), the first input's rate against the input
-// applied before intersected into u_0's bounds (Ocp::first_input_bounds, as the RTI does); the
+// applied before intersected into u_0's bounds (Ocp::constraint_rows: the RTI's rows); the
 // Hessian of the Lagrangian exact (the default): the cost's constant block-diagonal 2 diag(Q, R),
 // P + Pᵀ plus Σ_k λ_kᵀ∇²F_k on each stage's (s_k, u_k) (discretization.hpp,
 // rk4_step_weighted_hessian: one dense (n+2)×(n+2) lower triangle per stage), or Ipopt's

@@ -73,6 +73,18 @@ struct RtiQp {
   Vector g;
 };
 
+/// The OCP's inequality rows (the constraints above but the dynamics) in one description, which the
+/// RTI's QP in both forms (ocp_qp.cpp), the robust start's merit (sqp.cpp) and Ipopt's bounds
+/// (ipopt_nlp.hpp) read. Three kinds of rows, each a block of lower and upper sides (±∞: no bound on
+/// that side):
+///   input:  on u_kj (2×H); column 0 is u_0's box with its rate against the input applied before
+///           intersected (Ocp::first_input_bounds)
+///   rate:   on u_kj − u_{k−1,j}, k = 1 … H−1 (2×(H−1), column k − 1; no columns without rate bounds)
+///   joint:  on β_i(s_k) = s_k[i], i < N, k = 1 … H (N×H, column k − 1)
+struct ConstraintRows {
+  Matrix input_lo, input_hi, rate_lo, rate_hi, joint_lo, joint_hi;
+};
+
 struct IterationStats {
   int qp_iterations = 0;
   bool qp_converged = false;
@@ -121,6 +133,8 @@ class Ocp {
   /// The bounds (lower, upper) on the first input u_0: the input box, intersected with
   /// |u_0 − u_prev| ≤ rate·dt_prev when rates are bounded (the box alone where they are disjoint).
   std::pair<Input, Input> first_input_bounds(const Input& u_prev, double dt_prev) const;
+  /// The inequality rows of the horizon after the input u_prev, applied dt_prev ago.
+  ConstraintRows constraint_rows(const Input& u_prev, double dt_prev) const;
 
   const OcpParameters& parameters() const { return p_; }
   const FullModel& model() const { return model_; }

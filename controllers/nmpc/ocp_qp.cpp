@@ -23,9 +23,9 @@ struct Linearization {
 };
 
 struct InputBounds {
-  Vector lb, ub;  // on δU (2H)
-  bool rates = false;
-  Eigen::Vector2d rate;  // [rad/s², m/s²]
+  Vector lb, ub;  // on δU (2H): the input rows less u
+  bool rates = false;  // rate bounds (the stage-wise form's state augmented by the previous input)
+  ConstraintRows rows;
 };
 
 struct Step {
@@ -96,18 +96,10 @@ void Ocp::apply(Trajectory& z, const SqpDirection& d, double alpha) const {
 
 rti::InputBounds Ocp::input_bounds(const Trajectory& z, const Input& u_prev, double dt_prev) const {
   const int H = p_.stages;
-  const Eigen::Map<const Vector> u(z.u.data(), 2 * H);
-  const Vector umax = Eigen::Vector2d(p_.omega_max, p_.v_max).replicate(H, 1);
-  rti::InputBounds b;
-  b.rate = Eigen::Vector2d(p_.omega_rate_max, p_.v_rate_max);
-  b.lb = -umax - u;
-  b.ub = umax - u;
-  b.rates = has_rate_bounds();
-  if (b.rates) {  // the first input's box (its rate against u_prev intersected): max(a, b) − u = max(a − u, b − u)
-    const std::pair<Input, Input> first = first_input_bounds(u_prev, dt_prev);
-    b.lb.head(2) = first.first - u.head(2);
-    b.ub.head(2) = first.second - u.head(2);
-  }
+  rti::InputBounds b{Vector(), Vector(), has_rate_bounds(), constraint_rows(u_prev, dt_prev)};
+  const Eigen::Map<const Vector> u(z.u.data(), 2 * H), lo(b.rows.input_lo.data(), 2 * H), hi(b.rows.input_hi.data(), 2 * H);
+  b.lb = lo - u;  // max(a, b) − u = max(a − u, b − u): u_0's intersected box as its sides less u
+  b.ub = hi - u;
   return b;
 }
 
@@ -122,6 +114,24 @@ std::pair<Input, Input> Ocp::first_input_bounds(const Input& u_prev, double dt_p
   for (int j = 0; j < 2; ++j)  // an input applied outside today's bounds: the bounds win
     if (lo[j] > hi[j]) lo[j] = hi[j] = std::clamp(u_prev[j], -umax[j], umax[j]);
   return {lo, hi};
+}
+
+ConstraintRows Ocp::constraint_rows(const Input& u_prev, double dt_prev) const {
+  const int H = p_.stages, N = model_.trailers();
+  const Input umax(p_.omega_max, p_.v_max);
+  const std::pair<Input, Input> first = first_input_bounds(u_prev, dt_prev);
+  ConstraintRows r;
+  r.input_lo = (-umax).replicate(1, H);
+  r.input_hi = umax.replicate(1, H);
+  r.input_lo.col(0) = first.first;
+  r.input_hi.col(0) = first.second;
+  const int rates = has_rate_bounds() ? H - 1 : 0;
+  const Input band = Input(p_.omega_rate_max, p_.v_rate_max) * p_.stage_dt;
+  r.rate_lo = (-band).replicate(1, rates);
+  r.rate_hi = band.replicate(1, rates);
+  r.joint_lo = Matrix::Constant(N, H, -p_.beta_max);
+  r.joint_hi = Matrix::Constant(N, H, p_.beta_max);
+  return r;
 }
 
 RtiQp Ocp::qp_data(const Trajectory& z, const Vector& q, const Input& u_prev, double dt_prev) const {
@@ -170,8 +180,8 @@ Qp Ocp::condensed_qp(const Trajectory& z, const Matrix& G, const Vector& g, cons
     for (int i = 0; i < N; ++i) {
       const int r = N * (k - 1) + i, row = n * k + i;
       qp.C.row(r) = G.row(row);
-      qp.cl[r] = -p_.beta_max - (s[row] + g[row]);
-      qp.cu[r] = p_.beta_max - (s[row] + g[row]);
+      qp.cl[r] = b.rows.joint_lo(i, k - 1) - (s[row] + g[row]);
+      qp.cu[r] = b.rows.joint_hi(i, k - 1) - (s[row] + g[row]);
     }
   for (int k = 1; k < H && b.rates; ++k)
     for (int j = 0; j < 2; ++j) {
@@ -179,8 +189,8 @@ Qp Ocp::condensed_qp(const Trajectory& z, const Matrix& G, const Vector& g, cons
       qp.C(r, 2 * k + j) = 1.0;
       qp.C(r, 2 * (k - 1) + j) = -1.0;
       const double du = u[2 * k + j] - u[2 * (k - 1) + j];
-      qp.cl[r] = -b.rate[j] * p_.stage_dt - du;
-      qp.cu[r] = b.rate[j] * p_.stage_dt - du;
+      qp.cl[r] = b.rows.rate_lo(j, k - 1) - du;
+      qp.cu[r] = b.rows.rate_hi(j, k - 1) - du;
     }
   return qp;
 }
@@ -227,16 +237,16 @@ StageQp Ocp::stagewise_qp(const Trajectory& z, const rti::Linearization& lin, co
     st.ubu = b.ub.segment(2 * k, 2);
     st.lbx = Vector::Constant(nx, -kInf);
     st.ubx = Vector::Constant(nx, kInf);
-    st.lbx.head(N) = -p_.beta_max - z.s.col(k + 1).head(N).array();
-    st.ubx.head(N) = p_.beta_max - z.s.col(k + 1).head(N).array();
+    st.lbx.head(N) = b.rows.joint_lo.col(k) - z.s.col(k + 1).head(N);
+    st.ubx.head(N) = b.rows.joint_hi.col(k) - z.s.col(k + 1).head(N);
     const bool rate_rows = b.rates && k > 0;
     st.Cg = Matrix::Zero(rate_rows ? 2 : 0, nx);
     st.Dg = Matrix::Identity(rate_rows ? 2 : 0, 2);
     if (!rate_rows) continue;
     st.Cg.rightCols(2) = -Matrix::Identity(2, 2);
-    const Eigen::Vector2d du = z.u.col(k) - z.u.col(k - 1), band = b.rate * p_.stage_dt;
-    st.lg = -band - du;
-    st.ug = band - du;
+    const Eigen::Vector2d du = z.u.col(k) - z.u.col(k - 1);
+    st.lg = b.rows.rate_lo.col(k - 1) - du;
+    st.ug = b.rows.rate_hi.col(k - 1) - du;
   }
   return qp;
 }

@@ -19,19 +19,26 @@ double excess(const Eigen::ArrayXd& x, const Eigen::ArrayXd& lo, const Eigen::Ar
   return ((x - hi).max(0.0) + (lo - x).max(0.0)).sum();
 }
 
-double rows_violation(const Ocp& ocp, const Trajectory& z, const Input& u_prev, double dt_prev) {
-  const OcpParameters& p = ocp.parameters();
-  const int H = p.stages, N = ocp.model().trailers();
-  const Eigen::Array2d umax(p.omega_max, p.v_max), band = Eigen::Array2d(p.omega_rate_max, p.v_rate_max) * p.stage_dt;
-  const std::pair<Input, Input> first = ocp.first_input_bounds(u_prev, dt_prev);
-  double v = excess(z.u.col(0).array(), first.first.array(), first.second.array());
+/// The rows' part of v(z): the l1 excess of u, its rates and β over the OCP's rows (Ocp::constraint_rows).
+double rows_violation(const ConstraintRows& b, const Trajectory& z) {
+  const int H = static_cast<int>(z.u.cols()), N = static_cast<int>(b.joint_lo.rows());
+  double v = excess(z.u.col(0).array(), b.input_lo.col(0).array(), b.input_hi.col(0).array());
   for (int k = 1; k < H; ++k) {
-    v += excess(z.u.col(k).array(), -umax, umax);
-    if (ocp.has_rate_bounds()) v += excess((z.u.col(k) - z.u.col(k - 1)).array(), -band, band);
+    v += excess(z.u.col(k).array(), b.input_lo.col(k).array(), b.input_hi.col(k).array());
+    if (b.rate_lo.cols() > 0)
+      v += excess((z.u.col(k) - z.u.col(k - 1)).array(), b.rate_lo.col(k - 1).array(), b.rate_hi.col(k - 1).array());
   }
   const Eigen::ArrayXd beta = z.s.rightCols(H).topRows(N).reshaped().array();
-  return v + excess(beta, Eigen::ArrayXd::Constant(beta.size(), -p.beta_max),
-                     Eigen::ArrayXd::Constant(beta.size(), p.beta_max));
+  return v + excess(beta, b.joint_lo.reshaped().array(), b.joint_hi.reshaped().array());
+}
+
+/// v(z) with the rows given.
+double violation(const Ocp& ocp, const ConstraintRows& rows, const Trajectory& z, const Vector& q) {
+  const OcpParameters& p = ocp.parameters();
+  double v = (z.s.col(0) - q).lpNorm<1>();
+  for (int k = 0; k < p.stages; ++k)
+    v += (rk4_step(ocp.model(), z.s.col(k), z.u.col(k), p.stage_dt, p.substeps) - z.s.col(k + 1)).lpNorm<1>();
+  return v + rows_violation(rows, z);
 }
 
 /// z + α d without touching z.
@@ -49,9 +56,8 @@ struct MeritParts {
 /// The line search above (sqp.hpp); μ carried across the update's steps (it only grows). `at`: J and
 /// v of z on entry, those of the accepted z + αd on return (the next step's z: not evaluated again).
 /// Returns the accepted α, or 0 when none of 1 … 2⁻¹⁰ meets Armijo's condition.
-MeritStep line_search(const Ocp& ocp, const Trajectory& z, const SqpDirection& d, const Vector& q, const Input& u_prev,
-                      double dt_prev, double& mu, MeritParts& at) {
-  const auto violation = [&](const Trajectory& t) { return merit_violation(ocp, t, q, u_prev, dt_prev); };
+MeritStep line_search(const Ocp& ocp, const ConstraintRows& rows, const Trajectory& z, const SqpDirection& d,
+                      const Vector& q, double& mu, MeritParts& at) {
   const Trajectory full = moved(ocp, z, d, 1.0);  // also the first trial's (α = 1)
   const double J = at.cost, Jp = ocp.cost(full), Jm = ocp.cost(moved(ocp, z, d, -1.0));
   const double slope = 0.5 * (Jp - Jm), curvature = std::max(0.0, 0.5 * (Jp + Jm) - J), v = at.violation;
@@ -61,7 +67,7 @@ MeritStep line_search(const Ocp& ocp, const Trajectory& z, const SqpDirection& d
   for (int i = 0; i <= kMaxHalvings; ++i, m.alpha *= 0.5) {
     Trajectory shorter;
     const Trajectory& t = i == 0 ? full : (shorter = moved(ocp, z, d, m.alpha));
-    const MeritParts trial{i == 0 ? Jp : ocp.cost(t), violation(t)};
+    const MeritParts trial{i == 0 ? Jp : ocp.cost(t), violation(ocp, rows, t, q)};
     m.after = trial.cost + mu * trial.violation;
     if (m.after <= m.before + kArmijo * m.alpha * std::min(D, 0.0)) {
       at = trial;
@@ -76,11 +82,7 @@ MeritStep line_search(const Ocp& ocp, const Trajectory& z, const SqpDirection& d
 }  // namespace
 
 double merit_violation(const Ocp& ocp, const Trajectory& z, const Vector& q, const Input& u_prev, double dt_prev) {
-  const OcpParameters& p = ocp.parameters();
-  double v = (z.s.col(0) - q).lpNorm<1>();
-  for (int k = 0; k < p.stages; ++k)
-    v += (rk4_step(ocp.model(), z.s.col(k), z.u.col(k), p.stage_dt, p.substeps) - z.s.col(k + 1)).lpNorm<1>();
-  return v + rows_violation(ocp, z, u_prev, dt_prev);
+  return violation(ocp, ocp.constraint_rows(u_prev, dt_prev), z, q);
 }
 
 SqpReport sqp_iterate(const Ocp& ocp, Trajectory& z, const Vector& q, const Input& u_prev, double dt_prev,
@@ -90,6 +92,7 @@ SqpReport sqp_iterate(const Ocp& ocp, Trajectory& z, const Vector& q, const Inpu
   const Matrix u0 = z.u;
   double mu = 0.0;
   std::optional<MeritParts> at;  // J and v of z, once a line search has evaluated them
+  const ConstraintRows rows = o.line_search ? ocp.constraint_rows(u_prev, dt_prev) : ConstraintRows{};
   for (int i = 0; i < o.iterations; ++i) {
     const SqpDirection d = ocp.direction(z, q, u_prev, dt_prev, qp);
     r.stats.qp_iterations += d.stats.qp_iterations;
@@ -97,8 +100,8 @@ SqpReport sqp_iterate(const Ocp& ocp, Trajectory& z, const Vector& q, const Inpu
     if (i == 0) r.stats.gap_norm = d.stats.gap_norm;
     double alpha = 1.0;
     if (o.line_search) {
-      if (!at) at = MeritParts{ocp.cost(z), merit_violation(ocp, z, q, u_prev, dt_prev)};
-      r.merit.push_back(line_search(ocp, z, d, q, u_prev, dt_prev, mu, *at));
+      if (!at) at = MeritParts{ocp.cost(z), violation(ocp, rows, z, q)};
+      r.merit.push_back(line_search(ocp, rows, z, d, q, mu, *at));
       alpha = r.merit.back().alpha;
       if (alpha == 0.0) {
         r.stats.line_search_failed = true;

@@ -149,6 +149,42 @@ TEST(Nmpc, RiccatiFormWithRateBoundsTakesTheCondensedFormsSteps) {
   EXPECT_EQ(f.unconverged, 0);
 }
 
+/// The OCP's rows have one description (Ocp::constraint_rows) that both QP forms read: u_0's box
+/// with its rate against the input before intersected, the other inputs' box, rate·Δ between stages,
+/// ±β_max on the nodes 1 … H; the QPs' sides are those less the horizon's values.
+TEST(Nmpc, BothQpFormsReadTheOcpsConstraintRows) {
+  const std::vector<double> L(3, 0.25);
+  const UnicycleReference ref = test::sim_reference(false, 30.0);
+  const FullReference full(ref, L, {}, 30.0);
+  OcpParameters p;
+  p.stages = 6;
+  p.omega_rate_max = 3.0;
+  p.v_rate_max = 1.0;
+  const Ocp ocp(FullModel(L), p);
+  StageCache cache;
+  const Vector q = Eigen::Map<const Vector>(test::sim_start(false, 3).data(), 6);
+  const Trajectory z = ocp.initial_guess(0.0, q, full, cache);
+  const Input before(1.9, -0.2);
+  const ConstraintRows r = ocp.constraint_rows(before, 0.1);
+  EXPECT_EQ(r.input_lo.col(0), Input(1.9 - 3.0 * 0.1, -0.2 - 1.0 * 0.1));  // |u_0 − before| ≤ (3, 1)·0.1 in the box
+  EXPECT_EQ(r.input_hi.col(0), Input(2.0, -0.1));
+  EXPECT_EQ(r.input_hi.col(3), Input(2.0, 1.0));
+  ASSERT_EQ(r.rate_lo.cols(), p.stages - 1);
+  EXPECT_EQ(r.rate_hi.col(2), Input(3.0 * p.stage_dt, 1.0 * p.stage_dt));
+  EXPECT_EQ(r.joint_lo.rows(), 3);
+  EXPECT_TRUE((r.joint_hi.array() == 2.6).all());
+  const RtiQp qp = ocp.qp_data(z, q, before, 0.1);
+  const Eigen::Map<const Vector> u(z.u.data(), 2 * p.stages), lo(r.input_lo.data(), 2 * p.stages);
+  EXPECT_EQ(qp.condensed.lb, Vector(lo - u));
+  for (int k = 0; k < p.stages; ++k) {
+    const QpStage& st = qp.stagewise.stages[k];
+    EXPECT_EQ(st.lbu, Vector(r.input_lo.col(k) - z.u.col(k)));
+    EXPECT_EQ(st.ubx.head(3), Vector(r.joint_hi.col(k) - z.s.col(k + 1).head(3)));
+    if (k > 0) EXPECT_EQ(st.ug, Vector(r.rate_hi.col(k - 1) - (z.u.col(k) - z.u.col(k - 1))));
+  }
+  EXPECT_EQ(Ocp(FullModel(L), OcpParameters{}).constraint_rows(before, 0.1).rate_lo.cols(), 0);  // no rate bounds
+}
+
 /// Tight rates, 1 rad/s² and 0.3 m/s², at the default 20 ms period (51 updates, 1 s): with
 /// Mehrotra's rule as is, some QPs of both forms end at the iteration limit (the dual residual at
 /// its round-off floor just above the tolerance while μ is driven to 1e-25: QpOptions::centring_floor);
