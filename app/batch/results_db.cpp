@@ -157,7 +157,7 @@ void ResultsDb::open() {
 }
 
 void ResultsDb::open_table(bool fresh) {
-  sqlite3_busy_timeout(db_, 10000);
+  sqlite3_busy_timeout(db_, busy_timeout_ms_);
   exec("PRAGMA synchronous=NORMAL");
   if (fresh) begin_if_needed();  // created in the first rows' transaction: one sync to disk for both
   std::string create = "CREATE TABLE IF NOT EXISTS runs (id TEXT PRIMARY KEY";
@@ -199,18 +199,30 @@ void ResultsDb::begin_if_needed() {
   transaction_start_ = now_s();
 }
 
+void ResultsDb::follow_transaction() {
+  in_transaction_ = db_ && !sqlite3_get_autocommit(db_);
+}
+
 void ResultsDb::commit() {
   if (!in_transaction_) return;
-  in_transaction_ = false;
   timeline_mark("commit");
   try {
     exec("COMMIT");
   } catch (...) {  // the rows kept here may not be in the file: read again (and no export follows)
+    // SQLite keeps the transaction open after some failures (SQLITE_BUSY: a reader's lock; the
+    // next commit tries again) and rolls it back after others: the state is SQLite's.
+    follow_transaction();
     rows_.reset();
     lines_.clear();
     throw;
   }
+  in_transaction_ = false;
   timeline_mark("committed");
+}
+
+void ResultsDb::set_busy_timeout(int ms) {
+  busy_timeout_ms_ = ms;
+  if (db_) sqlite3_busy_timeout(db_, ms);
 }
 
 bool ResultsDb::write_row(const char* verb, const std::string& id, std::vector<Cell>& values) {
@@ -232,6 +244,7 @@ bool ResultsDb::write_row(const char* verb, const std::string& id, std::vector<C
   try {
     s.step();
   } catch (...) {
+    follow_transaction();  // (an I/O error or a full disk may have rolled the transaction back)
     rows_.reset();  // whatever the file has now is read again
     lines_.erase(id);
     throw;
@@ -285,6 +298,7 @@ std::size_t ResultsDb::keep_only(const std::set<std::string>& ids) {
     try {
       s.step();
     } catch (...) {
+      follow_transaction();
       rows_.reset();
       throw;
     }

@@ -74,7 +74,12 @@ class ResultsDb {
   void commit_if_due();
   /// Adds a row; false (and nothing written) if the id is already there.
   bool insert_new(const std::string& id, std::vector<Cell> values);
+  /// Commits the open transaction, if any. When COMMIT fails, the object follows SQLite: a
+  /// transaction SQLite keeps open (SQLITE_BUSY: another process reads the file) is committed by
+  /// the next commit(); one it rolled back is not (its rows are read back from the file).
   void commit();
+  /// How long a write waits for another connection's lock before it fails (default 10 s).
+  void set_busy_timeout(int ms);
   /// Deletes every row whose id is not in `ids`; returns how many.
   std::size_t keep_only(const std::set<std::string>& ids);
 
@@ -102,6 +107,7 @@ class ResultsDb {
   std::string csv_line(const std::string& id, const std::vector<Cell>& values, std::string_view tail = {},
                        std::size_t from = 0) const;
   void begin_if_needed();
+  void follow_transaction();  // in_transaction_ as SQLite has it (after a failed statement)
   class Statement;  // a prepared statement (results_db.cpp)
 
   std::filesystem::path file_;
@@ -110,6 +116,7 @@ class ResultsDb {
   void open_table(bool fresh);  // creates or checks the table runs (open's part after sqlite3_open)
   sqlite3* db_ = nullptr;
   bool in_transaction_ = false;
+  int busy_timeout_ms_ = 10000;
   double transaction_start_ = 0;  // steady clock, s
   std::map<std::string, std::unique_ptr<Statement>, std::less<>> prepared_;  // write_row's, by verb: prepared once
   std::optional<Rows> rows_;  // rows(): every row as stored (none: read at the next rows())

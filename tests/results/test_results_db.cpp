@@ -1,6 +1,7 @@
 // The batch database: rows keyed by id (replaced, never duplicated), columns checked, runs.csv
 // exported with every bit, cells parsed back from runs.csv text.
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -199,4 +200,28 @@ TEST(ResultsDb, ANewFileIsCreatedWithItsFirstRows) {
   { ResultsDb db(empty, kColumns); }  // a batch without a row still leaves its table
   EXPECT_TRUE(ResultsDb(empty, kColumns).rows().empty());
   EXPECT_THROW(ResultsDb(empty, {{"seed", "INTEGER"}}), InputError);
+}
+
+// A COMMIT that fails while SQLite keeps the transaction open (SQLITE_BUSY: another connection
+// reads the file) is committed by the next commit(); the object does not begin a second
+// transaction inside the open one (which SQLite refuses).
+TEST(ResultsDb, AFailedCommitLeavesTheTransactionAsSqliteHasIt) {
+  const auto file = temp_db("busy.db");
+  ResultsDb db(file, kColumns);
+  db.set_busy_timeout(50);  // ms: the reader below holds its lock for good
+  db.put("00000", {1LL, 0.5, 0.25, std::string("ok"), std::string("k0")});
+  db.commit();
+  sqlite3* reader = nullptr;
+  ASSERT_EQ(sqlite3_open(file.c_str(), &reader), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(reader, "BEGIN; SELECT count(*) FROM runs", nullptr, nullptr, nullptr), SQLITE_OK);  // a shared lock
+  db.put("00001", {2LL, 0.5, 0.25, std::string("ok"), std::string("k1")});
+  EXPECT_THROW(db.commit(), std::runtime_error);  // busy: SQLite keeps the transaction
+  ASSERT_EQ(sqlite3_exec(reader, "COMMIT", nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(reader);
+  db.put("00002", {3LL, 0.5, 0.25, std::string("ok"), std::string("k2")});  // in the same transaction
+  db.commit();
+  EXPECT_EQ(db.rows().size(), 3u);
+  ResultsDb other(file, kColumns);  // every row in the file
+  EXPECT_EQ(other.text_column(kResumeKey),
+            (std::map<std::string, std::string>{{"00000", "k0"}, {"00001", "k1"}, {"00002", "k2"}}));
 }
