@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <set>
 #include <thread>
 
@@ -57,12 +58,12 @@ class Pool {
   BatchCount run();
 
  private:
-  static constexpr double kNap = 0.001;  // s (nap_now)
-  static constexpr double kAhead = 8;    // groups handed ahead at most (assign)
+  static constexpr double kNapMax = 0.001, kNapMin = 0.00025;  // s (nap_length)
+  static constexpr double kAhead = 8;  // groups handed ahead at most (assign)
   void assign(Worker& w);
   void start_next(Worker& w);
-  bool nap_now() const;
-  bool hand(Worker& w, std::vector<long>& slot);
+  double nap_length() const;
+  bool take(std::vector<long>& slot, std::string& request);
   std::size_t groups_left() const { return groups_.size() - next_ + requeued_.size(); }
   bool left() const { return groups_left() > 0; }
   void record(long index, const nlohmann::json& result, const std::string& key);  // + its failure.json
@@ -93,9 +94,9 @@ class Pool {
   std::vector<char> buffer_ = std::vector<char>(1 << 16);  // a read takes what a nap left in a pipe
 };
 
-/// Sends the next group (one given back first) to `w` into `slot`; false when none is left or the
-/// worker is gone (noticed on its pipe; the group goes to the next one).
-bool Pool::hand(Worker& w, std::vector<long>& slot) {
+/// Takes the next group (one given back first) into `slot` and appends its request line to
+/// `request`; false when none is left.
+bool Pool::take(std::vector<long>& slot, std::string& request) {
   if (!requeued_.empty()) {
     slot = std::move(requeued_.back());
     requeued_.pop_back();
@@ -104,54 +105,70 @@ bool Pool::hand(Worker& w, std::vector<long>& slot) {
   } else {
     return false;
   }
-  std::string request;
-  for (const long i : slot) {
-    if (!request.empty()) request += ' ';
+  for (std::size_t j = 0; j < slot.size(); ++j) {
+    const long i = slot[j];
+    if (j) request += ' ';
     request.append(std::to_string(i)).append(" ").append(stored_[i].empty() ? "-" : stored_[i]);
   }
   request += '\n';
   timeline_mark("assign", slot.front());
-  if (write_all(w.to, request)) return true;
-  requeued_.push_back(std::move(slot));
-  slot.clear();
-  return false;
+  return true;
 }
 
-/// The next group of `w` becomes current: its first queued one, else a new one (none: idle).
+/// The next group of `w` becomes current: its first queued one, else none (assign hands one).
 void Pool::start_next(Worker& w) {
   w.keys.clear();
   w.current.clear();
-  if (!w.queued.empty()) {
-    w.current = std::move(w.queued.front());
-    w.queued.pop_front();
-  } else if (!hand(w, w.current)) {
-    return;
-  }
+  if (w.queued.empty()) return;
+  w.current = std::move(w.queued.front());
+  w.queued.pop_front();
   w.started = now_s();
 }
 
 // A worker whose groups take under 50 ms (the round trip through the batch process, ~0.1 ms, is
 // then a share worth hiding) is handed groups ahead: enough for three times the batch process's nap
-// (kNap), at most kAhead, and no more than every worker can have of what is left (the tail is
+// (kNapMax), at most kAhead, and no more than every worker can have of what is left (the tail is
 // still shared out evenly); longer runs are handed one at a time, so none waits behind a long run.
 void Pool::assign(Worker& w) {
   if (w.timed_out) return;  // killed: retired when its pipe closes
-  if (w.current.empty()) start_next(w);
-  if (w.current.empty() || w.last_group < 0 || w.last_group >= 0.05) return;
-  const auto want = static_cast<std::size_t>(std::clamp(std::ceil(3 * kNap / std::max(w.last_group, 1e-6)), 1.0, kAhead));
-  std::vector<long> slot;
-  while (w.queued.size() < want && groups_left() >= workers_.size() * (w.queued.size() + 1) && hand(w, slot))
-    w.queued.push_back(std::move(slot));
+  std::string request;  // what is handed now, in one write
+  if (w.current.empty()) start_next(w);  // (a queued group first)
+  const bool fresh = w.current.empty();
+  if (fresh && take(w.current, request)) w.started = now_s();
+  std::size_t queued = 0;  // groups queued by this call
+  if (!w.current.empty() && w.last_group >= 0 && w.last_group < 0.05) {
+    const auto want = static_cast<std::size_t>(std::clamp(std::ceil(3 * kNapMax / std::max(w.last_group, 1e-6)), 1.0, kAhead));
+    std::vector<long> slot;
+    while (w.queued.size() < want && groups_left() >= workers_.size() * (w.queued.size() + 1) && take(slot, request)) {
+      w.queued.push_back(std::move(slot));
+      ++queued;
+    }
+  }
+  if (request.empty() || write_all(w.to, request)) return;
+  // The worker is gone (noticed on its pipe): what this write handed goes to the next one, in order.
+  for (; queued > 0; --queued) {
+    requeued_.push_back(std::move(w.queued.back()));
+    w.queued.pop_back();
+  }
+  if (!fresh || w.current.empty()) return;  // (a group it had begun is its own: retire records it)
+  requeued_.push_back(std::move(w.current));
+  w.current.clear();
 }
 
-// The batch process naps while every worker has work queued for twice the nap: the answers
-// then wait in the pipes and are taken a few at a time, instead of waking the batch process (and
-// with 2 jobs on 2 cores, pre-empting a worker) at every message.
-bool Pool::nap_now() const {
-  if (workers_.empty()) return false;
-  for (const Worker& w : workers_)
-    if (w.current.empty() || w.last_group < 0 || w.queued.size() * w.last_group < 2 * kNap) return false;
-  return true;
+// The batch process naps before it polls while every worker has work queued: half the time until
+// the first of them runs out (its queued groups times its group time), at most kNapMax, so that
+// the answers wait in the pipes and are taken a few at a time instead of waking the batch process
+// (and with 2 jobs on 2 cores, pre-empting a worker) at every message; 0 (a poll that wakes at the
+// first message) when that is under kNapMin or a worker's group time is not known yet.
+double Pool::nap_length() const {
+  if (workers_.empty()) return 0;
+  double until = std::numeric_limits<double>::infinity();
+  for (const Worker& w : workers_) {
+    if (w.current.empty() || w.last_group < 0) return 0;
+    until = std::min(until, static_cast<double>(w.queued.size()) * w.last_group);
+  }
+  const double nap = std::min(until / 2, kNapMax);
+  return nap >= kNapMin ? nap : 0;
 }
 
 void Pool::record(long index, const nlohmann::json& result, const std::string& key) {
@@ -302,7 +319,7 @@ BatchCount Pool::run() {
       assign(workers_.back());
     }
     if (workers_.empty()) break;
-    if (nap_now()) std::this_thread::sleep_for(std::chrono::duration<double>(kNap));
+    if (const double nap = nap_length(); nap > 0) std::this_thread::sleep_for(std::chrono::duration<double>(nap));
     fds.clear();
     for (const Worker& w : workers_) fds.push_back({w.from, POLLIN, 0});
     if (::poll(fds.data(), fds.size(), poll_timeout_ms()) < 0 && errno != EINTR)
@@ -319,6 +336,7 @@ BatchCount Pool::run() {
   db_.commit();
   export_now_and_then(true);
   for (const pid_t pid : finished_) ::waitpid(pid, nullptr, 0);
+  timeline_mark("workers reaped");
   progress_.update(done_, true);
   std::filesystem::remove_all(o_.scratch);
   return count_;

@@ -170,6 +170,7 @@ Loaded load_run(long index, const BatchRun& r, const BatchOptions& o, Kept& kept
     run.result = failed(e);
   }
   if (!run.config) key = refused_key(r, o);
+  timeline_mark("loaded", index);
   if (key == stored) {
     send(up, 'S', index, "");
     run.kept = true;

@@ -10,6 +10,8 @@ spawn of the process to its reaping, into phases (milliseconds, medians over --r
   db before   the database opened (and created) before the workers start
   to fork     the rest until the first worker is forked (resume check, stored keys)
   worker up   each fork -> its worker's first run starts (median of the workers)
+  first run   (with a build that marks "loaded") how much longer a worker's first run takes than its
+              median run: loading (config read, plugins loaded, resume key) and the rest (simulation)
   runs        first run started -> last run answered (the parallel part)
   end         last answer -> the batch's last file written (commit, runs.csv, aggregate)
   exit        -> reaped (destructors, process exit)
@@ -80,6 +82,16 @@ def phases(events, batch_pid):
     cpu = {p: v / 1000 for t, p, e, v in events if e == "cpu us"}
     out["end"] = ms(last("answer"), done)
     out["exit"] = ms(done, first("reaped"))
+    wd = [t for t, p, e, _ in events if p == batch_pid and e == "workers done"]
+    if wd:  # the end's parts: what follows the last answer, in the batch process
+        after = [(t, e) for t, p, e, _ in events if p == batch_pid and t >= wd[0]]
+        at = lambda name: next((t for t, e in after if e == name), None)  # noqa: E731
+        marks = [("end: to workers done", last("answer"), wd[0]), ("end: commit", at("commit"), at("committed")),
+                 ("end: export", at("export"), at("exported")), ("end: reap", at("exported"), at("workers reaped")),
+                 ("end: aggregate", at("workers reaped") or at("exported"), at("aggregated"))]
+        for name, a, b in marks:
+            if a is not None and b is not None:
+                out[name] = ms(a, b)
     out["total"] = ms(first("spawn"), first("reaped"))
     busy, wait, tail = [], [], []
     for w in workers:
@@ -88,6 +100,19 @@ def phases(events, batch_pid):
         wait.append(sum(ms(a[0], b[0]) for a, b in zip(mine, mine[1:]) if a[1] == "ran" and b[1] == "run"))
         tail.append(ms(last("ran", w), last("answer")))
     out["busy per worker"] = statistics.mean(busy)
+    first_load, first_rest = [], []  # builds since sweep8 mark "loaded" (config read, plugins loaded, key sent)
+    for w in workers:
+        mine = [(t, e) for t, p, e, _ in events if p == w and e in ("run", "loaded", "ran")]
+        runs = [(mine[i][0], mine[i + 1][0], mine[i + 2][0]) for i in range(len(mine) - 2)
+                if [e for _, e in mine[i:i + 3]] == ["run", "loaded", "ran"]]
+        if len(runs) > 2:
+            load = statistics.median(b - a for a, b, _ in runs[1:])
+            rest = statistics.median(c - b for _, b, c in runs[1:])
+            first_load.append(1000 * (runs[0][1] - runs[0][0] - load))
+            first_rest.append(1000 * (runs[0][2] - runs[0][1] - rest))
+    if first_load:
+        out["first run: load +"] = statistics.mean(first_load)  # over a worker's median run
+        out["first run: sim +"] = statistics.mean(first_rest)
     out["waiting per worker"] = statistics.mean(wait)
     out["idle at the tail"] = max(tail)
     out["cpu, batch process"] = cpu[batch_pid]
