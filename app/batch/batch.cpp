@@ -58,8 +58,8 @@ class Pool {
   BatchCount run();
 
  private:
-  static constexpr double kNapMax = 0.001, kNapMin = 0.00025;  // s (nap_length)
-  static constexpr double kAhead = 8;  // groups handed ahead at most (assign)
+  static constexpr double kNapMax = 0.002, kNapMin = 0.00025;  // s (nap_length)
+  static constexpr double kAhead = 16;  // groups handed ahead at most (assign)
   void assign(Worker& w);
   void start_next(Worker& w);
   double nap_length() const;
