@@ -21,6 +21,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -127,6 +128,14 @@ int cmd_sweep(const std::vector<std::string>& args) {
   const int code = batch_exit(n, db, std::to_string(runs.size()) + " of " + std::to_string(spec.runs) +
                                          " in this shard; rows in " + (dir / "results.db").string() + " and runs.csv");
   timeline_cpu();
+#ifndef __SANITIZE_ADDRESS__  // (under ASan the normal exit, so its leak check runs)
+  // Every file is written and results.db committed (its journal gone): the process ends here
+  // without freeing the plan, the rows and the connection one by one (half of the exit's time).
+  db.commit();  // (a batch without rows: its table)
+  std::cout.flush();
+  std::fflush(nullptr);
+  std::_Exit(code);
+#endif
   return code;
 }
 
