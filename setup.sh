@@ -13,7 +13,7 @@ packages=(g++ cmake ninja-build pkg-config
           libeigen3-dev libboost-dev libboost-program-options-dev libboost-filesystem-dev
           libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev python3 python3-matplotlib
           nlohmann-json3-dev libsqlite3-dev sqlite3 pybind11-dev python3-dev python3-numpy python3-pytest
-          ccache clang libclang-rt-14-dev slurm-wlm munge coinor-libipopt-dev)
+          ccache clang libclang-rt-14-dev slurm-wlm munge coinor-libipopt-dev libpolyclipping-dev)
 missing=()
 for p in "${packages[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
 if [ ${#missing[@]} -gt 0 ]; then

@@ -35,6 +35,7 @@ add_library(ntrailer_core SHARED
   src/swept_path.cpp
   src/swept_region.cpp
   src/swept_star.cpp
+  src/swept_union.cpp
   src/trace_gears.cpp
   src/trace_reference.cpp
   src/traced_path.cpp
@@ -49,6 +50,11 @@ target_link_libraries(ntrailer_core PUBLIC Boost::headers Eigen3::Eigen)
 # Boost.Geometry overlay without the integer rescaling of 1.74 (off by default in later Boost): the swept
 # path's unions cost a fifth less (docs/performance.md, "Scenario metrics").
 target_compile_definitions(ntrailer_core PRIVATE BOOST_GEOMETRY_NO_ROBUSTNESS)
+# The swept path's union (swept_union.cpp): Clipper 6, Debian's libpolyclipping-dev (setup.sh).
+find_path(POLYCLIPPING_INCLUDE_DIR polyclipping/clipper.hpp REQUIRED)
+find_library(POLYCLIPPING_LIBRARY polyclipping REQUIRED)
+target_include_directories(ntrailer_core PRIVATE ${POLYCLIPPING_INCLUDE_DIR})
+target_link_libraries(ntrailer_core PRIVATE ${POLYCLIPPING_LIBRARY})
 set_target_properties(ntrailer_core PROPERTIES EXPORT_NAME core)
 # The SIMD-lane kernels (lane_scalar.hpp): AVX2 code behind a CPU check, sin/cos from libmvec. No
 # -mfma: products and sums stay separately rounded as in the scalar kernel. The lanes' state

@@ -9,36 +9,14 @@
 
 #include "ntrailer/edge_grid.hpp"
 #include "ntrailer/swept_region.hpp"
+#include "ntrailer/swept_union.hpp"
 
 namespace ntrailer {
 namespace {
 namespace bg = boost::geometry;
-using Point = bg::model::d2::point_xy<double>;
-using Polygon = bg::model::polygon<Point, false>;  // counter-clockwise, closed
-using Area = bg::model::multi_polygon<Polygon>;
-
-/// The union of all rings: merged pairwise, level by level (neighbours in time first, so each union
-/// sees two similar, mostly overlapping parts).
-Area union_of(const std::vector<Ring>& rings) {
-  std::vector<Area> level;
-  for (const Ring& r : rings) {
-    Polygon p;
-    for (const auto& c : r) p.outer().emplace_back(c[0], c[1]);
-    p.outer().emplace_back(r.front()[0], r.front()[1]);
-    level.push_back(Area{p});
-  }
-  while (level.size() > 1) {
-    std::vector<Area> next;
-    for (std::size_t i = 0; i + 1 < level.size(); i += 2) {
-      Area u;
-      bg::union_(level[i], level[i + 1], u);
-      next.push_back(std::move(u));
-    }
-    if (level.size() % 2) next.push_back(std::move(level.back()));
-    level = std::move(next);
-  }
-  return level.empty() ? Area{} : level.front();
-}
+using Point = swept::Point;
+using Polygon = swept::Polygon;  // counter-clockwise, closed
+using Area = swept::Area;
 
 /// Every edge of the area's rings (outer and holes), filed in a grid.
 EdgeGrid edges_of(const Area& area) {
@@ -140,7 +118,7 @@ void SweptPath::finish(RunSummary& out) const {
     std::vector<Ring> r = swept_region(footprint_, i, poses_[i], tolerance_);
     rings.insert(rings.end(), std::make_move_iterator(r.begin()), std::make_move_iterator(r.end()));
   }
-  const Area area = union_of(rings);
+  const Area area = swept_union(rings);
   out.swept_area = bg::area(area);
   const EdgeGrid edges = edges_of(area);
   Probe probe{edges, {}, {}, {}};

@@ -1,0 +1,36 @@
+// The union of the swept path's rings (swept_region.hpp) as one Boost.Geometry multi-polygon, computed
+// by Clipper (Angus Johnson's polygon clipper, version 6, Debian's libpolyclipping): a scan-line sweep
+// in exact integer arithmetic over 32 rings at a time (neighbours in time), level by level, instead of
+// Boost.Geometry's pairwise overlay in doubles (docs/performance.md, "Scenario metrics": Sim1's 245
+// rings with the robot's footprint cost the overlay 95·10⁶ instructions, Clipper 43·10⁶
+// instructions). The rings are snapped to a grid of spacing q = 2^(e − bits), with 2^e > half the
+// larger side of their bounding box (so |coordinate| < 2^bits about the box's centre): every vertex
+// moves by ≤ q/√2, and so do the crossings Clipper rounds to the grid, so the union's outline lies
+// within √2·q of the exact union's and its area within √2·q × its perimeter (docs/scenarios.md,
+// "How the swept region is built"). The result is the geometry model of the rest of the swept path:
+// counter-clockwise outer rings, clockwise holes, closed, for bg::area, bg::within and the width's edges.
+#pragma once
+
+#include <boost/geometry/geometries/multi_polygon.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/geometries/polygon.hpp>
+#include <span>
+
+#include "ntrailer/swept_region.hpp"
+
+namespace ntrailer {
+
+namespace swept {
+using Point = boost::geometry::model::d2::point_xy<double>;
+using Polygon = boost::geometry::model::polygon<Point, false>;  // counter-clockwise, closed
+using Area = boost::geometry::model::multi_polygon<Polygon>;
+}  // namespace swept
+
+/// The grid's bits (header comment): q ≈ 2⁻⁴⁰ of the extent, 4·10⁻¹² m on Sim1's 4-m region.
+inline constexpr int kSweptUnionBits = 40;
+
+/// The union of `rings` (each a simple polygon, either orientation), with the grid of `bits`
+/// (1 ≤ bits ≤ 60). A ring with a non-finite vertex is left out (it has no ground to sweep).
+swept::Area swept_union(std::span<const Ring> rings, int bits = kSweptUnionBits);
+
+}  // namespace ntrailer

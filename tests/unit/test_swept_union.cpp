@@ -1,0 +1,109 @@
+// swept_union (swept_union.hpp): Clipper's union of the swept rings on its integer grid against
+// Boost.Geometry's overlay in doubles (random rotated rectangles along an S curve, as a stretch's
+// footprints are), against itself on a 16× finer grid, and the outline's structure: holes, islands
+// inside holes, rings of either orientation, a ring with a non-finite vertex, no rings.
+#include <gtest/gtest.h>
+
+#include <boost/geometry.hpp>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "ntrailer/swept_union.hpp"
+
+namespace ntrailer {
+namespace {
+namespace bg = boost::geometry;
+
+/// A w × h rectangle centred on (x, y), turned by a, counter-clockwise.
+Ring box(double x, double y, double a, double w, double h) {
+  const double c = std::cos(a), s = std::sin(a);
+  Ring r;
+  for (const auto& [u, v] : {std::pair{0.5, 0.5}, {-0.5, 0.5}, {-0.5, -0.5}, {0.5, -0.5}})
+    r.push_back({x + u * w * c - v * h * s, y + u * w * s + v * h * c});
+  return r;
+}
+
+swept::Area overlay(const std::vector<Ring>& rings) {
+  swept::Area a;
+  for (const Ring& r : rings) {
+    swept::Polygon p;
+    for (const auto& c : r) p.outer().emplace_back(c[0], c[1]);
+    p.outer().emplace_back(r.front()[0], r.front()[1]);
+    bg::correct(p);
+    swept::Area u;
+    bg::union_(a, swept::Area{p}, u);
+    a = std::move(u);
+  }
+  return a;
+}
+
+/// Rectangles along an S curve, each a little turned and shifted at random: overlapping neighbours
+/// with nearly coincident edges, and two turns that close loops (holes).
+std::vector<Ring> s_curve(unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> jitter(-0.01, 0.01);
+  std::vector<Ring> rings;
+  for (int k = 0; k < 300; ++k) {
+    const double t = 4 * std::numbers::pi * k / 300, R = 1.0 + 0.1 * std::sin(t / 2);
+    rings.push_back(box(R * std::cos(t) + jitter(gen), R * std::sin(t) + t / 4 + jitter(gen), t + jitter(gen), 0.3, 0.15));
+  }
+  return rings;
+}
+
+}  // namespace
+
+TEST(SweptUnion, IsTheOverlaysUnionWithinTheGridsBound) {
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const std::vector<Ring> rings = s_curve(seed);
+    const swept::Area clip = swept_union(rings), fine = swept_union(rings, kSweptUnionBits + 4), boost = overlay(rings);
+    // the grid: the rings' box is about 2.6 m × 5.5 m, half its larger side < 4 = 2², q = 2^(2 − 40)
+    const double q = std::ldexp(1.0, 2 - kSweptUnionBits), perimeter = bg::perimeter(boost);
+    EXPECT_GT(perimeter, 10.0);
+    EXPECT_NEAR(bg::area(clip), bg::area(boost), std::sqrt(2.0) * q * perimeter) << "seed " << seed;
+    EXPECT_NEAR(bg::area(clip), bg::area(fine), std::sqrt(2.0) * q * perimeter) << "seed " << seed;
+    EXPECT_NE(bg::area(clip), bg::area(fine));  // the grids do differ
+    swept::Area only_clip, only_boost;
+    bg::difference(clip, boost, only_clip);
+    bg::difference(boost, clip, only_boost);
+    EXPECT_LT(bg::area(only_clip) + bg::area(only_boost), 2 * std::sqrt(2.0) * q * perimeter) << "seed " << seed;
+    EXPECT_EQ(clip.size(), boost.size());
+    std::string why;
+    EXPECT_TRUE(bg::is_valid(clip, why)) << why;
+  }
+}
+
+TEST(SweptUnion, KeepsHolesAndTheIslandsInsideThem) {
+  // 64 rectangles around a circle of radius 1 (an annulus with a hole), a square on the centre.
+  std::vector<Ring> rings;
+  for (int k = 0; k < 64; ++k) {
+    const double a = 2 * std::numbers::pi * k / 64;
+    rings.push_back(box(std::cos(a), std::sin(a), a + std::numbers::pi / 2, 0.2, 0.1));
+  }
+  rings.push_back(box(0.0, 0.0, 0.3, 0.4, 0.4));
+  const swept::Area a = swept_union(rings), b = overlay(rings);
+  ASSERT_EQ(a.size(), 2u);
+  std::size_t holes = 0;
+  for (const swept::Polygon& p : a) holes += p.inners().size();
+  EXPECT_EQ(holes, 1u);
+  EXPECT_TRUE(bg::within(swept::Point(0.05, 0.0), a));   // the island
+  EXPECT_FALSE(bg::within(swept::Point(0.5, 0.0), a));   // the hole around it
+  EXPECT_TRUE(bg::within(swept::Point(1.0, 0.0), a));    // the ring
+  EXPECT_NEAR(bg::area(a), bg::area(b), 1e-9);
+}
+
+TEST(SweptUnion, EitherOrientationCountsAndANonFiniteRingIsLeftOut) {
+  Ring ccw = box(0, 0, 0.2, 1.0, 0.5), cw = box(0.6, 0.1, -0.4, 1.0, 0.5);
+  std::reverse(cw.begin(), cw.end());
+  const double both = bg::area(overlay({ccw, box(0.6, 0.1, -0.4, 1.0, 0.5)}));
+  EXPECT_NEAR(bg::area(swept_union(std::vector<Ring>{ccw, cw})), both, 1e-10);  // not a difference
+  Ring bad = box(5, 5, 0, 1, 1);
+  bad[2][0] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NEAR(bg::area(swept_union(std::vector<Ring>{ccw, cw, bad})), both, 1e-10);
+  EXPECT_TRUE(swept_union(std::vector<Ring>{}).empty());
+  EXPECT_THROW(swept_union(std::vector<Ring>{ccw}, 61), std::invalid_argument);
+}
+
+}  // namespace ntrailer
