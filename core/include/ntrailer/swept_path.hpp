@@ -2,7 +2,7 @@
 // from the segments' postures every `every`-th sample (docs/scenarios.md).
 //   swept_area       the area of that union: per segment the few polygons of swept_region.hpp
 //                    (a footprint and the ribbons its leading edges sweep, per stretch of samples),
-//                    merged pairwise as a balanced tree with Boost.Geometry at the end of the run;
+//                    united by Clipper (swept_union.hpp) at the end of the run;
 //   swept_width_max  the max over the same samples of the width of the union along the normal of
 //                    the reference at q̄_t(t_k): the length of the piece of the normal line inside the
 //                    union that holds the reference point (or the piece nearest to it), from the

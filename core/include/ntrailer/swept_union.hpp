@@ -26,7 +26,7 @@ using Polygon = boost::geometry::model::polygon<Point, false>;  // counter-clock
 using Area = boost::geometry::model::multi_polygon<Polygon>;
 }  // namespace swept
 
-/// The grid's bits (header comment): q ≈ 2⁻⁴⁰ of the extent, 4·10⁻¹² m on Sim1's 4-m region.
+/// The grid's bits (header comment): q ≈ 2⁻⁴⁰ of the extent, 1.8·10⁻¹² m on Sim1's 3.7-m region.
 inline constexpr int kSweptUnionBits = 40;
 
 /// The union of `rings` (each a simple polygon, either orientation), with the grid of `bits`
