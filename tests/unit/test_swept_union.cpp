@@ -55,21 +55,26 @@ std::vector<Ring> s_curve(unsigned seed) {
 
 }  // namespace
 
-TEST(SweptUnion, IsTheOverlaysUnionWithinTheGridsBound) {
+TEST(SweptUnion, AgreesWithAFinerGridAndTheOverlay) {
   for (unsigned seed : {1u, 2u, 3u}) {
     const std::vector<Ring> rings = s_curve(seed);
     const swept::Area clip = swept_union(rings), fine = swept_union(rings, kSweptUnionBits + 4), boost = overlay(rings);
     // the grid: the rings' box is about 2.6 m × 5.5 m, half its larger side < 4 = 2², q = 2^(2 − 40)
     const double q = std::ldexp(1.0, 2 - kSweptUnionBits), perimeter = bg::perimeter(boost);
     EXPECT_GT(perimeter, 10.0);
-    EXPECT_NEAR(bg::area(clip), bg::area(boost), std::sqrt(2.0) * q * perimeter) << "seed " << seed;
+    // Boost.Geometry's overlay in this test build has 1.74's integer rescaling on: its own error is
+    // ≈ 1e-8 relative (test_swept_star.cpp), far above the grid's bound, so it is held to 1e-7
+    EXPECT_NEAR(bg::area(clip) / bg::area(boost), 1.0, 1e-7) << "seed " << seed;
     EXPECT_NEAR(bg::area(clip), bg::area(fine), std::sqrt(2.0) * q * perimeter) << "seed " << seed;
     EXPECT_NE(bg::area(clip), bg::area(fine));  // the grids do differ
-    swept::Area only_clip, only_boost;
-    bg::difference(clip, boost, only_clip);
-    bg::difference(boost, clip, only_boost);
-    EXPECT_LT(bg::area(only_clip) + bg::area(only_boost), 2 * std::sqrt(2.0) * q * perimeter) << "seed " << seed;
+    const auto holes = [](const swept::Area& a) {
+      std::size_t n = 0;
+      for (const swept::Polygon& p : a) n += p.inners().size();
+      return n;
+    };
     EXPECT_EQ(clip.size(), boost.size());
+    EXPECT_EQ(holes(clip), holes(boost));
+    EXPECT_GT(holes(clip), 0u);  // the S curve's turns close loops
     std::string why;
     EXPECT_TRUE(bg::is_valid(clip, why)) << why;
   }
@@ -91,17 +96,19 @@ TEST(SweptUnion, KeepsHolesAndTheIslandsInsideThem) {
   EXPECT_TRUE(bg::within(swept::Point(0.05, 0.0), a));   // the island
   EXPECT_FALSE(bg::within(swept::Point(0.5, 0.0), a));   // the hole around it
   EXPECT_TRUE(bg::within(swept::Point(1.0, 0.0), a));    // the ring
-  EXPECT_NEAR(bg::area(a), bg::area(b), 1e-9);
+  EXPECT_NEAR(bg::area(a) / bg::area(b), 1.0, 1e-7);  // the overlay's rescaling error (first test)
 }
 
 TEST(SweptUnion, EitherOrientationCountsAndANonFiniteRingIsLeftOut) {
-  Ring ccw = box(0, 0, 0.2, 1.0, 0.5), cw = box(0.6, 0.1, -0.4, 1.0, 0.5);
+  Ring ccw = box(0, 0, 0.2, 1.0, 0.5), other = box(0.6, 0.1, -0.4, 1.0, 0.5), cw = other;
   std::reverse(cw.begin(), cw.end());
-  const double both = bg::area(overlay({ccw, box(0.6, 0.1, -0.4, 1.0, 0.5)}));
-  EXPECT_NEAR(bg::area(swept_union(std::vector<Ring>{ccw, cw})), both, 1e-10);  // not a difference
+  const double both = bg::area(swept_union(std::vector<Ring>{ccw, other}));
+  EXPECT_NEAR(both / bg::area(overlay({ccw, other})), 1.0, 1e-7);
+  EXPECT_GT(both, 0.6);                                                  // more than either (0.5 each)
+  EXPECT_EQ(bg::area(swept_union(std::vector<Ring>{ccw, cw})), both);  // a union, not a difference
   Ring bad = box(5, 5, 0, 1, 1);
   bad[2][0] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_NEAR(bg::area(swept_union(std::vector<Ring>{ccw, cw, bad})), both, 1e-10);
+  EXPECT_EQ(bg::area(swept_union(std::vector<Ring>{ccw, cw, bad})), both);
   EXPECT_TRUE(swept_union(std::vector<Ring>{}).empty());
   EXPECT_THROW(swept_union(std::vector<Ring>{ccw}, 61), std::invalid_argument);
 }
