@@ -13,7 +13,7 @@ endif()
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME golden COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.py check
          $<TARGET_FILE:ntrailer> ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.json)
-set_tests_properties(golden PROPERTIES LABELS cli TIMEOUT 300)
+set_tests_properties(golden PROPERTIES LABELS cli TIMEOUT 300 COST 14)  # COST: see tests/cluster/CMakeLists.txt
 # The numbers the README and docs quote, rerun (tools/refresh_docs.sh redraws the figures).
 add_test(NAME docs.numbers COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_numbers.py
          $<TARGET_FILE:ntrailer>)

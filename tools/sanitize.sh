@@ -16,6 +16,9 @@
 #   Nmpc.OffAxleModelTracksAnOffAxlePlantBetter           (16 s; ControllerPlugins.NmpcPredictsWithThePlantsHitchOffsets)
 #   Tvlqr.TenTrailersOnSim1OutlastTheCascadeButJackKnife  (12 s; Nmpc.TenTrailersTrackSim1, Tvlqr.Sim1Converges)
 # A name in the list that no longer names a test is an error (the list cannot go stale silently).
+# ASan's detect_stack_use_after_return is left at its default (off): on this suite it cost 17-24 %
+# of the CPU (six of the longest tests, interleaved, at 442c9af), about 50 s of .ci/run. Turn it on
+# with ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
 set -euo pipefail
 cd "$(dirname "$0")/.."
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
@@ -26,7 +29,7 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" -DCMAKE_MODULE_LINKER_FLAGS="-fsanitize=address,undefined" \
   "${launcher[@]}" > /dev/null
 cmake --build build-asan -j "$(nproc)"
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 # ctest starts the longest tests first when it knows their cost: seed that from the Release suite's
 # own timings (build/, which .ci/run tests first) so that a long test does not end the run alone.

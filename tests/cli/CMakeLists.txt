@@ -3,7 +3,7 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_
 set_tests_properties(cli PROPERTIES LABELS cli)
 # The installed SDK, an out-of-tree plugin built against it, and the conformance suite run on it.
 add_test(NAME sdk.out_of_tree COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(sdk.out_of_tree PROPERTIES LABELS "sdk;conformance" TIMEOUT 300)
+set_tests_properties(sdk.out_of_tree PROPERTIES LABELS "sdk;conformance" TIMEOUT 300 COST 14)  # COST: see tests/cluster/CMakeLists.txt
 add_test(NAME sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh $<TARGET_FILE:ntrailer> ${PROJECT_SOURCE_DIR}
          ${PROJECT_BINARY_DIR}/test-fixtures)
 set_tests_properties(sweep PROPERTIES LABELS cli TIMEOUT 300)
@@ -13,7 +13,7 @@ add_test(NAME sweep.spec COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_spec_tes
 set_tests_properties(sweep.spec PROPERTIES LABELS cli TIMEOUT 300)
 # The figure tool (tools/plot.py) on a short run: every subcommand writes its PNG and SVG.
 add_test(NAME plot COMMAND bash ${PROJECT_SOURCE_DIR}/tools/test_plot.sh $<TARGET_FILE:ntrailer>)
-set_tests_properties(plot PROPERTIES LABELS cli TIMEOUT 300 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(plot PROPERTIES LABELS cli TIMEOUT 300 COST 9 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})  # COST: see tests/cluster/CMakeLists.txt
 # The controller's signals as appended time-series columns.
 add_test(NAME cli.signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signals_test.sh $<TARGET_FILE:ntrailer> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.signals PROPERTIES LABELS cli)

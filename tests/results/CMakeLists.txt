@@ -22,5 +22,5 @@ set_tests_properties(results.schema_doc PROPERTIES LABELS unit)
 # Batch commands under failure: disk full, timeouts, locks, stale resume, bad merges, exit codes.
 add_test(NAME results.reliability COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reliability_test.sh $<TARGET_FILE:ntrailer>
          ${PROJECT_SOURCE_DIR} ${fixture_dir})
-set_tests_properties(results.reliability PROPERTIES LABELS cli TIMEOUT 300)
+set_tests_properties(results.reliability PROPERTIES LABELS cli TIMEOUT 300 COST 7)  # COST: see tests/cluster/CMakeLists.txt
 add_dependencies(ntrailer_results_tests ntrailer_tracker_hanging ntrailer_results_schema)
