@@ -2,6 +2,7 @@
 // plugin of kind `controller`, the run is driven by its Controller, the resolved config reads back,
 // and the cascade's keys are refused beside it.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <utility>
 
@@ -35,7 +36,7 @@ TEST(ControllerPlugins, ResolvedConfigReadsBack) {
   const std::string yaml = to_yaml(c);
   EXPECT_NE(yaml.find("plugin: tvlqr"), std::string::npos);
   EXPECT_EQ(yaml.find("gains"), std::string::npos);
-  const std::string file = testing::TempDir() + "/resolved_tvlqr.yaml";
+  const std::string file = testing::TempDir() + "/resolved_tvlqr_" + std::to_string(::getpid()) + ".yaml";
   std::FILE* f = std::fopen(file.c_str(), "w");
   std::fputs(yaml.c_str(), f);
   std::fclose(f);

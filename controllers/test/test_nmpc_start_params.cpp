@@ -3,6 +3,7 @@
 // an InputError (exit 2) naming file:line:col and the key path; the robust start's failed line
 // search is a notice of the run (summary.json's notices).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -15,9 +16,15 @@
 namespace ntrailer {
 namespace {
 
+/// A file of this test process under gtest's temp folder: ctest runs each test in its own process,
+/// several at once, so a name shared by two tests would let one read the other's config.
+std::string own_file(const std::string& stem) {
+  return testing::TempDir() + "/" + stem + "_" + std::to_string(::getpid()) + ".yaml";
+}
+
 /// sim2-nmpc.yaml with `params` as the controller's parameters, written to a temporary file.
 std::string nmpc_config_with(const std::string& params) {
-  const std::string file = testing::TempDir() + "/nmpc_start_params.yaml";
+  const std::string file = own_file("nmpc_start_params");
   std::FILE* f = std::fopen(file.c_str(), "w");
   std::fprintf(f,
                "horizon: 1\nplant:\n  model: standard\n  lengths: [0.25, 0.25, 0.25]\n"
@@ -41,7 +48,7 @@ std::string refusal(const std::string& params, const std::vector<std::string>& s
 }
 
 TEST(NmpcStartParameters, BadValuesAreRefusedWithTheirKeyPath) {
-  const std::string file = testing::TempDir() + "/nmpc_start_params.yaml";
+  const std::string file = own_file("nmpc_start_params");
   for (const auto& [params, message] :
        {std::pair{"start_iterations: 0", "controller.params.start_iterations: must be >= 1"},
         std::pair{"start_iterations: 101", "controller.params.start_iterations: must be <= 100"},
@@ -78,7 +85,7 @@ TEST(NmpcStartParameters, AFailedLineSearchIsInTheRunsNotices) {
 /// A parameter the chosen solver does not read, set away from its default, is refused at its key
 /// with the solver it applies to (nmpc/plugin.cpp, not_applying; docs/baselines.md §3).
 TEST(NmpcParameters, ParametersTheSolverDoesNotReadAreRefusedAtTheirKey) {
-  const std::string file = testing::TempDir() + "/nmpc_start_params.yaml";
+  const std::string file = own_file("nmpc_start_params");
   const std::string rti_only = "applies to solver: rti only", ipopt_only = "applies to solver: ipopt only";
   for (const auto& [params, message] :
        {std::pair{"solver: ipopt, line_search: true", "controller.params.line_search: " + rti_only},
@@ -111,7 +118,7 @@ TEST(NmpcParameters, DefaultsOfTheOtherSolverAreAcceptedAndTheResolvedConfigReru
   for (const std::string params : {"solver: ipopt, ipopt_hessian: limited-memory",
                                    "start_iterations: 10, start_tolerance: 0.001, line_search: true, qp: condensed"}) {
     const Config first = load_config(nmpc_config_with(params), {"horizon=0.04"}, {});
-    const std::string resolved = testing::TempDir() + "/nmpc_resolved.yaml";
+    const std::string resolved = own_file("nmpc_resolved");
     std::ofstream(resolved) << to_yaml(first);
     const Config again = load_config(resolved, {}, {});
     EXPECT_EQ(to_yaml(again), to_yaml(first)) << params;
