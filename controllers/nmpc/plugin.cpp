@@ -18,6 +18,7 @@
 #include "nmpc/nmpc.hpp"
 #include "nmpc/sqp.hpp"
 #include "plugin/baseline_controller.hpp"
+#include "plugin/off_axle_parameter.hpp"
 #include "plugin/weight_parameters.hpp"
 
 namespace ntrailer::baselines {
@@ -63,9 +64,7 @@ class NmpcPlugin final : public ControllerFactory {
                     .at_least(0.0));
     v.push_back(ParameterSpec::real("beta_max", d.ocp.beta_max, "|β_i| bound: the jack-knife limit less a margin", "rad")
                     .positive());
-    v.push_back(ParameterSpec::boolean("off_axle", true,
-                                       "predict with the context's hitch offsets (plant.hitch_offsets): the off-axle "
-                                       "chain and its reference; false (an off-axle plant only): the standard model (2)"));
+    v.push_back(off_axle_parameter("predict"));
     const SqpOptions st;
     v.push_back(ParameterSpec::integer("start_iterations", st.iterations,
                                        "solver rti only: Gauss-Newton steps per update at most while the step is large "
@@ -142,9 +141,7 @@ class NmpcPlugin final : public ControllerFactory {
   }
   std::unique_ptr<Controller> make(const ControllerContext& c) const override {
     if (refused_) throw *refused_;
-    if (!off_axle_ && c.hitch_offsets.empty())
-      throw ControllerInputError("off_axle", "applies only to an off-axle plant (plant.hitch_offsets): on the standard "
-                                             "plant the prediction is the standard model already");
+    check_off_axle(off_axle_, c, "prediction");
     check_context(c, kName);
     const double ratio = p_.update_period / c.sample_period;
     if (std::abs(ratio - std::round(ratio)) > 1e-6 || ratio < 0.5)

@@ -85,6 +85,23 @@ TEST(ControllerPlugins, TvlqrLinearisesThePlantsHitchOffsets) {
   EXPECT_LT(100.0 * off, standard);
 }
 
+/// On the standard plant the model is the standard one already: off_axle: false would change nothing,
+/// so it is refused at its key (exit 2) as nmpc's is (off_axle_parameter.hpp), not accepted silently.
+TEST(ControllerPlugins, TvlqrRefusesOffAxleFalseOnAStandardPlant) {
+  std::string e = "accepted";
+  try {
+    instantiate(load_config(kSim2Tvlqr, {"horizon=1", "controller.params.off_axle=false"}, {}));
+  } catch (const InputError& x) {
+    e = x.what();
+  }
+  EXPECT_NE(e.find("--set controller.params.off_axle"), std::string::npos) << e;
+  EXPECT_NE(e.find("controller.params.off_axle: applies only to an off-axle plant (plant.hitch_offsets): on the "
+                   "standard plant the linearisation is the standard model already"),
+            std::string::npos) << e;
+  EXPECT_NE(e.find("(controller 'tvlqr')"), std::string::npos) << e;
+  EXPECT_NO_THROW(instantiate(load_config(kSim2Tvlqr, {"horizon=1", "controller.params.off_axle=true"}, {})));
+}
+
 TEST(ControllerPlugins, StepTimesAreInTheSummary) {
   // The loop times every step of a plugin: an NMPC update (every 20 ms) costs more than a held sample.
   const RunSetup s = instantiate(load_config(kSim2Nmpc, {"horizon=0.2"}, {}));

@@ -2,10 +2,12 @@
 // docs/baselines.md). The sample period is the loop's h; the gains are recomputed every
 // gain_period by the Riccati recursion over `stages` stages of stage_dt. With hitch offsets in the
 // context (an off-axle plant) the model linearised is the off-axle chain along its own reference
-// (off_axle_reference.hpp) unless off_axle: false, as nmpc's.
+// (off_axle_reference.hpp) unless off_axle: false, as nmpc's (refused on a standard plant, where it
+// would change nothing: off_axle_parameter.hpp).
 #include <ntrailer/sdk.hpp>
 
 #include "plugin/baseline_controller.hpp"
+#include "plugin/off_axle_parameter.hpp"
 #include "plugin/weight_parameters.hpp"
 #include "tvlqr/tvlqr.hpp"
 
@@ -26,9 +28,7 @@ class TvlqrPlugin final : public ControllerFactory {
     v.push_back(ParameterSpec::integer("substeps", d.substeps, "RK4 steps per stage of the linearisation").at_least(1).at_most(100));
     v.push_back(ParameterSpec::real("terminal", d.terminal, "P_H = terminal · Q").at_least(0.0));
     v.push_back(ParameterSpec::real("gain_period", d.gain_period, "how often K_0 is recomputed", "s").positive());
-    v.push_back(ParameterSpec::boolean("off_axle", true,
-                                       "linearise the context's hitch offsets (plant.hitch_offsets): the off-axle "
-                                       "chain along its reference; false: the standard model (2)"));
+    v.push_back(off_axle_parameter("linearise"));
     return v;
   }
   explicit TvlqrPlugin(const ParameterValues& v) : weights_(read_weights(v)) {
@@ -41,6 +41,7 @@ class TvlqrPlugin final : public ControllerFactory {
     off_axle_ = v.boolean("off_axle");
   }
   std::unique_ptr<Controller> make(const ControllerContext& c) const override {
+    check_off_axle(off_axle_, c, "linearisation");
     check_context(c, kName);
     TvlqrParameters p = p_;
     p.sample_period = c.sample_period;

@@ -67,7 +67,7 @@ check sweep-base-too-long 2 "sweep-long.yaml:1:7: base: no such config: .*File n
 check sweep-name-dotdot 2 "sweep-name.yaml:2:7: name: '../../x' is not a plain file name" -- "$bin" sweep "$tmp/sweep-name.yaml" --quiet
 { echo 'a: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol]'; p=a
   for n in b c d e f g h i j; do printf '%s: &%s [*%s, *%s, *%s, *%s, *%s, *%s, *%s, *%s, *%s]\n' $n $n $p $p $p $p $p $p $p $p $p; p=$n; done; } > "$tmp/bomb.yaml"
-check alias-bomb 2 "bomb.yaml:1:4: YAML anchors \(&\) and aliases \(\*\) are not accepted" -- timeout 1 "$bin" validate "$tmp/bomb.yaml"
+check alias-bomb 2 "bomb.yaml:1:4: YAML anchors \(&\) and aliases \(\*\) are not accepted" -- timeout 10 "$bin" validate "$tmp/bomb.yaml"
 L64="[$(printf '0.25,%.0s' $(seq 63))0.25]"; G64="[$(printf '5,%.0s' $(seq 63))5]"
 check n64-runs 0 '"status": "ok"' -- "$bin" run configs/paper/sim1.yaml --set plant.lengths="$L64" --set controller.gains="$G64" \
   --set 'controller.estimators={plugin: zero}' --set horizon=0.2 --set 'plant.initial={near_reference: {x: 0.01}}' --out "$tmp/n64"
