@@ -35,7 +35,7 @@ EdgeGrid::EdgeGrid(std::vector<Edge> edges) : edges_(std::move(edges)) {
     x1 = std::max({x1, e[0], e[2]}), y1 = std::max({y1, e[1], e[3]});
   }
   const double w = x1 - x0_, h = y1 - y0_, n = static_cast<double>(edges_.size());
-  cell_ = std::max({2 * std::sqrt(w * h / n), w / kMaxCells, h / kMaxCells});
+  cell_ = std::max({std::sqrt(w * h / n), w / kMaxCells, h / kMaxCells});
   if (!(cell_ > 0.0)) cell_ = std::max({w, h, 1.0});
   nx_ = static_cast<int>(w / cell_) + 1, ny_ = static_cast<int>(h / cell_) + 1;
   // Two passes over the edges' covers: the count per cell, then the edges in place (CSR).

@@ -34,11 +34,18 @@ struct Step {
   }
 };
 
+/// b − a wrapped into [−π, π]: std::remainder(b − a, 2π), which returns b − a itself (exactly) when
+/// |b − a| ≤ π, so only a step across the wrap pays for the call.
+double turn_between(double a, double b) {
+  const double d = b - a;
+  return std::abs(d) <= std::numbers::pi ? d : std::remainder(d, 2 * std::numbers::pi);
+}
+
 /// A side half of length ℓ sweeps, on a turn of radius R, a ribbon ℓ²/(2R) wide beyond the end
 /// edge's trace; it is kept when wider than `limit` (4 × the simplification tolerance: the two
 /// simplified traces of a kept ribbon cannot cross).
 Step classify(const Posture<double>& a, const Posture<double>& b, const Body& body, double limit) {
-  const double dth = std::remainder(b.theta - a.theta, 2 * std::numbers::pi);
+  const double dth = turn_between(a.theta, b.theta);
   const double mid = a.theta + 0.5 * dth;
   const double ds = (b.x - a.x) * std::cos(mid) + (b.y - a.y) * std::sin(mid);  // along the heading
   Step s;
@@ -55,9 +62,14 @@ Step classify(const Posture<double>& a, const Posture<double>& b, const Body& bo
 
 using Pt = std::array<double, 2>;  // a body point {along, left}, or a point {x, y}
 
-Point at(const Posture<double>& p, double along, double left) {
-  const double c = std::cos(p.theta), s = std::sin(p.theta);
-  return {p.x + along * c - left * s, p.y + along * s + left * c};
+/// A sample's axle midpoint and its heading's cosine and sine: {x, y, cos θ, sin θ}, computed once
+/// per sample for every trace and footprint test of its stretch.
+using Frame = std::array<double, 4>;
+
+Frame frame_of(const Posture<double>& p) { return {p.x, p.y, std::cos(p.theta), std::sin(p.theta)}; }
+
+Point at(const Frame& p, double along, double left) {
+  return {p[0] + along * p[2] - left * p[3], p[1] + along * p[3] + left * p[2]};
 }
 
 Ring ring_of(const Polygon& p) {
@@ -94,7 +106,7 @@ bool holds(const Body& b, const Posture<double>& p, const Pt& c, double margin) 
 /// inside every footprint (by a quarter of the body's smaller half size; a body of no length has no
 /// inside: a hull per step); j0 is moved to the run's end.
 Ring spin_run(const Footprint& f, int i, const Body& b, std::span<const Posture<double>> poses, double limit, std::size_t& j0) {
-  const Point c = at(poses[j0], 0.5 * (b.f - b.r), 0.0);
+  const Point c = at(frame_of(poses[j0]), 0.5 * (b.f - b.r), 0.0);
   const Pt centre{c.x(), c.y()};
   const double margin = 0.25 * std::min(b.hw, 0.5 * (b.f + b.r));
   std::vector<Ring> hulls{hull(f, i, poses[j0], poses[j0 + 1])};
@@ -105,7 +117,7 @@ Ring spin_run(const Footprint& f, int i, const Body& b, std::span<const Posture<
 
 class Stretch {
  public:
-  Stretch(std::span<const Posture<double>> poses, double tolerance) : poses_(poses), tol_(tolerance) {}
+  Stretch(std::span<const Frame> poses, double tolerance) : poses_(poses), tol_(tolerance) {}
 
   /// The polygon between the traces of body points u and w (each {along, left}) over the stretch,
   /// through body point c at both ends when given (the corner shared by two adjacent ribbons);
@@ -132,7 +144,8 @@ class Stretch {
   /// a time and keeps up to twice the vertices on an arc). A chord skips at most 256 samples.
   Line trace(Pt body) const {
     std::vector<Pt> l;
-    for (const Posture<double>& p : poses_) {
+    l.reserve(poses_.size());
+    for (const Frame& p : poses_) {
       const Point q = at(p, body[0], body[1]);
       l.push_back({q.x(), q.y()});
     }
@@ -144,33 +157,33 @@ class Stretch {
     }
     return s;
   }
-  std::span<const Posture<double>> poses_;
+  std::span<const Frame> poses_;
   double tol_;
 };
 
-/// A stretch's samples thinned for its traces (swept_region.hpp): a sample is skipped while every
+/// The frames of a stretch's samples thinned for its traces (swept_region.hpp): a sample is skipped while every
 /// body point stays within `eps` of the chord across the skipped samples. On a step of constant
 /// curvature a point at distance ρ from the turning centre leaves its chord by ρ(1 − cos(Δθ/2)) ≤ ρΔθ²/8,
 /// and ρ ≤ |R| + reach = Δs/Δθ + reach (reach: the body's farthest point from the axle midpoint), so
 /// the skipped run's Δs and Δθ (the sums of its steps' lengths and turns) keep (Δs + reach·Δθ)·Δθ/8 ≤ eps.
-std::vector<Posture<double>> thinned(std::span<const Posture<double>> poses, double reach, double eps) {
-  std::vector<Posture<double>> kept{poses.front()};
+std::vector<Frame> thinned(std::span<const Posture<double>> poses, double reach, double eps) {
+  std::vector<Frame> kept{frame_of(poses.front())};
   double ds = 0.0, dth = 0.0;  // since the last kept sample
   for (std::size_t j = 1; j < poses.size(); ++j) {
     const double s = std::hypot(poses[j].x - poses[j - 1].x, poses[j].y - poses[j - 1].y);
-    const double th = std::abs(std::remainder(poses[j].theta - poses[j - 1].theta, 2 * std::numbers::pi));
-    if (ds > 0.0 && (ds + s + reach * (dth + th)) * (dth + th) > 8 * eps) kept.push_back(poses[j - 1]), ds = dth = 0.0;
+    const double th = std::abs(turn_between(poses[j - 1].theta, poses[j].theta));
+    if (ds > 0.0 && (ds + s + reach * (dth + th)) * (dth + th) > 8 * eps) kept.push_back(frame_of(poses[j - 1])), ds = dth = 0.0;
     ds += s, dth += th;
   }
-  kept.push_back(poses.back());
+  kept.push_back(frame_of(poses.back()));
   return kept;
 }
 
-/// A stretch's samples as seen by the trailing side half's pieces: per sample the axle midpoint and
-/// the heading's cosine and sine (the footprint), and the two body points' positions (the traces).
+/// A stretch's samples as seen by the trailing side half's pieces: per sample its frame (the
+/// footprint), and the two body points' positions (the traces).
 struct Trail {
-  std::vector<std::array<double, 4>> frame;  // x, y, cos θ, sin θ
-  std::vector<std::array<Pt, 2>> ends;       // u, w
+  std::span<const Frame> frame;
+  std::vector<std::array<Pt, 2>> ends;  // u, w
 };
 
 /// Whether the piece between samples j and j + 1 of the ribbon of the trailing side half lies in
@@ -178,7 +191,7 @@ struct Trail {
 /// in the convex rectangle): then it is swept already. k moves forward from the last sample that
 /// held one (the covering samples move on with j), at most 64 of them per piece.
 bool covered(const Trail& t, const Body& b, std::size_t j, std::size_t& k0) {
-  const auto holds_all = [&](const std::array<double, 4>& f) {
+  const auto holds_all = [&](const Frame& f) {
     for (std::size_t i = j; i <= j + 1; ++i)
       for (const Pt& c : t.ends[i]) {
         const double dx = c[0] - f[0], dy = c[1] - f[1], along = dx * f[2] + dy * f[3], left = dy * f[2] - dx * f[3];
@@ -197,12 +210,12 @@ bool covered(const Trail& t, const Body& b, std::size_t j, std::size_t& k0) {
 /// heading, ground the leading end's side half swept before, if the trailing end's reach ℓ_t is at
 /// most the leading end's ℓ (docs/scenarios.md); with ℓ_t > ℓ its end corner sweeps new ground all
 /// along, and the whole ribbon is kept without looking.
-bool trailing_ribbon(std::span<const Posture<double>> poses, double tolerance, const Body& b, const Pt& u, const Pt& w, std::vector<Ring>& out) {
+bool trailing_ribbon(std::span<const Frame> poses, double tolerance, const Body& b, const Pt& u, const Pt& w, std::vector<Ring>& out) {
   const double trailing = std::abs(w[0]), leading = w[0] < 0 ? b.f : b.r;
   if (trailing > leading) return Stretch(poses, tolerance).ribbon(u, w, nullptr, out);
-  Trail t;
-  for (const Posture<double>& p : poses) {
-    t.frame.push_back({p.x, p.y, std::cos(p.theta), std::sin(p.theta)});
+  Trail t{poses, {}};
+  t.ends.reserve(poses.size());
+  for (const Frame& p : poses) {
     const Point a = at(p, u[0], u[1]), c = at(p, w[0], w[1]);
     t.ends.push_back({Pt{a.x(), a.y()}, Pt{c.x(), c.y()}});
   }
@@ -224,7 +237,7 @@ bool trailing_ribbon(std::span<const Posture<double>> poses, double tolerance, c
 /// edge's ribbon and the side half that shares its leading corner are one polygon (they are
 /// adjacent strips: M–C and C–C'), the other side half's ribbon is trimmed to the pieces no earlier
 /// footprint holds (trailing_ribbon()).
-bool ribbons(std::span<const Posture<double>> poses, double tolerance, const Step& e, const Body& b, std::vector<Ring>& out) {
+bool ribbons(std::span<const Frame> poses, double tolerance, const Step& e, const Body& b, std::vector<Ring>& out) {
   const double lead_side = e.turn > 0 ? b.hw : -b.hw;  // the side whose front half leads
   const Pt front_half{0.0, lead_side}, front_corner{b.f, lead_side}, rear_half{0.0, -lead_side}, rear_corner{-b.r, -lead_side};
   if (e.lead == 0) return true;
@@ -262,7 +275,7 @@ std::vector<Ring> swept_region(const Footprint& f, int i, std::span<const Postur
       turned += next.turned;
     }
     const std::span<const Posture<double>> part = poses.subspan(j0, j1 - j0 + 1);
-    const std::vector<Posture<double>> kept = thinned(part, reach, 0.25 * tolerance);
+    const std::vector<Frame> kept = thinned(part, reach, 0.25 * tolerance);
     const std::size_t before = out.size();
     if (!ribbons(kept, tolerance, e, body, out)) {  // not simple: the sampled footprints
       out.resize(before);

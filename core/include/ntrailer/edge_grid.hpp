@@ -24,8 +24,9 @@ class EdgeGrid {
     std::uint32_t query = 0;
   };
 
-  /// Cells of about twice the side at which the edges would fill the edges' bounding box one per
-  /// cell, at most 2048 per axis.
+  /// Cells of the side at which the edges would fill the edges' bounding box one per cell (Sim1
+  /// with the robot's footprint, the whole run: 0.5, 0.75, 1.5, 2 times that side cost 1.9, 0.2,
+  /// 1.4, 4.9·10⁶ instructions more), at most 2048 per axis.
   explicit EdgeGrid(std::vector<Edge> edges);
 
   const std::vector<Edge>& edges() const { return edges_; }
