@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "ntrailer/chord.hpp"
+#include "ntrailer/swept_monotone.hpp"
 #include "ntrailer/swept_star.hpp"
 
 namespace ntrailer {
@@ -133,8 +134,9 @@ class Stretch {
     double area = bg::area(p);
     if (area < 0) std::reverse(p.outer().begin(), p.outer().end()), area = -area;
     if (area <= tol_ * bg::length(a)) return true;  // degenerate: no width to speak of
-    if (!bg::is_valid(p)) return false;
-    out.push_back(ring_of(p));
+    Ring r = ring_of(p);
+    if (!monotone(r) && !bg::is_valid(p)) return false;
+    out.push_back(std::move(r));
     return true;
   }
 
@@ -156,6 +158,16 @@ class Stretch {
       s.emplace_back(l[i][0], l[i][1]);
     }
     return s;
+  }
+  /// Whether ring r is monotone along the stretch's mean heading turned against the turn by π/4,
+  /// or else by π/8 (swept_monotone.hpp; of the ribbons of Sim1 with the robot's footprint, 227 all
+  /// along the first; of the 11 scenarios' ribbons ≈ 85 % along the second, most of the rest along
+  /// the first), found by trying nine directions.
+  bool monotone(const Ring& r) const {
+    const Frame &f0 = poses_.front(), &f1 = poses_.back();
+    const double mx = f0[2] + f1[2], my = f0[3] + f1[3], turn = f0[2] * f1[3] - f0[3] * f1[2] > 0 ? 1.0 : -1.0;
+    constexpr double c8 = 0.9238795325112867, s8 = 0.3826834323650898;  // cos, sin π/8
+    return monotone_simple(r, mx + turn * my, my - turn * mx) || monotone_simple(r, c8 * mx + turn * s8 * my, c8 * my - turn * s8 * mx);
   }
   std::span<const Frame> poses_;
   double tol_;

@@ -29,6 +29,7 @@ add_executable(ntrailer_unit_tests
   test_traced_path.cpp
   test_edge_grid.cpp
   test_swept_star.cpp
+  test_swept_monotone.cpp
   test_swept_union.cpp
   )
 target_link_libraries(ntrailer_unit_tests PRIVATE ntrailer_results GTest::gtest_main Threads::Threads)
