@@ -160,9 +160,9 @@ class Stretch {
     return s;
   }
   /// Whether ring r is monotone along the stretch's mean heading turned against the turn by π/4,
-  /// or else by π/8 (swept_monotone.hpp; of the ribbons of Sim1 with the robot's footprint, 227 all
-  /// along the first; of the 11 scenarios' ribbons ≈ 85 % along the second, most of the rest along
-  /// the first), found by trying nine directions.
+  /// or else by π/8 (swept_monotone.hpp; found by trying nine directions: Sim1's 227 ribbons with
+  /// the robot's footprint all pass the first; of headland-turn's, figure-eight's and
+  /// low-speed-90-turn's 2 538, 83–93 % the first and 93–98 % the second).
   bool monotone(const Ring& r) const {
     const Frame &f0 = poses_.front(), &f1 = poses_.back();
     const double mx = f0[2] + f1[2], my = f0[3] + f1[3], turn = f0[2] * f1[3] - f0[3] * f1[2] > 0 ? 1.0 : -1.0;
