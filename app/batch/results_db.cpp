@@ -357,13 +357,15 @@ void ResultsDb::export_csv(const std::filesystem::path& file) {
   for (const Column& c : columns_)
     if (c.name != kResumeKey) header.text(c.name);
   header.end_row();
-  std::string text = header.str();
+  const std::string head = header.str();
   const Rows& all = rows();
+  std::vector<std::string_view> text{head};  // the lines where they are kept (not joined: no copy)
+  text.reserve(all.size() + 1);
   auto line = lines_.begin();  // both ordered by id; a row without its line yet gets it here
   for (const auto& [id, values] : all) {
     while (line != lines_.end() && line->first < id) ++line;
     if (line == lines_.end() || line->first != id) line = lines_.emplace_hint(line, id, csv_line(id, values));
-    text += line->second;
+    text.push_back(line->second);
     ++line;
   }
   write_atomically(file, text);

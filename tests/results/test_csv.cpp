@@ -84,6 +84,26 @@ TEST(AtomicFile, FullDiskLeavesNoFile) {
   EXPECT_FALSE(std::filesystem::exists(d / "x.json"));
 }
 
+// runs.csv is written from its kept lines (writev, 256 pieces a call): more pieces than one call
+// takes, empty ones among them, give the file they make one after the other.
+TEST(AtomicFile, PiecesMakeTheFileInOrder) {
+  const auto d = temp("pieces");
+  std::vector<std::string> texts;
+  std::string joined;
+  for (int i = 0; i < 700; ++i) {
+    texts.push_back(i % 7 == 3 ? std::string() : std::to_string(i) + std::string(static_cast<std::size_t>(i % 97), 'x') + "\n");
+    joined += texts.back();
+  }
+  const std::vector<std::string_view> pieces(texts.begin(), texts.end());
+  write_atomically(d / "runs.csv", pieces);
+  std::ifstream in(d / "runs.csv", std::ios::binary);
+  const std::string back((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(back, joined);
+  EXPECT_FALSE(std::filesystem::exists(d / ("runs.csv.partial-" + std::to_string(::getpid()))));
+  write_atomically(d / "empty.csv", std::vector<std::string_view>{"", ""});
+  EXPECT_EQ(std::filesystem::file_size(d / "empty.csv"), 0u);
+}
+
 // A run whose time series hits a full disk: the error ends it, no summary.json, no double close.
 TEST(RunOutputFaults, FullDiskEndsTheRunWithoutASummary) {
   const auto d = temp("run");
