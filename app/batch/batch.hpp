@@ -20,7 +20,7 @@ struct BatchRun {
   std::string id;
   std::filesystem::path config;
   std::vector<std::string> sets;  // KEY.PATH=VALUE overrides
-  std::filesystem::path out;      // the run's folder (written only with BatchOptions::keep_runs)
+  std::filesystem::path out;      // the run's folder (used only with BatchOptions::keep_runs; a sweep plans it only then)
   std::vector<Cell> columns;      // the values of the batch's own columns (batch_columns)
 };
 

@@ -153,7 +153,7 @@ std::vector<std::string> grid_columns(const SweepSpec& s) {
 }
 
 std::vector<BatchRun> plan(const SweepSpec& s, const std::filesystem::path& out, std::size_t shard_i,
-                           std::size_t shard_n) {
+                           std::size_t shard_n, bool folders) {
   const std::size_t total = s.runs;
   const int width = std::max<int>(5, static_cast<int>(std::to_string(total).size()));
   std::vector<BatchRun> p;
@@ -166,7 +166,7 @@ std::vector<BatchRun> plan(const SweepSpec& s, const std::filesystem::path& out,
     const std::string id = std::to_string(k);
     b.id = std::string(width - id.size(), '0') + id;
     b.config = s.base;
-    b.out = runs_dir / b.id;
+    if (folders) b.out = runs_dir / b.id;
     b.sets = s.sets;
     b.columns.push_back(static_cast<long long>(seed));
     std::size_t g_index = k / static_cast<std::size_t>(s.samples);

@@ -50,8 +50,9 @@ std::vector<Column> sweep_columns(const SweepSpec& s);
 std::vector<std::string> grid_columns(const SweepSpec& s);
 
 /// The runs of a sweep (folders under out/runs), with their columns' values; with `shard` = {I, N}
-/// only the runs k with k mod N = I.
+/// only the runs k with k mod N = I. Without `folders` (no --keep-runs) the runs' folders are left
+/// empty: a path and its components are most of a planned run's heap, and the plan is serial.
 std::vector<BatchRun> plan(const SweepSpec& s, const std::filesystem::path& out, std::size_t shard_i = 0,
-                           std::size_t shard_n = 1);
+                           std::size_t shard_n = 1, bool folders = true);
 
 }  // namespace ntrailer

@@ -114,7 +114,7 @@ int cmd_sweep(const std::vector<std::string>& args) {
   const std::filesystem::path dir = out.empty() ? std::filesystem::path("results") / spec.name : std::filesystem::path(out);
   const auto [shard_i, shard_n] = parse_shard(shard);
   FolderLock lock(dir);
-  const std::vector<BatchRun> runs = plan(spec, dir, shard_i, shard_n);
+  const std::vector<BatchRun> runs = plan(spec, dir, shard_i, shard_n, o.keep_runs);
   timeline_mark("planned");
   ResultsDb db(dir / "results.db", batch_columns(sweep_columns(spec)));
   finish_batch_options(o, dir);
