@@ -2,25 +2,38 @@
 # Builds the libFuzzer harnesses (tests/fuzz) with clang into build-fuzz/ and runs each of them:
 # first every seed and recorded regression input once, then SECONDS of fuzzing (default 60).
 # Fails on any crash, sanitizer report, uncaught non-input exception, timeout or memory blow-up.
-#   tools/fuzz.sh [SECONDS] [HARNESS...]        HARNESS: config, sweep (default: all)
-# New inputs the fuzzer finds are kept in build-fuzz/fuzz/corpus-HARNESS (reused by the next run);
-# a failing input is written to build-fuzz/fuzz/HARNESS-crash-* (or -timeout-, -oom-): copy it to
+#   tools/fuzz.sh [--build DIR] [SECONDS] [HARNESS...]        HARNESS: config, sweep (default: all)
+# --build DIR: the harnesses of another build folder configured with NTRAILER_BUILD_FUZZERS=ON, e.g.
+# build-asan/ (tools/sanitize.sh builds them there; .ci/run uses it so as to compile the tree once):
+# it is brought up to date, not configured. DIR below stands for build-fuzz/ or that folder.
+# New inputs the fuzzer finds are kept in DIR/fuzz/corpus-HARNESS (reused by the next run);
+# a failing input is written to DIR/fuzz/HARNESS-crash-* (or -timeout-, -oom-): copy it to
 # tests/fuzz/regressions/HARNESS/ with a name saying what it is. docs/reliability.md has more.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+build=build-fuzz
+configure=1
+if [ "${1:-}" = --build ]; then
+  [ -n "${2:-}" ] || { echo "fuzz.sh: --build needs a build folder"; exit 2; }
+  build=${2%/}; configure=0; shift 2
+  grep -q '^NTRAILER_BUILD_FUZZERS:[A-Z]*=ON$' "$build/CMakeCache.txt" 2> /dev/null \
+    || { echo "fuzz.sh: $build/ is no build folder configured with NTRAILER_BUILD_FUZZERS=ON (tools/sanitize.sh makes build-asan/)"; exit 2; }
+fi
 seconds=${1:-60}
 shift || true
 harnesses=("$@")
 [ ${#harnesses[@]} -gt 0 ] || harnesses=(config sweep)
 command -v clang++ > /dev/null || { echo "fuzz.sh: clang++ not found (./setup.sh installs clang)"; exit 1; }
-source tools/compiler_launcher.sh
-cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-  -DCMAKE_CXX_COMPILER=clang++ \
-  -DNTRAILER_BUILD_FUZZERS=ON -DNTRAILER_BUILD_TESTS=OFF -DNTRAILER_BUILD_BENCHMARKS=OFF "${launcher[@]}" > /dev/null
-cmake --build build-fuzz -j "$(nproc)" --target fuzzers
+if [ $configure -eq 1 ]; then
+  source tools/compiler_launcher.sh
+  cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+    -DCMAKE_CXX_COMPILER=clang++ \
+    -DNTRAILER_BUILD_FUZZERS=ON -DNTRAILER_BUILD_TESTS=OFF -DNTRAILER_BUILD_BENCHMARKS=OFF "${launcher[@]}" > /dev/null
+fi
+cmake --build "$build" -j "$(nproc)" --target fuzzers
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-work=build-fuzz/fuzz
+work=$build/fuzz
 mkdir -p "$work"
 # Inputs of a harness to replay: its seeds, its regressions (and the repository's configs).
 inputs() {
@@ -30,7 +43,7 @@ inputs() {
 # One harness: replay, then fuzz; its report to $work/$h.report, one line per failure to $work/$h.failed,
 # and $work/$h.done once it has ended (a harness without it did not finish: a failure).
 fuzz_one() {
-  local h=$1 bin=build-fuzz/bin/fuzz_$1 n=0 f
+  local h=$1 bin=$build/bin/fuzz_$1 n=0 f
   local common=(-timeout=10 -rss_limit_mb=2048 -dict=tests/fuzz/yaml.dict)
   : > "$work/$h.failed"; rm -f "$work/$h.done"
   echo "== fuzz_$h: replaying seeds and regressions"
@@ -57,7 +70,7 @@ fuzz_one() {
   touch "$work/$h.done"
 }
 for h in "${harnesses[@]}"; do
-  [ -x "build-fuzz/bin/fuzz_$h" ] || { echo "fuzz.sh: no harness '$h'"; exit 2; }
+  [ -x "$build/bin/fuzz_$h" ] || { echo "fuzz.sh: no harness '$h'"; exit 2; }
 done
 # The harnesses run side by side (one per core), each report printed whole when all have ended.
 pids=()

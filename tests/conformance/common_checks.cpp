@@ -33,7 +33,7 @@ State& state() {
 void type_params() {
   State& g = state();
   for (const auto& [name, text] : g.raw_params) {
-    const auto spec = std::find_if(specs().begin(), specs().end(), [&](const ParameterSpec& s) { return s.name == name; });
+    const auto spec = std::find_if(specs().begin(), specs().end(), [&wanted = name](const ParameterSpec& s) { return s.name == wanted; });
     if (spec == specs().end()) {
       g.param_error = "--param " + name + ": the plugin declares no such parameter";
       return;
