@@ -20,13 +20,24 @@ set(CMAKE_BUILD_RPATH "${PROJECT_BINARY_DIR}/lib")
 option(NTRAILER_BUILD_TESTS "Build the tests" ON)
 option(NTRAILER_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 # libFuzzer harnesses (tests/fuzz, docs/reliability.md): everything instrumented with
-# -fsanitize=fuzzer-no-link,address,undefined; needs CMAKE_CXX_COMPILER=clang++. Run tools/fuzz.sh.
+# -fsanitize=address,undefined; needs CMAKE_CXX_COMPILER=clang++. Run tools/fuzz.sh.
+# The fuzzers' coverage instrumentation (-fsanitize=fuzzer-no-link), NTRAILER_FUZZ_COVERAGE: "all"
+# targets (build-fuzz/), or only the "inputs" ones, the libraries that read the harnesses' inputs
+# (tests/fuzz/CMakeLists.txt): tools/sanitize.sh's build, whose test suite it would slow 1.3-2x.
 option(NTRAILER_BUILD_FUZZERS "Build the libFuzzer harnesses (clang++ only)" OFF)
+set(NTRAILER_FUZZ_COVERAGE all CACHE STRING "With NTRAILER_BUILD_FUZZERS: coverage instrumentation of all targets or of the input libraries only (all|inputs)")
+set_property(CACHE NTRAILER_FUZZ_COVERAGE PROPERTY STRINGS all inputs)
 if(NTRAILER_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "NTRAILER_BUILD_FUZZERS needs clang++ (-DCMAKE_CXX_COMPILER=clang++)")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  if(NOT NTRAILER_FUZZ_COVERAGE MATCHES "^(all|inputs)$")
+    message(FATAL_ERROR "NTRAILER_FUZZ_COVERAGE is '${NTRAILER_FUZZ_COVERAGE}': all or inputs")
+  endif()
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  if(NTRAILER_FUZZ_COVERAGE STREQUAL "all")
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -2,9 +2,10 @@
 # The test suite under AddressSanitizer + UndefinedBehaviorSanitizer: a clang build in build-asan/
 # (-O1 -g1, -fsanitize=address,undefined, any UB report fatal, benchmarks off), then ctest.
 #   tools/sanitize.sh [CTEST ARGS...]        e.g. tools/sanitize.sh -L unit
-# The same build holds the libFuzzer harnesses (NTRAILER_BUILD_FUZZERS=ON: everything also gets the
-# fuzzers' coverage instrumentation, -fsanitize=fuzzer-no-link), so that .ci/run compiles the tree
-# once for both: `tools/fuzz.sh --build build-asan 30` runs them (docs/reliability.md §8-§9).
+# The same build holds the libFuzzer harnesses (NTRAILER_BUILD_FUZZERS=ON), so that .ci/run compiles
+# the tree once for both: `tools/fuzz.sh --build build-asan 30` runs them (docs/reliability.md §8-§9).
+# The fuzzers' coverage instrumentation (-fsanitize=fuzzer-no-link) only in the libraries that read
+# their inputs (NTRAILER_FUZZ_COVERAGE=inputs): in every target it slowed the Eigen tests 1.9-2x.
 # clang, not gcc: on the objects both compile it took 26 % less CPU, and the fuzzers need it.
 # NTRAILER_SANITIZE_FUZZERS=OFF leaves the harnesses and the coverage instrumentation out;
 # NTRAILER_SANITIZE_BUILD=DIR builds elsewhere than build-asan/ (both for measuring).
@@ -38,7 +39,8 @@ fi
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 source tools/compiler_launcher.sh
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-  -DCMAKE_CXX_COMPILER=clang++ -DNTRAILER_BUILD_FUZZERS="$fuzzers" -DNTRAILER_BUILD_BENCHMARKS=OFF \
+  -DCMAKE_CXX_COMPILER=clang++ -DNTRAILER_BUILD_FUZZERS="$fuzzers" -DNTRAILER_FUZZ_COVERAGE=inputs \
+  -DNTRAILER_BUILD_BENCHMARKS=OFF \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" -DCMAKE_MODULE_LINKER_FLAGS="-fsanitize=address,undefined" \
   "${launcher[@]}" > /dev/null

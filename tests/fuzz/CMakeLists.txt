@@ -24,3 +24,14 @@ foreach(f fuzz_config fuzz_sweep)
   endforeach()
 endforeach()
 add_custom_target(fuzzers DEPENDS fuzz_config fuzz_sweep)
+
+# NTRAILER_FUZZ_COVERAGE=inputs (tools/sanitize.sh): the coverage instrumentation only in the
+# harnesses and the libraries that read their inputs (the config loader and its schema, the plugin
+# registry, the sweep reader's library), not in the simulation, the controllers or the tests.
+if(NTRAILER_FUZZ_COVERAGE STREQUAL "inputs")
+  foreach(t fuzz_config fuzz_sweep ntrailer_config ntrailer_plugins ntrailer_batch)
+    if(TARGET ${t})
+      target_compile_options(${t} PRIVATE -fsanitize=fuzzer-no-link)
+    endif()
+  endforeach()
+endif()
