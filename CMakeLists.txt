@@ -41,7 +41,7 @@ if(NTRAILER_BUILD_FUZZERS)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-find_package(Boost 1.74 REQUIRED COMPONENTS program_options filesystem)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)

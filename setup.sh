@@ -10,7 +10,7 @@ case "$mode" in run|test) ;; *) echo "usage: ./setup.sh [test]" >&2; exit 2 ;; e
 set -euo pipefail
 cd "$(dirname "$0")"
 packages=(g++ cmake ninja-build pkg-config
-          libeigen3-dev libboost-dev libboost-program-options-dev libboost-filesystem-dev
+          libeigen3-dev libboost-dev libboost-program-options-dev
           libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev python3 python3-matplotlib
           nlohmann-json3-dev libsqlite3-dev sqlite3 pybind11-dev python3-dev python3-numpy python3-pytest
           ccache clang libclang-rt-14-dev slurm-wlm munge coinor-libipopt-dev libpolyclipping-dev)

@@ -5,7 +5,11 @@ target_link_options(ntrailer_plugins PRIVATE ${NTRAILER_SHARED_LINK_OPTIONS})  #
 target_include_directories(ntrailer_plugins PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(ntrailer_plugins PUBLIC ntrailer_core Boost::filesystem ${CMAKE_DL_LIBS})
+target_link_libraries(ntrailer_plugins PUBLIC ntrailer_core ${CMAKE_DL_LIBS})
+# Boost.DLL on C++17's std::filesystem: no libboost_filesystem (and its static constructor) in any
+# process (start-up: docs/performance.md, "Tenth session: Boost.DLL on std::filesystem"). PUBLIC
+# because the registry's header holds a boost::dll::shared_library, whose path type the define picks.
+target_compile_definitions(ntrailer_plugins PUBLIC BOOST_DLL_USE_STD_FS)
 set_target_properties(ntrailer_plugins PROPERTIES EXPORT_NAME plugins)
 
 # What a plugin compiles against: the core headers and the SDK header (no loader).
@@ -15,6 +19,7 @@ target_include_directories(ntrailer_sdk INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ntrailer_sdk INTERFACE ntrailer_core)
+target_compile_definitions(ntrailer_sdk INTERFACE BOOST_DLL_USE_STD_FS)  # boost/dll/alias.hpp: as above
 set_target_properties(ntrailer_sdk PROPERTIES EXPORT_NAME sdk)
 # Lane laws (LaneTrackerPlugin, LaneEstimatorPlugin) return Lane4 from always-inlined helpers in
 # plugins built without AVX: GCC's note that such a return would change the ABI does not apply.
