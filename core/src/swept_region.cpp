@@ -42,9 +42,14 @@ double turn_between(double a, double b) {
   return std::abs(d) <= std::numbers::pi ? d : std::remainder(d, 2 * std::numbers::pi);
 }
 
+/// The traces' chord tolerance in units of the caller's tolerance ε (swept_region.hpp, "Accuracy"):
+/// 2ε since the tenth session (ε before; Sim1 with the robot's footprint: the union's cost goes with
+/// its vertices, −14·10⁶ instructions of 824·10⁶; docs/scenarios.md, "Traces at 2ε").
+constexpr double kTraceChords = 2.0;
+
 /// A side half of length ℓ sweeps, on a turn of radius R, a ribbon ℓ²/(2R) wide beyond the end
-/// edge's trace; it is kept when wider than `limit` (4 × the simplification tolerance: the two
-/// simplified traces of a kept ribbon cannot cross).
+/// edge's trace; it is kept when wider than `limit` (4ε, twice the traces' chord tolerance: each
+/// simplified trace lies within 2ε inside its arc, so the two of a kept ribbon cannot cross).
 Step classify(const Posture<double>& a, const Posture<double>& b, const Body& body, double limit) {
   const double dth = turn_between(a.theta, b.theta);
   const double mid = a.theta + 0.5 * dth;
@@ -289,7 +294,7 @@ std::vector<Ring> swept_region(const Footprint& f, int i, std::span<const Postur
     const std::span<const Posture<double>> part = poses.subspan(j0, j1 - j0 + 1);
     const std::vector<Frame> kept = thinned(part, reach, 0.25 * tolerance);
     const std::size_t before = out.size();
-    if (!ribbons(kept, tolerance, e, body, out)) {  // not simple: the sampled footprints
+    if (!ribbons(kept, kTraceChords * tolerance, e, body, out)) {  // not simple: the sampled footprints
       out.resize(before);
       for (const Posture<double>& p : part.subspan(1)) out.push_back(rectangle(f, i, p));
     }

@@ -15,10 +15,11 @@
 // two samples) that no earlier footprint of the stretch holds.
 //
 // Accuracy: each trace is the polyline through the sampled positions (chord error ρ(ωΔt)²/8 for a
-// point at radius ρ from the turning centre), thinned to the longest chords within `tolerance`; a
-// side ribbon narrower than `tolerance` (f²/(2|R|) on a near-straight step) is left out. So the
-// boundary of the union lies within tolerance + the chord error of the swept region of the sampled
-// motion, and the area within (tolerance + chord error) × its perimeter.
+// point at radius ρ from the turning centre), thinned to the longest chords within 2 × `tolerance`
+// (the samples first within tolerance/4: 2.25 × tolerance in all); a side ribbon narrower than
+// 4 × `tolerance` (f²/(2|R|) on a near-straight step) is left out. So the boundary of the union lies
+// within 4 × tolerance + the chord error of the swept region of the sampled motion, and the area
+// within (4 × tolerance + chord error) × its perimeter (docs/scenarios.md, "Accuracy").
 #pragma once
 
 #include <array>
