@@ -47,13 +47,12 @@ double turn_between(double a, double b) {
 /// its vertices, −14·10⁶ instructions of 824·10⁶; docs/scenarios.md, "Traces at 2ε").
 constexpr double kTraceChords = 2.0;
 
+/// The step's edges from its length along the middle heading, ds (sign and |ds|), and its turn Δθ.
 /// A side half of length ℓ sweeps, on a turn of radius R, a ribbon ℓ²/(2R) wide beyond the end
 /// edge's trace; it is kept when wider than `limit` (4ε, twice the traces' chord tolerance: each
-/// simplified trace lies within 2ε inside its arc, so the two of a kept ribbon cannot cross).
-Step classify(const Posture<double>& a, const Posture<double>& b, const Body& body, double limit) {
-  const double dth = turn_between(a.theta, b.theta);
-  const double mid = a.theta + 0.5 * dth;
-  const double ds = (b.x - a.x) * std::cos(mid) + (b.y - a.y) * std::sin(mid);  // along the heading
+/// simplified trace lies within 2ε inside its arc, so the two of a kept ribbon cannot cross). Every
+/// decision is monotone in |ds| (R = |ds|/|Δθ|, rounded, and each comparison of R with a constant).
+Step step_edges(double ds, double dth, const Body& body, double limit) {
   Step s;
   s.lead = (ds > 0) - (ds < 0);
   s.turned = std::abs(dth);
@@ -64,6 +63,49 @@ Step classify(const Posture<double>& a, const Posture<double>& b, const Body& bo
   s.rear_side = body.r * body.r > 2 * limit * R;
   if (s.front_side || s.rear_side) s.turn = dth > 0 ? 1 : -1;
   return s;
+}
+
+/// cos a and sin a for |a| ≤ 10⁴, each within 1.2·10⁻¹⁶·|a| + 2·10⁻⁹: a reduced by the nearest
+/// multiple of π/2 (in two parts) to |r| ≤ π/4 (up to rounding), then Taylor to r⁹ and r¹⁰ (the
+/// next terms ≤ 1.8·10⁻⁹ and 1.1·10⁻¹⁰ there). Only for deciding classify()'s comparisons.
+std::array<double, 2> rough_cos_sin(double a) {
+  constexpr double half_pi = 0.5 * std::numbers::pi, half_pi_lo = 6.123233995736766e-17;  // π/2 − half_pi
+  const long long q = static_cast<long long>(a / half_pi + (a < 0 ? -0.5 : 0.5));  // the nearest multiple
+  const double k = static_cast<double>(q), r = (a - k * half_pi) - k * half_pi_lo, r2 = r * r;
+  const double s = r * (1 + r2 * (-1 / 6.0 + r2 * (1 / 120.0 + r2 * (-1 / 5040.0 + r2 / 362880.0))));
+  const double c = 1 + r2 * (-0.5 + r2 * (1 / 24.0 + r2 * (-1 / 720.0 + r2 * (1 / 40320.0 - r2 / 3628800.0))));
+  switch (q & 3) {
+    case 0: return {c, s};
+    case 1: return {-s, c};
+    case 2: return {-c, -s};
+    default: return {s, -c};
+  }
+}
+
+/// Whether step_edges() decides the same for every |ds| in [lo, hi] (0 < lo): it is monotone in |ds|,
+/// so whether it decides the same at both ends.
+bool edges_agree(double lo, double hi, double turned, const Body& b, double limit) {
+  if (turned == 0) return true;
+  const double r0 = lo / turned, r1 = hi / turned;
+  return (r0 <= b.hw) == (r1 <= b.hw) && (b.f * b.f > 2 * limit * r0) == (b.f * b.f > 2 * limit * r1) &&
+         (b.r * b.r > 2 * limit * r0) == (b.r * b.r > 2 * limit * r1);
+}
+
+/// The leading edges of the step from a to b: step_edges() of ds = Δx cos θ_m + Δy sin θ_m, θ_m the
+/// middle heading. The library's sincos of θ_m (24 000 calls on Sim1 with the robot's footprint) is
+/// only called where rough_cos_sin() cannot decide: with it ds is known within e = 10⁻⁸ (|Δx| + |Δy|)
+/// (its errors, the library's and the rounding, with a margin of 3), and where |ds| > e and the
+/// edges agree on [|ds| − e, |ds| + e], the exact ds gives those edges, to the bit of every decision.
+Step classify(const Posture<double>& a, const Posture<double>& b, const Body& body, double limit) {
+  const double dth = turn_between(a.theta, b.theta);
+  const double mid = a.theta + 0.5 * dth;
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  if (std::abs(mid) <= 1e4) {
+    const auto [c, s] = rough_cos_sin(mid);
+    const double ds = dx * c + dy * s, e = 1e-8 * (std::abs(dx) + std::abs(dy));
+    if (std::abs(ds) > e && edges_agree(std::abs(ds) - e, std::abs(ds) + e, std::abs(dth), body, limit)) return step_edges(ds, dth, body, limit);
+  }
+  return step_edges(dx * std::cos(mid) + dy * std::sin(mid), dth, body, limit);  // along the heading
 }
 
 using Pt = std::array<double, 2>;  // a body point {along, left}, or a point {x, y}
