@@ -15,7 +15,8 @@ void EdgeGrid::cover(double x0, double y0, double x1, double y1, F&& f) const {
   if (nx_ == 0) return;
   double u0 = (x0 - x0_) / cell_, v0 = (y0 - y0_) / cell_, u1 = (x1 - x0_) / cell_, v1 = (y1 - y0_) / cell_;
   if (u0 > u1) std::swap(u0, u1), std::swap(v0, v1);
-  const auto clamp = [](double c, int n) { return static_cast<int>(std::clamp(std::floor(c), 0.0, n - 1.0)); };
+  // floor(c) clamped to [0, n − 1]: a cast of c clamped first truncates it to the same integer (c ≥ 0)
+  const auto clamp = [](double c, int n) { return static_cast<int>(std::clamp(c, 0.0, n - 1.0)); };
   const double slope = u1 > u0 ? (v1 - v0) / (u1 - u0) : 0.0;
   for (int c = clamp(u0 - kMargin, nx_), c1 = clamp(u1 + kMargin, nx_); c <= c1; ++c) {
     // The part of the segment over column c (all of it when it lies within one column).
@@ -51,8 +52,17 @@ EdgeGrid::EdgeGrid(std::vector<Edge> edges) : edges_(std::move(edges)) {
 void EdgeGrid::candidates(double x0, double y0, double x1, double y1, Scratch& scratch,
                           std::vector<const Edge*>& out) const {
   out.clear();
+  begin(scratch);
+  more(x0, y0, x1, y1, scratch, out);
+}
+
+void EdgeGrid::begin(Scratch& scratch) const {
   if (scratch.mark.size() != edges_.size()) scratch.mark.assign(edges_.size(), 0), scratch.query = 0;
-  const std::uint32_t q = ++scratch.query;
+  ++scratch.query;
+}
+
+void EdgeGrid::more(double x0, double y0, double x1, double y1, Scratch& scratch, std::vector<const Edge*>& out) const {
+  const std::uint32_t q = scratch.query;
   cover(x0, y0, x1, y1, [&](std::size_t c) {
     for (std::uint32_t i = start_[c]; i < start_[c + 1]; ++i)
       if (const std::uint32_t k = items_[i]; scratch.mark[k] != q) scratch.mark[k] = q, out.push_back(&edges_[k]);

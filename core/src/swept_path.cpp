@@ -57,36 +57,67 @@ std::size_t crossings_between(Probe& probe, const Point& p, const Point& q) {
   return n;
 }
 
-/// The normal line p + s n of one reference sample against the swept area: the length of the piece of
-/// the line inside the area that holds s = 0 (p inside) or the nearest piece (p outside), within
-/// |s| ≤ reach. The boundary crossings are looked up in a window |s| ≤ a that doubles until the
-/// piece closes inside it (or a = reach).
-double width_at(Probe& probe, const Point& p, double nx, double ny, bool inside, double a, double reach) {
+/// Where edge e crosses the normal line p + s n, if it does: s = c (half-open: a vertex on the line
+/// counts once).
+bool crossing(const EdgeGrid::Edge& e, const Point& p, double nx, double ny, double& c) {
+  const double ax = e[0] - p.x(), ay = e[1] - p.y();
+  const double bx = e[2] - p.x(), by = e[3] - p.y();
+  const double sa = nx * ay - ny * ax, sb = nx * by - ny * bx;  // sides of the line
+  if ((sa >= 0) == (sb >= 0)) return false;
+  const double t = sa / (sa - sb);
+  c = (ax + t * (bx - ax)) * nx + (ay + t * (by - ay)) * ny;
+  return true;
+}
+
+/// The normal line p + s n of one reference sample inside the swept area against it: the length of
+/// the piece of the line inside the area that holds p, [l, h], l the last crossing of the boundary at
+/// s ≤ 0 and h the first at s > 0 (±reach when there is none within reach): the two that
+/// width_outside's doubling windows would close on for this p (the same bits). The crossings are
+/// looked up in pieces of the line two cells long, walked outward from p on each side until a
+/// crossing lies within the pieces walked: every edge that crosses the walked part is among the
+/// candidates (edge_grid.hpp), so none nearer is missed.
+double width_inside(Probe& probe, const Point& p, double nx, double ny, double reach) {
+  double l = -HUGE_VAL, h = HUGE_VAL;
+  probe.grid.begin(probe.scratch);
+  const double step = 2 * probe.grid.cell();
+  for (const double side : {1.0, -1.0}) {
+    for (double t0 = 0.0;;) {
+      const double t1 = std::min(t0 + step, reach);
+      probe.hits.clear();
+      probe.grid.more(p.x() + side * t0 * nx, p.y() + side * t0 * ny, p.x() + side * t1 * nx, p.y() + side * t1 * ny,
+                      probe.scratch, probe.hits);
+      for (const EdgeGrid::Edge* e : probe.hits)
+        if (double c; crossing(*e, p, nx, ny, c)) {
+          if (c > 0) h = std::min(h, c);
+          else l = std::max(l, c);
+        }
+      if ((side > 0 ? h <= t1 : l >= -t1) || t1 >= reach) break;
+      t0 = t1;
+    }
+  }
+  return std::min(h, reach) - std::max(l, -reach);
+}
+
+/// The normal line p + s n of one reference sample outside the swept area against it: the length of
+/// the piece of the line inside the area nearest to p, within |s| ≤ reach (0 when the first window
+/// holds no crossing). The boundary crossings are looked up in a window |s| ≤ a that doubles until
+/// the piece closes inside it (or a = reach).
+double width_outside(Probe& probe, const Point& p, double nx, double ny, double a, double reach) {
   std::vector<double>& s = probe.s;
   for (;; a = std::min(2 * a, reach)) {
     probe.grid.candidates(p.x() - a * nx, p.y() - a * ny, p.x() + a * nx, p.y() + a * ny, probe.scratch, probe.hits);
     s.clear();
-    for (const EdgeGrid::Edge* e : probe.hits) {
-      const double ax = (*e)[0] - p.x(), ay = (*e)[1] - p.y();
-      const double bx = (*e)[2] - p.x(), by = (*e)[3] - p.y();
-      const double sa = nx * ay - ny * ax, sb = nx * by - ny * bx;  // sides of the line
-      if ((sa >= 0) == (sb >= 0)) continue;                         // half-open: a vertex on it counts once
-      const double t = sa / (sa - sb);
-      const double c = (ax + t * (bx - ax)) * nx + (ay + t * (by - ay)) * ny;
-      if (std::abs(c) <= a) s.push_back(c);
-    }
+    for (const EdgeGrid::Edge* e : probe.hits)
+      if (double c; crossing(*e, p, nx, ny, c) && std::abs(c) <= a) s.push_back(c);
     std::sort(s.begin(), s.end());
     const auto up = std::upper_bound(s.begin(), s.end(), 0.0);  // the first crossing above p
     const std::size_t above = static_cast<std::size_t>(s.end() - up), below = s.size() - above;
+    // the nearer of [first above, second above] and [second below, first below]
+    const double gap_up = above ? *up : a, gap_down = below ? -*(up - 1) : a;
     double lo, hi;
-    if (inside) {  // [last crossing below, first above]
-      lo = below ? *(up - 1) : -a, hi = above ? *up : a;
-    } else {  // the nearer of [first above, second above] and [second below, first below]
-      const double gap_up = above ? *up : a, gap_down = below ? -*(up - 1) : a;
-      if (gap_up <= gap_down) lo = gap_up, hi = above >= 2 ? *(up + 1) : a;
-      else hi = -gap_down, lo = below >= 2 ? *(up - 2) : -a;
-      if (lo >= a || hi <= -a) lo = hi = 0.0;  // nothing inside the window
-    }
+    if (gap_up <= gap_down) lo = gap_up, hi = above >= 2 ? *(up + 1) : a;
+    else hi = -gap_down, lo = below >= 2 ? *(up - 2) : -a;
+    if (lo >= a || hi <= -a) lo = hi = 0.0;  // nothing inside the window
     const bool open = (lo <= -a || hi >= a) && a < reach;
     if (!open) return hi - lo;
   }
@@ -131,7 +162,8 @@ void SweptPath::finish(RunSummary& out) const {
     if (j == 0) inside = bg::within(p, area);
     else if (crossings_between(probe, Point(reference_[j - 1].x, reference_[j - 1].y), p) % 2) inside = !inside;
     const double nx = -std::sin(r.theta), ny = std::cos(r.theta);  // the reference's left normal
-    width = std::max(width, width_at(probe, p, nx, ny, inside, std::min(window, reach_), reach_));
+    width = std::max(width, inside ? width_inside(probe, p, nx, ny, reach_)
+                                   : width_outside(probe, p, nx, ny, std::min(window, reach_), reach_));
   }
   out.swept_width_max = width;
 }

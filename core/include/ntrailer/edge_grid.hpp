@@ -35,6 +35,15 @@ class EdgeGrid {
   /// a superset of the edges that do.
   void candidates(double x0, double y0, double x1, double y1, Scratch& scratch, std::vector<const Edge*>& out) const;
 
+  /// One query of several segments (pieces of one line walked outward, swept_path.cpp): `begin`, then
+  /// per segment `more`, which appends to `out` the edges that may meet it and that no segment since
+  /// `begin` has reported (`out` is not cleared).
+  void begin(Scratch& scratch) const;
+  void more(double x0, double y0, double x1, double y1, Scratch& scratch, std::vector<const Edge*>& out) const;
+
+  /// The side of the cells.
+  double cell() const { return cell_; }
+
  private:
   /// The cells segment (x0, y0)–(x1, y1) passes through (with the margin), in grid units.
   template <class F>
