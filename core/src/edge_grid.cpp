@@ -6,7 +6,6 @@
 
 namespace ntrailer {
 namespace {
-constexpr double kMargin = 1e-6;  // of a cell: far above the rounding of the grid coordinates
 constexpr int kMaxCells = 2048;   // per axis
 }  // namespace
 
@@ -53,20 +52,16 @@ void EdgeGrid::candidates(double x0, double y0, double x1, double y1, Scratch& s
                           std::vector<const Edge*>& out) const {
   out.clear();
   begin(scratch);
-  more(x0, y0, x1, y1, scratch, out);
-}
-
-void EdgeGrid::begin(Scratch& scratch) const {
-  if (scratch.mark.size() != edges_.size()) scratch.mark.assign(edges_.size(), 0), scratch.query = 0;
-  ++scratch.query;
-}
-
-void EdgeGrid::more(double x0, double y0, double x1, double y1, Scratch& scratch, std::vector<const Edge*>& out) const {
   const std::uint32_t q = scratch.query;
   cover(x0, y0, x1, y1, [&](std::size_t c) {
     for (std::uint32_t i = start_[c]; i < start_[c + 1]; ++i)
       if (const std::uint32_t k = items_[i]; scratch.mark[k] != q) scratch.mark[k] = q, out.push_back(&edges_[k]);
   });
+}
+
+void EdgeGrid::begin(Scratch& scratch) const {
+  if (scratch.mark.size() != edges_.size()) scratch.mark.assign(edges_.size(), 0), scratch.query = 0;
+  ++scratch.query;
 }
 
 }  // namespace ntrailer

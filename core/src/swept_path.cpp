@@ -73,28 +73,19 @@ bool crossing(const EdgeGrid::Edge& e, const Point& p, double nx, double ny, dou
 /// the piece of the line inside the area that holds p, [l, h], l the last crossing of the boundary at
 /// s ≤ 0 and h the first at s > 0 (±reach when there is none within reach): the two that
 /// width_outside's doubling windows would close on for this p (the same bits). The crossings are
-/// looked up in pieces of the line two cells long, walked outward from p on each side until a
-/// crossing lies within the pieces walked: every edge that crosses the walked part is among the
-/// candidates (edge_grid.hpp), so none nearer is missed.
+/// looked up cell by cell outward from p on each side (EdgeGrid::walk) until one lies within the
+/// cells walked: every edge that crosses the walked part is among them, so none nearer is missed.
 double width_inside(Probe& probe, const Point& p, double nx, double ny, double reach) {
   double l = -HUGE_VAL, h = HUGE_VAL;
-  probe.grid.begin(probe.scratch);
-  const double step = 2 * probe.grid.cell();
-  for (const double side : {1.0, -1.0}) {
-    for (double t0 = 0.0;;) {
-      const double t1 = std::min(t0 + step, reach);
-      probe.hits.clear();
-      probe.grid.more(p.x() + side * t0 * nx, p.y() + side * t0 * ny, p.x() + side * t1 * nx, p.y() + side * t1 * ny,
-                      probe.scratch, probe.hits);
-      for (const EdgeGrid::Edge* e : probe.hits)
-        if (double c; crossing(*e, p, nx, ny, c)) {
-          if (c > 0) h = std::min(h, c);
-          else l = std::max(l, c);
-        }
-      if ((side > 0 ? h <= t1 : l >= -t1) || t1 >= reach) break;
-      t0 = t1;
+  const auto visit = [&](const EdgeGrid::Edge& e) {
+    if (double c; crossing(e, p, nx, ny, c)) {
+      if (c > 0) h = std::min(h, c);
+      else l = std::max(l, c);
     }
-  }
+  };
+  probe.grid.begin(probe.scratch);
+  probe.grid.walk(p.x(), p.y(), nx, ny, reach, probe.scratch, visit, [&](double t) { return h <= t; });
+  probe.grid.walk(p.x(), p.y(), -nx, -ny, reach, probe.scratch, visit, [&](double t) { return l >= -t; });
   return std::min(h, reach) - std::max(l, -reach);
 }
 

@@ -8,7 +8,9 @@
 // segment does not come near.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -35,16 +37,20 @@ class EdgeGrid {
   /// a superset of the edges that do.
   void candidates(double x0, double y0, double x1, double y1, Scratch& scratch, std::vector<const Edge*>& out) const;
 
-  /// One query of several segments (pieces of one line walked outward, swept_path.cpp): `begin`, then
-  /// per segment `more`, which appends to `out` the edges that may meet it and that no segment since
-  /// `begin` has reported (`out` is not cleared).
+  /// Starts a query of one or more walks: each edge is visited at most once until the next `begin`.
   void begin(Scratch& scratch) const;
-  void more(double x0, double y0, double x1, double y1, Scratch& scratch, std::vector<const Edge*>& out) const;
 
-  /// The side of the cells.
-  double cell() const { return cell_; }
+  /// The edges that may meet the ray (x, y) + t (dx, dy), 0 ≤ t ≤ t_max, not visited since `begin`:
+  /// visit(edge) for each, cell by cell outward from t = 0 — by columns of the grid, or by rows when
+  /// the ray is steeper than 45° (each column's, or row's, cells the ray's part over it passes, with
+  /// the margin) — asking enough(t) after each column with t the ray's end in it: every edge that
+  /// crosses the ray at t' ≤ t has been visited then. The walk stops when enough(t) is true.
+  template <class Visit, class Enough>
+  void walk(double x, double y, double dx, double dy, double t_max, Scratch& scratch, Visit&& visit, Enough&& enough) const;
 
  private:
+  static constexpr double kMargin = 1e-6;  // of a cell: far above the rounding of the grid coordinates
+
   /// The cells segment (x0, y0)–(x1, y1) passes through (with the margin), in grid units.
   template <class F>
   void cover(double x0, double y0, double x1, double y1, F&& f) const;
@@ -54,5 +60,32 @@ class EdgeGrid {
   int nx_ = 0, ny_ = 0;
   std::vector<std::uint32_t> start_, items_;  // cell c's edges: items_[start_[c] .. start_[c + 1])
 };
+
+template <class Visit, class Enough>
+void EdgeGrid::walk(double x, double y, double dx, double dy, double t_max, Scratch& scratch, Visit&& visit,
+                    Enough&& enough) const {
+  if (nx_ == 0) return;
+  const bool columns = std::abs(dx) >= std::abs(dy);  // the major axis a: columns (x), else rows (y)
+  const double a0 = (columns ? x - x0_ : y - y0_) / cell_, b0 = (columns ? y - y0_ : x - x0_) / cell_;
+  const double da = (columns ? dx : dy) / cell_, db = (columns ? dy : dx) / cell_;
+  const int na = columns ? nx_ : ny_, nb = columns ? ny_ : nx_, step = da >= 0 ? 1 : -1;
+  const auto clamp = [](double c, int n) { return static_cast<int>(std::clamp(c, 0.0, n - 1.0)); };
+  // the major cells from t = 0's to t_max's, each widened by the margin away from the other end
+  int k = static_cast<int>(std::floor(a0 - step * kMargin)), last = static_cast<int>(std::floor(a0 + t_max * da + step * kMargin));
+  if (step > 0 ? (last < 0 || k >= na) : (k < 0 || last >= na)) return;
+  k = std::clamp(k, 0, na - 1), last = std::clamp(last, 0, na - 1);
+  const std::uint32_t q = scratch.query;
+  for (double t_in = 0.0;; k += step) {
+    const double t_out = da != 0.0 ? std::min(t_max, (k + (step > 0) - a0) / da) : t_max;
+    const double b_in = b0 + t_in * db, b_out = b0 + t_out * db;
+    for (int r = clamp(std::min(b_in, b_out) - kMargin, nb), r1 = clamp(std::max(b_in, b_out) + kMargin, nb); r <= r1; ++r) {
+      const std::size_t c = columns ? static_cast<std::size_t>(r) * nx_ + k : static_cast<std::size_t>(k) * nx_ + r;
+      for (std::uint32_t i = start_[c]; i < start_[c + 1]; ++i)
+        if (const std::uint32_t e = items_[i]; scratch.mark[e] != q) scratch.mark[e] = q, visit(edges_[e]);
+    }
+    if (k == last || enough(t_out)) return;
+    t_in = std::max(t_out, 0.0);
+  }
+}
 
 }  // namespace ntrailer
