@@ -1,6 +1,8 @@
 // EdgeGrid (edge_grid.hpp): the candidates of a segment hold every edge that meets it (Boost.Geometry's
 // intersects, touching included), each once — on a random outline of short chords and long slanted
-// edges, and on a lattice of edges along the cell sides, where rounding decides which cell a point is in.
+// edges, and on a lattice of edges along the cell sides, where rounding decides which cell a point is in;
+// and so do the edges a walk along the same segment as a ray visits before it stops (EdgeGrid::walk),
+// for every part of the ray walked.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,7 +22,37 @@ using Segment = bg::model::segment<Point>;
 
 Segment segment_of(const EdgeGrid::Edge& e) { return {Point(e[0], e[1]), Point(e[2], e[3])}; }
 
-/// Checks the candidates of every query against all edges; returns how many edges met a query.
+/// Walks each query (x0, y0) + t (x1 − x0, y1 − y0), 0 ≤ t ≤ 1, stopping at every column in turn: when
+/// enough(t) stops it, every edge that meets the part t' ≤ t was visited, each once; returns how many
+/// edges met such a part.
+int check_walks(const EdgeGrid& grid, const std::vector<EdgeGrid::Edge>& queries) {
+  EdgeGrid::Scratch scratch;
+  int met = 0;
+  for (const EdgeGrid::Edge& q : queries)
+    for (int stop_at = 1;; ++stop_at) {  // stop after stop_at columns (or rows)
+      std::vector<const EdgeGrid::Edge*> got;
+      int columns = 0;
+      double t_end = 1.0;
+      grid.begin(scratch);
+      grid.walk(q[0], q[1], q[2] - q[0], q[3] - q[1], 1.0, scratch, [&](const EdgeGrid::Edge& e) { got.push_back(&e); },
+                [&](double t) { return ++columns == stop_at ? (t_end = t, true) : false; });
+      const std::set<const EdgeGrid::Edge*> unique(got.begin(), got.end());
+      EXPECT_EQ(unique.size(), got.size()) << "an edge visited twice";
+      const double t = std::clamp(t_end, 0.0, 1.0);
+      const Segment walked(Point(q[0], q[1]), Point(q[0] + t * (q[2] - q[0]), q[1] + t * (q[3] - q[1])));
+      for (const EdgeGrid::Edge& e : grid.edges())
+        if (bg::intersects(segment_of(e), walked)) {
+          ++met;
+          EXPECT_TRUE(unique.count(&e)) << "walk missed edge (" << e[0] << ", " << e[1] << ")-(" << e[2] << ", " << e[3]
+                                        << ") of query (" << q[0] << ", " << q[1] << ")-(" << q[2] << ", " << q[3] << ") at t = " << t;
+        }
+      if (columns < stop_at || stop_at == 4) break;  // the whole ray walked, or enough stops checked
+    }
+  return met;
+}
+
+/// Checks the candidates of every query against all edges, then its walks; returns how many edges met
+/// a query or a walked part.
 int check(const EdgeGrid& grid, const std::vector<EdgeGrid::Edge>& queries) {
   EdgeGrid::Scratch scratch;
   std::vector<const EdgeGrid::Edge*> got;
@@ -36,7 +68,7 @@ int check(const EdgeGrid& grid, const std::vector<EdgeGrid::Edge>& queries) {
                                       << ") of query (" << q[0] << ", " << q[1] << ")-(" << q[2] << ", " << q[3] << ")";
       }
   }
-  return met;
+  return met + check_walks(grid, queries);
 }
 
 TEST(EdgeGrid, CandidatesHoldEveryEdgeASegmentMeets) {
