@@ -41,6 +41,10 @@ struct TracedPath::Index {
   std::vector<Box> quarters;                // quarter q bounds chords [q·kQuarter, (q + 1)·kQuarter)
   std::vector<std::array<double, 2>> open;  // the samples since the last vertex: the growing last chord
   std::size_t hint = 0;                     // the last query's nearest box: where the path was
+  // The query's squared distances, measured by nearest_box and reused by nearest: to each group, and
+  // to each box of the groups it scanned (scanned[g] = 1).
+  std::vector<double> group_d, box_d;
+  std::vector<char> scanned;
 
   /// The box nearest to (x, y) by its squared distance, the lowest index among equals (boxes not
   /// empty). A group's distance is never above its boxes' (min/max and the rounded differences are
@@ -49,10 +53,12 @@ struct TracedPath::Index {
   std::size_t nearest_box(double x, double y) {
     std::size_t best = std::min(hint, boxes.size() - 1);
     double best_d = boxes[best].distance2(x, y);
+    group_d.resize(groups.size()), box_d.resize(boxes.size()), scanned.assign(groups.size(), 0);
     for (std::size_t g = 0; g < groups.size(); ++g) {
-      if (groups[g].distance2(x, y) > best_d) continue;
+      if ((group_d[g] = groups[g].distance2(x, y)) > best_d) continue;
+      scanned[g] = 1;
       for (std::size_t b = g * kBlock; b < std::min(boxes.size(), (g + 1) * kBlock); ++b)
-        if (const double d = boxes[b].distance2(x, y); d < best_d || (d == best_d && b < best)) best = b, best_d = d;
+        if (const double d = box_d[b] = boxes[b].distance2(x, y); d < best_d || (d == best_d && b < best)) best = b, best_d = d;
     }
     return hint = best;
   }
@@ -76,9 +82,9 @@ struct TracedPath::Index {
     const std::size_t first = nearest_box(p.x(), p.y());  // its chords bound the others'
     visit(first);
     for (std::size_t g = 0; g < groups.size(); ++g) {
-      if (groups[g].distance2(p.x(), p.y()) > best_d * (1.0 + 1e-9)) continue;
+      if (group_d[g] > best_d * (1.0 + 1e-9)) continue;
       for (std::size_t b = g * kBlock; b < std::min(boxes.size(), (g + 1) * kBlock); ++b)
-        if (b != first && boxes[b].distance2(p.x(), p.y()) <= best_d * (1.0 + 1e-9)) visit(b);
+        if (b != first && (scanned[g] ? box_d[b] : boxes[b].distance2(p.x(), p.y())) <= best_d * (1.0 + 1e-9)) visit(b);
     }
     return {best, best_d};
   }
