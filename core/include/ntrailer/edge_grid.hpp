@@ -71,7 +71,9 @@ void EdgeGrid::walk(double x, double y, double dx, double dy, double t_max, Scra
   const int na = columns ? nx_ : ny_, nb = columns ? ny_ : nx_, step = da >= 0 ? 1 : -1;
   const auto clamp = [](double c, int n) { return static_cast<int>(std::clamp(c, 0.0, n - 1.0)); };
   // the major cells from t = 0's to t_max's, each widened by the margin away from the other end
-  int k = static_cast<int>(std::floor(a0 - step * kMargin)), last = static_cast<int>(std::floor(a0 + t_max * da + step * kMargin));
+  // (−1 and na stand for any cell before and after the grid's: no int overflow far outside it)
+  const auto index = [na](double a) { return static_cast<int>(std::clamp(std::floor(a), -1.0, static_cast<double>(na))); };
+  int k = index(a0 - step * kMargin), last = index(a0 + t_max * da + step * kMargin);
   if (step > 0 ? (last < 0 || k >= na) : (k < 0 || last >= na)) return;
   k = std::clamp(k, 0, na - 1), last = std::clamp(last, 0, na - 1);
   const std::uint32_t q = scratch.query;
