@@ -3,8 +3,8 @@
 binaries run interleaved, one process at a time, on the runs of that section; per binary and run the
 median CPU time (user + system of the child, from wait4) and wall time, each with its interquartile
 range over --runs repetitions. The metrics' cost of a binary is its median over the first binary's (give first a
-build without the metrics observers, e.g. simulator.cpp with InputMetrics, PathMetrics and
-SweptPath taken out of the observer list). A binary given as BINARY@LIBDIR runs with
+build without the metrics: tests/bench/no_metrics.patch, which also leaves the writer thread's
+off-tracking and swept path out). A binary given as BINARY@LIBDIR runs with
 LD_LIBRARY_PATH=LIBDIR (ahead of its RUNPATH): another build's libntrailer_core.so, e.g. the one
 without the observers, under a binary of the same commit, when only that library was rebuilt.
 
