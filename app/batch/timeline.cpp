@@ -33,6 +33,7 @@ void timeline_cpu() {
   ::getrusage(RUSAGE_SELF, &u);
   const auto us = [](const timeval& t) { return static_cast<long>(t.tv_sec) * 1000000 + t.tv_usec; };
   timeline_mark("cpu us", us(u.ru_utime) + us(u.ru_stime));
+  timeline_mark("sys us", us(u.ru_stime));  // of it in the kernel (page faults, system calls)
   timeline_mark("minflt", u.ru_minflt);   // page faults served without I/O (copy-on-write after fork among them)
   timeline_mark("nvcsw", u.ru_nvcsw);     // context switches: waits (a read or poll that blocked)
   timeline_mark("nivcsw", u.ru_nivcsw);   // context switches: preempted

@@ -12,8 +12,9 @@ namespace ntrailer {
 /// it must not mark before it has closed what it inherited (its first mark opens the file).
 void timeline_mark(const char* event, long index = -1);
 
-/// Marks "cpu us": the calling process's CPU time so far (user + system); then "minflt", "nvcsw"
-/// and "nivcsw": its page faults, and its voluntary and involuntary context switches so far.
+/// Marks "cpu us": the calling process's CPU time so far (user + system), "sys us": its system
+/// part; then "minflt", "nvcsw" and "nivcsw": its page faults, and its voluntary and involuntary
+/// context switches so far.
 void timeline_cpu();
 
 }  // namespace ntrailer

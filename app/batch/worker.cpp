@@ -283,6 +283,7 @@ Worker start_worker(const std::vector<BatchRun>& runs, const BatchOptions& o) {
     timeline_cpu();
     ::_exit(0);
   }
+  timeline_mark("forked");  // (the fork's own cost, in the batch process)
   ::close(down[0]);
   ::close(up[1]);
   Worker w;

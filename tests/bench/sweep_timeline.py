@@ -77,6 +77,9 @@ def phases(events, batch_pid):
     out["to fork"] = ms(opened[0] if opened else first("planned"), forks[0])
     ups = [ms(f, first("run", w)) for f, w in zip(forks, workers)]
     out["worker up"] = statistics.median(ups)
+    forked = [t for t, p, e, _ in events if e == "forked" and p == batch_pid]  # builds since sweep10
+    if forked:  # its parts: the fork in the batch process; the worker's start until its first run
+        out["worker up: fork"] = statistics.median(ms(f, g) for f, g in zip(forks, forked))
     out["runs"] = ms(first("run"), last("answer"))
     done = max(t for t, p, e, _ in events if p == batch_pid and e in ("aggregated", "exported"))
     cpu = {p: v / 1000 for t, p, e, v in events if e == "cpu us"}
@@ -117,6 +120,10 @@ def phases(events, batch_pid):
     out["idle at the tail"] = max(tail)
     out["cpu, batch process"] = cpu[batch_pid]
     out["cpu per worker"] = statistics.mean(cpu[w] for w in workers)
+    sys_ms = {p: v / 1000 for t, p, e, v in events if e == "sys us"}  # builds since sweep10
+    if sys_ms:
+        out["cpu sys, batch process"] = sys_ms[batch_pid]
+        out["cpu sys per worker"] = statistics.mean(sys_ms[w] for w in workers)
     for name, what in (("minflt", "page faults"), ("nvcsw", "waits"), ("nivcsw", "preempted")):
         counts = {p: v for t, p, e, v in events if e == name}  # builds since sweep5 (timeline_cpu)
         if counts:
