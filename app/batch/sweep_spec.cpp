@@ -5,6 +5,7 @@
 #include <random>
 
 #include "config.hpp"
+#include "first_draws.hpp"
 #include "ntrailer/error.hpp"
 #include "ntrailer/random.hpp"
 #include "ntrailer/shortest.hpp"
@@ -159,15 +160,23 @@ std::vector<BatchRun> plan(const SweepSpec& s, const std::filesystem::path& out,
   std::vector<BatchRun> p;
   p.reserve(total / shard_n + 1);
   const std::filesystem::path runs_dir = out / "runs";  // (a path is parsed again at each /)
+  std::size_t grid_keys = 0, grid_cells = 0;  // a run's overrides and columns, reserved at once (no regrowth)
+  for (const Axis& a : s.grid)
+    for (const GridKey& key : a.keys) {
+      ++grid_keys;
+      grid_cells += key.columns.size();
+    }
   for (std::size_t k = shard_i; k < total; k += shard_n) {
     BatchRun& b = p.emplace_back();
     const std::uint64_t seed = splitmix64(s.seed ^ splitmix64(k)) >> 1;  // fits a YAML integer
-    std::mt19937_64 g(seed);
+    FirstDraws g(seed);  // std::mt19937_64's numbers
     const std::string id = std::to_string(k);
     b.id = std::string(width - id.size(), '0') + id;
     b.config = s.base;
     if (folders) b.out = runs_dir / b.id;
+    b.sets.reserve(s.sets.size() + grid_keys + s.random.size() + 1);
     b.sets = s.sets;
+    b.columns.reserve(1 + grid_cells + s.random.size());
     b.columns.push_back(static_cast<long long>(seed));
     std::size_t g_index = k / static_cast<std::size_t>(s.samples);
     std::vector<std::size_t> at(s.grid.size());

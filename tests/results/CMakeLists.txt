@@ -7,7 +7,8 @@ set_target_properties(ntrailer_tracker_hanging PROPERTIES LIBRARY_OUTPUT_DIRECTO
 add_executable(ntrailer_results_tests test_csv.cpp test_summary_schema.cpp test_results_db.cpp
                                       test_resume_key.cpp
                                       test_row_thread.cpp
-                                      test_result_cells.cpp)
+                                      test_result_cells.cpp
+                                      test_first_draws.cpp)
 target_link_libraries(ntrailer_results_tests PRIVATE ntrailer_batch GTest::gtest_main)
 ntrailer_precompile_headers(ntrailer_results_tests <gtest/gtest.h> <nlohmann/json.hpp>)
 ntrailer_no_unity(test_row_thread.cpp)  # unity builds (CMakeLists.txt): temp() as another test file
