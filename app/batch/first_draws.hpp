@@ -9,7 +9,7 @@
 
 #include <array>
 #include <cstdint>
-#include <optional>
+#include <memory>
 #include <random>
 
 namespace ntrailer {
@@ -26,7 +26,7 @@ class FirstDraws {
   static constexpr std::size_t kShift = std::mt19937_64::shift_size;  // 156 (m); the state has 312 words (n)
   std::array<result_type, std::mt19937_64::state_size> x_{};  // the seeded words 0 ... seeded_ - 1
   std::size_t seeded_ = 1, drawn_ = 0;
-  std::optional<std::mt19937_64> rest_;  // from draw kShift on
+  std::unique_ptr<std::mt19937_64> rest_;  // from draw kShift on (rarely: not on the stack of every plan)
 };
 
 inline FirstDraws::result_type FirstDraws::operator()() {
@@ -34,7 +34,7 @@ inline FirstDraws::result_type FirstDraws::operator()() {
   const std::size_t k = drawn_++;
   if (k >= kShift) {  // the words twisted so far are needed too: the standard engine, advanced to here
     if (!rest_) {
-      rest_.emplace(x_[0]);
+      rest_ = std::make_unique<std::mt19937_64>(x_[0]);
       rest_->discard(kShift);
     }
     return (*rest_)();
