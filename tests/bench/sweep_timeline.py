@@ -9,7 +9,8 @@ spawn of the process to its reaping, into phases (milliseconds, medians over --r
   plan        reading the sweep file, planning the runs
   db before   the database opened (and created) before the workers start
   to fork     the rest until the first worker is forked (resume check, stored keys)
-  worker up   each fork -> its worker's first run starts (median of the workers)
+  worker up   each fork -> its worker's first run starts (median of the workers); with a build that
+              marks "forked", "worker up: fork" is its part in the batch process (the fork call)
   first run   (with a build that marks "loaded") how much longer a worker's first run takes than its
               median run: loading (config read, plugins loaded, resume key) and the rest (simulation)
   runs        first run started -> last run answered (the parallel part)
@@ -18,7 +19,8 @@ spawn of the process to its reaping, into phases (milliseconds, medians over --r
 
 and, inside `runs`: each worker's busy time (run -> ran), its waiting between a run it answered and
 the next it started (the round trip through the batch process), and its idle time at the tail;
-and the CPU time of the batch process and of each worker; with a build that marks them, their
+and the CPU time of the batch process and of each worker (and its system part, "cpu sys", with a
+build that marks "sys us"); with a build that marks them, their
 page faults and context switches (waits: voluntary, preempted: involuntary) and the batch
 process's wake-ups (polls that returned).
 
