@@ -13,12 +13,13 @@
 #include <vector>
 
 #include "results_db.hpp"
+#include "shared_path.hpp"
 
 namespace ntrailer {
 
 struct BatchRun {
   std::string id;
-  std::filesystem::path config;
+  SharedPath config;              // the config file (shared by the runs that name the same one)
   std::vector<std::string> sets;  // KEY.PATH=VALUE overrides
   std::filesystem::path out;      // the run's folder (used only with BatchOptions::keep_runs; a sweep plans it only then)
   std::vector<Cell> columns;      // the values of the batch's own columns (batch_columns)

@@ -82,7 +82,7 @@ std::string tree_text(const YAML::Node& root) {
 }
 
 std::string resume_key(const Config& c, const std::string& tree, const BatchRun& r, const BatchOptions& o) {
-  std::string s = "config " + std::filesystem::absolute(r.config).string() + "\n" + tree + "\n" + binary_identity();
+  std::string s = "config " + std::filesystem::absolute(r.config.path()).string() + "\n" + tree + "\n" + binary_identity();
   for (const auto& p : o.plugin_paths) s += "plugin-path " + p + "\n";
   for (const PluginChoice* p : {&c.tracker, &c.controller_plugin, &c.reference_plugin})
     if (p->plugin) s += plugin_identity(p->plugin->file);
@@ -91,7 +91,7 @@ std::string resume_key(const Config& c, const std::string& tree, const BatchRun&
 }
 
 std::string refused_key(const BatchRun& r, const BatchOptions& o) {
-  std::ifstream in(r.config, std::ios::binary);
+  std::ifstream in(r.config.path(), std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();
   std::string s = "refused\n" + r.config.string() + "\n" + text.str() + "\n" + binary_identity();

@@ -159,6 +159,7 @@ std::vector<BatchRun> plan(const SweepSpec& s, const std::filesystem::path& out,
   const int width = std::max<int>(5, static_cast<int>(std::to_string(total).size()));
   std::vector<BatchRun> p;
   p.reserve(total / shard_n + 1);
+  const SharedPath base(s.base);  // one path for every run, not a copy each
   const std::filesystem::path runs_dir = out / "runs";  // (a path is parsed again at each /)
   std::size_t grid_keys = 0, grid_cells = 0;  // a run's overrides and columns, reserved at once (no regrowth)
   for (const Axis& a : s.grid)
@@ -172,7 +173,7 @@ std::vector<BatchRun> plan(const SweepSpec& s, const std::filesystem::path& out,
     FirstDraws g(seed);  // std::mt19937_64's numbers
     const std::string id = std::to_string(k);
     b.id = std::string(width - id.size(), '0') + id;
-    b.config = s.base;
+    b.config = base;
     if (folders) b.out = runs_dir / b.id;
     b.sets.reserve(s.sets.size() + grid_keys + s.random.size() + 1);
     b.sets = s.sets;
