@@ -9,7 +9,8 @@ spawn of the process to its reaping, into phases (milliseconds, medians over --r
   plan        reading the sweep file, planning the runs
   db before   the database opened (and created) before the workers start
   to fork     the rest until the first worker is forked (resume check, stored keys)
-  worker up   each fork -> its worker's first run starts (median of the workers)
+  worker up   each fork -> its worker's first run starts (median of the workers); with a build that
+              marks "forked", "worker up: fork" is its part in the batch process (the fork call)
   first run   (with a build that marks "loaded") how much longer a worker's first run takes than its
               median run: loading (config read, plugins loaded, resume key) and the rest (simulation)
   runs        first run started -> last run answered (the parallel part)
@@ -18,7 +19,8 @@ spawn of the process to its reaping, into phases (milliseconds, medians over --r
 
 and, inside `runs`: each worker's busy time (run -> ran), its waiting between a run it answered and
 the next it started (the round trip through the batch process), and its idle time at the tail;
-and the CPU time of the batch process and of each worker; with a build that marks them, their
+and the CPU time of the batch process and of each worker (and its system part, "cpu sys", with a
+build that marks "sys us"); with a build that marks them, their
 page faults and context switches (waits: voluntary, preempted: involuntary) and the batch
 process's wake-ups (polls that returned).
 
@@ -77,6 +79,9 @@ def phases(events, batch_pid):
     out["to fork"] = ms(opened[0] if opened else first("planned"), forks[0])
     ups = [ms(f, first("run", w)) for f, w in zip(forks, workers)]
     out["worker up"] = statistics.median(ups)
+    forked = [t for t, p, e, _ in events if e == "forked" and p == batch_pid]  # builds since sweep10
+    if forked:  # its parts: the fork in the batch process; the worker's start until its first run
+        out["worker up: fork"] = statistics.median(ms(f, g) for f, g in zip(forks, forked))
     out["runs"] = ms(first("run"), last("answer"))
     done = max(t for t, p, e, _ in events if p == batch_pid and e in ("aggregated", "exported"))
     cpu = {p: v / 1000 for t, p, e, v in events if e == "cpu us"}
@@ -117,6 +122,10 @@ def phases(events, batch_pid):
     out["idle at the tail"] = max(tail)
     out["cpu, batch process"] = cpu[batch_pid]
     out["cpu per worker"] = statistics.mean(cpu[w] for w in workers)
+    sys_ms = {p: v / 1000 for t, p, e, v in events if e == "sys us"}  # builds since sweep10
+    if sys_ms:
+        out["cpu sys, batch process"] = sys_ms[batch_pid]
+        out["cpu sys per worker"] = statistics.mean(sys_ms[w] for w in workers)
     for name, what in (("minflt", "page faults"), ("nvcsw", "waits"), ("nivcsw", "preempted")):
         counts = {p: v for t, p, e, v in events if e == name}  # builds since sweep5 (timeline_cpu)
         if counts:
