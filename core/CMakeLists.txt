@@ -21,6 +21,7 @@ add_library(ntrailer_core SHARED
   src/step_times.cpp
   src/parameters.cpp
   src/plant.cpp
+  src/plant_segments.cpp
   src/path_reference.cpp
   src/path_clock.cpp
   src/quintic_spline.cpp

@@ -74,9 +74,9 @@ void RowThread::write_block(std::vector<double>& block) {
     const LogRecord r = layout_.view(row);
     write_timeseries_row(csv_, r);
     if (!plant_ || !r.sampled) continue;
-    const std::vector<Posture<double>> segments = plant_->segments(r.q);
-    if (off_) off_->add(segments, r.v0);
-    if (swept_) swept_->add(segments, r.ref);
+    plant_->segments(r.q, segments_);  // reused: no allocation per row
+    if (off_) off_->add(segments_, r.v0);
+    if (swept_) swept_->add(segments_, r.ref);
   }
 }
 

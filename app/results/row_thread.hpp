@@ -63,6 +63,7 @@ class RowThread {
   const Plant* plant_;
   std::optional<OffTracking> off_;  // the output thread's own
   std::optional<SweptPath> swept_;  // the output thread's own
+  std::vector<Posture<double>> segments_;  // the sampled row's postures (Plant::segments), reused
   RunSummary swept_result_;         // its swept_area, swept_width_max: set by the thread at the end
   std::size_t block_size_;
   BlockQueue queue_;

@@ -3,7 +3,7 @@
 namespace ntrailer {
 
 std::optional<LoopStop> SampledSegments::on_sample(const LoopState& s) {
-  if (sampled(s.k())) latest_ = plant_.segments(s.continuous());
+  if (sampled(s.k())) plant_.segments(s.continuous(), latest_);
   return std::nullopt;
 }
 

@@ -27,10 +27,29 @@ struct Box {
   }
   /// The squared distance from (x, y) to the box.
   double distance2(double x, double y) const {
-    const double dx = std::max({x0 - x, 0.0, x - x1}), dy = std::max({y0 - y, 0.0, y - y1});
+    const double dx = std::max(std::max(x0 - x, 0.0), x - x1), dy = std::max(std::max(y0 - y, 0.0), y - y1);
     return dx * dx + dy * dy;
   }
 };
+
+/// bg::comparable_distance(p, s) of a point and a segment, its bits: Boost's projected-point strategy
+/// (strategies/cartesian/distance_projected_point.hpp) with the squared Pythagoras of its points,
+/// written out so that the search's inner loop is a few multiplications (the unit test compares the
+/// search with Boost's on every query).
+[[gnu::always_inline]] inline double chord_distance2(const Point& p, const Segment& s) {
+  const double x1 = s.first.x(), y1 = s.first.y(), x2 = s.second.x(), y2 = s.second.y();
+  const double vx = x2 - x1, vy = y2 - y1, wx = p.x() - x1, wy = p.y() - y1;
+  const auto squared = [&](double x, double y) {
+    const double dy = p.y() - y, dx = p.x() - x;
+    return dy * dy + dx * dx;  // compute_pythagoras<2>: the last coordinate first (+ 0 changes no bit)
+  };
+  const double c1 = wx * vx + wy * vy;
+  if (c1 <= 0.0) return squared(x1, y1);
+  const double c2 = vx * vx + vy * vy;
+  if (c2 <= c1) return squared(x2, y2);
+  const double b = c1 / c2;
+  return squared(x1 + vx * b, y1 + vy * b);
+}
 }  // namespace
 
 struct TracedPath::Index {
@@ -40,53 +59,34 @@ struct TracedPath::Index {
   std::vector<Box> groups;                  // group g bounds boxes [g·kBlock, (g + 1)·kBlock)
   std::vector<Box> quarters;                // quarter q bounds chords [q·kQuarter, (q + 1)·kQuarter)
   std::vector<std::array<double, 2>> open;  // the samples since the last vertex: the growing last chord
-  std::size_t hint = 0;                     // the last query's nearest box: where the path was
-  // The query's squared distances, measured by nearest_box and reused by nearest: to each group, and
-  // to each box of the groups it scanned (scanned[g] = 1).
-  std::vector<double> group_d, box_d;
-  std::vector<char> scanned;
-
-  /// The box nearest to (x, y) by its squared distance, the lowest index among equals (boxes not
-  /// empty). A group's distance is never above its boxes' (min/max and the rounded differences are
-  /// monotone), so a group farther than the best box so far holds no better and no equal box
-  /// of a lower index than the best: the last query's box, measured first, makes most groups skip.
-  std::size_t nearest_box(double x, double y) {
-    std::size_t best = std::min(hint, boxes.size() - 1);
-    double best_d = boxes[best].distance2(x, y);
-    group_d.resize(groups.size()), box_d.resize(boxes.size()), scanned.assign(groups.size(), 0);
-    for (std::size_t g = 0; g < groups.size(); ++g) {
-      if ((group_d[g] = groups[g].distance2(x, y)) > best_d) continue;
-      scanned[g] = 1;
-      for (std::size_t b = g * kBlock; b < std::min(boxes.size(), (g + 1) * kBlock); ++b)
-        if (const double d = box_d[b] = boxes[b].distance2(x, y); d < best_d || (d == best_d && b < best)) best = b, best_d = d;
-    }
-    return hint = best;
-  }
+  std::size_t hint = 0;                     // the last query's nearest chord: where the path was
 
   /// The finished chord nearest to p by Boost.Geometry's comparable distance (what an R-tree's
-  /// nearest query compares), and that distance; chords.size() when there is none. Exact: a box is
-  /// skipped only when it is farther than the best chord so far (with a margin for rounding), and so
-  /// is a group of boxes or a quarter of a box. The nearest box is searched first, then the others in
-  /// order; the first chord of the least distance in that order wins.
+  /// nearest query compares), the lowest index among equals, and that distance; chords.size() when
+  /// there is none. Exact: the last query's nearest chord and its neighbours are measured first (the
+  /// follower moved on by a sample, so the best is there or close), then a group of boxes, a box or a
+  /// quarter of a box is skipped when it is farther than the best chord so far (with a margin for
+  /// rounding: a box's distance is never above its chords' but for rounding), so only the few boxes
+  /// near the best chord are opened.
   std::pair<std::size_t, double> nearest(const Point& p) {
-    std::size_t best = chords.size();
-    double best_d = HUGE_VAL;
-    if (boxes.empty()) return {best, best_d};
-    const auto visit = [&](std::size_t b) {  // a box's chords, a quarter skipped as a box is
-      for (std::size_t q = b * (kBlock / kQuarter); q < std::min(quarters.size(), (b + 1) * (kBlock / kQuarter)); ++q) {
-        if (quarters[q].distance2(p.x(), p.y()) > best_d * (1.0 + 1e-9)) continue;
-        for (std::size_t i = q * kQuarter; i < std::min(chords.size(), (q + 1) * kQuarter); ++i)
-          if (const double d = bg::comparable_distance(p, chords[i]); d < best_d) best = i, best_d = d;
-      }
+    if (chords.empty()) return {chords.size(), HUGE_VAL};
+    std::size_t best = std::min(hint, chords.size() - 1);
+    double best_d = chord_distance2(p, chords[best]), bound = best_d * (1.0 + 1e-9);
+    const auto measure = [&](std::size_t i) {
+      if (const double d = chord_distance2(p, chords[i]); d < best_d || (d == best_d && i < best))
+        best = i, best_d = d, bound = best_d * (1.0 + 1e-9);
     };
-    const std::size_t first = nearest_box(p.x(), p.y());  // its chords bound the others'
-    visit(first);
+    for (std::size_t i = best > 2 ? best - 2 : 0; i < std::min(chords.size(), best + 4); ++i) measure(i);
     for (std::size_t g = 0; g < groups.size(); ++g) {
-      if (group_d[g] > best_d * (1.0 + 1e-9)) continue;
-      for (std::size_t b = g * kBlock; b < std::min(boxes.size(), (g + 1) * kBlock); ++b)
-        if (b != first && (scanned[g] ? box_d[b] : boxes[b].distance2(p.x(), p.y())) <= best_d * (1.0 + 1e-9)) visit(b);
+      if (groups[g].distance2(p.x(), p.y()) > bound) continue;
+      for (std::size_t b = g * kBlock; b < std::min(boxes.size(), (g + 1) * kBlock); ++b) {
+        if (boxes[b].distance2(p.x(), p.y()) > bound) continue;
+        for (std::size_t q = b * (kBlock / kQuarter); q < std::min(quarters.size(), (b + 1) * (kBlock / kQuarter)); ++q)
+          if (quarters[q].distance2(p.x(), p.y()) <= bound)
+            for (std::size_t i = q * kQuarter; i < std::min(chords.size(), (q + 1) * kQuarter); ++i) measure(i);
+      }
     }
-    return {best, best_d};
+    return {hint = best, best_d};
   }
 };
 
@@ -116,7 +116,7 @@ std::optional<double> TracedPath::abreast_distance(double x, double y) {
   const Point p(x, y);
   const Segment last(Point(d.open.front()[0], d.open.front()[1]), Point(d.open.back()[0], d.open.back()[1]));
   const auto [i, di] = d.nearest(p);
-  const bool is_last = i == d.chords.size() || bg::comparable_distance(p, last) < di;
+  const bool is_last = i == d.chords.size() || chord_distance2(p, last) < di;
   const Segment& s = is_last ? last : d.chords[i];
   const long index = is_last ? static_cast<long>(d.chords.size()) : static_cast<long>(i);
   const double ax = bg::get<0, 0>(s), ay = bg::get<0, 1>(s);

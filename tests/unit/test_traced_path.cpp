@@ -59,5 +59,34 @@ TEST(TracedPath, NearestChordIsTheBruteForceOne) {
   EXPECT_GT(abreast, 2500);
 }
 
+TEST(TracedPath, TiesGoToTheLowestIndexAsInTheBruteForce) {
+  // A lattice walk (unit steps, turns of ±90°, so it touches and runs along itself) queried at
+  // quarter-lattice points: many chords at exactly equal distances, the lowest index wins in both
+  // (its u decides "abreast"), and every distance the brute force's bits. A straight run is one
+  // chord even at tolerance 0 (its samples lie on it exactly): the test's polyline merges it too.
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<int> turn(-1, 1), quarter(-8, 8);
+  TracedPath path;
+  std::vector<Point> pts;
+  int x = 0, y = 0, dir = 0, abreast = 0;
+  const int dx[] = {1, 0, -1, 0}, dy[] = {0, 1, 0, -1};
+  for (int k = 0; k < 2000; ++k) {
+    const int before = dir;
+    dir = (dir + 4 + turn(rng)) % 4;
+    x += dx[dir], y += dy[dir];
+    path.append(x, y);
+    if (pts.size() >= 2 && dir == before) pts.back() = Point(x, y);
+    else pts.emplace_back(x, y);
+    const double qx = x + 0.25 * quarter(rng), qy = y + 0.25 * quarter(rng);
+    const std::optional<double> got = path.abreast_distance(qx, qy), want = brute_force(pts, qx, qy);
+    ASSERT_EQ(got.has_value(), want.has_value()) << "sample " << k;
+    if (want) {
+      ASSERT_EQ(*got, *want) << "sample " << k;
+      ++abreast;
+    }
+  }
+  EXPECT_GT(abreast, 1000);
+}
+
 }  // namespace
 }  // namespace ntrailer

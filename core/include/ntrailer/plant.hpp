@@ -34,6 +34,8 @@ class Plant {
 
   /// Posture of every segment, index 0 = tractor … N = last trailer (for drawing and tests).
   std::vector<Posture<double>> segments(std::span<const double> q) const;
+  /// The same into `out` (resized to N + 1; its storage reused: no allocation per sample).
+  void segments(std::span<const double> q, std::vector<Posture<double>>& out) const;
 
  private:
   std::vector<double> L_;

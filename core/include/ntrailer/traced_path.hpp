@@ -3,10 +3,10 @@
 // a run's circle of radius R sampled every Δt is a polyline within R(ωΔt)²/8 of it anyway), so a
 // straight or gently curved path keeps few vertices. The finished chords are kept in order with a
 // bounding box per 16 consecutive chords (consecutive chords lie close together, so the boxes are
-// tight) and one per 16 consecutive boxes: a query finds the nearest box (starting from the last
-// query's, as the follower moves on along the path, so the far groups of boxes are skipped whole),
-// then measures only the chords of the boxes (and of their quarters, a box per 4 chords) nearer
-// than the best chord so far — the nearest chord exactly, as an R-tree's nearest query finds it, at
+// tight) and one per 16 consecutive boxes: a query first measures the last query's nearest chord and
+// its neighbours (the follower moves on along the path by a sample), then opens only the groups of
+// boxes, the boxes and their quarters (a box per 4 chords) nearer than the best chord so far — the
+// nearest chord exactly, as an R-tree's nearest query finds it (the lowest index among equals), at
 // a fraction of its cost (no allocation per query; runs in SIMD lanes ask every lane's paths every
 // logged sample). The last chord, which still grows, is kept beside them.
 #pragma once
