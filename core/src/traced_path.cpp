@@ -63,7 +63,7 @@ struct TracedPath::Index {
 
   /// The finished chord nearest to p by Boost.Geometry's comparable distance (what an R-tree's
   /// nearest query compares), the lowest index among equals, and that distance; chords.size() when
-  /// there is none. Exact: the last query's nearest chord and its neighbours are measured first (the
+  /// there is none. Exact: the last query's nearest chord and the next are measured first (the
   /// follower moved on by a sample, so the best is there or close), then a group of boxes, a box or a
   /// quarter of a box is skipped when it is farther than the best chord so far (with a margin for
   /// rounding: a box's distance is never above its chords' but for rounding), so only the few boxes
@@ -76,7 +76,7 @@ struct TracedPath::Index {
       if (const double d = chord_distance2(p, chords[i]); d < best_d || (d == best_d && i < best))
         best = i, best_d = d, bound = best_d * (1.0 + 1e-9);
     };
-    for (std::size_t i = best > 2 ? best - 2 : 0; i < std::min(chords.size(), best + 4); ++i) measure(i);
+    if (best + 1 < chords.size()) measure(best + 1);  // where the follower moves on to
     for (std::size_t g = 0; g < groups.size(); ++g) {
       if (groups[g].distance2(p.x(), p.y()) > bound) continue;
       for (std::size_t b = g * kBlock; b < std::min(boxes.size(), (g + 1) * kBlock); ++b) {
