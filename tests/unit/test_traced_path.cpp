@@ -65,7 +65,7 @@ TEST(TracedPath, TiesGoToTheLowestIndexAsInTheBruteForce) {
   // (its u decides "abreast"), and every distance the brute force's bits. A straight run is one
   // chord even at tolerance 0 (its samples lie on it exactly): the test's polyline merges it too.
   std::mt19937_64 rng(7);
-  std::uniform_int_distribution<int> turn(-1, 1), quarter(-8, 8);
+  std::uniform_int_distribution<int> turn(-1, 1), quarter(-12, 12);
   TracedPath path;
   std::vector<Point> pts;
   int x = 0, y = 0, dir = 0, abreast = 0;
@@ -77,7 +77,9 @@ TEST(TracedPath, TiesGoToTheLowestIndexAsInTheBruteForce) {
     path.append(x, y);
     if (pts.size() >= 2 && dir == before) pts.back() = Point(x, y);
     else pts.emplace_back(x, y);
-    const double qx = x + 0.25 * quarter(rng), qy = y + 0.25 * quarter(rng);
+    // Every other query around the start, where a tie with the first chord decides by its u.
+    const Point& at = k % 2 ? pts.front() : pts.back();
+    const double qx = at.x() + 0.25 * quarter(rng), qy = at.y() + 0.25 * quarter(rng);
     const std::optional<double> got = path.abreast_distance(qx, qy), want = brute_force(pts, qx, qy);
     ASSERT_EQ(got.has_value(), want.has_value()) << "sample " << k;
     if (want) {
