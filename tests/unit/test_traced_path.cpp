@@ -32,6 +32,15 @@ std::optional<double> brute_force(const std::vector<Point>& pts, double x, doubl
   return bg::distance(p, Segment(a, b));
 }
 
+/// One query of both: abreast in both or in neither, and then the same bits; counts the abreast ones.
+void same_as_brute_force(TracedPath& path, const std::vector<Point>& pts, double qx, double qy, int k, int& abreast) {
+  const std::optional<double> got = path.abreast_distance(qx, qy), want = brute_force(pts, qx, qy);
+  ASSERT_EQ(got.has_value(), want.has_value()) << "sample " << k;
+  if (!want) return;
+  ASSERT_EQ(*got, *want) << "sample " << k;
+  ++abreast;
+}
+
 TEST(TracedPath, NearestChordIsTheBruteForceOne) {
   // A random walk that turns a lot (it crosses and revisits its own path, so many boxes are near)
   // and a follower at a random offset behind it: 3,000 queries, every one the brute force's bits.
@@ -49,12 +58,7 @@ TEST(TracedPath, NearestChordIsTheBruteForceOne) {
     pts.emplace_back(x, y);
     const std::size_t back = pts.size() > 20 ? pts.size() - 20 : 0;
     const double qx = pts[back].x() + offset(rng), qy = pts[back].y() + offset(rng);
-    const std::optional<double> got = path.abreast_distance(qx, qy), want = brute_force(pts, qx, qy);
-    ASSERT_EQ(got.has_value(), want.has_value()) << "sample " << k;
-    if (want) {
-      ASSERT_EQ(*got, *want) << "sample " << k;
-      ++abreast;
-    }
+    ASSERT_NO_FATAL_FAILURE(same_as_brute_force(path, pts, qx, qy, k, abreast));
   }
   EXPECT_GT(abreast, 2500);
 }
@@ -80,12 +84,7 @@ TEST(TracedPath, TiesGoToTheLowestIndexAsInTheBruteForce) {
     // Every other query around the start, where a tie with the first chord decides by its u.
     const Point& at = k % 2 ? pts.front() : pts.back();
     const double qx = at.x() + 0.25 * quarter(rng), qy = at.y() + 0.25 * quarter(rng);
-    const std::optional<double> got = path.abreast_distance(qx, qy), want = brute_force(pts, qx, qy);
-    ASSERT_EQ(got.has_value(), want.has_value()) << "sample " << k;
-    if (want) {
-      ASSERT_EQ(*got, *want) << "sample " << k;
-      ++abreast;
-    }
+    ASSERT_NO_FATAL_FAILURE(same_as_brute_force(path, pts, qx, qy, k, abreast));
   }
   EXPECT_GT(abreast, 1000);
 }
