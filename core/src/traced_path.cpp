@@ -15,7 +15,8 @@ namespace bg = boost::geometry;
 using Point = bg::model::d2::point_xy<double>;
 using Segment = bg::model::segment<Point>;
 constexpr std::size_t kMaxSkipped = 64;  // a chord skips at most this many samples
-constexpr std::size_t kBlock = 16;       // chords per bounding box, boxes per group
+constexpr std::size_t kBlock = 16;       // chords per bounding box
+constexpr std::size_t kGroup = 8;        // boxes per group
 constexpr std::size_t kQuarter = 4;      // chords per quarter box
 
 struct Box {
@@ -56,7 +57,7 @@ struct TracedPath::Index {
   double tolerance;
   std::vector<Segment> chords;              // finished chords, in order along the polyline
   std::vector<Box> boxes;                   // box b bounds chords [b·kBlock, (b + 1)·kBlock)
-  std::vector<Box> groups;                  // group g bounds boxes [g·kBlock, (g + 1)·kBlock)
+  std::vector<Box> groups;                  // group g bounds boxes [g·kGroup, (g + 1)·kGroup)
   std::vector<Box> quarters;                // quarter q bounds chords [q·kQuarter, (q + 1)·kQuarter)
   std::vector<std::array<double, 2>> open;  // the samples since the last vertex: the growing last chord
   std::size_t hint = 0;                     // the last query's nearest chord: where the path was
@@ -79,7 +80,7 @@ struct TracedPath::Index {
     if (best + 1 < chords.size()) measure(best + 1);  // where the follower moves on to
     for (std::size_t g = 0; g < groups.size(); ++g) {
       if (groups[g].distance2(p.x(), p.y()) > bound) continue;
-      for (std::size_t b = g * kBlock; b < std::min(boxes.size(), (g + 1) * kBlock); ++b) {
+      for (std::size_t b = g * kGroup; b < std::min(boxes.size(), (g + 1) * kGroup); ++b) {
         if (boxes[b].distance2(p.x(), p.y()) > bound) continue;
         for (std::size_t q = b * (kBlock / kQuarter); q < std::min(quarters.size(), (b + 1) * (kBlock / kQuarter)); ++q)
           if (quarters[q].distance2(p.x(), p.y()) <= bound)
@@ -102,7 +103,7 @@ void TracedPath::append(double x, double y) {
   // The chord to (x, y) would leave a sample too far: the chord to the previous sample is finished.
   const auto& a = d.open.front();
   const auto& b = d.open[d.open.size() - 2];
-  if (d.chords.size() % kBlock == 0 && d.boxes.size() % kBlock == 0) d.groups.emplace_back();
+  if (d.chords.size() % kBlock == 0 && d.boxes.size() % kGroup == 0) d.groups.emplace_back();
   if (d.chords.size() % kBlock == 0) d.boxes.emplace_back();
   if (d.chords.size() % kQuarter == 0) d.quarters.emplace_back();
   d.chords.emplace_back(Point(a[0], a[1]), Point(b[0], b[1]));

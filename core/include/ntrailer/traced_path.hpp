@@ -3,7 +3,7 @@
 // a run's circle of radius R sampled every Δt is a polyline within R(ωΔt)²/8 of it anyway), so a
 // straight or gently curved path keeps few vertices. The finished chords are kept in order with a
 // bounding box per 16 consecutive chords (consecutive chords lie close together, so the boxes are
-// tight) and one per 16 consecutive boxes: a query first measures the last query's nearest chord and
+// tight) and one per 8 consecutive boxes: a query first measures the last query's nearest chord and
 // its neighbours (the follower moves on along the path by a sample), then opens only the groups of
 // boxes, the boxes and their quarters (a box per 4 chords) nearer than the best chord so far — the
 // nearest chord exactly, as an R-tree's nearest query finds it (the lowest index among equals), at
