@@ -32,6 +32,15 @@ std::optional<double> brute_force(const std::vector<Point>& pts, double x, doubl
   return bg::distance(p, Segment(a, b));
 }
 
+/// One query of both: abreast in both or in neither, and then the same bits; counts the abreast ones.
+void same_as_brute_force(TracedPath& path, const std::vector<Point>& pts, double qx, double qy, int k, int& abreast) {
+  const std::optional<double> got = path.abreast_distance(qx, qy), want = brute_force(pts, qx, qy);
+  ASSERT_EQ(got.has_value(), want.has_value()) << "sample " << k;
+  if (!want) return;
+  ASSERT_EQ(*got, *want) << "sample " << k;
+  ++abreast;
+}
+
 TEST(TracedPath, NearestChordIsTheBruteForceOne) {
   // A random walk that turns a lot (it crosses and revisits its own path, so many boxes are near)
   // and a follower at a random offset behind it: 3,000 queries, every one the brute force's bits.
@@ -49,14 +58,35 @@ TEST(TracedPath, NearestChordIsTheBruteForceOne) {
     pts.emplace_back(x, y);
     const std::size_t back = pts.size() > 20 ? pts.size() - 20 : 0;
     const double qx = pts[back].x() + offset(rng), qy = pts[back].y() + offset(rng);
-    const std::optional<double> got = path.abreast_distance(qx, qy), want = brute_force(pts, qx, qy);
-    ASSERT_EQ(got.has_value(), want.has_value()) << "sample " << k;
-    if (want) {
-      ASSERT_EQ(*got, *want) << "sample " << k;
-      ++abreast;
-    }
+    ASSERT_NO_FATAL_FAILURE(same_as_brute_force(path, pts, qx, qy, k, abreast));
   }
   EXPECT_GT(abreast, 2500);
+}
+
+TEST(TracedPath, TiesGoToTheLowestIndexAsInTheBruteForce) {
+  // A lattice walk (unit steps, turns of ±90°, so it touches and runs along itself) queried at
+  // quarter-lattice points: many chords at exactly equal distances, the lowest index wins in both
+  // (its u decides "abreast"), and every distance the brute force's bits. A straight run is one
+  // chord even at tolerance 0 (its samples lie on it exactly): the test's polyline merges it too.
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<int> turn(-1, 1), quarter(-12, 12);
+  TracedPath path;
+  std::vector<Point> pts;
+  int x = 0, y = 0, dir = 0, abreast = 0;
+  const int dx[] = {1, 0, -1, 0}, dy[] = {0, 1, 0, -1};
+  for (int k = 0; k < 2000; ++k) {
+    const int before = dir;
+    dir = (dir + 4 + turn(rng)) % 4;
+    x += dx[dir], y += dy[dir];
+    path.append(x, y);
+    if (pts.size() >= 2 && dir == before) pts.back() = Point(x, y);
+    else pts.emplace_back(x, y);
+    // Every other query around the start, where a tie with the first chord decides by its u.
+    const Point& at = k % 2 ? pts.front() : pts.back();
+    const double qx = at.x() + 0.25 * quarter(rng), qy = at.y() + 0.25 * quarter(rng);
+    ASSERT_NO_FATAL_FAILURE(same_as_brute_force(path, pts, qx, qy, k, abreast));
+  }
+  EXPECT_GT(abreast, 1000);
 }
 
 }  // namespace
