@@ -37,20 +37,6 @@ void Plant::derivative(std::span<const double> q, double omega0, double v0, std:
   dq[N + 2] = v[N] * s;
 }
 
-std::vector<Posture<double>> Plant::segments(std::span<const double> q) const {
-  const int N = trailers();
-  std::vector<Posture<double>> s(N + 1);
-  s[N] = {q[N], q[N + 1], q[N + 2]};
-  for (int i = N; i >= 1; --i) {
-    const double th_prev = s[i].theta + q[i - 1];  // θ_{i−1} = θ_i + β_i  (3)
-    const double b = hitch_offset(i), L = L_[i - 1];
-    // joint = axle_i + L_i e_i; axle_{i−1} = joint + b_i e_{i−1}
-    s[i - 1] = {th_prev, s[i].x + L * std::cos(s[i].theta) + b * std::cos(th_prev),
-                s[i].y + L * std::sin(s[i].theta) + b * std::sin(th_prev)};
-  }
-  return s;
-}
-
 // RK4 between two controller samples, u_0 held (zero-order hold), by Boost.Odeint's classic
 // runge_kutta4. The generic plant integrates through derivative(); the standard N-trailer has its
 // own kernel (below).

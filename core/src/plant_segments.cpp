@@ -1,8 +1,7 @@
-// Plant::segments into a reused vector: the chain (3) of the segments' postures from the last
-// trailer's posture and the joint angles, one sincos per angle (the scenario metrics' per-sample
-// form; plant.cpp's returning form is the drawings' and the tests'). Its own file: any edit of
-// plant.cpp changes GCC's inlining of the fixed-N kernels there (kernel::stage<1> not inlined into
-// rk4_standard<1>: +2.7e6 instructions on a 45-s N = 1 run, callgrind), so plant.cpp is unchanged.
+// Plant::segments: the chain (3) of the segments' postures from the last trailer's posture and the
+// joint angles, one sincos per angle; into a reused vector (the scenario metrics' per-sample form)
+// or returned (the drawings' and the tests'). Its own file, apart from plant.cpp's fixed-N kernels
+// (docs/performance.md, "Tenth session (offtrack10)": their inlining moves with that file's content).
 #include <cmath>
 
 #include "ntrailer/plant.hpp"
@@ -23,6 +22,12 @@ void Plant::segments(std::span<const double> q, std::vector<Posture<double>>& s)
     s[i - 1] = {th_prev, s[i].x + L * c + b * c_prev, s[i].y + L * sn + b * s_prev};
     c = c_prev, sn = s_prev;
   }
+}
+
+std::vector<Posture<double>> Plant::segments(std::span<const double> q) const {
+  std::vector<Posture<double>> s;
+  segments(q, s);
+  return s;
 }
 
 }  // namespace ntrailer

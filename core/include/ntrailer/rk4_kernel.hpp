@@ -59,8 +59,10 @@ inline void rhs(const T* S, const T* C, const double* invL, const T& omega0, con
 
 /// The stage at a + h k: sin/cos of every angle rotated from the substep's (S0, C0) when every
 /// increment is small (one branch per stage, a loop the compiler vectorises), else by sin/cos.
+/// Always inlined: GCC's own choice for rk4_standard<1> followed the rest of plant.cpp's content
+/// (+0.8 % of a whole N = 1 run when it was not; docs/performance.md, "Tenth session (offtrack10)").
 template <int N, class T>
-inline void stage(const T* x, const T* S0, const T* C0, const T* k, double h, const double* invL, const T& omega0,
+[[gnu::always_inline]] inline void stage(const T* x, const T* S0, const T* C0, const T* k, double h, const double* invL, const T& omega0,
                   const T& v0, T* d) {
   T S[N + 1], C[N + 1], delta[N + 1];
   bool small = true;
