@@ -14,6 +14,9 @@ namespace {
 /// overlapping rings), groups of 2, 8, 32 cost 94, 46, 43·10⁶ (docs/performance.md).
 constexpr std::size_t kGroup = 32;
 
+// the default grid keeps Clipper in its 64-bit range (swept_union.hpp): |X| ≤ 2^bits < loRange
+static_assert((ClipperLib::cInt{1} << kSweptUnionBits) <= ClipperLib::loRange);
+
 /// The integer grid of one union: X = round((x − ox)·scale), scale = 2^k.
 struct UnionGrid {
   double ox = 0.0, oy = 0.0, scale = 1.0;
@@ -77,6 +80,7 @@ swept::Area swept_union(std::span<const Ring> rings, int bits) {
   for (const Ring& r : rings) {
     if (r.size() < 3 || !finite(r)) continue;
     ClipperLib::Path path;
+    path.reserve(r.size());
     for (const auto& p : r) path.push_back(g.to(p));
     // every ring counter-clockwise, so the winding number is > 0 exactly inside one of them
     if (!ClipperLib::Orientation(path)) std::reverse(path.begin(), path.end());

@@ -59,7 +59,7 @@ TEST(SweptUnion, AgreesWithAFinerGridAndTheOverlay) {
   for (unsigned seed : {1u, 2u, 3u}) {
     const std::vector<Ring> rings = s_curve(seed);
     const swept::Area clip = swept_union(rings), fine = swept_union(rings, kSweptUnionBits + 4), boost = overlay(rings);
-    // the grid: the rings' box is about 2.6 m × 5.5 m, half its larger side < 4 = 2², q = 2^(2 − 40)
+    // the grid: the rings' box is about 2.6 m × 5.5 m, half its larger side < 4 = 2², q = 2^(2 − kSweptUnionBits)
     const double q = std::ldexp(1.0, 2 - kSweptUnionBits), perimeter = bg::perimeter(boost);
     EXPECT_GT(perimeter, 10.0);
     // Boost.Geometry's overlay in this test build has 1.74's integer rescaling on: its own error is

@@ -26,8 +26,11 @@ using Polygon = boost::geometry::model::polygon<Point, false>;  // counter-clock
 using Area = boost::geometry::model::multi_polygon<Polygon>;
 }  // namespace swept
 
-/// The grid's bits (header comment): q ≈ 2⁻⁴⁰ of the extent, 1.8·10⁻¹² m on Sim1's 3.7-m region.
-inline constexpr int kSweptUnionBits = 40;
+/// The grid's bits (header comment): q ≈ 2⁻²⁹ of the extent, 3.7·10⁻⁹ m on Sim1's 3.7-m region,
+/// 2.4·10⁻⁷ m on a 100-m one. With |X|, |Y| ≤ 2²⁹ (rounding included) every coordinate is within
+/// Clipper's `loRange` (2³⁰ − 1), where its slope tests multiply in 64 bits; beyond it (40 bits gave
+/// 2⁴⁰) Clipper switches to its full range and 128-bit products (docs/performance.md).
+inline constexpr int kSweptUnionBits = 29;
 
 /// The union of `rings` (each a simple polygon, either orientation), with the grid of `bits`
 /// (1 ≤ bits ≤ 60). A ring with a non-finite vertex is left out (it has no ground to sweep).
