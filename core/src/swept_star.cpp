@@ -15,7 +15,15 @@ struct Vertex {
   double angle;  // atan2, in (−π, π]
   Pt p;
   double raw;  // atan2(p) as computed: angle before the unwrapping (append) and wrapping back (merge)
+  double norm;  // |p|: computed once, when the vertex is made, for every merge it takes part in
+  Pt u;         // p / |p|
 };
+
+/// A vertex of p with its norm and direction.
+Vertex star_vertex(double angle, const Pt& p, double raw) {
+  const double norm = std::hypot(p[0], p[1]);
+  return {angle, p, raw, norm, {p[0] / norm, p[1] / norm}};
+}
 using Outline = std::vector<Vertex>;  // by increasing angle: a polygon star-shaped about the centre
 
 double cross(const Pt& a, const Pt& b) { return a[0] * b[1] - a[1] * b[0]; }
@@ -27,14 +35,15 @@ double radius(const Pt& a, const Pt& b, const Pt& u) {
   return cross(a, d) / cross(u, d);
 }
 
-/// Appends p, of atan2(p) = raw, unless it does not advance the angle (a crossing rounded onto or past
+/// Appends v (of angle v.raw), unless it does not advance the angle (a crossing rounded onto or past
 /// a neighbour, or back to the first vertex). The angles are unwrapped: past π after the last vertex
 /// of a turn.
-void append(Outline& o, const Pt& p, double raw) {
-  double a = raw;
+void append(Outline& o, Vertex v) {
+  double a = v.raw;
   if (!o.empty() && a < o.back().angle - std::numbers::pi) a += 2 * std::numbers::pi;
   if (!o.empty() && (a <= o.back().angle || a >= o.front().angle + 2 * std::numbers::pi)) return;
-  o.push_back({a, p, raw});
+  v.angle = a;
+  o.push_back(v);
 }
 
 Outline outline_of(const Ring& r, const Pt& centre) {
@@ -42,7 +51,7 @@ Outline outline_of(const Ring& r, const Pt& centre) {
   for (const auto& q : r) {
     const Pt p = minus(q, centre);
     const double a = std::atan2(p[1], p[0]);
-    o.push_back({a, p, a});
+    o.push_back(star_vertex(a, p, a));
   }
   // counter-clockwise about an interior point: the angles increase cyclically from the smallest
   std::rotate(o.begin(), std::min_element(o.begin(), o.end(), [](const Vertex& a, const Vertex& b) { return a.angle < b.angle; }), o.end());
@@ -54,44 +63,62 @@ struct Event {
   double angle;
   int owner;  // 0: a, 1: b
   std::size_t i;
-  double norm = 0.0;  // |p| of the vertex
-  Pt u{};             // p / |p|
 };
+
+bool in_angle_order(const Event& x, const Event& y) { return x.angle < y.angle || (x.angle == y.angle && x.owner < y.owner); }
+
+/// The vertices of both outlines sorted by `in_angle_order`. Each outline's angles rise strictly (outline_of
+/// rotates a convex ring to its smallest angle, merge appends only rising ones), so one merge pass
+/// gives the sorted order, and as no two events are then equivalent it is std::sort's order; where the
+/// pass does not rise strictly (a tie within one outline), std::sort of the events decides, as before.
+std::vector<Event> star_events(const Outline* const (&o)[2]) {
+  std::vector<Event> ev;
+  ev.reserve(o[0]->size() + o[1]->size());
+  for (std::size_t i = 0, j = 0; i < o[0]->size() || j < o[1]->size();) {
+    if (j == o[1]->size() || (i < o[0]->size() && !((*o[1])[j].angle < (*o[0])[i].angle))) ev.push_back({(*o[0])[i].angle, 0, i}), ++i;
+    else ev.push_back({(*o[1])[j].angle, 1, j}), ++j;
+  }
+  if (std::adjacent_find(ev.begin(), ev.end(), [](const Event& x, const Event& y) { return !in_angle_order(x, y); }) == ev.end()) return ev;
+  ev.clear();
+  for (int k = 0; k < 2; ++k)
+    for (std::size_t i = 0; i < o[k]->size(); ++i) ev.push_back({(*o[k])[i].angle, k, i});
+  std::sort(ev.begin(), ev.end(), in_angle_order);
+  return ev;
+}
 
 /// The upper envelope of a and b in polar angle (the outline of their union).
 Outline merge(const Outline& a, const Outline& b) {
-  const Outline* o[2] = {&a, &b};
-  std::vector<Event> ev;
-  ev.reserve(a.size() + b.size());
-  for (int k = 0; k < 2; ++k)
-    for (std::size_t i = 0; i < o[k]->size(); ++i) ev.push_back({(*o[k])[i].angle, k, i});
-  std::sort(ev.begin(), ev.end(), [](const Event& x, const Event& y) { return x.angle < y.angle || (x.angle == y.angle && x.owner < y.owner); });
-  for (Event& e : ev) {  // each vertex's norm and direction once (they were computed twice and thrice)
-    const Pt& p = (*o[e.owner])[e.i].p;
-    e.norm = std::hypot(p[0], p[1]);
-    e.u = {p[0] / e.norm, p[1] / e.norm};
-  }
+  const Outline* const o[2] = {&a, &b};
+  const std::vector<Event> ev = star_events(o);
+  const auto at = [&](const Event& e) -> const Vertex& { return (*o[e.owner])[e.i]; };
   std::size_t edge[2] = {a.size() - 1, b.size() - 1};  // each outline's edge at the current angle: from vertex edge[k]
   const auto from = [&](int k) { return (*o[k])[edge[k]].p; };
   const auto to = [&](int k) { return (*o[k])[(edge[k] + 1) % o[k]->size()].p; };
   Outline out;
+  out.reserve(ev.size());
+  double r1[2] = {0.0, 0.0};  // each outline's edge along the last event's u1: this event's u0
   for (std::size_t n = 0; n < ev.size(); ++n) {
     const Event& e = ev[n];
     edge[e.owner] = e.i;
-    const Vertex& v = (*o[e.owner])[e.i];
-    const Pt& u0 = e.u;
+    const Vertex& v = at(e);
+    const Pt& u0 = v.u;
     const int other = 1 - e.owner;
+    // the other's edge is the one r1 was measured on (only e.owner's moved): the same value
+    double r0[2];
+    r0[other] = n > 0 ? r1[other] : radius(from(other), to(other), u0);
+    r0[e.owner] = radius(from(e.owner), to(e.owner), u0);
     // kept unless inside the other's edge; a vertex on it (a shared corner) is kept despite rounding
-    if (e.norm >= (1 - 1e-12) * radius(from(other), to(other), u0)) append(out, v.p, v.raw);
+    if (v.norm >= (1 - 1e-12) * r0[other]) append(out, v);
     // up to the next vertex both outlines are single edges: lines, crossing at most once
-    const Pt& u1 = ev[(n + 1) % ev.size()].u;
-    const double d0 = radius(from(0), to(0), u0) - radius(from(1), to(1), u0);
-    const double d1 = radius(from(0), to(0), u1) - radius(from(1), to(1), u1);
+    const Pt& u1 = at(ev[(n + 1) % ev.size()]).u;
+    r1[0] = radius(from(0), to(0), u1), r1[1] = radius(from(1), to(1), u1);
+    const double d0 = r0[0] - r0[1];
+    const double d1 = r1[0] - r1[1];
     if (!((d0 < 0 && d1 > 0) || (d0 > 0 && d1 < 0))) continue;
     const Pt da = minus(to(0), from(0)), db = minus(to(1), from(1));
     const double t = cross(minus(from(1), from(0)), db) / cross(da, db);
     const Pt x{from(0)[0] + t * da[0], from(0)[1] + t * da[1]};
-    append(out, x, std::atan2(x[1], x[0]));
+    append(out, star_vertex(0.0, x, std::atan2(x[1], x[0])));
   }
   // the crossings between the last vertex and the first (unwrapped past π) lead the outline
   const auto wrapped = std::find_if(out.begin(), out.end(), [](const Vertex& v) { return v.angle > std::numbers::pi; });
