@@ -21,9 +21,13 @@ static_assert((ClipperLib::cInt{1} << kSweptUnionBits) <= ClipperLib::loRange);
 struct UnionGrid {
   double ox = 0.0, oy = 0.0, scale = 1.0;
 
-  ClipperLib::IntPoint to(const std::array<double, 2>& p) const {
-    return {static_cast<ClipperLib::cInt>(std::llround((p[0] - ox) * scale)),
-            static_cast<ClipperLib::cInt>(std::llround((p[1] - oy) * scale))};
+  ClipperLib::IntPoint to(const std::array<double, 2>& p) const { return {nearest((p[0] - ox) * scale), nearest((p[1] - oy) * scale)}; }
+  /// std::llround(x) for |x| < 2⁶³ without the library call: truncated, then the fraction x − i (exact:
+  /// a multiple of x's ulp below 1) rounds half away from zero.
+  static ClipperLib::cInt nearest(double x) {
+    const auto i = static_cast<ClipperLib::cInt>(x);
+    const double f = x - static_cast<double>(i);
+    return i + (f >= 0.5) - (f <= -0.5);
   }
   swept::Point from(const ClipperLib::IntPoint& p) const {
     return {static_cast<double>(p.X) / scale + ox, static_cast<double>(p.Y) / scale + oy};
