@@ -29,11 +29,6 @@ using Outline = std::vector<Vertex>;  // by increasing angle: a polygon star-sha
 double cross(const Pt& a, const Pt& b) { return a[0] * b[1] - a[1] * b[0]; }
 Pt minus(const Pt& a, const Pt& b) { return {a[0] - b[0], a[1] - b[1]}; }
 
-/// The distance from the centre along the unit direction u to the line through a and b.
-double radius(const Pt& a, const Pt& b, const Pt& u) {
-  const Pt d = minus(b, a);
-  return cross(a, d) / cross(u, d);
-}
 
 /// Appends v (of angle v.raw), unless it does not advance the angle (a crossing rounded onto or past
 /// a neighbour, or back to the first vertex). The angles are unwrapped: past π after the last vertex
@@ -86,38 +81,51 @@ std::vector<Event> star_events(const Outline* const (&o)[2]) {
   return ev;
 }
 
+/// The line of an outline's edge, from vertex a to the next, b: its direction d = b − a and
+/// cross(a, d), computed once per edge for every direction it is measured along.
+struct EdgeLine {
+  Pt a, d;
+  double c;
+  /// The distance from the centre along the unit direction u to the line.
+  double along(const Pt& u) const { return c / cross(u, d); }
+};
+
+EdgeLine edge_line(const Outline& o, std::size_t i) {
+  const Pt& a = o[i].p;
+  const Pt d = minus(o[(i + 1) % o.size()].p, a);
+  return {a, d, cross(a, d)};
+}
+
 /// The upper envelope of a and b in polar angle (the outline of their union).
 Outline merge(const Outline& a, const Outline& b) {
   const Outline* const o[2] = {&a, &b};
   const std::vector<Event> ev = star_events(o);
   const auto at = [&](const Event& e) -> const Vertex& { return (*o[e.owner])[e.i]; };
-  std::size_t edge[2] = {a.size() - 1, b.size() - 1};  // each outline's edge at the current angle: from vertex edge[k]
-  const auto from = [&](int k) { return (*o[k])[edge[k]].p; };
-  const auto to = [&](int k) { return (*o[k])[(edge[k] + 1) % o[k]->size()].p; };
+  EdgeLine line[2] = {edge_line(a, a.size() - 1), edge_line(b, b.size() - 1)};  // each outline's edge at the current angle
   Outline out;
   out.reserve(ev.size());
   double r1[2] = {0.0, 0.0};  // each outline's edge along the last event's u1: this event's u0
   for (std::size_t n = 0; n < ev.size(); ++n) {
     const Event& e = ev[n];
-    edge[e.owner] = e.i;
+    line[e.owner] = edge_line(*o[e.owner], e.i);
     const Vertex& v = at(e);
     const Pt& u0 = v.u;
     const int other = 1 - e.owner;
     // the other's edge is the one r1 was measured on (only e.owner's moved): the same value
     double r0[2];
-    r0[other] = n > 0 ? r1[other] : radius(from(other), to(other), u0);
-    r0[e.owner] = radius(from(e.owner), to(e.owner), u0);
+    r0[other] = n > 0 ? r1[other] : line[other].along(u0);
+    r0[e.owner] = line[e.owner].along(u0);
     // kept unless inside the other's edge; a vertex on it (a shared corner) is kept despite rounding
     if (v.norm >= (1 - 1e-12) * r0[other]) append(out, v);
     // up to the next vertex both outlines are single edges: lines, crossing at most once
     const Pt& u1 = at(ev[(n + 1) % ev.size()]).u;
-    r1[0] = radius(from(0), to(0), u1), r1[1] = radius(from(1), to(1), u1);
+    r1[0] = line[0].along(u1), r1[1] = line[1].along(u1);
     const double d0 = r0[0] - r0[1];
     const double d1 = r1[0] - r1[1];
     if (!((d0 < 0 && d1 > 0) || (d0 > 0 && d1 < 0))) continue;
-    const Pt da = minus(to(0), from(0)), db = minus(to(1), from(1));
-    const double t = cross(minus(from(1), from(0)), db) / cross(da, db);
-    const Pt x{from(0)[0] + t * da[0], from(0)[1] + t * da[1]};
+    const Pt &da = line[0].d, &db = line[1].d;
+    const double t = cross(minus(line[1].a, line[0].a), db) / cross(da, db);
+    const Pt x{line[0].a[0] + t * da[0], line[0].a[1] + t * da[1]};
     append(out, star_vertex(0.0, x, std::atan2(x[1], x[0])));
   }
   // the crossings between the last vertex and the first (unwrapped past π) lead the outline
