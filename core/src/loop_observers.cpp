@@ -101,7 +101,7 @@ void RunMetrics::finish(double e_norm_final) {
 }
 
 std::optional<LoopStop> SampleLog::on_control(const LoopState& s) {
-  if (!wants_signals(s.k())) return std::nullopt;
+  if (!logged(s.k())) return std::nullopt;
   const double tau = s.reference_time();  // τ_k: = t_k without the governor
   std::span<const double> beta_t;
   if (by_ == LogBetaT::InRecord) beta_t = beta_t_.beta(tau);

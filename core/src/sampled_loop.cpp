@@ -1,7 +1,9 @@
 #include "ntrailer/sampled_loop.hpp"
 
+#include <algorithm>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "ntrailer/error.hpp"
@@ -24,6 +26,58 @@ LoopStop plugin_error(const std::string& what, double t) {
 }  // namespace
 
 LoopObserver::~LoopObserver() = default;
+
+LoopSchedule::LoopSchedule(std::span<LoopObserver* const> observers, long last)
+    : observers_(observers.begin(), observers.end()), last_(last) {
+  bool at_last = false;
+  for (const LoopObserver* o : observers_) {
+    hooks_.push_back(o->hooks());
+    for (const Cadence& c : {hooks_.back().sample, hooks_.back().control}) {
+      if (c.every > 1 && std::find(periods_.begin(), periods_.end(), c.every) == periods_.end())
+        periods_.push_back(c.every);
+      at_last = at_last || c.last;
+    }
+  }
+  if (!at_last) last_ = -1;  // no hook asks for the last sample: it is not special
+  if (periods_.size() >= 8 * sizeof(unsigned) - 1)
+    throw std::invalid_argument("sampled loop: more than 30 distinct observer cadences");
+  due_.emplace_back(0u, make(0u));
+}
+
+LoopSchedule::Due LoopSchedule::make(unsigned mask) const {
+  const unsigned last_bit = 1u << periods_.size();
+  auto due = [&](const Cadence& c) {
+    if (c.every == 1 || (c.last && (mask & last_bit))) return true;
+    if (c.every <= 1) return false;
+    const auto i = std::find(periods_.begin(), periods_.end(), c.every) - periods_.begin();
+    return (mask >> i & 1u) != 0;
+  };
+  Due d;
+  for (std::size_t i = 0; i < observers_.size(); ++i) {
+    if (due(hooks_[i].sample)) d.sample.push_back(observers_[i]);
+    if (due(hooks_[i].control)) {
+      d.control.push_back(observers_[i]);
+      d.signals = d.signals || hooks_[i].signals;
+    }
+  }
+  return d;
+}
+
+const LoopSchedule::Due& LoopSchedule::at_special(long k) {
+  unsigned mask = 0;
+  next_ = std::numeric_limits<long>::max();
+  for (std::size_t i = 0; i < periods_.size(); ++i) {
+    const long p = periods_[i];
+    if (k % p == 0) mask |= 1u << i;
+    next_ = std::min(next_, (k / p + 1) * p);  // k >= 0
+  }
+  if (k == last_) mask |= 1u << periods_.size();
+  if (last_ > k) next_ = std::min(next_, last_);
+  from_ = k + 1;
+  for (const auto& [m, d] : due_)
+    if (m == mask) return d;
+  return due_.emplace_back(mask, make(mask)).second;
+}
 
 SampledLoop::SampledLoop(const HeldInputPlant& plant, const Reference& reference, const Controller& controller,
                          LoopOptions options)
@@ -134,14 +188,14 @@ void SampledLoop::advance(LoopState& s) const {
 }
 
 std::optional<LoopStop> SampledLoop::run(LoopState& s, long last, std::span<LoopObserver* const> observers) const {
+  LoopSchedule schedule(observers, last);
   for (;;) {
     sample(s);
-    for (LoopObserver* o : observers)
+    const LoopSchedule::Due& due = schedule.at(s.k_);
+    for (LoopObserver* o : due.sample)
       if (auto stop = o->on_sample(s)) return stop;
-    bool signals = false;
-    for (LoopObserver* o : observers) signals = signals || o->wants_signals(s.k_);
     try {
-      control(s, signals);
+      control(s, due.signals);
     } catch (const PluginFailure& e) {
       LoopStop stop = plugin_error(e.what(), s.t_);
       stop.detail.plugin = e.plugin();
@@ -152,7 +206,7 @@ std::optional<LoopStop> SampledLoop::run(LoopState& s, long last, std::span<Loop
     } catch (...) {
       return plugin_error("the controller threw an exception that is not a std::exception", s.t_);
     }
-    for (LoopObserver* o : observers)
+    for (LoopObserver* o : due.control)
       if (auto stop = o->on_control(s)) return stop;
     if (s.k_ == last) return std::nullopt;
     hold(s);

@@ -172,6 +172,7 @@ class SampledRun final : public LoopObserver {
  public:
   SampledRun(const CascadeController& c, SampleChecks& checks, const SampleHook& hook)
       : c_(c), checks_(checks), hook_(hook) {}
+  LoopHooks hooks() const override { return {.sample = Cadence::never(), .control = Cadence::each()}; }
   std::optional<LoopStop> on_control(const LoopState& s) override {
     const std::span<const double> q = s.continuous();
     const TrackerInput<double> in{s.reference(), {q[0], q[1], q[2]}, s.t(), c_.model().sigma};

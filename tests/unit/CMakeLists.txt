@@ -13,7 +13,7 @@ endforeach()
 add_executable(ntrailer_unit_tests
   test_atan2c.cpp test_config.cpp test_faults.cpp test_jet.cpp test_kinematics.cpp test_paper.cpp
   test_config_schema.cpp test_lie_derivative.cpp test_linear.cpp test_plugins.cpp test_reference.cpp
-  test_sampled_loop.cpp test_observers.cpp test_actuator.cpp
+  test_sampled_loop.cpp test_observers.cpp test_actuator.cpp test_loop_schedule.cpp
   test_startup_parsers.cpp
   test_scenario_metrics.cpp
   test_rk4_kernel.cpp

@@ -31,6 +31,7 @@ class NonFiniteGuard final : public LoopObserver {
 class JackKnifeGuard final : public LoopObserver {
  public:
   JackKnifeGuard(int trailers, double limit) : N_(trailers), limit_(limit) {}
+  LoopHooks hooks() const override { return {.sample = Cadence::each(), .control = Cadence::never()}; }
   std::optional<LoopStop> on_sample(const LoopState& s) override;
 
  private:
@@ -42,6 +43,7 @@ class JackKnifeGuard final : public LoopObserver {
 class DivergenceGuard final : public LoopObserver {
  public:
   explicit DivergenceGuard(double limit) : limit_(limit) {}
+  LoopHooks hooks() const override { return {.sample = Cadence::each(), .control = Cadence::never()}; }
   std::optional<LoopStop> on_sample(const LoopState& s) override;
 
  private:
@@ -52,6 +54,7 @@ class DivergenceGuard final : public LoopObserver {
 class WallClockLimit final : public LoopObserver {
  public:
   explicit WallClockLimit(double seconds, long every = 1000);
+  LoopHooks hooks() const override { return {.sample = Cadence::every_nth(every_), .control = Cadence::never()}; }
   std::optional<LoopStop> on_sample(const LoopState& s) override;
 
  private:
@@ -133,10 +136,14 @@ class SampleLog final : public LoopObserver {
             bool commanded = false, bool clock = false, LogBetaT by = LogBetaT::InRecord)
       : sink_(std::move(sink)), controller_(controller), beta_t_(beta_t), every_(every), last_(last),
         commanded_(commanded), clock_(clock), by_(by) {}
-  bool wants_signals(long k) const override { return k % every_ == 0 || k == last_; }
+  /// on_control at every `every`-th sample and the last one, with the controller's signals.
+  LoopHooks hooks() const override {
+    return {.sample = Cadence::never(), .control = Cadence::every_nth(every_, true), .signals = true};
+  }
   std::optional<LoopStop> on_control(const LoopState& s) override;
 
  private:
+  bool logged(long k) const { return k % every_ == 0 || k == last_; }
   LogSink sink_;
   const Controller& controller_;
   RestingChain& beta_t_;

@@ -16,6 +16,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ntrailer/actuator.hpp"
@@ -59,16 +60,64 @@ struct LoopStop {
   std::string status;  // the human-readable line
 };
 
-/// Sees every sample of a run; may end it. Observers are called in the order given to run().
+/// The samples at which the loop calls one hook of an observer: k % every == 0 (every = 1: each
+/// sample; every <= 0: none), and the run's last sample as well when `last`.
+struct Cadence {
+  long every = 1;
+  bool last = false;
+  static constexpr Cadence each() { return {}; }
+  static constexpr Cadence never() { return {0, false}; }
+  /// Every n-th sample (k % n == 0), and the run's last one too when `and_last`.
+  static constexpr Cadence every_nth(long n, bool and_last = false) { return {n, and_last}; }
+  bool due(long k, long last_k) const { return (every > 0 && k % every == 0) || (last && k == last_k); }
+};
+
+/// What an observer declares to the loop (LoopObserver::hooks()): at which samples it is called
+/// after `sample` and after `control`, and whether it reads s.signals() in on_control. The loop
+/// calls a hook only at its samples (no call of an empty hook), in the observers' order.
+struct LoopHooks {
+  Cadence sample = Cadence::each(), control = Cadence::each();
+  /// The controller writes s.signals() at the samples of `control` (else they are not written).
+  bool signals = false;
+};
+
+/// Sees the samples of a run it declares (hooks()); may end it. Observers are called in the order
+/// given to run(). A hook must do nothing at the samples its cadence leaves out: a caller that
+/// does not schedule (a test, LaneLoop) may call it at every sample.
 class LoopObserver {
  public:
   virtual ~LoopObserver();
+  /// Read once when a run starts. The default: both hooks at every sample, no signals.
+  virtual LoopHooks hooks() const { return {}; }
   /// After `sample` at t_k: the true configuration s.continuous(), s.reference(), s.error().
   virtual std::optional<LoopStop> on_sample(const LoopState&) { return std::nullopt; }
   /// After `control` at t_k: s.input() is u_0 for [t_k, t_{k+1}).
   virtual std::optional<LoopStop> on_control(const LoopState&) { return std::nullopt; }
-  /// True when on_control at sample k reads s.signals() (the controller writes them only then).
-  virtual bool wants_signals(long) const { return false; }
+};
+
+/// The observers due at each sample of a run, per hook, in the observers' order: built from their
+/// hooks() once, the lists of the samples where only the every-sample hooks are due kept apart,
+/// so that most samples cost one comparison. Samples asked in non-decreasing order.
+class LoopSchedule {
+ public:
+  struct Due {
+    std::vector<LoopObserver*> sample, control;
+    bool signals = false;  // some observer of `control` reads the signals
+  };
+  LoopSchedule(std::span<LoopObserver* const> observers, long last);
+  /// The observers due at sample k.
+  const Due& at(long k) { return k >= from_ && k < next_ ? due_.front().second : at_special(k); }
+
+ private:
+  const Due& at_special(long k);
+  Due make(unsigned mask) const;
+
+  std::vector<LoopObserver*> observers_;
+  std::vector<LoopHooks> hooks_;
+  std::vector<long> periods_;  // the distinct every > 1: bit i of a mask; the last sample: bit periods_.size()
+  long last_;
+  long from_ = 0, next_ = 0;  // [from_, next_): only the every-sample hooks are due
+  std::vector<std::pair<unsigned, Due>> due_;  // by mask of what is due; front: mask 0
 };
 
 class SampledLoop {
@@ -93,8 +142,9 @@ class SampledLoop {
   /// One period: sample, control, hold.
   void advance(LoopState& s) const;
 
-  /// From s (at t_k) until the sample `last` (controlled, not held) or an observer's stop. A
-  /// controller that throws ends the run with Termination::PluginError.
+  /// From s (at t_k) until the sample `last` (controlled, not held) or an observer's stop, each
+  /// observer's hooks at the samples it declares (LoopObserver::hooks()). A controller that throws
+  /// ends the run with Termination::PluginError.
   std::optional<LoopStop> run(LoopState& s, long last, std::span<LoopObserver* const> observers) const;
 
   const Controller& controller() const { return controller_; }

@@ -15,6 +15,9 @@ namespace ntrailer {
 class SampledSegments final : public LoopObserver {
  public:
   SampledSegments(const Plant& plant, long every) : plant_(plant), every_(every) {}
+  LoopHooks hooks() const override { return {.sample = cadence(), .control = Cadence::never()}; }
+  /// The sampled times, as an observer that reads latest() declares them.
+  Cadence cadence() const { return Cadence::every_nth(every_); }
   std::optional<LoopStop> on_sample(const LoopState& s) override;
   /// Whether sample k is one of every `every`-th, where latest() is the postures of.
   bool sampled(long k) const { return k % every_ == 0; }

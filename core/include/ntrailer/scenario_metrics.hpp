@@ -15,6 +15,7 @@ namespace ntrailer {
 ///   omega0_rms = sqrt(Σ_k ω_0,k² / K), saturated_fraction = #{k : a bound cut the command} / K.
 class InputMetrics final : public LoopObserver {
  public:
+  LoopHooks hooks() const override { return {.sample = Cadence::never(), .control = Cadence::each()}; }
   std::optional<LoopStop> on_control(const LoopState& s) override;
   void finish(RunSummary& out) const;
 
@@ -38,6 +39,10 @@ class PathMetrics final : public LoopObserver {
   /// log's sink measures it from the logged rows, LogBetaT::BySink: off_tracking_max is then left
   /// none). `segments` (before this in the observer list) gives the postures at the sampled times.
   explicit PathMetrics(const SampledSegments& segments, bool off_tracking = true);
+  /// on_sample at the sampled times; on_control there too when it feeds the off-tracking.
+  LoopHooks hooks() const override {
+    return {.sample = segments_.cadence(), .control = off_ ? segments_.cadence() : Cadence::never()};
+  }
   std::optional<LoopStop> on_sample(const LoopState& s) override;
   std::optional<LoopStop> on_control(const LoopState& s) override;
   /// jack_knife_margin = limit − out.max_abs_beta (RunMetrics); time_lost = 0 (no governor);

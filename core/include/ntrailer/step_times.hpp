@@ -23,6 +23,7 @@ class StepTimes final : public LoopObserver {
   /// `expected_steps` ≤ 0: no counts allocated (lanes time their steps themselves); every step is
   /// then kept in the list.
   explicit StepTimes(long expected_steps) : counts_(expected_steps > 0 ? kBins : 0) {}
+  LoopHooks hooks() const override { return {.sample = Cadence::never(), .control = Cadence::each()}; }
   std::optional<LoopStop> on_control(const LoopState& s) override {
     add(s.step_ticks());
     return std::nullopt;

@@ -48,6 +48,7 @@ class SweptSampler final : public LoopObserver {
  public:
   SweptSampler(const SampledSegments& segments, Footprint footprint)
       : segments_(segments), swept_(segments.plant(), std::move(footprint)) {}
+  LoopHooks hooks() const override { return {.sample = segments_.cadence(), .control = Cadence::never()}; }
   std::optional<LoopStop> on_sample(const LoopState& s) override;
   void finish(RunSummary& out) const { swept_.finish(out); }
 
