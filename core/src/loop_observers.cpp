@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "ntrailer/atan2c.hpp"
+#include "ntrailer/scenario_metrics.hpp"
 
 namespace ntrailer {
 namespace {
@@ -93,6 +94,7 @@ std::optional<LoopStop> RunMetrics::on_sample(const LoopState& s) {
 std::optional<LoopStop> RunMetrics::on_control(const LoopState& s) {
   r_.max_abs_omega0 = std::max(r_.max_abs_omega0, std::abs(s.input().omega0));
   r_.max_abs_v0 = std::max(r_.max_abs_v0, std::abs(s.input().v0));
+  if (inputs_) inputs_->add(s.input(), s.saturated());
   return std::nullopt;
 }
 

@@ -25,7 +25,7 @@ RunRecorder::RunRecorder(const ClosedLoop& loop, const LogSink& log, double h, l
                          LogBetaT by)
     : loop_(loop),
       wall0_(std::chrono::steady_clock::now()),
-      metrics_(r_, loop.plant.trailers(), h, 0.75 * loop.options.horizon),
+      metrics_(r_, loop.plant.trailers(), h, 0.75 * loop.options.horizon, &inputs_),  // feeds inputs_
       jack_knife_(loop.plant.trailers(), loop.options.jackknife_limit),
       divergence_(loop.options.divergence_limit),
       wall_(loop.options.wall_time_limit),
@@ -35,8 +35,8 @@ RunRecorder::RunRecorder(const ClosedLoop& loop, const LogSink& log, double h, l
       segments_(loop.plant, every_),
       path_(segments_, !(log && by == LogBetaT::BySink)),  // BySink: the sink measures the off-tracking
       step_times_(in_lanes ? 0 : steps + 1) {
-  observers_ = {&step_times_, &finite_,     &metrics_,   &inputs_,  // every step timed
-                &segments_,   &path_,       &jack_knife_, &divergence_};
+  observers_ = {&step_times_, &finite_, &metrics_,  // every step timed
+                &segments_,   &path_,   &jack_knife_, &divergence_};
   if (in_lanes) observers_.erase(observers_.begin());
   const bool by_sink = log && by == LogBetaT::BySink;  // the sink measures the off-tracking and the swept path
   if (by_sink) std::erase(observers_, &segments_);    // none reads them

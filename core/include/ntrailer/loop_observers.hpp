@@ -69,12 +69,16 @@ double wrapped_error_norm(const Posture<double>& e);
 /// none when e_θ is not finite.
 std::optional<long> heading_turns(double e_theta);
 
+class InputMetrics;
+
 /// Peaks, integral, tail maximum and settling of ‖ē‖, peaks of β and u_0, written into `out`
-/// (finish() adds the settling time once the run has ended).
+/// (finish() adds the settling time once the run has ended). `inputs` (if any) is fed u_0 at every
+/// control sample here: the input RMS and saturation of the scenario metrics, without a hook of
+/// their own (scenario_metrics.hpp).
 class RunMetrics final : public LoopObserver {
  public:
-  RunMetrics(RunSummary& out, int trailers, double h, double tail_from)
-      : r_(out), N_(trailers), h_(h), tail_from_(tail_from) {}
+  RunMetrics(RunSummary& out, int trailers, double h, double tail_from, InputMetrics* inputs = nullptr)
+      : r_(out), N_(trailers), h_(h), tail_from_(tail_from), inputs_(inputs) {}
   std::optional<LoopStop> on_sample(const LoopState& s) override;
   std::optional<LoopStop> on_control(const LoopState& s) override;
   /// settle_time_1e2: the first sample time after which ‖ē‖ < 1e-2 to the end (an ok run only).
@@ -85,6 +89,7 @@ class RunMetrics final : public LoopObserver {
   int N_;
   double h_, tail_from_;
   double last_above_ = -1.0;  // last sample time with ‖ē‖ ≥ 1e-2
+  InputMetrics* inputs_;
 };
 
 /// One logged sample (true state, not the noisy measurement). The spans point into the loop's

@@ -13,15 +13,24 @@ namespace ntrailer {
 
 /// Peaks and RMS of the applied ω_0, v_0 and the share of saturated samples, over the control samples:
 ///   omega0_rms = sqrt(Σ_k ω_0,k² / K), saturated_fraction = #{k : a bound cut the command} / K.
-class InputMetrics final : public LoopObserver {
+/// Not an observer: RunMetrics, which reads u_0 at every control sample for its peaks anyway, feeds
+/// it (RunMetrics' `inputs`), and the peaks omega0_peak, v0_peak are its max_abs_omega0, max_abs_v0
+/// (the same maxima of the same samples, to the bit).
+class InputMetrics {
  public:
-  LoopHooks hooks() const override { return {.sample = Cadence::never(), .control = Cadence::each()}; }
-  std::optional<LoopStop> on_control(const LoopState& s) override;
+  /// One control sample: u_0 applied; whether a bound cut the command.
+  void add(const ControlOutput& u, bool saturated) {
+    omega_sq_ += u.omega0 * u.omega0;
+    v_sq_ += u.v0 * u.v0;
+    ++samples_;
+    saturated_ += saturated;
+  }
+  /// After RunMetrics has written out.max_abs_omega0 and out.max_abs_v0.
   void finish(RunSummary& out) const;
 
  private:
   long samples_ = 0, saturated_ = 0;
-  double omega_peak_ = 0.0, v_peak_ = 0.0, omega_sq_ = 0.0, v_sq_ = 0.0;
+  double omega_sq_ = 0.0, v_sq_ = 0.0;
 };
 
 /// How the last trailer follows the tractor and the reference:
