@@ -10,6 +10,7 @@
 #include "config.hpp"
 #include "ntrailer/error.hpp"
 #include "ntrailer/loop_observers.hpp"
+#include "ntrailer/scenario_metrics.hpp"
 #include "ntrailer/simulator.hpp"
 
 using namespace ntrailer;
@@ -69,8 +70,9 @@ TEST(Observers, DivergenceAndNonFinite) {
 TEST(Observers, MetricsIntegrateAndTrackPeaks) {
   Fixture f;
   RunSummary r;
-  RunMetrics m(r, 3, 1e-3, 0.0);
-  double integral = 0.0, peak = 0.0;
+  InputMetrics inputs;  // fed by m at every control sample
+  RunMetrics m(r, 3, 1e-3, 0.0, &inputs);
+  double integral = 0.0, peak = 0.0, v_peak = 0.0, omega_sq = 0.0, v_sq = 0.0;
   LoopState s = f.loop.make_state(f.setup.q0);
   for (long k = 0; k <= 20; ++k) {
     f.loop.sample(s);
@@ -79,6 +81,9 @@ TEST(Observers, MetricsIntegrateAndTrackPeaks) {
     m.on_control(s);
     if (k > 0) integral += 1e-3 * s.error_norm();
     peak = std::max(peak, std::abs(s.input().omega0));
+    v_peak = std::max(v_peak, std::abs(s.input().v0));
+    omega_sq += s.input().omega0 * s.input().omega0;
+    v_sq += s.input().v0 * s.input().v0;
     f.loop.hold(s);
   }
   EXPECT_EQ(r.e_norm_integral, integral);
@@ -86,6 +91,13 @@ TEST(Observers, MetricsIntegrateAndTrackPeaks) {
   EXPECT_TRUE(r.e_norm_tail_max.has_value());
   m.finish(0.5);
   EXPECT_FALSE(r.settle_time_1e2.has_value()) << "‖ē‖ ≥ 1e-2 at the end: not settled";
+  inputs.finish(r);  // the peaks are RunMetrics'; the RMS over the 21 control samples
+  EXPECT_EQ(r.omega0_peak, peak);
+  EXPECT_EQ(r.v0_peak, v_peak);
+  EXPECT_GT(v_peak, 0.0);
+  EXPECT_EQ(r.omega0_rms, std::sqrt(omega_sq / 21.0));
+  EXPECT_EQ(r.v0_rms, std::sqrt(v_sq / 21.0));
+  EXPECT_EQ(r.saturated_fraction, 0.0);  // no actuator
 }
 
 TEST(Observers, WallClockLimitEndsTheRunWithTimeLimit) {
