@@ -31,6 +31,7 @@ class NonFiniteGuard final : public LoopObserver {
 class JackKnifeGuard final : public LoopObserver {
  public:
   JackKnifeGuard(int trailers, double limit) : N_(trailers), limit_(limit) {}
+  LoopHooks hooks() const override { return {.sample = Cadence::each(), .control = Cadence::never()}; }
   std::optional<LoopStop> on_sample(const LoopState& s) override;
 
  private:
@@ -42,6 +43,7 @@ class JackKnifeGuard final : public LoopObserver {
 class DivergenceGuard final : public LoopObserver {
  public:
   explicit DivergenceGuard(double limit) : limit_(limit) {}
+  LoopHooks hooks() const override { return {.sample = Cadence::each(), .control = Cadence::never()}; }
   std::optional<LoopStop> on_sample(const LoopState& s) override;
 
  private:
@@ -52,6 +54,7 @@ class DivergenceGuard final : public LoopObserver {
 class WallClockLimit final : public LoopObserver {
  public:
   explicit WallClockLimit(double seconds, long every = 1000);
+  LoopHooks hooks() const override { return {.sample = Cadence::every_nth(every_), .control = Cadence::never()}; }
   std::optional<LoopStop> on_sample(const LoopState& s) override;
 
  private:
@@ -66,12 +69,16 @@ double wrapped_error_norm(const Posture<double>& e);
 /// none when e_θ is not finite.
 std::optional<long> heading_turns(double e_theta);
 
+class InputMetrics;
+
 /// Peaks, integral, tail maximum and settling of ‖ē‖, peaks of β and u_0, written into `out`
-/// (finish() adds the settling time once the run has ended).
+/// (finish() adds the settling time once the run has ended). `inputs` (if any) is fed u_0 at every
+/// control sample here: the input RMS and saturation of the scenario metrics, without a hook of
+/// their own (scenario_metrics.hpp).
 class RunMetrics final : public LoopObserver {
  public:
-  RunMetrics(RunSummary& out, int trailers, double h, double tail_from)
-      : r_(out), N_(trailers), h_(h), tail_from_(tail_from) {}
+  RunMetrics(RunSummary& out, int trailers, double h, double tail_from, InputMetrics* inputs = nullptr)
+      : r_(out), N_(trailers), h_(h), tail_from_(tail_from), inputs_(inputs) {}
   std::optional<LoopStop> on_sample(const LoopState& s) override;
   std::optional<LoopStop> on_control(const LoopState& s) override;
   /// settle_time_1e2: the first sample time after which ‖ē‖ < 1e-2 to the end (an ok run only).
@@ -82,6 +89,7 @@ class RunMetrics final : public LoopObserver {
   int N_;
   double h_, tail_from_;
   double last_above_ = -1.0;  // last sample time with ‖ē‖ ≥ 1e-2
+  InputMetrics* inputs_;
 };
 
 /// One logged sample (true state, not the noisy measurement). The spans point into the loop's
@@ -133,10 +141,14 @@ class SampleLog final : public LoopObserver {
             bool commanded = false, bool clock = false, LogBetaT by = LogBetaT::InRecord)
       : sink_(std::move(sink)), controller_(controller), beta_t_(beta_t), every_(every), last_(last),
         commanded_(commanded), clock_(clock), by_(by) {}
-  bool wants_signals(long k) const override { return k % every_ == 0 || k == last_; }
+  /// on_control at every `every`-th sample and the last one, with the controller's signals.
+  LoopHooks hooks() const override {
+    return {.sample = Cadence::never(), .control = Cadence::every_nth(every_, true), .signals = true};
+  }
   std::optional<LoopStop> on_control(const LoopState& s) override;
 
  private:
+  bool logged(long k) const { return k % every_ == 0 || k == last_; }
   LogSink sink_;
   const Controller& controller_;
   RestingChain& beta_t_;
