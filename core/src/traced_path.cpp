@@ -28,7 +28,7 @@ struct Box {
   }
   /// The squared distance from (x, y) to the box.
   double distance2(double x, double y) const {
-    const double dx = std::max(std::max(x0 - x, 0.0), x - x1), dy = std::max(std::max(y0 - y, 0.0), y - y1);
+    const double dx = std::max(x - x1, std::max(0.0, x0 - x)), dy = std::max(y - y1, std::max(0.0, y0 - y));
     return dx * dx + dy * dy;
   }
 };
@@ -36,11 +36,12 @@ struct Box {
 /// bg::comparable_distance(p, s) of a point and a segment, its bits: Boost's projected-point strategy
 /// (strategies/cartesian/distance_projected_point.hpp) with the squared Pythagoras of its points,
 /// written out so that the search's inner loop is a few multiplications (the unit test compares the
-/// search with Boost's on every query).
-[[gnu::always_inline]] inline double chord_distance2(const Point& p, const Segment& s) {
+/// search with Boost's on every query); `near` is set to the segment's point it measured to.
+[[gnu::always_inline]] inline double chord_distance2(const Point& p, const Segment& s, std::array<double, 2>& near) {
   const double x1 = s.first.x(), y1 = s.first.y(), x2 = s.second.x(), y2 = s.second.y();
   const double vx = x2 - x1, vy = y2 - y1, wx = p.x() - x1, wy = p.y() - y1;
   const auto squared = [&](double x, double y) {
+    near = {x, y};
     const double dy = p.y() - y, dx = p.x() - x;
     return dy * dy + dx * dx;  // compute_pythagoras<2>: the last coordinate first (+ 0 changes no bit)
   };
@@ -51,45 +52,108 @@ struct Box {
   const double b = c1 / c2;
   return squared(x1 + vx * b, y1 + vy * b);
 }
+
+[[gnu::always_inline]] inline double chord_distance2(const Point& p, const Segment& s) {
+  std::array<double, 2> near;
+  return chord_distance2(p, s, near);
+}
+
+/// A lower bound on a chord's distance from any point p, g·p − h: the chord lies in the half-plane
+/// g·x ≤ h behind its point n nearest to an earlier query point q (g the unit vector from n to q,
+/// h = g·n; a distance to a convex set is convex in the point, and this is its tangent at q). Its
+/// rounding: n is within ~10⁻¹⁵ S of the exact nearest point (S: 1 + every chord's and query's
+/// largest |coordinate|, `margin` ≥ 10⁻⁹ S), which tilts g by that over d, and the chord and a later
+/// query lie within 4S of n, so the bound is within ~4·10⁻¹⁵ S²/d of a true one: kept only where
+/// d ≥ 10⁵ margin (within 4·10⁻¹¹ S, 4 % of the margin); nearer, the bound is 0.
+struct ChordBound {
+  double gx = 0.0, gy = 0.0, h = HUGE_VAL;  // never measured: −∞
+  double at(double px, double py) const { return gx * px + gy * py - h; }
+  void set(const Point& q, const std::array<double, 2>& n, double d2, double margin) {
+    const double d = std::sqrt(d2);
+    if (!(d >= 1e5 * margin)) return void(*this = {0.0, 0.0, 0.0});
+    gx = (q.x() - n[0]) / d, gy = (q.y() - n[1]) / d, h = gx * n[0] + gy * n[1];
+  }
+};
+
+/// A box with a lower bound on its distance from later query points: its distance when last
+/// measured plus the length the query point had travelled then (a distance is 1-Lipschitz in the
+/// point, so the box is at least `lb` − travel from a later one); −∞ when never measured or grown.
+struct TraceNode : Box {
+  double lb = -HUGE_VAL;
+};
 }  // namespace
 
 struct TracedPath::Index {
   double tolerance;
   std::vector<Segment> chords;              // finished chords, in order along the polyline
-  std::vector<Box> boxes;                   // box b bounds chords [b·kBlock, (b + 1)·kBlock)
-  std::vector<Box> groups;                  // group g bounds boxes [g·kGroup, (g + 1)·kGroup)
-  std::vector<Box> quarters;                // quarter q bounds chords [q·kQuarter, (q + 1)·kQuarter)
+  std::vector<ChordBound> bounds;           // per chord: its lower bound from its last measurement
+  std::vector<TraceNode> boxes;                  // box b bounds chords [b·kBlock, (b + 1)·kBlock)
+  std::vector<TraceNode> groups;                 // group g bounds boxes [g·kGroup, (g + 1)·kGroup)
+  std::vector<TraceNode> quarters;               // quarter q bounds chords [q·kQuarter, (q + 1)·kQuarter)
   std::vector<std::array<double, 2>> open;  // the samples since the last vertex: the growing last chord
   std::size_t hint = 0;                     // the last query's nearest chord: where the path was
+  double scale = 0.0;  // the largest |coordinate| of a chord or a query: the bounds' rounding
+  double travel = 0.0;                      // the query point's path length so far, rounded up
+  std::optional<Point> last_query;
 
-  /// The finished chord nearest to p by Boost.Geometry's comparable distance (what an R-tree's
-  /// nearest query compares), the lowest index among equals, and that distance; chords.size() when
-  /// there is none. Exact: the last query's nearest chord and the next are measured first (the
-  /// follower moved on by a sample, so the best is there or close), then a group of boxes, a box or a
-  /// quarter of a box is skipped when it is farther than the best chord so far (with a margin for
-  /// rounding: a box's distance is never above its chords' but for rounding), so only the few boxes
-  /// near the best chord are opened.
-  std::pair<std::size_t, double> nearest(const Point& p) {
-    if (chords.empty()) return {chords.size(), HUGE_VAL};
-    std::size_t best = std::min(hint, chords.size() - 1);
-    double best_d = chord_distance2(p, chords[best]), bound = best_d * (1.0 + 1e-9);
-    const auto measure = [&](std::size_t i) {
-      if (const double d = chord_distance2(p, chords[i]); d < best_d || (d == best_d && i < best))
-        best = i, best_d = d, bound = best_d * (1.0 + 1e-9);
-    };
-    if (best + 1 < chords.size()) measure(best + 1);  // where the follower moves on to
-    for (std::size_t g = 0; g < groups.size(); ++g) {
-      if (groups[g].distance2(p.x(), p.y()) > bound) continue;
-      for (std::size_t b = g * kGroup; b < std::min(boxes.size(), (g + 1) * kGroup); ++b) {
-        if (boxes[b].distance2(p.x(), p.y()) > bound) continue;
-        for (std::size_t q = b * (kBlock / kQuarter); q < std::min(quarters.size(), (b + 1) * (kBlock / kQuarter)); ++q)
-          if (quarters[q].distance2(p.x(), p.y()) <= bound)
-            for (std::size_t i = q * kQuarter; i < std::min(chords.size(), (q + 1) * kQuarter); ++i) measure(i);
+  std::pair<std::size_t, double> nearest(const Point& p);
+};
+
+/// The finished chord nearest to p by Boost.Geometry's comparable distance (what an R-tree's
+/// nearest query compares), the lowest index among equals, and that distance; chords.size() when
+/// there is none. Exact: the last query's nearest chord and the next are measured first (the
+/// follower moved on by a sample, so the best is there or close), then a group of boxes, a box, a
+/// quarter of a box or a chord is skipped when its lower bound is beyond the best chord so far (with
+/// a margin for rounding): a node's (TraceNode) or a chord's (ChordBound) carried from the query that
+/// last measured it, else a node's distance measured now (a box's distance is never above its
+/// chords' but for rounding).
+std::pair<std::size_t, double> TracedPath::Index::nearest(const Point& p) {
+  if (chords.empty()) return {chords.size(), HUGE_VAL};
+  const double px = p.x(), py = p.y();
+  if (last_query) {
+    const double dx = px - last_query->x(), dy = py - last_query->y();
+    travel += std::sqrt(dx * dx + dy * dy) * (1.0 + 1e-12);
+  }
+  last_query = p;
+  const double t = travel;
+  scale = std::max({scale, std::abs(px), std::abs(py)});
+  // The bounds' rounding: ~10⁻¹⁵ of the coordinates' scale and the travel; the margin is 10⁻⁹ of it.
+  const double margin = 1e-9 * (1.0 + scale + t);
+  const std::size_t nc = chords.size(), nq = quarters.size(), nb = boxes.size(), ng = groups.size();
+  const std::size_t first = std::min(hint, nc - 1);
+  std::size_t best = first;
+  // reach: of a chord's bound; node_reach: of a node's (its travel added)
+  double best_d = HUGE_VAL, bound = HUGE_VAL, reach = HUGE_VAL, node_reach = HUGE_VAL;
+  const auto measure = [&](std::size_t i) {
+    std::array<double, 2> n;
+    const double d = chord_distance2(p, chords[i], n);
+    bounds[i].set(p, n, d, margin);
+    if (d < best_d || (d == best_d && i < best)) {
+      best = i, best_d = d, bound = best_d * (1.0 + 1e-9), reach = std::sqrt(bound) + margin;
+      node_reach = reach + t;
+    }
+  };
+  const auto near = [&](TraceNode& node) {  // whether the node may hold a chord as near as the best
+    if (node.lb > node_reach) return false;
+    const double d = node.distance2(px, py);
+    node.lb = std::sqrt(d) + t;
+    return d <= bound;
+  };
+  measure(first);
+  if (first + 1 < nc) measure(first + 1);  // where the follower moves on to
+  for (std::size_t g = 0; g < ng; ++g) {
+    if (!near(groups[g])) continue;
+    for (std::size_t b = g * kGroup, b_end = std::min(nb, b + kGroup); b < b_end; ++b) {
+      if (!near(boxes[b])) continue;
+      for (std::size_t q = b * (kBlock / kQuarter), q_end = std::min(nq, q + kBlock / kQuarter); q < q_end; ++q) {
+        if (!near(quarters[q])) continue;
+        for (std::size_t i = q * kQuarter, i_end = std::min(nc, i + kQuarter); i < i_end; ++i)
+          if (bounds[i].at(px, py) <= reach && i != first && i != first + 1) measure(i);
       }
     }
-    return {hint = best, best_d};
   }
-};
+  return {hint = best, best_d};
+}
 
 TracedPath::TracedPath(double tolerance) : index_(std::make_unique<Index>()) { index_->tolerance = tolerance; }
 TracedPath::~TracedPath() = default;
@@ -107,7 +171,9 @@ void TracedPath::append(double x, double y) {
   if (d.chords.size() % kBlock == 0) d.boxes.emplace_back();
   if (d.chords.size() % kQuarter == 0) d.quarters.emplace_back();
   d.chords.emplace_back(Point(a[0], a[1]), Point(b[0], b[1]));
-  for (Box* box : {&d.groups.back(), &d.boxes.back(), &d.quarters.back()}) box->add(d.chords.back());
+  d.bounds.emplace_back();
+  d.scale = std::max({d.scale, std::abs(a[0]), std::abs(a[1]), std::abs(b[0]), std::abs(b[1])});
+  for (TraceNode* node : {&d.groups.back(), &d.boxes.back(), &d.quarters.back()}) node->add(d.chords.back()), node->lb = -HUGE_VAL;
   d.open.erase(d.open.begin(), d.open.end() - 2);
 }
 

@@ -63,6 +63,28 @@ TEST(TracedPath, NearestChordIsTheBruteForceOne) {
   EXPECT_GT(abreast, 2500);
 }
 
+TEST(TracedPath, SmoothFollowerCarriesItsBoundsExactly) {
+  // A follower that moves on smoothly (a sample's step), as the off-tracking's does, so the search
+  // skips most chords by the lower bounds carried from earlier queries: a leader that winds and
+  // comes back over its own path (a slowly turning circle drifting sideways), the follower 30
+  // samples behind at an offset that grows, shrinks and crosses the path, and now and then exactly
+  // on a vertex; 4,000 queries, every one the brute force's bits.
+  TracedPath path;
+  std::vector<Point> pts;
+  int abreast = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const double s = 0.02 * k;
+    const double x = 3.0 * std::cos(0.4 * s) + 0.05 * s, y = 2.0 * std::sin(0.4 * s) + 0.3 * std::sin(0.05 * s);
+    path.append(x, y);
+    pts.emplace_back(x, y);
+    const std::size_t back = pts.size() > 30 ? pts.size() - 30 : 0;
+    const double off = k % 97 == 0 ? 0.0 : 0.6 * std::sin(0.013 * k);
+    const double qx = pts[back].x() + off * std::cos(0.4 * s), qy = pts[back].y() + off * std::sin(0.4 * s);
+    ASSERT_NO_FATAL_FAILURE(same_as_brute_force(path, pts, qx, qy, k, abreast));
+  }
+  EXPECT_GT(abreast, 3500);
+}
+
 TEST(TracedPath, TiesGoToTheLowestIndexAsInTheBruteForce) {
   // A lattice walk (unit steps, turns of ±90°, so it touches and runs along itself) queried at
   // quarter-lattice points: many chords at exactly equal distances, the lowest index wins in both
