@@ -19,8 +19,11 @@ void OffTracking::add(std::span<const Posture<double>> segments, double v0) {
     trailer_ = TracedPath(tolerance_);
   }
   gear_ = gear;
-  tractor_.append(tractor.x, tractor.y);
-  trailer_.append(trailer.x, trailer.y);
+  // Only the leader's path is asked; the other one is started again at the next gear change before
+  // it is asked, so it is traced only while no gear has been engaged yet (v_0 = 0 so far), for the
+  // case that the first gear makes it the leader (no restart then).
+  if (gear_ >= 0) tractor_.append(tractor.x, tractor.y);
+  if (gear_ <= 0) trailer_.append(trailer.x, trailer.y);
   const std::optional<double> d = gear_ >= 0 ? tractor_.abreast_distance(trailer.x, trailer.y)
                                              : trailer_.abreast_distance(tractor.x, tractor.y);
   if (d) max_ = std::max(max_.value_or(0.0), *d);

@@ -9,6 +9,8 @@
 #include <random>
 #include <vector>
 
+#include "ntrailer/off_tracking.hpp"
+#include "ntrailer/plant.hpp"
 #include "ntrailer/traced_path.hpp"
 
 namespace ntrailer {
@@ -109,6 +111,46 @@ TEST(TracedPath, TiesGoToTheLowestIndexAsInTheBruteForce) {
     ASSERT_NO_FATAL_FAILURE(same_as_brute_force(path, pts, qx, qy, k, abreast));
   }
   EXPECT_GT(abreast, 1000);
+}
+
+TEST(OffTracking, TracesOnlyTheLeadersPathOnceAGearIsEngaged) {
+  // OffTracking appends to the follower's path only while no gear is engaged yet (v_0 = 0 so far):
+  // its maximum after every sample is the one of both paths traced throughout (the paths restarted
+  // at each gear change), over standstills at the start, cusps both ways and v_0 = 0 within a gear.
+  const StandardNTrailer plant({0.25, 0.25});
+  OffTracking off(plant);
+  const double tolerance = 2e-5 * 0.5;
+  TracedPath tractor(tolerance), trailer(tolerance);
+  int gear = 0, abreast = 0;
+  double s = 0.0;  // the way driven: along v_0, so backward the tractor follows the trailer's path
+  std::optional<double> want;
+  for (int k = 0; k < 3000; ++k) {
+    // v_0: 0 for 40 samples, then backward and forward stretches of 460–500, some stops within them.
+    const double v0 = k < 40 ? 0.0 : k % 97 == 0 ? 0.0 : (k / 500) % 2 ? 0.2 : -0.2;  // backward first
+    s += 0.05 * v0;
+    const double w = 0.7 * std::sin(0.3 * s);
+    std::vector<Posture<double>> segments(3);
+    segments[0] = {w, 2.0 * std::cos(0.3 * s) + 0.1 * s, 1.5 * std::sin(0.3 * s)};
+    segments[1] = {w, segments[0].x - 0.25 * std::cos(w), segments[0].y - 0.25 * std::sin(w)};
+    segments[2] = {w, segments[1].x - 0.25 * std::cos(w + 0.2), segments[1].y - 0.25 * std::sin(w + 0.2)};
+    off.add(segments, v0);
+    const int g = v0 > 0.0 ? 1 : v0 < 0.0 ? -1 : gear;
+    if (gear != 0 && g != gear) tractor = TracedPath(tolerance), trailer = TracedPath(tolerance);
+    gear = g;
+    tractor.append(segments[0].x, segments[0].y);
+    trailer.append(segments[2].x, segments[2].y);
+    const std::optional<double> d = gear >= 0 ? tractor.abreast_distance(segments[2].x, segments[2].y)
+                                              : trailer.abreast_distance(segments[0].x, segments[0].y);
+    if (d) {
+      want = std::max(want.value_or(0.0), *d);
+      ++abreast;
+    }
+    ASSERT_EQ(off.max().has_value(), want.has_value()) << "sample " << k;
+    if (want) {
+      ASSERT_EQ(*off.max(), *want) << "sample " << k;
+    }
+  }
+  EXPECT_GT(abreast, 2500);
 }
 
 }  // namespace
