@@ -117,8 +117,10 @@ std::pair<std::size_t, double> TracedPath::Index::nearest(const Point& p) {
   last_query = p;
   const double t = travel;
   scale = std::max({scale, std::abs(px), std::abs(py)});
-  // The bounds' rounding: ~10⁻¹⁵ of the coordinates' scale and the travel; the margin is 10⁻⁹ of it.
-  const double margin = 1e-9 * (1.0 + scale + t);
+  // The bounds' rounding: a chord's ~10⁻¹⁵ of the coordinates' scale, a node's also of the travel
+  // (its sum rounded at each query, by ≤ 1.1·10⁻¹⁶ of it: covered for 9·10⁶ queries); the margins
+  // are 10⁻⁹ of them.
+  const double margin = 1e-9 * (1.0 + scale), node_margin = margin + 1e-9 * t;
   const std::size_t nc = chords.size(), nq = quarters.size(), nb = boxes.size(), ng = groups.size();
   const std::size_t first = std::min(hint, nc - 1);
   std::size_t best = first;
@@ -130,7 +132,7 @@ std::pair<std::size_t, double> TracedPath::Index::nearest(const Point& p) {
     bounds[i].set(p, n, d, margin);
     if (d < best_d || (d == best_d && i < best)) {
       best = i, best_d = d, bound = best_d * (1.0 + 1e-9), reach = std::sqrt(bound) + margin;
-      node_reach = reach + t;
+      node_reach = std::sqrt(bound) + node_margin + t;
     }
   };
   const auto near = [&](TraceNode& node) {  // whether the node may hold a chord as near as the best
@@ -183,15 +185,18 @@ std::optional<double> TracedPath::abreast_distance(double x, double y) {
   const Point p(x, y);
   const Segment last(Point(d.open.front()[0], d.open.front()[1]), Point(d.open.back()[0], d.open.back()[1]));
   const auto [i, di] = d.nearest(p);
-  const bool is_last = i == d.chords.size() || chord_distance2(p, last) < di;
-  const Segment& s = is_last ? last : d.chords[i];
-  const long index = is_last ? static_cast<long>(d.chords.size()) : static_cast<long>(i);
-  const double ax = bg::get<0, 0>(s), ay = bg::get<0, 1>(s);
-  const double dx = bg::get<1, 0>(s) - ax, dy = bg::get<1, 1>(s) - ay;
-  const double len2 = dx * dx + dy * dy;
-  const double u = len2 > 0.0 ? ((x - ax) * dx + (y - ay) * dy) / len2 : 0.0;  // foot of the perpendicular
-  if ((index == 0 && u <= 0.0) || (index == static_cast<long>(d.chords.size()) && u >= 1.0)) return std::nullopt;
-  return bg::distance(p, s);
+  const double dl = chord_distance2(p, last);
+  const bool is_last = i == d.chords.size() || dl < di;
+  const std::size_t index = is_last ? d.chords.size() : i;
+  if (index == 0 || is_last) {  // the first or the last chord: abreast only inside it
+    const Segment& s = is_last ? last : d.chords[i];
+    const double ax = bg::get<0, 0>(s), ay = bg::get<0, 1>(s);
+    const double dx = bg::get<1, 0>(s) - ax, dy = bg::get<1, 1>(s) - ay;
+    const double len2 = dx * dx + dy * dy;
+    const double u = len2 > 0.0 ? ((x - ax) * dx + (y - ay) * dy) / len2 : 0.0;  // foot of the perpendicular
+    if ((index == 0 && u <= 0.0) || (is_last && u >= 1.0)) return std::nullopt;
+  }
+  return std::sqrt(is_last ? dl : di);  // bg::distance(p, s): the same projected point's √ (Boost's pythagoras)
 }
 
 }  // namespace ntrailer
