@@ -30,7 +30,7 @@ class OffTracking {
 
  private:
   double tolerance_;
-  TracedPath tractor_, trailer_;  // since the last gear change
+  TracedPath tractor_, trailer_;  // since the last gear change; the follower's only before a first gear
   int gear_ = 0;                  // sign of the last nonzero applied v_0 (0: none yet)
   std::optional<double> max_;
 };

@@ -8,7 +8,10 @@
 // boxes, the boxes and their quarters (a box per 4 chords) nearer than the best chord so far — the
 // nearest chord exactly, as an R-tree's nearest query finds it (the lowest index among equals), at
 // a fraction of its cost (no allocation per query; runs in SIMD lanes ask every lane's paths every
-// logged sample). The last chord, which still grows, is kept beside them.
+// logged sample). Lower bounds carried from query to query skip most of those measurements: a
+// chord's tangent of its (convex) distance at the query that last measured it, a box's distance
+// then less the length the query point has moved since. The last chord, which still grows, is kept
+// beside them.
 #pragma once
 
 #include <memory>
