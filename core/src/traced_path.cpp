@@ -125,23 +125,27 @@ std::pair<std::size_t, double> TracedPath::Index::nearest(const Point& p) {
   const std::size_t first = std::min(hint, nc - 1);
   std::size_t best = first;
   // reach: of a chord's bound; node_reach: of a node's (its travel added)
-  double best_d = HUGE_VAL, bound = HUGE_VAL, reach = HUGE_VAL, node_reach = HUGE_VAL;
-  const auto measure = [&](std::size_t i) {
+  double best_d, bound, reach, node_reach;
+  const auto take = [&](std::size_t i, double d) {
+    best = i, best_d = d, bound = best_d * (1.0 + 1e-9), reach = std::sqrt(bound) + margin;
+    node_reach = std::sqrt(bound) + node_margin + t;
+  };
+  const auto distance = [&](std::size_t i) {  // measured now, its bound renewed
     std::array<double, 2> n;
     const double d = chord_distance2(p, chords[i], n);
     bounds[i].set(p, n, d, margin);
-    if (d < best_d || (d == best_d && i < best)) {
-      best = i, best_d = d, bound = best_d * (1.0 + 1e-9), reach = std::sqrt(bound) + margin;
-      node_reach = std::sqrt(bound) + node_margin + t;
-    }
+    return d;
   };
+  const auto measure = [&](std::size_t i) {
+    if (const double d = distance(i); d < best_d || (d == best_d && i < best)) take(i, d);
+  };
+  take(first, distance(first));  // whatever it is (a NaN query: NaN, and no chord is nearer)
   const auto near = [&](TraceNode& node) {  // whether the node may hold a chord as near as the best
     if (node.lb > node_reach) return false;
     const double d = node.distance2(px, py);
     node.lb = std::sqrt(d) + t;
     return d <= bound;
   };
-  measure(first);
   if (first + 1 < nc) measure(first + 1);  // where the follower moves on to
   for (std::size_t g = 0; g < ng; ++g) {
     if (!near(groups[g])) continue;
@@ -150,7 +154,7 @@ std::pair<std::size_t, double> TracedPath::Index::nearest(const Point& p) {
       for (std::size_t q = b * (kBlock / kQuarter), q_end = std::min(nq, q + kBlock / kQuarter); q < q_end; ++q) {
         if (!near(quarters[q])) continue;
         for (std::size_t i = q * kQuarter, i_end = std::min(nc, i + kQuarter); i < i_end; ++i)
-          if (bounds[i].at(px, py) <= reach && i != first && i != first + 1) measure(i);
+          if (!(bounds[i].at(px, py) > reach) && i != first && i != first + 1) measure(i);  // NaN: measured
       }
     }
   }

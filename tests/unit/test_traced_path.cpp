@@ -83,6 +83,10 @@ TEST(TracedPath, SmoothFollowerCarriesItsBoundsExactly) {
     const double off = k % 97 == 0 ? 0.0 : 0.6 * std::sin(0.013 * k);
     const double qx = pts[back].x() + off * std::cos(0.4 * s), qy = pts[back].y() + off * std::sin(0.4 * s);
     ASSERT_NO_FATAL_FAILURE(same_as_brute_force(path, pts, qx, qy, k, abreast));
+    if (k % 500 == 250) {  // a NaN query: NaN as Boost's distance, never a number; later ones exact
+      const std::optional<double> d = path.abreast_distance(qx, std::nan(""));
+      EXPECT_TRUE(!d || std::isnan(*d)) << "sample " << k;
+    }
   }
   EXPECT_GT(abreast, 3500);
 }
