@@ -9,6 +9,8 @@
 #include <random>
 #include <vector>
 
+#include "ntrailer/off_tracking.hpp"
+#include "ntrailer/plant.hpp"
 #include "ntrailer/traced_path.hpp"
 
 namespace ntrailer {
@@ -63,6 +65,32 @@ TEST(TracedPath, NearestChordIsTheBruteForceOne) {
   EXPECT_GT(abreast, 2500);
 }
 
+TEST(TracedPath, SmoothFollowerCarriesItsBoundsExactly) {
+  // A follower that moves on smoothly (a sample's step), as the off-tracking's does, so the search
+  // skips most chords by the lower bounds carried from earlier queries: a leader that winds and
+  // comes back over its own path (a slowly turning circle drifting sideways), the follower 30
+  // samples behind at an offset that grows, shrinks and crosses the path, and now and then exactly
+  // on a vertex; 4,000 queries, every one the brute force's bits.
+  TracedPath path;
+  std::vector<Point> pts;
+  int abreast = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const double s = 0.02 * k;
+    const double x = 3.0 * std::cos(0.4 * s) + 0.05 * s, y = 2.0 * std::sin(0.4 * s) + 0.3 * std::sin(0.05 * s);
+    path.append(x, y);
+    pts.emplace_back(x, y);
+    const std::size_t back = pts.size() > 30 ? pts.size() - 30 : 0;
+    const double off = k % 97 == 0 ? 0.0 : 0.6 * std::sin(0.013 * k);
+    const double qx = pts[back].x() + off * std::cos(0.4 * s), qy = pts[back].y() + off * std::sin(0.4 * s);
+    ASSERT_NO_FATAL_FAILURE(same_as_brute_force(path, pts, qx, qy, k, abreast));
+    if (k % 500 == 250) {  // a NaN query: NaN as Boost's distance, never a number; later ones exact
+      const std::optional<double> d = path.abreast_distance(qx, std::nan(""));
+      EXPECT_TRUE(!d || std::isnan(*d)) << "sample " << k;
+    }
+  }
+  EXPECT_GT(abreast, 3500);
+}
+
 TEST(TracedPath, TiesGoToTheLowestIndexAsInTheBruteForce) {
   // A lattice walk (unit steps, turns of ±90°, so it touches and runs along itself) queried at
   // quarter-lattice points: many chords at exactly equal distances, the lowest index wins in both
@@ -87,6 +115,46 @@ TEST(TracedPath, TiesGoToTheLowestIndexAsInTheBruteForce) {
     ASSERT_NO_FATAL_FAILURE(same_as_brute_force(path, pts, qx, qy, k, abreast));
   }
   EXPECT_GT(abreast, 1000);
+}
+
+TEST(OffTracking, TracesOnlyTheLeadersPathOnceAGearIsEngaged) {
+  // OffTracking appends to the follower's path only while no gear is engaged yet (v_0 = 0 so far):
+  // its maximum after every sample is the one of both paths traced throughout (the paths restarted
+  // at each gear change), over standstills at the start, cusps both ways and v_0 = 0 within a gear.
+  const StandardNTrailer plant({0.25, 0.25});
+  OffTracking off(plant);
+  const double tolerance = 2e-5 * 0.5;
+  TracedPath tractor(tolerance), trailer(tolerance);
+  int gear = 0, abreast = 0;
+  double s = 0.0;  // the way driven: along v_0, so backward the tractor follows the trailer's path
+  std::optional<double> want;
+  for (int k = 0; k < 3000; ++k) {
+    // v_0: 0 for 40 samples, then backward and forward stretches of 460–500, some stops within them.
+    const double v0 = k < 40 ? 0.0 : k % 97 == 0 ? 0.0 : (k / 500) % 2 ? 0.2 : -0.2;  // backward first
+    s += 0.05 * v0;
+    const double w = 0.7 * std::sin(0.3 * s);
+    std::vector<Posture<double>> segments(3);
+    segments[0] = {w, 2.0 * std::cos(0.3 * s) + 0.1 * s, 1.5 * std::sin(0.3 * s)};
+    segments[1] = {w, segments[0].x - 0.25 * std::cos(w), segments[0].y - 0.25 * std::sin(w)};
+    segments[2] = {w, segments[1].x - 0.25 * std::cos(w + 0.2), segments[1].y - 0.25 * std::sin(w + 0.2)};
+    off.add(segments, v0);
+    const int g = v0 > 0.0 ? 1 : v0 < 0.0 ? -1 : gear;
+    if (gear != 0 && g != gear) tractor = TracedPath(tolerance), trailer = TracedPath(tolerance);
+    gear = g;
+    tractor.append(segments[0].x, segments[0].y);
+    trailer.append(segments[2].x, segments[2].y);
+    const std::optional<double> d = gear >= 0 ? tractor.abreast_distance(segments[2].x, segments[2].y)
+                                              : trailer.abreast_distance(segments[0].x, segments[0].y);
+    if (d) {
+      want = std::max(want.value_or(0.0), *d);
+      ++abreast;
+    }
+    ASSERT_EQ(off.max().has_value(), want.has_value()) << "sample " << k;
+    if (want) {
+      ASSERT_EQ(*off.max(), *want) << "sample " << k;
+    }
+  }
+  EXPECT_GT(abreast, 2500);
 }
 
 }  // namespace
