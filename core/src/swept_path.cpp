@@ -69,18 +69,30 @@ bool crossing(const EdgeGrid::Edge& e, const Point& p, double nx, double ny, dou
   return true;
 }
 
+/// The edges (indices into the grid's) whose crossings bounded the last measured normal line on
+/// each side of its reference point: l's below (s ≤ 0) and h's above (s > 0), −1 for none.
+struct Track {
+  std::ptrdiff_t low = -1, high = -1;
+};
+
 /// The normal line p + s n of one reference sample inside the swept area against it: the length of
 /// the piece of the line inside the area that holds p, [l, h], l the last crossing of the boundary at
 /// s ≤ 0 and h the first at s > 0 (±reach when there is none within reach): the two that
 /// width_outside's doubling windows would close on for this p (the same bits). The crossings are
 /// looked up cell by cell outward from p on each side (EdgeGrid::walk) until one lies within the
 /// cells walked: every edge that crosses the walked part is among them, so none nearer is missed.
-double width_inside(Probe& probe, const Point& p, double nx, double ny, double reach) {
+/// `track` gets the edges of l and h.
+double width_inside(Probe& probe, const Point& p, double nx, double ny, double reach, Track& track) {
   double l = -HUGE_VAL, h = HUGE_VAL;
+  const EdgeGrid::Edge* first = probe.grid.edges().data();
+  track = {};
   const auto visit = [&](const EdgeGrid::Edge& e) {
     if (double c; crossing(e, p, nx, ny, c)) {
-      if (c > 0) h = std::min(h, c);
-      else l = std::max(l, c);
+      if (c > 0) {
+        if (c < h) h = c, track.high = &e - first;
+      } else if (c > l) {
+        l = c, track.low = &e - first;
+      }
     }
   };
   probe.grid.begin(probe.scratch);
@@ -114,6 +126,75 @@ double width_outside(Probe& probe, const Point& p, double nx, double ny, double 
   }
 }
 
+/// Whether edge k or a ring neighbour of it (k ± 1: the line moved past a shared vertex) crosses
+/// the normal line p + s n above p (s > 0) or, with `above` false, at or below it: its crossing
+/// into c and k becomes that edge; k = −1 when none does (or k was −1).
+bool crossed(const EdgeGrid& grid, std::ptrdiff_t& k, const Point& p, double nx, double ny, bool above, double& c) {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(grid.edges().size());
+  for (const std::ptrdiff_t i : {k, k + 1, k - 1})
+    if (k >= 0 && i >= 0 && i < n && crossing(grid.edges()[i], p, nx, ny, c) && (c > 0) == above) return k = i, true;
+  k = -1;
+  return false;
+}
+
+/// An upper bound of width_inside(p, n), exact in floating point: every crossing above p is at
+/// least width_inside's h (the first one, computed by the same expression), every one at or below
+/// at most its l, and min(·, reach), max(·, −reach) and the difference are monotone; a side
+/// without such a crossing among the tracked edges is bounded by ±reach.
+double bound(const EdgeGrid& grid, Track& track, const Point& p, double nx, double ny, double reach) {
+  double c = 0.0;
+  const double hi = crossed(grid, track.high, p, nx, ny, true, c) ? std::min(c, reach) : reach;
+  const double lo = crossed(grid, track.low, p, nx, ny, false, c) ? std::max(c, -reach) : -reach;
+  return hi - lo;
+}
+
+/// A reference sample as a width station: its point, the reference's left normal there, and
+/// whether it lies inside the area.
+struct Station {
+  Point p;
+  double nx, ny;
+  bool inside;
+};
+
+/// The stations of the reference samples: q̄_t(t_0) inside the area by bg::within, the later ones
+/// followed from sample to sample by the parity of the crossings between them.
+std::vector<Station> stations(Probe& probe, const Area& area, std::span<const Posture<double>> reference) {
+  std::vector<Station> out;
+  out.reserve(reference.size());
+  for (std::size_t j = 0; j < reference.size(); ++j) {
+    const Posture<double>& r = reference[j];
+    const Point p(r.x, r.y);
+    bool inside = j == 0 ? bg::within(p, area) : out.back().inside;
+    if (j > 0 && crossings_between(probe, out.back().p, p) % 2) inside = !inside;
+    out.push_back({p, -std::sin(r.theta), std::cos(r.theta), inside});
+  }
+  return out;
+}
+
+/// The first pass's stride (seeds the max for the bound of the second, which skips a station whose
+/// bound is at most the max so far: those cannot raise it, so the max is the same value).
+constexpr std::size_t kSeedStride = 64;
+
+/// The max over the stations of their width (width_inside or width_outside). Exact: a station is
+/// skipped only where bound() shows it cannot exceed the max of stations measured before it.
+double width_max(const Area& area, std::span<const Posture<double>> reference, double window, double reach) {
+  const EdgeGrid edges = edges_of(area);
+  Probe probe{edges, {}, {}, {}};
+  const std::vector<Station> st = stations(probe, area, reference);
+  const auto measure = [&](const Station& s, Track& track) {
+    if (s.inside) return width_inside(probe, s.p, s.nx, s.ny, reach, track);
+    track = {};
+    return width_outside(probe, s.p, s.nx, s.ny, std::min(window, reach), reach);
+  };
+  double width = 0.0;
+  Track track;
+  for (std::size_t j = 0; j < st.size(); j += kSeedStride) width = std::max(width, measure(st[j], track));
+  track = {};
+  for (const Station& s : st)
+    if (!s.inside || bound(edges, track, s.p, s.nx, s.ny, reach) > width) width = std::max(width, measure(s, track));
+  return width;
+}
+
 }  // namespace
 
 SweptPath::SweptPath(const Plant& plant, Footprint footprint)
@@ -142,21 +223,8 @@ void SweptPath::finish(RunSummary& out) const {
   }
   const Area area = swept_union(rings);
   out.swept_area = bg::area(area);
-  const EdgeGrid edges = edges_of(area);
-  Probe probe{edges, {}, {}, {}};
   const double window = 2 * *std::max_element(footprint_.width.begin(), footprint_.width.end());
-  double width = 0.0;
-  bool inside = false;  // is q̄_t(t_j) inside the area? Followed from sample to sample by the crossings
-  for (std::size_t j = 0; j < reference_.size(); ++j) {
-    const Posture<double>& r = reference_[j];
-    const Point p(r.x, r.y);
-    if (j == 0) inside = bg::within(p, area);
-    else if (crossings_between(probe, Point(reference_[j - 1].x, reference_[j - 1].y), p) % 2) inside = !inside;
-    const double nx = -std::sin(r.theta), ny = std::cos(r.theta);  // the reference's left normal
-    width = std::max(width, inside ? width_inside(probe, p, nx, ny, reach_)
-                                   : width_outside(probe, p, nx, ny, std::min(window, reach_), reach_));
-  }
-  out.swept_width_max = width;
+  out.swept_width_max = width_max(area, reference_, window, reach_);
 }
 
 }  // namespace ntrailer
