@@ -59,6 +59,17 @@ void EdgeGrid::candidates(double x0, double y0, double x1, double y1, Scratch& s
   });
 }
 
+bool EdgeGrid::clear(double x0, double y0, double x1, double y1) const {
+  if (nx_ == 0) return true;
+  const auto clamp = [](double c, int n) { return static_cast<int>(std::clamp(c, 0.0, n - 1.0)); };
+  const double u0 = (std::min(x0, x1) - x0_) / cell_, u1 = (std::max(x0, x1) - x0_) / cell_;
+  const double v0 = (std::min(y0, y1) - y0_) / cell_, v1 = (std::max(y0, y1) - y0_) / cell_;
+  const int c = clamp(u0 - 2 * kMargin, nx_), r = clamp(v0 - 2 * kMargin, ny_);
+  if (c != clamp(u1 + 2 * kMargin, nx_) || r != clamp(v1 + 2 * kMargin, ny_)) return false;
+  const std::size_t k = static_cast<std::size_t>(r) * nx_ + c;
+  return start_[k] == start_[k + 1];
+}
+
 void EdgeGrid::begin(Scratch& scratch) const {
   if (scratch.mark.size() != edges_.size()) scratch.mark.assign(edges_.size(), 0), scratch.query = 0;
   ++scratch.query;

@@ -41,6 +41,7 @@ struct Probe {
 
 /// The number of times the segment (p, q) crosses the boundary (half-open at the vertices).
 std::size_t crossings_between(Probe& probe, const Point& p, const Point& q) {
+  if (probe.grid.clear(p.x(), p.y(), q.x(), q.y())) return 0;  // the candidates would be none
   probe.grid.candidates(p.x(), p.y(), q.x(), q.y(), probe.scratch, probe.hits);
   const double nx = q.x() - p.x(), ny = q.y() - p.y();
   std::size_t n = 0;

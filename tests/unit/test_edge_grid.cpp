@@ -2,7 +2,7 @@
 // intersects, touching included), each once — on a random outline of short chords and long slanted
 // edges, and on a lattice of edges along the cell sides, where rounding decides which cell a point is in;
 // and so do the edges a walk along the same segment as a ray visits before it stops (EdgeGrid::walk),
-// for every part of the ray walked.
+// for every part of the ray walked; clear() only where the candidates are none.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -51,9 +51,10 @@ int check_walks(const EdgeGrid& grid, const std::vector<EdgeGrid::Edge>& queries
   return met;
 }
 
-/// Checks the candidates of every query against all edges, then its walks; returns how many edges met
-/// a query or a walked part.
-int check(const EdgeGrid& grid, const std::vector<EdgeGrid::Edge>& queries) {
+/// Checks the candidates of every query against all edges (and that clear() is true only where there
+/// are none: `clear` counts those queries), then its walks; returns how many edges met a query or a
+/// walked part.
+int check(const EdgeGrid& grid, const std::vector<EdgeGrid::Edge>& queries, int& clear) {
   EdgeGrid::Scratch scratch;
   std::vector<const EdgeGrid::Edge*> got;
   int met = 0;
@@ -61,6 +62,10 @@ int check(const EdgeGrid& grid, const std::vector<EdgeGrid::Edge>& queries) {
     grid.candidates(q[0], q[1], q[2], q[3], scratch, got);
     const std::set<const EdgeGrid::Edge*> unique(got.begin(), got.end());
     EXPECT_EQ(unique.size(), got.size()) << "an edge reported twice";
+    if (grid.clear(q[0], q[1], q[2], q[3])) {
+      ++clear;
+      EXPECT_TRUE(got.empty()) << "clear but " << got.size() << " candidates for (" << q[0] << ", " << q[1] << ")-(" << q[2] << ", " << q[3] << ")";
+    }
     for (const EdgeGrid::Edge& e : grid.edges())
       if (bg::intersects(segment_of(e), segment_of(q))) {
         ++met;
@@ -95,7 +100,13 @@ TEST(EdgeGrid, CandidatesHoldEveryEdgeASegmentMeets) {
   queries.push_back({0.25, -5.0, 0.25, 5.0});  // along an edge: vertical, then horizontal
   queries.push_back({-5.0, 0.5, 5.0, 0.5});
   queries.push_back({0.1, 0.1, 0.1, 0.1});  // a point
-  EXPECT_GT(check(grid, queries), 1200);
+  for (int k = 0; k < 200; ++k) {  // steps of a few millimetres (the swept width's inside test), clear or not
+    const double cx = u(rng), cy = u(rng), a = angle(rng);
+    queries.push_back({cx, cy, cx + 0.005 * std::cos(a), cy + 0.005 * std::sin(a)});
+  }
+  int clear = 0;
+  EXPECT_GT(check(grid, queries, clear), 1200);
+  EXPECT_GT(clear, 50);  // most short steps lie in one cell without edges
 }
 
 TEST(EdgeGrid, CandidatesOnALatticeAlongTheCellSides) {
@@ -112,7 +123,9 @@ TEST(EdgeGrid, CandidatesOnALatticeAlongTheCellSides) {
     queries.push_back({double(i), double(i), double(i), double(i)});
     queries.push_back({i + 0.5, 4.0, i + 0.5, 4.0});
   }
-  EXPECT_GT(check(grid, queries), 100);
+  int clear = 0;  // every cell holds edges
+  EXPECT_GT(check(grid, queries, clear), 100);
+  EXPECT_EQ(clear, 0);
 }
 
 TEST(EdgeGrid, NoEdgesNoCandidates) {
@@ -121,6 +134,7 @@ TEST(EdgeGrid, NoEdgesNoCandidates) {
   std::vector<const EdgeGrid::Edge*> got{nullptr};
   grid.candidates(0, 0, 1, 1, scratch, got);
   EXPECT_TRUE(got.empty());
+  EXPECT_TRUE(grid.clear(0, 0, 1, 1));
 }
 
 }  // namespace

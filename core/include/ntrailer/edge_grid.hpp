@@ -37,6 +37,11 @@ class EdgeGrid {
   /// a superset of the edges that do.
   void candidates(double x0, double y0, double x1, double y1, Scratch& scratch, std::vector<const Edge*>& out) const;
 
+  /// True when candidates(x0, y0, x1, y1) would find no edge because the segment's bounding box,
+  /// widened by twice the margin (the cells the query visits, whatever its rounding), lies in one
+  /// cell that holds none; false says nothing. A few operations instead of the query.
+  bool clear(double x0, double y0, double x1, double y1) const;
+
   /// Starts a query of one or more walks: each edge is visited at most once until the next `begin`.
   void begin(Scratch& scratch) const;
 
