@@ -91,18 +91,33 @@ bool edges_agree(double lo, double hi, double turned, const Body& b, double limi
          (b.r * b.r > 2 * limit * r0) == (b.r * b.r > 2 * limit * r1);
 }
 
+/// A heading θ_n and its rough_cos_sin() (c, s): the steps' middle headings change little from step
+/// to step, so one θ_n serves the steps within 1/16 of it (on Sim1 with the robot's footprint a
+/// rough_cos_sin() per ≈ 20 steps instead of one per step).
+struct NearHeading {
+  double theta = HUGE_VAL, c = 0.0, s = 0.0;
+};
+
 /// The leading edges of the step from a to b: step_edges() of ds = Δx cos θ_m + Δy sin θ_m, θ_m the
 /// middle heading. The library's sincos of θ_m (24 000 calls on Sim1 with the robot's footprint) is
-/// only called where rough_cos_sin() cannot decide: with it ds is known within e = 10⁻⁸ (|Δx| + |Δy|)
-/// (its errors, the library's and the rounding, with a margin of 3), and where |ds| > e and the
-/// edges agree on [|ds| − e, |ds| + e], the exact ds gives those edges, to the bit of every decision.
-Step classify(const Posture<double>& a, const Posture<double>& b, const Body& body, double limit) {
+/// only called where the rough estimate cannot decide. With δ = θ_m − θ_n (|δ| ≤ 1/16), p = Δx c + Δy s
+/// and q = Δy c − Δx s, ds = P cos δ + Q sin δ for the P, Q of the exact cos θ_n, sin θ_n, and the
+/// estimate p (1 − δ²/2) + q δ lies within (5·10⁻⁹ + 0.17 |δ|³)(|Δx| + |Δy|) of the library's ds
+/// (rough_cos_sin()'s error 2·10⁻⁹ in p and in q, the Taylor remainders |δ|³/6 + δ⁴/24, δ's rounding
+/// ≤ 10⁻¹² for |θ_m| ≤ 10⁴, the library's and the products' rounding); e = (1.5·10⁻⁸ + 0.5 |δ|³)(|Δx| +
+/// |Δy|) is at least three times that, and where |ds| > e and the edges agree on [|ds| − e, |ds| + e],
+/// the exact ds gives those edges, to the bit of every decision.
+Step classify(const Posture<double>& a, const Posture<double>& b, const Body& body, double limit, NearHeading& near) {
   const double dth = turn_between(a.theta, b.theta);
   const double mid = a.theta + 0.5 * dth;
   const double dx = b.x - a.x, dy = b.y - a.y;
   if (std::abs(mid) <= 1e4) {
-    const auto [c, s] = rough_cos_sin(mid);
-    const double ds = dx * c + dy * s, e = 1e-8 * (std::abs(dx) + std::abs(dy));
+    if (!(std::abs(mid - near.theta) <= 0.0625)) {
+      const auto [c, s] = rough_cos_sin(mid);
+      near = {mid, c, s};
+    }
+    const double d = mid - near.theta, p = dx * near.c + dy * near.s, q = dy * near.c - dx * near.s;
+    const double ds = p * (1 - 0.5 * d * d) + q * d, e = (1.5e-8 + 0.5 * std::abs(d * d * d)) * (std::abs(dx) + std::abs(dy));
     if (std::abs(ds) > e && edges_agree(std::abs(ds) - e, std::abs(ds) + e, std::abs(dth), body, limit)) return step_edges(ds, dth, body, limit);
   }
   return step_edges(dx * std::cos(mid) + dy * std::sin(mid), dth, body, limit);  // along the heading
@@ -153,12 +168,13 @@ bool holds(const Body& b, const Posture<double>& p, const Pt& c, double margin) 
 /// each step's two footprints, as one star-shaped ring while the centre of the first footprint stays
 /// inside every footprint (by a quarter of the body's smaller half size; a body of no length has no
 /// inside: a hull per step); j0 is moved to the run's end.
-Ring spin_run(const Footprint& f, int i, const Body& b, std::span<const Posture<double>> poses, double limit, std::size_t& j0) {
+Ring spin_run(const Footprint& f, int i, const Body& b, std::span<const Posture<double>> poses, double limit, NearHeading& near,
+              std::size_t& j0) {
   const Point c = at(frame_of(poses[j0]), 0.5 * (b.f - b.r), 0.0);
   const Pt centre{c.x(), c.y()};
   const double margin = 0.25 * std::min(b.hw, 0.5 * (b.f + b.r));
   std::vector<Ring> hulls{hull(f, i, poses[j0], poses[j0 + 1])};
-  for (++j0; margin > 0 && j0 + 1 < poses.size() && classify(poses[j0], poses[j0 + 1], b, limit).spin && holds(b, poses[j0], centre, margin); ++j0)
+  for (++j0; margin > 0 && j0 + 1 < poses.size() && classify(poses[j0], poses[j0 + 1], b, limit, near).spin && holds(b, poses[j0], centre, margin); ++j0)
     hulls.push_back(hull(f, i, poses[j0], poses[j0 + 1]));
   return hulls.size() == 1 ? hulls.front() : star_union(hulls, centre);
 }
@@ -321,15 +337,16 @@ std::vector<Ring> swept_region(const Footprint& f, int i, std::span<const Postur
   const double limit = 4 * tolerance;
   const double reach = std::hypot(std::max(body.f, body.r), body.hw);
   out.push_back(rectangle(f, i, poses[0]));  // the later stretches start inside the region swept so far
+  NearHeading near;
   for (std::size_t j0 = 0; j0 + 1 < poses.size();) {
-    const Step e = classify(poses[j0], poses[j0 + 1], body, limit);
+    const Step e = classify(poses[j0], poses[j0 + 1], body, limit, near);
     if (e.spin) {
-      out.push_back(spin_run(f, i, body, poses, limit, j0));
+      out.push_back(spin_run(f, i, body, poses, limit, near, j0));
       continue;
     }
     std::size_t j1 = j0 + 1;
     for (double turned = e.turned; j1 + 1 < poses.size(); ++j1) {
-      const Step next = classify(poses[j1], poses[j1 + 1], body, limit);
+      const Step next = classify(poses[j1], poses[j1 + 1], body, limit, near);
       if (!next.same_edges(e) || turned + next.turned > 0.5 * std::numbers::pi) break;
       turned += next.turned;
     }
