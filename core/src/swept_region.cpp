@@ -82,13 +82,21 @@ std::array<double, 2> rough_cos_sin(double a) {
   }
 }
 
-/// Whether step_edges() decides the same for every |ds| in [lo, hi] (0 < lo): it is monotone in |ds|,
-/// so whether it decides the same at both ends.
-bool edges_agree(double lo, double hi, double turned, const Body& b, double limit) {
-  if (turned == 0) return true;
-  const double r0 = lo / turned, r1 = hi / turned;
-  return (r0 <= b.hw) == (r1 <= b.hw) && (b.f * b.f > 2 * limit * r0) == (b.f * b.f > 2 * limit * r1) &&
-         (b.r * b.r > 2 * limit * r0) == (b.r * b.r > 2 * limit * r1);
+/// step_edges(ds, dth) where it decides the same for every |ds| in [lo, hi] (0 < lo ≤ |ds| ≤ hi): it
+/// is monotone in |ds|, so where it decides the same at both ends; then true and those edges in s
+/// (the decisions at lo, the same as at ds).
+bool edges_agree(double ds, double lo, double hi, double dth, const Body& b, double limit, Step& s) {
+  s = Step{};
+  s.lead = (ds > 0) - (ds < 0);
+  s.turned = std::abs(dth);
+  if (dth == 0) return true;
+  const double r0 = lo / s.turned, r1 = hi / s.turned;
+  s.spin = r0 <= b.hw;
+  s.front_side = b.f * b.f > 2 * limit * r0;
+  s.rear_side = b.r * b.r > 2 * limit * r0;
+  if (s.spin != (r1 <= b.hw) || s.front_side != (b.f * b.f > 2 * limit * r1) || s.rear_side != (b.r * b.r > 2 * limit * r1)) return false;
+  if (s.front_side || s.rear_side) s.turn = dth > 0 ? 1 : -1;
+  return true;
 }
 
 /// A heading θ_n and its rough_cos_sin() (c, s): the steps' middle headings change little from step
@@ -118,7 +126,7 @@ Step classify(const Posture<double>& a, const Posture<double>& b, const Body& bo
     }
     const double d = mid - near.theta, p = dx * near.c + dy * near.s, q = dy * near.c - dx * near.s;
     const double ds = p * (1 - 0.5 * d * d) + q * d, e = (1.5e-8 + 0.5 * std::abs(d * d * d)) * (std::abs(dx) + std::abs(dy));
-    if (std::abs(ds) > e && edges_agree(std::abs(ds) - e, std::abs(ds) + e, std::abs(dth), body, limit)) return step_edges(ds, dth, body, limit);
+    if (Step st; std::abs(ds) > e && edges_agree(ds, std::abs(ds) - e, std::abs(ds) + e, dth, body, limit, st)) return st;
   }
   return step_edges(dx * std::cos(mid) + dy * std::sin(mid), dth, body, limit);  // along the heading
 }
