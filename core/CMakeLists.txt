@@ -33,6 +33,7 @@ add_library(ntrailer_core SHARED
   src/off_tracking.cpp
   src/scenario_metrics.cpp
   src/simulator.cpp
+  src/swept_hull.cpp
   src/swept_monotone.cpp
   src/swept_path.cpp
   src/swept_region.cpp

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "ntrailer/chord.hpp"
+#include "ntrailer/swept_hull.hpp"
 #include "ntrailer/swept_monotone.hpp"
 #include "ntrailer/swept_star.hpp"
 
@@ -154,14 +155,14 @@ Ring rectangle(const Footprint& f, int i, const Posture<double>& p) {
   return Ring(c.begin(), c.end());
 }
 
-/// The convex hull of the footprints at a and b (a step turning about a point inside the body).
+/// The convex hull of the footprints at a and b (a step turning about a point inside the body):
+/// bg::convex_hull's ring (swept_hull.hpp).
 Ring hull(const Footprint& f, int i, const Posture<double>& a, const Posture<double>& b) {
-  bg::model::multi_point<Point> corners;
-  for (const Posture<double>& p : {a, b})
-    for (const auto& c : footprint_corners(f, i, p)) corners.emplace_back(c[0], c[1]);
-  Polygon h;
-  bg::convex_hull(corners, h);
-  return ring_of(h);
+  std::array<std::array<double, 2>, 8> corners;
+  const auto ca = footprint_corners(f, i, a), cb = footprint_corners(f, i, b);
+  std::copy(ca.begin(), ca.end(), corners.begin());
+  std::copy(cb.begin(), cb.end(), corners.begin() + 4);
+  return convex_hull_of(corners);
 }
 
 /// Whether body point {along, left} = c of a footprint lies inside the footprint at p, at least

@@ -1,0 +1,69 @@
+// convex_hull_of (swept_hull.hpp): the ring of bg::convex_hull, vertex for vertex and to the bit — on
+// the two footprints of random steps (turning about points inside and outside the body, tiny and
+// large), on a footprint that does not move, one that only slides along its axis (collinear
+// corners), a quarter turn about its centre (corners shared), and on fewer points.
+#include <gtest/gtest.h>
+
+#include <boost/geometry.hpp>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "ntrailer/footprint.hpp"
+#include "ntrailer/swept_hull.hpp"
+
+namespace ntrailer {
+namespace {
+namespace bg = boost::geometry;
+using Point = bg::model::d2::point_xy<double>;
+using Polygon = bg::model::polygon<Point, false>;
+
+/// bg::convex_hull of the points as a Ring (the closing point left out), as swept_region took it.
+Ring boost_hull(const std::vector<std::array<double, 2>>& pts) {
+  bg::model::multi_point<Point> mp;
+  for (const auto& c : pts) mp.emplace_back(c[0], c[1]);
+  Polygon h;
+  bg::convex_hull(mp, h);
+  Ring r;
+  for (std::size_t k = 0; k + 1 < h.outer().size(); ++k) r.push_back({h.outer()[k].x(), h.outer()[k].y()});
+  return r;
+}
+
+std::vector<std::array<double, 2>> corners(const Footprint& f, const Posture<double>& a, const Posture<double>& b) {
+  std::vector<std::array<double, 2>> out;
+  for (const Posture<double>& p : {a, b})
+    for (const auto& c : footprint_corners(f, 0, p)) out.push_back(c);
+  return out;
+}
+
+void expect_boost_hull(const std::vector<std::array<double, 2>>& pts) {
+  const Ring want = boost_hull(pts), got = convex_hull_of(pts);
+  ASSERT_EQ(got.size(), want.size());
+  for (std::size_t k = 0; k < want.size(); ++k) {
+    EXPECT_EQ(got[k][0], want[k][0]) << k;  // the same bits, in the same order
+    EXPECT_EQ(got[k][1], want[k][1]) << k;
+  }
+}
+
+TEST(SweptHull, IsBoostGeometrysConvexHullToTheBit) {
+  const Footprint f{{0.15}, {0.2}, {0.05}};
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> pos(-5.0, 5.0), angle(-10.0, 10.0), step(-0.02, 0.02), turn(-0.05, 0.05);
+  for (int k = 0; k < 2000; ++k) {
+    const Posture<double> a{angle(rng), pos(rng), pos(rng)};
+    const double scale = k % 4 == 0 ? 1e-6 : k % 4 == 1 ? 1.0 : k % 4 == 2 ? 20.0 : 0.0;  // tiny, small, large steps; spins
+    const Posture<double> b{a.theta + turn(rng), a.x + scale * step(rng), a.y + scale * step(rng)};
+    expect_boost_hull(corners(f, a, b));
+  }
+  const Posture<double> p{0.3, 1.0, 2.0};
+  expect_boost_hull(corners(f, p, p));                                                              // not moved
+  expect_boost_hull(corners(f, p, {p.theta, p.x + 0.01 * std::cos(p.theta), p.y + 0.01 * std::sin(p.theta)}));  // along its axis
+  expect_boost_hull(corners(f, {0.0, 0.0, 0.0}, {0.0, 0.1, 0.0}));                                   // axis-aligned
+  expect_boost_hull(corners({{0.2}, {0.1}, {0.1}}, {0.0, 0.0, 0.0}, {M_PI / 2, 0.0, 0.0}));          // corners shared
+  const auto c = footprint_corners(f, 0, p);
+  for (std::size_t n = 1; n <= 4; ++n) expect_boost_hull(std::vector<std::array<double, 2>>(c.begin(), c.begin() + n));
+  EXPECT_TRUE(convex_hull_of({}).empty());
+}
+
+}  // namespace
+}  // namespace ntrailer
