@@ -4,8 +4,10 @@
 // corners), a quarter turn about its centre (corners shared), and on fewer points.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <boost/geometry.hpp>
 #include <cmath>
+#include <iterator>
 #include <random>
 #include <vector>
 
@@ -18,17 +20,6 @@ namespace bg = boost::geometry;
 using Point = bg::model::d2::point_xy<double>;
 using Polygon = bg::model::polygon<Point, false>;
 
-/// bg::convex_hull of the points as a Ring (the closing point left out), as swept_region took it.
-Ring boost_hull(const std::vector<std::array<double, 2>>& pts) {
-  bg::model::multi_point<Point> mp;
-  for (const auto& c : pts) mp.emplace_back(c[0], c[1]);
-  Polygon h;
-  bg::convex_hull(mp, h);
-  Ring r;
-  for (std::size_t k = 0; k + 1 < h.outer().size(); ++k) r.push_back({h.outer()[k].x(), h.outer()[k].y()});
-  return r;
-}
-
 std::vector<std::array<double, 2>> corners(const Footprint& f, const Posture<double>& a, const Posture<double>& b) {
   std::vector<std::array<double, 2>> out;
   for (const Posture<double>& p : {a, b})
@@ -36,12 +27,18 @@ std::vector<std::array<double, 2>> corners(const Footprint& f, const Posture<dou
   return out;
 }
 
+/// convex_hull_of(pts) is bg::convex_hull's outer ring without its closing point: the same bits, in
+/// the same order (as swept_region took that ring).
 void expect_boost_hull(const std::vector<std::array<double, 2>>& pts) {
-  const Ring want = boost_hull(pts), got = convex_hull_of(pts);
-  ASSERT_EQ(got.size(), want.size());
-  for (std::size_t k = 0; k < want.size(); ++k) {
-    EXPECT_EQ(got[k][0], want[k][0]) << k;  // the same bits, in the same order
-    EXPECT_EQ(got[k][1], want[k][1]) << k;
+  const Ring got = convex_hull_of(pts);
+  bg::model::multi_point<Point> in;
+  std::transform(pts.begin(), pts.end(), std::back_inserter(in), [](const std::array<double, 2>& c) { return Point(c[0], c[1]); });
+  Polygon want;
+  bg::convex_hull(in, want);
+  ASSERT_EQ(got.size() + 1, want.outer().size());
+  for (std::size_t k = 0; k < got.size(); ++k) {
+    EXPECT_EQ(got[k][0], want.outer()[k].x()) << k;
+    EXPECT_EQ(got[k][1], want.outer()[k].y()) << k;
   }
 }
 
