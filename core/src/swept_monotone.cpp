@@ -35,13 +35,14 @@ bool monotone_simple(std::span<const std::array<double, 2>> ring, double dx, dou
   }
   if (!(v[hi].t > v[lo].t)) return false;  // no extent along d (or not finite)
   // counter-clockwise from the lowest vertex: the lower chain up to the highest, the upper back
-  std::vector<Along> lower{v[lo]}, upper{v[lo]};
+  std::vector<Along> lower, upper, back;  // each at most n long: one allocation apiece
+  lower.reserve(n), upper.reserve(n), back.reserve(n);
+  lower.push_back(v[lo]), upper.push_back(v[lo]);
   std::size_t k = lo;
   for (; k != hi; k = (k + 1) % n) {
     if (!(v[(k + 1) % n].t > v[k].t)) return false;
     lower.push_back(v[(k + 1) % n]);
   }
-  std::vector<Along> back;
   for (; k != lo; k = (k + 1) % n) {
     if (!(v[(k + 1) % n].t < v[k].t)) return false;
     back.push_back(v[k]);

@@ -223,7 +223,9 @@ class Stretch {
       const Point q = at(p, body[0], body[1]);
       l.push_back({q.x(), q.y()});
     }
-    Line s{Point(l.front()[0], l.front()[1])};
+    Line s;
+    s.reserve(l.size());  // at most every sample: one allocation
+    s.emplace_back(l.front()[0], l.front()[1]);
     for (std::size_t i = 0, j = 2; i + 1 < l.size(); ++j) {
       if (j < l.size() && j - i <= 256 && chord_holds(std::span(l).subspan(i, j - i + 1), tol_)) continue;
       i = j - 1;  // the last chord that held
