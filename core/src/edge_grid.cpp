@@ -59,7 +59,8 @@ void EdgeGrid::candidates(double x0, double y0, double x1, double y1, Scratch& s
   });
 }
 
-bool EdgeGrid::clear(double x0, double y0, double x1, double y1) const {
+bool EdgeGrid::in_one_cell(double x0, double y0, double x1, double y1, std::span<const std::uint32_t>& cell) const {
+  cell = {};
   if (nx_ == 0) return true;
   const auto clamp = [](double c, int n) { return static_cast<int>(std::clamp(c, 0.0, n - 1.0)); };
   const double u0 = (std::min(x0, x1) - x0_) / cell_, u1 = (std::max(x0, x1) - x0_) / cell_;
@@ -67,7 +68,8 @@ bool EdgeGrid::clear(double x0, double y0, double x1, double y1) const {
   const int c = clamp(u0 - 2 * kMargin, nx_), r = clamp(v0 - 2 * kMargin, ny_);
   if (c != clamp(u1 + 2 * kMargin, nx_) || r != clamp(v1 + 2 * kMargin, ny_)) return false;
   const std::size_t k = static_cast<std::size_t>(r) * nx_ + c;
-  return start_[k] == start_[k + 1];
+  cell = std::span(items_).subspan(start_[k], start_[k + 1] - start_[k]);
+  return true;
 }
 
 void EdgeGrid::begin(Scratch& scratch) const {

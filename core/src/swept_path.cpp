@@ -39,22 +39,29 @@ struct Probe {
   std::vector<double> s;                    // crossings along a normal line
 };
 
-/// The number of times the segment (p, q) crosses the boundary (half-open at the vertices).
+/// The number of times the segment (p, q) crosses the boundary (half-open at the vertices): over
+/// the grid's candidates, or the edges of the one cell they are when the step lies in one
+/// (EdgeGrid::in_one_cell: the same edges, so the same count).
 std::size_t crossings_between(Probe& probe, const Point& p, const Point& q) {
-  if (probe.grid.clear(p.x(), p.y(), q.x(), q.y())) return 0;  // the candidates would be none
-  probe.grid.candidates(p.x(), p.y(), q.x(), q.y(), probe.scratch, probe.hits);
+  std::span<const std::uint32_t> cell;
+  const bool one = probe.grid.in_one_cell(p.x(), p.y(), q.x(), q.y(), cell);
+  if (!one) probe.grid.candidates(p.x(), p.y(), q.x(), q.y(), probe.scratch, probe.hits);
   const double nx = q.x() - p.x(), ny = q.y() - p.y();
   std::size_t n = 0;
-  for (const EdgeGrid::Edge* e : probe.hits) {
-    const double sa = nx * ((*e)[1] - p.y()) - ny * ((*e)[0] - p.x());
-    const double sb = nx * ((*e)[3] - p.y()) - ny * ((*e)[2] - p.x());
-    if ((sa >= 0) == (sb >= 0)) continue;  // e's ends on one side of the line of (p, q)
-    const double t = sa / (sa - sb);       // where e meets that line, along e
-    const double x = (*e)[0] + t * ((*e)[2] - (*e)[0]) - p.x();
-    const double y = (*e)[1] + t * ((*e)[3] - (*e)[1]) - p.y();
+  const auto count = [&](const EdgeGrid::Edge& e) {
+    const double sa = nx * (e[1] - p.y()) - ny * (e[0] - p.x());
+    const double sb = nx * (e[3] - p.y()) - ny * (e[2] - p.x());
+    if ((sa >= 0) == (sb >= 0)) return;  // e's ends on one side of the line of (p, q)
+    const double t = sa / (sa - sb);     // where e meets that line, along e
+    const double x = e[0] + t * (e[2] - e[0]) - p.x();
+    const double y = e[1] + t * (e[3] - e[1]) - p.y();
     const double u = (x * nx + y * ny) / (nx * nx + ny * ny);  // and along (p, q)
     if (u >= 0 && u < 1) ++n;
-  }
+  };
+  if (one)
+    for (const std::uint32_t k : cell) count(probe.grid.edges()[k]);
+  else
+    for (const EdgeGrid::Edge* e : probe.hits) count(*e);
   return n;
 }
 

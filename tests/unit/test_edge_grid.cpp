@@ -2,7 +2,7 @@
 // intersects, touching included), each once — on a random outline of short chords and long slanted
 // edges, and on a lattice of edges along the cell sides, where rounding decides which cell a point is in;
 // and so do the edges a walk along the same segment as a ray visits before it stops (EdgeGrid::walk),
-// for every part of the ray walked; clear() only where the candidates are none.
+// for every part of the ray walked; in_one_cell()'s edges are the candidates where it says so.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +10,7 @@
 #include <cmath>
 #include <random>
 #include <set>
+#include <span>
 #include <vector>
 
 #include "ntrailer/edge_grid.hpp"
@@ -51,10 +52,15 @@ int check_walks(const EdgeGrid& grid, const std::vector<EdgeGrid::Edge>& queries
   return met;
 }
 
-/// Checks the candidates of every query against all edges (and that clear() is true only where there
-/// are none: `clear` counts those queries), then its walks; returns how many edges met a query or a
-/// walked part.
-int check(const EdgeGrid& grid, const std::vector<EdgeGrid::Edge>& queries, int& clear) {
+/// How many queries lay in one cell (in_one_cell()), and how many of those in a cell with edges.
+struct OneCell {
+  int queries = 0, with_edges = 0;
+};
+
+/// Checks the candidates of every query against all edges (and that in_one_cell()'s edges are the
+/// candidates where it is true: `one` counts those queries), then its walks; returns how many edges
+/// met a query or a walked part.
+int check(const EdgeGrid& grid, const std::vector<EdgeGrid::Edge>& queries, OneCell& one) {
   EdgeGrid::Scratch scratch;
   std::vector<const EdgeGrid::Edge*> got;
   int met = 0;
@@ -62,9 +68,12 @@ int check(const EdgeGrid& grid, const std::vector<EdgeGrid::Edge>& queries, int&
     grid.candidates(q[0], q[1], q[2], q[3], scratch, got);
     const std::set<const EdgeGrid::Edge*> unique(got.begin(), got.end());
     EXPECT_EQ(unique.size(), got.size()) << "an edge reported twice";
-    if (grid.clear(q[0], q[1], q[2], q[3])) {
-      ++clear;
-      EXPECT_TRUE(got.empty()) << "clear but " << got.size() << " candidates for (" << q[0] << ", " << q[1] << ")-(" << q[2] << ", " << q[3] << ")";
+    if (std::span<const std::uint32_t> cell; grid.in_one_cell(q[0], q[1], q[2], q[3], cell)) {
+      ++one.queries, one.with_edges += !cell.empty();
+      std::set<const EdgeGrid::Edge*> edges;
+      for (const std::uint32_t k : cell) edges.insert(&grid.edges()[k]);
+      EXPECT_EQ(edges.size(), cell.size()) << "an edge twice in the cell";
+      EXPECT_EQ(edges, unique) << "the cell's edges are not the candidates of (" << q[0] << ", " << q[1] << ")-(" << q[2] << ", " << q[3] << ")";
     }
     for (const EdgeGrid::Edge& e : grid.edges())
       if (bg::intersects(segment_of(e), segment_of(q))) {
@@ -104,9 +113,10 @@ TEST(EdgeGrid, CandidatesHoldEveryEdgeASegmentMeets) {
     const double cx = u(rng), cy = u(rng), a = angle(rng);
     queries.push_back({cx, cy, cx + 0.005 * std::cos(a), cy + 0.005 * std::sin(a)});
   }
-  int clear = 0;
-  EXPECT_GT(check(grid, queries, clear), 1200);
-  EXPECT_GT(clear, 50);  // most short steps lie in one cell without edges
+  OneCell one;
+  EXPECT_GT(check(grid, queries, one), 1200);
+  EXPECT_GT(one.queries - one.with_edges, 50);  // most short steps lie in one cell without edges…
+  EXPECT_GT(one.with_edges, 5);                 // …some in one with edges
 }
 
 TEST(EdgeGrid, CandidatesOnALatticeAlongTheCellSides) {
@@ -123,9 +133,8 @@ TEST(EdgeGrid, CandidatesOnALatticeAlongTheCellSides) {
     queries.push_back({double(i), double(i), double(i), double(i)});
     queries.push_back({i + 0.5, 4.0, i + 0.5, 4.0});
   }
-  int clear = 0;  // every cell holds edges
-  EXPECT_GT(check(grid, queries, clear), 100);
-  EXPECT_EQ(clear, 0);
+  OneCell one;
+  EXPECT_GT(check(grid, queries, one), 100);
 }
 
 TEST(EdgeGrid, NoEdgesNoCandidates) {
@@ -134,7 +143,9 @@ TEST(EdgeGrid, NoEdgesNoCandidates) {
   std::vector<const EdgeGrid::Edge*> got{nullptr};
   grid.candidates(0, 0, 1, 1, scratch, got);
   EXPECT_TRUE(got.empty());
-  EXPECT_TRUE(grid.clear(0, 0, 1, 1));
+  std::span<const std::uint32_t> cell;
+  EXPECT_TRUE(grid.in_one_cell(0, 0, 1, 1, cell));
+  EXPECT_TRUE(cell.empty());
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace ntrailer {
@@ -37,10 +38,11 @@ class EdgeGrid {
   /// a superset of the edges that do.
   void candidates(double x0, double y0, double x1, double y1, Scratch& scratch, std::vector<const Edge*>& out) const;
 
-  /// True when candidates(x0, y0, x1, y1) would find no edge because the segment's bounding box,
-  /// widened by twice the margin (the cells the query visits, whatever its rounding), lies in one
-  /// cell that holds none; false says nothing. A few operations instead of the query.
-  bool clear(double x0, double y0, double x1, double y1) const;
+  /// True when the segment's bounding box, widened by twice the margin, lies in one cell (or there
+  /// are no edges): then candidates(x0, y0, x1, y1) would visit that cell alone, whatever its
+  /// rounding, and `cell` gets its edges (indices into edges(), each once): exactly the candidates.
+  /// False says nothing. A few operations instead of the query.
+  bool in_one_cell(double x0, double y0, double x1, double y1, std::span<const std::uint32_t>& cell) const;
 
   /// Starts a query of one or more walks: each edge is visited at most once until the next `begin`.
   void begin(Scratch& scratch) const;
