@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "ntrailer/chord.hpp"
+#include "ntrailer/swept_hull.hpp"
 #include "ntrailer/swept_monotone.hpp"
 #include "ntrailer/swept_star.hpp"
 
@@ -82,28 +83,51 @@ std::array<double, 2> rough_cos_sin(double a) {
   }
 }
 
-/// Whether step_edges() decides the same for every |ds| in [lo, hi] (0 < lo): it is monotone in |ds|,
-/// so whether it decides the same at both ends.
-bool edges_agree(double lo, double hi, double turned, const Body& b, double limit) {
-  if (turned == 0) return true;
-  const double r0 = lo / turned, r1 = hi / turned;
-  return (r0 <= b.hw) == (r1 <= b.hw) && (b.f * b.f > 2 * limit * r0) == (b.f * b.f > 2 * limit * r1) &&
-         (b.r * b.r > 2 * limit * r0) == (b.r * b.r > 2 * limit * r1);
+/// step_edges(ds, dth) where it decides the same for every |ds| in [lo, hi] (0 < lo ≤ |ds| ≤ hi): it
+/// is monotone in |ds|, so where it decides the same at both ends; then true and those edges in s
+/// (the decisions at lo, the same as at ds).
+bool edges_agree(double ds, double lo, double hi, double dth, const Body& b, double limit, Step& s) {
+  s = Step{};
+  s.lead = (ds > 0) - (ds < 0);
+  s.turned = std::abs(dth);
+  if (dth == 0) return true;
+  const double r0 = lo / s.turned, r1 = hi / s.turned;
+  s.spin = r0 <= b.hw;
+  s.front_side = b.f * b.f > 2 * limit * r0;
+  s.rear_side = b.r * b.r > 2 * limit * r0;
+  if (s.spin != (r1 <= b.hw) || s.front_side != (b.f * b.f > 2 * limit * r1) || s.rear_side != (b.r * b.r > 2 * limit * r1)) return false;
+  if (s.front_side || s.rear_side) s.turn = dth > 0 ? 1 : -1;
+  return true;
 }
+
+/// A heading θ_n and its rough_cos_sin() (c, s): the steps' middle headings change little from step
+/// to step, so one θ_n serves the steps within 1/16 of it (on Sim1 with the robot's footprint a
+/// rough_cos_sin() per ≈ 20 steps instead of one per step).
+struct NearHeading {
+  double theta = HUGE_VAL, c = 0.0, s = 0.0;
+};
 
 /// The leading edges of the step from a to b: step_edges() of ds = Δx cos θ_m + Δy sin θ_m, θ_m the
 /// middle heading. The library's sincos of θ_m (24 000 calls on Sim1 with the robot's footprint) is
-/// only called where rough_cos_sin() cannot decide: with it ds is known within e = 10⁻⁸ (|Δx| + |Δy|)
-/// (its errors, the library's and the rounding, with a margin of 3), and where |ds| > e and the
-/// edges agree on [|ds| − e, |ds| + e], the exact ds gives those edges, to the bit of every decision.
-Step classify(const Posture<double>& a, const Posture<double>& b, const Body& body, double limit) {
+/// only called where the rough estimate cannot decide. With δ = θ_m − θ_n (|δ| ≤ 1/16), p = Δx c + Δy s
+/// and q = Δy c − Δx s, ds = P cos δ + Q sin δ for the P, Q of the exact cos θ_n, sin θ_n, and the
+/// estimate p (1 − δ²/2) + q δ lies within (5·10⁻⁹ + 0.17 |δ|³)(|Δx| + |Δy|) of the library's ds
+/// (rough_cos_sin()'s error 2·10⁻⁹ in p and in q, the Taylor remainders |δ|³/6 + δ⁴/24, δ's rounding
+/// ≤ 10⁻¹² for |θ_m| ≤ 10⁴, the library's and the products' rounding); e = (1.5·10⁻⁸ + 0.5 |δ|³)(|Δx| +
+/// |Δy|) is at least three times that, and where |ds| > e and the edges agree on [|ds| − e, |ds| + e],
+/// the exact ds gives those edges, to the bit of every decision.
+Step classify(const Posture<double>& a, const Posture<double>& b, const Body& body, double limit, NearHeading& near) {
   const double dth = turn_between(a.theta, b.theta);
   const double mid = a.theta + 0.5 * dth;
   const double dx = b.x - a.x, dy = b.y - a.y;
   if (std::abs(mid) <= 1e4) {
-    const auto [c, s] = rough_cos_sin(mid);
-    const double ds = dx * c + dy * s, e = 1e-8 * (std::abs(dx) + std::abs(dy));
-    if (std::abs(ds) > e && edges_agree(std::abs(ds) - e, std::abs(ds) + e, std::abs(dth), body, limit)) return step_edges(ds, dth, body, limit);
+    if (!(std::abs(mid - near.theta) <= 0.0625)) {
+      const auto [c, s] = rough_cos_sin(mid);
+      near = {mid, c, s};
+    }
+    const double d = mid - near.theta, p = dx * near.c + dy * near.s, q = dy * near.c - dx * near.s;
+    const double ds = p * (1 - 0.5 * d * d) + q * d, e = (1.5e-8 + 0.5 * std::abs(d * d * d)) * (std::abs(dx) + std::abs(dy));
+    if (Step st; std::abs(ds) > e && edges_agree(ds, std::abs(ds) - e, std::abs(ds) + e, dth, body, limit, st)) return st;
   }
   return step_edges(dx * std::cos(mid) + dy * std::sin(mid), dth, body, limit);  // along the heading
 }
@@ -131,14 +155,14 @@ Ring rectangle(const Footprint& f, int i, const Posture<double>& p) {
   return Ring(c.begin(), c.end());
 }
 
-/// The convex hull of the footprints at a and b (a step turning about a point inside the body).
+/// The convex hull of the footprints at a and b (a step turning about a point inside the body):
+/// bg::convex_hull's ring (swept_hull.hpp).
 Ring hull(const Footprint& f, int i, const Posture<double>& a, const Posture<double>& b) {
-  bg::model::multi_point<Point> corners;
-  for (const Posture<double>& p : {a, b})
-    for (const auto& c : footprint_corners(f, i, p)) corners.emplace_back(c[0], c[1]);
-  Polygon h;
-  bg::convex_hull(corners, h);
-  return ring_of(h);
+  std::array<std::array<double, 2>, 8> corners;
+  const auto ca = footprint_corners(f, i, a), cb = footprint_corners(f, i, b);
+  std::copy(ca.begin(), ca.end(), corners.begin());
+  std::copy(cb.begin(), cb.end(), corners.begin() + 4);
+  return convex_hull_of(corners);
 }
 
 /// Whether body point {along, left} = c of a footprint lies inside the footprint at p, at least
@@ -153,12 +177,13 @@ bool holds(const Body& b, const Posture<double>& p, const Pt& c, double margin) 
 /// each step's two footprints, as one star-shaped ring while the centre of the first footprint stays
 /// inside every footprint (by a quarter of the body's smaller half size; a body of no length has no
 /// inside: a hull per step); j0 is moved to the run's end.
-Ring spin_run(const Footprint& f, int i, const Body& b, std::span<const Posture<double>> poses, double limit, std::size_t& j0) {
+Ring spin_run(const Footprint& f, int i, const Body& b, std::span<const Posture<double>> poses, double limit, NearHeading& near,
+              std::size_t& j0) {
   const Point c = at(frame_of(poses[j0]), 0.5 * (b.f - b.r), 0.0);
   const Pt centre{c.x(), c.y()};
   const double margin = 0.25 * std::min(b.hw, 0.5 * (b.f + b.r));
   std::vector<Ring> hulls{hull(f, i, poses[j0], poses[j0 + 1])};
-  for (++j0; margin > 0 && j0 + 1 < poses.size() && classify(poses[j0], poses[j0 + 1], b, limit).spin && holds(b, poses[j0], centre, margin); ++j0)
+  for (++j0; margin > 0 && j0 + 1 < poses.size() && classify(poses[j0], poses[j0 + 1], b, limit, near).spin && holds(b, poses[j0], centre, margin); ++j0)
     hulls.push_back(hull(f, i, poses[j0], poses[j0 + 1]));
   return hulls.size() == 1 ? hulls.front() : star_union(hulls, centre);
 }
@@ -198,7 +223,9 @@ class Stretch {
       const Point q = at(p, body[0], body[1]);
       l.push_back({q.x(), q.y()});
     }
-    Line s{Point(l.front()[0], l.front()[1])};
+    Line s;
+    s.reserve(l.size());  // at most every sample: one allocation
+    s.emplace_back(l.front()[0], l.front()[1]);
     for (std::size_t i = 0, j = 2; i + 1 < l.size(); ++j) {
       if (j < l.size() && j - i <= 256 && chord_holds(std::span(l).subspan(i, j - i + 1), tol_)) continue;
       i = j - 1;  // the last chord that held
@@ -321,15 +348,16 @@ std::vector<Ring> swept_region(const Footprint& f, int i, std::span<const Postur
   const double limit = 4 * tolerance;
   const double reach = std::hypot(std::max(body.f, body.r), body.hw);
   out.push_back(rectangle(f, i, poses[0]));  // the later stretches start inside the region swept so far
+  NearHeading near;
   for (std::size_t j0 = 0; j0 + 1 < poses.size();) {
-    const Step e = classify(poses[j0], poses[j0 + 1], body, limit);
+    const Step e = classify(poses[j0], poses[j0 + 1], body, limit, near);
     if (e.spin) {
-      out.push_back(spin_run(f, i, body, poses, limit, j0));
+      out.push_back(spin_run(f, i, body, poses, limit, near, j0));
       continue;
     }
     std::size_t j1 = j0 + 1;
     for (double turned = e.turned; j1 + 1 < poses.size(); ++j1) {
-      const Step next = classify(poses[j1], poses[j1 + 1], body, limit);
+      const Step next = classify(poses[j1], poses[j1 + 1], body, limit, near);
       if (!next.same_edges(e) || turned + next.turned > 0.5 * std::numbers::pi) break;
       turned += next.turned;
     }

@@ -2,7 +2,7 @@
 // intersects, touching included), each once — on a random outline of short chords and long slanted
 // edges, and on a lattice of edges along the cell sides, where rounding decides which cell a point is in;
 // and so do the edges a walk along the same segment as a ray visits before it stops (EdgeGrid::walk),
-// for every part of the ray walked.
+// for every part of the ray walked; in_one_cell()'s edges are the candidates where it says so.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +10,7 @@
 #include <cmath>
 #include <random>
 #include <set>
+#include <span>
 #include <vector>
 
 #include "ntrailer/edge_grid.hpp"
@@ -51,9 +52,15 @@ int check_walks(const EdgeGrid& grid, const std::vector<EdgeGrid::Edge>& queries
   return met;
 }
 
-/// Checks the candidates of every query against all edges, then its walks; returns how many edges met
-/// a query or a walked part.
-int check(const EdgeGrid& grid, const std::vector<EdgeGrid::Edge>& queries) {
+/// How many queries lay in one cell (in_one_cell()), and how many of those in a cell with edges.
+struct OneCell {
+  int queries = 0, with_edges = 0;
+};
+
+/// Checks the candidates of every query against all edges (and that in_one_cell()'s edges are the
+/// candidates where it is true: `one` counts those queries), then its walks; returns how many edges
+/// met a query or a walked part.
+int check(const EdgeGrid& grid, const std::vector<EdgeGrid::Edge>& queries, OneCell& one) {
   EdgeGrid::Scratch scratch;
   std::vector<const EdgeGrid::Edge*> got;
   int met = 0;
@@ -61,6 +68,13 @@ int check(const EdgeGrid& grid, const std::vector<EdgeGrid::Edge>& queries) {
     grid.candidates(q[0], q[1], q[2], q[3], scratch, got);
     const std::set<const EdgeGrid::Edge*> unique(got.begin(), got.end());
     EXPECT_EQ(unique.size(), got.size()) << "an edge reported twice";
+    if (std::span<const std::uint32_t> cell; grid.in_one_cell(q[0], q[1], q[2], q[3], cell)) {
+      ++one.queries, one.with_edges += !cell.empty();
+      std::set<const EdgeGrid::Edge*> edges;
+      for (const std::uint32_t k : cell) edges.insert(&grid.edges()[k]);
+      EXPECT_EQ(edges.size(), cell.size()) << "an edge twice in the cell";
+      EXPECT_EQ(edges, unique) << "the cell's edges are not the candidates of (" << q[0] << ", " << q[1] << ")-(" << q[2] << ", " << q[3] << ")";
+    }
     for (const EdgeGrid::Edge& e : grid.edges())
       if (bg::intersects(segment_of(e), segment_of(q))) {
         ++met;
@@ -95,7 +109,14 @@ TEST(EdgeGrid, CandidatesHoldEveryEdgeASegmentMeets) {
   queries.push_back({0.25, -5.0, 0.25, 5.0});  // along an edge: vertical, then horizontal
   queries.push_back({-5.0, 0.5, 5.0, 0.5});
   queries.push_back({0.1, 0.1, 0.1, 0.1});  // a point
-  EXPECT_GT(check(grid, queries), 1200);
+  for (int k = 0; k < 200; ++k) {  // steps of a few millimetres (the swept width's inside test), clear or not
+    const double cx = u(rng), cy = u(rng), a = angle(rng);
+    queries.push_back({cx, cy, cx + 0.005 * std::cos(a), cy + 0.005 * std::sin(a)});
+  }
+  OneCell one;
+  EXPECT_GT(check(grid, queries, one), 1200);
+  EXPECT_GT(one.queries - one.with_edges, 50);  // most short steps lie in one cell without edges…
+  EXPECT_GT(one.with_edges, 5);                 // …some in one with edges
 }
 
 TEST(EdgeGrid, CandidatesOnALatticeAlongTheCellSides) {
@@ -112,7 +133,8 @@ TEST(EdgeGrid, CandidatesOnALatticeAlongTheCellSides) {
     queries.push_back({double(i), double(i), double(i), double(i)});
     queries.push_back({i + 0.5, 4.0, i + 0.5, 4.0});
   }
-  EXPECT_GT(check(grid, queries), 100);
+  OneCell one;
+  EXPECT_GT(check(grid, queries, one), 100);
 }
 
 TEST(EdgeGrid, NoEdgesNoCandidates) {
@@ -121,6 +143,9 @@ TEST(EdgeGrid, NoEdgesNoCandidates) {
   std::vector<const EdgeGrid::Edge*> got{nullptr};
   grid.candidates(0, 0, 1, 1, scratch, got);
   EXPECT_TRUE(got.empty());
+  std::span<const std::uint32_t> cell;
+  EXPECT_TRUE(grid.in_one_cell(0, 0, 1, 1, cell));
+  EXPECT_TRUE(cell.empty());
 }
 
 }  // namespace
