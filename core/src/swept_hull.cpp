@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <boost/geometry.hpp>
-#include <cassert>
+#include <stdexcept>
 
 namespace ntrailer {
 namespace {
@@ -43,7 +43,7 @@ Points half_hull(const Points& in, const HullPoint& left, const HullPoint& right
 }  // namespace
 
 Ring convex_hull_of(std::span<const std::array<double, 2>> points) {
-  assert(points.size() <= 8);
+  if (points.size() > 8) throw std::invalid_argument("convex_hull_of: at most 8 points (two footprints)");
   if (points.empty()) return {};
   Points in;
   for (const auto& c : points) in.push(HullPoint(c[0], c[1]));

@@ -134,7 +134,8 @@ double width_outside(Probe& probe, const Point& p, double nx, double ny, double 
   }
 }
 
-/// Whether edge k or a ring neighbour of it (k ± 1: the line moved past a shared vertex) crosses
+/// Whether edge k or its neighbour in the edge list (k ± 1: mostly the ring's next edge, the line
+/// having moved past a shared vertex; any crossing on the asked side is a valid bound) crosses
 /// the normal line p + s n above p (s > 0) or, with `above` false, at or below it: its crossing
 /// into c and k becomes that edge; k = −1 when none does (or k was −1).
 bool crossed(const EdgeGrid& grid, std::ptrdiff_t& k, const Point& p, double nx, double ny, bool above, double& c) {

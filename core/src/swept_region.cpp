@@ -114,7 +114,7 @@ struct NearHeading {
 /// estimate p (1 − δ²/2) + q δ lies within (5·10⁻⁹ + 0.17 |δ|³)(|Δx| + |Δy|) of the library's ds
 /// (rough_cos_sin()'s error 2·10⁻⁹ in p and in q, the Taylor remainders |δ|³/6 + δ⁴/24, δ's rounding
 /// ≤ 10⁻¹² for |θ_m| ≤ 10⁴, the library's and the products' rounding); e = (1.5·10⁻⁸ + 0.5 |δ|³)(|Δx| +
-/// |Δy|) is at least three times that, and where |ds| > e and the edges agree on [|ds| − e, |ds| + e],
+/// |Δy|) is about three times that (2.9 ×), and where |ds| > e and the edges agree on [|ds| − e, |ds| + e],
 /// the exact ds gives those edges, to the bit of every decision.
 Step classify(const Posture<double>& a, const Posture<double>& b, const Body& body, double limit, NearHeading& near) {
   const double dth = turn_between(a.theta, b.theta);

@@ -94,6 +94,7 @@ struct TracedPath::Index {
   std::size_t hint = 0;                     // the last query's nearest chord: where the path was
   double scale = 0.0;  // the largest |coordinate| of a chord or a query: the bounds' rounding
   double travel = 0.0;                      // the query point's path length so far, rounded up
+  std::size_t queries = 0;                  // the sums in travel (its rounding grows with them)
   std::optional<Point> last_query;
 
   std::pair<std::size_t, double> nearest(const Point& p);
@@ -113,14 +114,15 @@ std::pair<std::size_t, double> TracedPath::Index::nearest(const Point& p) {
   if (last_query) {
     const double dx = px - last_query->x(), dy = py - last_query->y();
     travel += std::sqrt(dx * dx + dy * dy) * (1.0 + 1e-12);
+    ++queries;
   }
   last_query = p;
   const double t = travel;
   scale = std::max({scale, std::abs(px), std::abs(py)});
   // The bounds' rounding: a chord's ~10⁻¹⁵ of the coordinates' scale, a node's also of the travel
-  // (its sum rounded at each query, by ≤ 1.1·10⁻¹⁶ of it: covered for 9·10⁶ queries); the margins
-  // are 10⁻⁹ of them.
-  const double margin = 1e-9 * (1.0 + scale), node_margin = margin + 1e-9 * t;
+  // (its sum rounded at each query, by ≤ 1.1·10⁻¹⁶ of it, so by ≤ 1.1·10⁻¹⁶ · queries · t in all);
+  // the margins are 10⁻⁹ of them, the travel's grown with the number of queries.
+  const double margin = 1e-9 * (1.0 + scale), node_margin = margin + (1e-9 + 1.2e-16 * static_cast<double>(queries)) * t;
   const std::size_t nc = chords.size(), nq = quarters.size(), nb = boxes.size(), ng = groups.size();
   const std::size_t first = std::min(hint, nc - 1);
   std::size_t best = first;

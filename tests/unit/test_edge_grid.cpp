@@ -109,7 +109,7 @@ TEST(EdgeGrid, CandidatesHoldEveryEdgeASegmentMeets) {
   queries.push_back({0.25, -5.0, 0.25, 5.0});  // along an edge: vertical, then horizontal
   queries.push_back({-5.0, 0.5, 5.0, 0.5});
   queries.push_back({0.1, 0.1, 0.1, 0.1});  // a point
-  for (int k = 0; k < 200; ++k) {  // steps of a few millimetres (the swept width's inside test), clear or not
+  for (int k = 0; k < 200; ++k) {  // steps of a few millimetres (the swept width's inside test), in one cell or not
     const double cx = u(rng), cy = u(rng), a = angle(rng);
     queries.push_back({cx, cy, cx + 0.005 * std::cos(a), cy + 0.005 * std::sin(a)});
   }
@@ -135,6 +135,7 @@ TEST(EdgeGrid, CandidatesOnALatticeAlongTheCellSides) {
   }
   OneCell one;
   EXPECT_GT(check(grid, queries, one), 100);
+  EXPECT_GT(one.with_edges, 0);  // the points on the lattice: in one cell with its edges, the doubled margin used
 }
 
 TEST(EdgeGrid, NoEdgesNoCandidates) {

@@ -142,13 +142,12 @@ class SampleLog final : public LoopObserver {
       : sink_(std::move(sink)), controller_(controller), beta_t_(beta_t), every_(every), last_(last),
         commanded_(commanded), clock_(clock), by_(by) {}
   /// on_control at every `every`-th sample and the last one, with the controller's signals.
-  LoopHooks hooks() const override {
-    return {.sample = Cadence::never(), .control = Cadence::every_nth(every_, true), .signals = true};
-  }
+  LoopHooks hooks() const override { return {.sample = Cadence::never(), .control = rows(), .signals = true}; }
   std::optional<LoopStop> on_control(const LoopState& s) override;
 
  private:
-  bool logged(long k) const { return k % every_ == 0 || k == last_; }
+  Cadence rows() const { return Cadence::every_nth(every_, true); }
+  bool logged(long k) const { return rows().due(k, last_); }
   LogSink sink_;
   const Controller& controller_;
   RestingChain& beta_t_;

@@ -20,7 +20,7 @@ class SampledSegments final : public LoopObserver {
   Cadence cadence() const { return Cadence::every_nth(every_); }
   std::optional<LoopStop> on_sample(const LoopState& s) override;
   /// Whether sample k is one of every `every`-th, where latest() is the postures of.
-  bool sampled(long k) const { return k % every_ == 0; }
+  bool sampled(long k) const { return cadence().due(k, -1); }
   /// The postures at the latest sampled k, tractor first (empty before the first).
   const std::vector<Posture<double>>& latest() const { return latest_; }
   const Plant& plant() const { return plant_; }
