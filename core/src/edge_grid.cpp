@@ -14,14 +14,12 @@ void EdgeGrid::cover(double x0, double y0, double x1, double y1, F&& f) const {
   if (nx_ == 0) return;
   double u0 = (x0 - x0_) / cell_, v0 = (y0 - y0_) / cell_, u1 = (x1 - x0_) / cell_, v1 = (y1 - y0_) / cell_;
   if (u0 > u1) std::swap(u0, u1), std::swap(v0, v1);
-  // floor(c) clamped to [0, n − 1]: a cast of c clamped first truncates it to the same integer (c ≥ 0)
-  const auto clamp = [](double c, int n) { return static_cast<int>(std::clamp(c, 0.0, n - 1.0)); };
   const double slope = u1 > u0 ? (v1 - v0) / (u1 - u0) : 0.0;
-  for (int c = clamp(u0 - kMargin, nx_), c1 = clamp(u1 + kMargin, nx_); c <= c1; ++c) {
+  for (int c = cell_index(u0 - kMargin, nx_), c1 = cell_index(u1 + kMargin, nx_); c <= c1; ++c) {
     // The part of the segment over column c (all of it when it lies within one column).
     const double a = std::clamp(static_cast<double>(c), u0, u1), b = std::clamp(c + 1.0, u0, u1);
     const double va = u1 > u0 ? v0 + (a - u0) * slope : v0, vb = u1 > u0 ? v0 + (b - u0) * slope : v1;
-    for (int r = clamp(std::min(va, vb) - kMargin, ny_), r1 = clamp(std::max(va, vb) + kMargin, ny_); r <= r1; ++r)
+    for (int r = cell_index(std::min(va, vb) - kMargin, ny_), r1 = cell_index(std::max(va, vb) + kMargin, ny_); r <= r1; ++r)
       f(static_cast<std::size_t>(r) * nx_ + c);
   }
 }
@@ -62,11 +60,10 @@ void EdgeGrid::candidates(double x0, double y0, double x1, double y1, Scratch& s
 bool EdgeGrid::in_one_cell(double x0, double y0, double x1, double y1, std::span<const std::uint32_t>& cell) const {
   cell = {};
   if (nx_ == 0) return true;
-  const auto clamp = [](double c, int n) { return static_cast<int>(std::clamp(c, 0.0, n - 1.0)); };
   const double u0 = (std::min(x0, x1) - x0_) / cell_, u1 = (std::max(x0, x1) - x0_) / cell_;
   const double v0 = (std::min(y0, y1) - y0_) / cell_, v1 = (std::max(y0, y1) - y0_) / cell_;
-  const int c = clamp(u0 - 2 * kMargin, nx_), r = clamp(v0 - 2 * kMargin, ny_);
-  if (c != clamp(u1 + 2 * kMargin, nx_) || r != clamp(v1 + 2 * kMargin, ny_)) return false;
+  const int c = cell_index(u0 - 2 * kMargin, nx_), r = cell_index(v0 - 2 * kMargin, ny_);
+  if (c != cell_index(u1 + 2 * kMargin, nx_) || r != cell_index(v1 + 2 * kMargin, ny_)) return false;
   const std::size_t k = static_cast<std::size_t>(r) * nx_ + c;
   cell = std::span(items_).subspan(start_[k], start_[k + 1] - start_[k]);
   return true;

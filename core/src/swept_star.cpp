@@ -19,10 +19,10 @@ struct Vertex {
   Pt u;         // p / |p|
 };
 
-/// A vertex of p with its norm and direction.
-Vertex star_vertex(double angle, const Pt& p, double raw) {
+/// A vertex of p at angle `raw` (atan2(p)), with its norm and direction.
+Vertex star_vertex(const Pt& p, double raw) {
   const double norm = std::hypot(p[0], p[1]);
-  return {angle, p, raw, norm, {p[0] / norm, p[1] / norm}};
+  return {raw, p, raw, norm, {p[0] / norm, p[1] / norm}};
 }
 using Outline = std::vector<Vertex>;  // by increasing angle: a polygon star-shaped about the centre
 
@@ -46,7 +46,7 @@ Outline outline_of(const Ring& r, const Pt& centre) {
   for (const auto& q : r) {
     const Pt p = minus(q, centre);
     const double a = std::atan2(p[1], p[0]);
-    o.push_back(star_vertex(a, p, a));
+    o.push_back(star_vertex(p, a));
   }
   // counter-clockwise about an interior point: the angles increase cyclically from the smallest
   std::rotate(o.begin(), std::min_element(o.begin(), o.end(), [](const Vertex& a, const Vertex& b) { return a.angle < b.angle; }), o.end());
@@ -126,7 +126,7 @@ Outline merge(const Outline& a, const Outline& b) {
     const Pt &da = line[0].d, &db = line[1].d;
     const double t = cross(minus(line[1].a, line[0].a), db) / cross(da, db);
     const Pt x{line[0].a[0] + t * da[0], line[0].a[1] + t * da[1]};
-    append(out, star_vertex(0.0, x, std::atan2(x[1], x[0])));
+    append(out, star_vertex(x, std::atan2(x[1], x[0])));
   }
   // the crossings between the last vertex and the first (unwrapped past π) lead the outline
   const auto wrapped = std::find_if(out.begin(), out.end(), [](const Vertex& v) { return v.angle > std::numbers::pi; });

@@ -57,6 +57,8 @@ class EdgeGrid {
 
  private:
   static constexpr double kMargin = 1e-6;  // of a cell: far above the rounding of the grid coordinates
+  /// floor(c) clamped to [0, n − 1]: a cast of c clamped first truncates it to the same integer (c ≥ 0).
+  static int cell_index(double c, int n) { return static_cast<int>(std::clamp(c, 0.0, n - 1.0)); }
 
   /// The cells segment (x0, y0)–(x1, y1) passes through (with the margin), in grid units.
   template <class F>
@@ -76,7 +78,6 @@ void EdgeGrid::walk(double x, double y, double dx, double dy, double t_max, Scra
   const double a0 = (columns ? x - x0_ : y - y0_) / cell_, b0 = (columns ? y - y0_ : x - x0_) / cell_;
   const double da = (columns ? dx : dy) / cell_, db = (columns ? dy : dx) / cell_;
   const int na = columns ? nx_ : ny_, nb = columns ? ny_ : nx_, step = da >= 0 ? 1 : -1;
-  const auto clamp = [](double c, int n) { return static_cast<int>(std::clamp(c, 0.0, n - 1.0)); };
   // the major cells from t = 0's to t_max's, each widened by the margin away from the other end
   // (−1 and na stand for any cell before and after the grid's: no int overflow far outside it)
   const auto index = [na](double a) { return static_cast<int>(std::clamp(std::floor(a), -1.0, static_cast<double>(na))); };
@@ -87,7 +88,7 @@ void EdgeGrid::walk(double x, double y, double dx, double dy, double t_max, Scra
   for (double t_in = 0.0;; k += step) {
     const double t_out = da != 0.0 ? std::min(t_max, (k + (step > 0) - a0) / da) : t_max;
     const double b_in = b0 + t_in * db, b_out = b0 + t_out * db;
-    for (int r = clamp(std::min(b_in, b_out) - kMargin, nb), r1 = clamp(std::max(b_in, b_out) + kMargin, nb); r <= r1; ++r) {
+    for (int r = cell_index(std::min(b_in, b_out) - kMargin, nb), r1 = cell_index(std::max(b_in, b_out) + kMargin, nb); r <= r1; ++r) {
       const std::size_t c = columns ? static_cast<std::size_t>(r) * nx_ + k : static_cast<std::size_t>(k) * nx_ + r;
       for (std::uint32_t i = start_[c]; i < start_[c + 1]; ++i)
         if (const std::uint32_t e = items_[i]; scratch.mark[e] != q) scratch.mark[e] = q, visit(edges_[e]);
