@@ -39,6 +39,7 @@ add_library(ntrailer_core SHARED
   src/swept_region.cpp
   src/swept_star.cpp
   src/swept_union.cpp
+  src/swept_width.cpp
   src/trace_gears.cpp
   src/trace_reference.cpp
   src/traced_path.cpp

@@ -2,208 +2,15 @@
 
 #include <algorithm>
 #include <boost/geometry.hpp>
-#include <cmath>
 #include <iterator>
-#include <limits>
 #include <utility>
 
-#include "ntrailer/edge_grid.hpp"
 #include "ntrailer/swept_region.hpp"
 #include "ntrailer/swept_union.hpp"
 
 namespace ntrailer {
 namespace {
 namespace bg = boost::geometry;
-using Point = swept::Point;
-using Polygon = swept::Polygon;  // counter-clockwise, closed
-using Area = swept::Area;
-
-/// Every edge of the area's rings (outer and holes), filed in a grid.
-EdgeGrid edges_of(const Area& area) {
-  std::vector<EdgeGrid::Edge> edges;
-  const auto add = [&](const auto& ring) {
-    for (std::size_t k = 0; k + 1 < ring.size(); ++k) edges.push_back({ring[k].x(), ring[k].y(), ring[k + 1].x(), ring[k + 1].y()});
-  };
-  for (const Polygon& p : area) {
-    add(p.outer());
-    for (const auto& hole : p.inners()) add(hole);
-  }
-  return EdgeGrid(std::move(edges));
-}
-
-/// The boundary's edges and the caller's buffers for the queries of one run's width.
-struct Probe {
-  const EdgeGrid& grid;
-  EdgeGrid::Scratch scratch;
-  std::vector<const EdgeGrid::Edge*> hits;  // the grid's candidates, tested exactly here
-  std::vector<double> s;                    // crossings along a normal line
-};
-
-/// The number of times the segment (p, q) crosses the boundary (half-open at the vertices): over
-/// the grid's candidates, or the edges of the one cell they are when the step lies in one
-/// (EdgeGrid::in_one_cell: the same edges, so the same count).
-std::size_t crossings_between(Probe& probe, const Point& p, const Point& q) {
-  std::span<const std::uint32_t> cell;
-  const bool one = probe.grid.in_one_cell(p.x(), p.y(), q.x(), q.y(), cell);
-  if (!one) probe.grid.candidates(p.x(), p.y(), q.x(), q.y(), probe.scratch, probe.hits);
-  const double nx = q.x() - p.x(), ny = q.y() - p.y();
-  std::size_t n = 0;
-  const auto count = [&](const EdgeGrid::Edge& e) {
-    const double sa = nx * (e[1] - p.y()) - ny * (e[0] - p.x());
-    const double sb = nx * (e[3] - p.y()) - ny * (e[2] - p.x());
-    if ((sa >= 0) == (sb >= 0)) return;  // e's ends on one side of the line of (p, q)
-    const double t = sa / (sa - sb);     // where e meets that line, along e
-    const double x = e[0] + t * (e[2] - e[0]) - p.x();
-    const double y = e[1] + t * (e[3] - e[1]) - p.y();
-    const double u = (x * nx + y * ny) / (nx * nx + ny * ny);  // and along (p, q)
-    if (u >= 0 && u < 1) ++n;
-  };
-  if (one)
-    for (const std::uint32_t k : cell) count(probe.grid.edges()[k]);
-  else
-    for (const EdgeGrid::Edge* e : probe.hits) count(*e);
-  return n;
-}
-
-/// Where edge e crosses the normal line p + s n, if it does: s = c (half-open: a vertex on the line
-/// counts once).
-bool crossing(const EdgeGrid::Edge& e, const Point& p, double nx, double ny, double& c) {
-  const double ax = e[0] - p.x(), ay = e[1] - p.y();
-  const double bx = e[2] - p.x(), by = e[3] - p.y();
-  const double sa = nx * ay - ny * ax, sb = nx * by - ny * bx;  // sides of the line
-  if ((sa >= 0) == (sb >= 0)) return false;
-  const double t = sa / (sa - sb);
-  c = (ax + t * (bx - ax)) * nx + (ay + t * (by - ay)) * ny;
-  return true;
-}
-
-/// The edges (indices into the grid's) whose crossings bounded the last measured normal line on
-/// each side of its reference point: l's below (s ≤ 0) and h's above (s > 0), −1 for none.
-struct Track {
-  std::ptrdiff_t low = -1, high = -1;
-};
-
-/// The normal line p + s n of one reference sample inside the swept area against it: the length of
-/// the piece of the line inside the area that holds p, [l, h], l the last crossing of the boundary at
-/// s ≤ 0 and h the first at s > 0 (±reach when there is none within reach): the two that
-/// width_outside's doubling windows would close on for this p (the same bits). The crossings are
-/// looked up cell by cell outward from p on each side (EdgeGrid::walk) until one lies within the
-/// cells walked: every edge that crosses the walked part is among them, so none nearer is missed.
-/// `track` gets the edges of l and h.
-double width_inside(Probe& probe, const Point& p, double nx, double ny, double reach, Track& track) {
-  double l = -HUGE_VAL, h = HUGE_VAL;
-  const EdgeGrid::Edge* first = probe.grid.edges().data();
-  track = {};
-  const auto visit = [&](const EdgeGrid::Edge& e) {
-    if (double c; crossing(e, p, nx, ny, c)) {
-      if (c > 0) {
-        if (c < h) h = c, track.high = &e - first;
-      } else if (c > l) {
-        l = c, track.low = &e - first;
-      }
-    }
-  };
-  probe.grid.begin(probe.scratch);
-  probe.grid.walk(p.x(), p.y(), nx, ny, reach, probe.scratch, visit, [&](double t) { return h <= t; });
-  probe.grid.walk(p.x(), p.y(), -nx, -ny, reach, probe.scratch, visit, [&](double t) { return l >= -t; });
-  return std::min(h, reach) - std::max(l, -reach);
-}
-
-/// The normal line p + s n of one reference sample outside the swept area against it: the length of
-/// the piece of the line inside the area nearest to p, within |s| ≤ reach (0 when the first window
-/// holds no crossing). The boundary crossings are looked up in a window |s| ≤ a that doubles until
-/// the piece closes inside it (or a = reach).
-double width_outside(Probe& probe, const Point& p, double nx, double ny, double a, double reach) {
-  std::vector<double>& s = probe.s;
-  for (;; a = std::min(2 * a, reach)) {
-    probe.grid.candidates(p.x() - a * nx, p.y() - a * ny, p.x() + a * nx, p.y() + a * ny, probe.scratch, probe.hits);
-    s.clear();
-    for (const EdgeGrid::Edge* e : probe.hits)
-      if (double c; crossing(*e, p, nx, ny, c) && std::abs(c) <= a) s.push_back(c);
-    std::sort(s.begin(), s.end());
-    const auto up = std::upper_bound(s.begin(), s.end(), 0.0);  // the first crossing above p
-    const std::size_t above = static_cast<std::size_t>(s.end() - up), below = s.size() - above;
-    // the nearer of [first above, second above] and [second below, first below]
-    const double gap_up = above ? *up : a, gap_down = below ? -*(up - 1) : a;
-    double lo, hi;
-    if (gap_up <= gap_down) lo = gap_up, hi = above >= 2 ? *(up + 1) : a;
-    else hi = -gap_down, lo = below >= 2 ? *(up - 2) : -a;
-    if (lo >= a || hi <= -a) lo = hi = 0.0;  // nothing inside the window
-    const bool open = (lo <= -a || hi >= a) && a < reach;
-    if (!open) return hi - lo;
-  }
-}
-
-/// Whether edge k or its neighbour in the edge list (k ± 1: mostly the ring's next edge, the line
-/// having moved past a shared vertex; any crossing on the asked side is a valid bound) crosses
-/// the normal line p + s n above p (s > 0) or, with `above` false, at or below it: its crossing
-/// into c and k becomes that edge; k = −1 when none does (or k was −1).
-bool crossed(const EdgeGrid& grid, std::ptrdiff_t& k, const Point& p, double nx, double ny, bool above, double& c) {
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(grid.edges().size());
-  for (const std::ptrdiff_t i : {k, k + 1, k - 1})
-    if (k >= 0 && i >= 0 && i < n && crossing(grid.edges()[i], p, nx, ny, c) && (c > 0) == above) return k = i, true;
-  k = -1;
-  return false;
-}
-
-/// An upper bound of width_inside(p, n), exact in floating point: every crossing above p is at
-/// least width_inside's h (the first one, computed by the same expression), every one at or below
-/// at most its l, and min(·, reach), max(·, −reach) and the difference are monotone; a side
-/// without such a crossing among the tracked edges is bounded by ±reach.
-double bound(const EdgeGrid& grid, Track& track, const Point& p, double nx, double ny, double reach) {
-  double c = 0.0;
-  const double hi = crossed(grid, track.high, p, nx, ny, true, c) ? std::min(c, reach) : reach;
-  const double lo = crossed(grid, track.low, p, nx, ny, false, c) ? std::max(c, -reach) : -reach;
-  return hi - lo;
-}
-
-/// A reference sample as a width station: its point, the reference's left normal there, and
-/// whether it lies inside the area.
-struct Station {
-  Point p;
-  double nx, ny;
-  bool inside;
-};
-
-/// The stations of the reference samples: q̄_t(t_0) inside the area by bg::within, the later ones
-/// followed from sample to sample by the parity of the crossings between them.
-std::vector<Station> stations(Probe& probe, const Area& area, std::span<const Posture<double>> reference) {
-  std::vector<Station> out;
-  out.reserve(reference.size());
-  for (std::size_t j = 0; j < reference.size(); ++j) {
-    const Posture<double>& r = reference[j];
-    const Point p(r.x, r.y);
-    bool inside = j == 0 ? bg::within(p, area) : out.back().inside;
-    if (j > 0 && crossings_between(probe, out.back().p, p) % 2) inside = !inside;
-    out.push_back({p, -std::sin(r.theta), std::cos(r.theta), inside});
-  }
-  return out;
-}
-
-/// The first pass's stride (seeds the max for the bound of the second, which skips a station whose
-/// bound is at most the max so far: those cannot raise it, so the max is the same value).
-constexpr std::size_t kSeedStride = 64;
-
-/// The max over the stations of their width (width_inside or width_outside). Exact: a station is
-/// skipped only where bound() shows it cannot exceed the max of stations measured before it.
-double width_max(const Area& area, std::span<const Posture<double>> reference, double window, double reach) {
-  const EdgeGrid edges = edges_of(area);
-  Probe probe{edges, {}, {}, {}};
-  const std::vector<Station> st = stations(probe, area, reference);
-  const auto measure = [&](const Station& s, Track& track) {
-    if (s.inside) return width_inside(probe, s.p, s.nx, s.ny, reach, track);
-    track = {};
-    return width_outside(probe, s.p, s.nx, s.ny, std::min(window, reach), reach);
-  };
-  double width = 0.0;
-  Track track;
-  for (std::size_t j = 0; j < st.size(); j += kSeedStride) width = std::max(width, measure(st[j], track));
-  track = {};
-  for (const Station& s : st)
-    if (!s.inside || bound(edges, track, s.p, s.nx, s.ny, reach) > width) width = std::max(width, measure(s, track));
-  return width;
-}
-
 }  // namespace
 
 SweptPath::SweptPath(const Plant& plant, Footprint footprint)
@@ -216,7 +23,7 @@ SweptPath::SweptPath(const Plant& plant, Footprint footprint)
 
 void SweptPath::add(std::span<const Posture<double>> segments, const Posture<double>& reference) {
   for (int i = 0; i < footprint_.segments(); ++i) poses_[i].push_back(segments[i]);
-  reference_.push_back(reference);
+  width_.add(reference);
 }
 
 std::optional<LoopStop> SweptSampler::on_sample(const LoopState& s) {
@@ -230,10 +37,10 @@ void SweptPath::finish(RunSummary& out) const {
     std::vector<Ring> r = swept_region(footprint_, i, poses_[i], tolerance_);
     rings.insert(rings.end(), std::make_move_iterator(r.begin()), std::make_move_iterator(r.end()));
   }
-  const Area area = swept_union(rings);
+  const swept::Area area = swept_union(rings);
   out.swept_area = bg::area(area);
   const double window = 2 * *std::max_element(footprint_.width.begin(), footprint_.width.end());
-  out.swept_width_max = width_max(area, reference_, window, reach_);
+  out.swept_width_max = width_.max(area, window, reach_);
 }
 
 }  // namespace ntrailer

@@ -1,5 +1,5 @@
 // The edges of a region's boundary in a uniform grid of square cells, asked which edges a segment
-// may cross (the swept width's normal lines, swept_path.hpp). A segment visits only the cells it
+// may cross (the swept width's normal lines, swept_width.hpp). A segment visits only the cells it
 // passes through — per column of the grid, the rows between its heights at the column's sides,
 // widened by a margin for rounding (10⁻⁶ of a cell) — and each edge is filed in the cells it passes
 // through the same way, so an edge that meets the segment at a point X shares with it the cell of X:

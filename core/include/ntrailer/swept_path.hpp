@@ -4,9 +4,7 @@
 //                    (a footprint and the ribbons its leading edges sweep, per stretch of samples),
 //                    united by Clipper (swept_union.hpp) at the end of the run;
 //   swept_width_max  the max over the same samples of the width of the union along the normal of
-//                    the reference at q̄_t(t_k): the length of the piece of the normal line inside the
-//                    union that holds the reference point (or the piece nearest to it), from the
-//                    line's crossings with the union's boundary (edge_grid.hpp finds them).
+//                    the reference at q̄_t(t_k) (swept_width.hpp).
 #pragma once
 
 #include <span>
@@ -17,6 +15,7 @@
 #include "ntrailer/run_summary.hpp"
 #include "ntrailer/sampled_loop.hpp"
 #include "ntrailer/sampled_segments.hpp"
+#include "ntrailer/swept_width.hpp"
 
 namespace ntrailer {
 
@@ -39,7 +38,7 @@ class SweptPath {
   double reach_;      // half the length of the normal line: the vehicle's whole extent
   double tolerance_;  // of the swept region's outline (swept_region.hpp): 5e-4 × the narrowest width
   std::vector<std::vector<Posture<double>>> poses_;  // per segment, at the sampled times
-  std::vector<Posture<double>> reference_;           // q̄_t at the sampled times
+  SweptWidth width_;                                 // q̄_t at the sampled times
 };
 
 /// The loop's feed of a SweptPath: the postures of `segments` (before this in the observer list)

@@ -1,0 +1,27 @@
+// The swept path's width (swept_path.hpp): swept_width_max, the max over the reference samples of
+// the width of the swept area along the normal of the reference at q̄_t(t_k): the length of the
+// piece of the normal line inside the area that holds the reference point (or the piece nearest to
+// it), from the line's crossings with the area's boundary (edge_grid.hpp finds them).
+#pragma once
+
+#include <vector>
+
+#include "ntrailer/posture.hpp"
+#include "ntrailer/swept_union.hpp"
+
+namespace ntrailer {
+
+/// The reference samples of one run and, given the run's swept area, the max width over them.
+class SweptWidth {
+ public:
+  /// One sample: q̄_t at a sampled time (time order).
+  void add(const Posture<double>& reference);
+  /// The max width over the samples of `area` (the union of swept_union.hpp) within |s| ≤ `reach`
+  /// of each reference point; `window` is the first half width looked at outside the area.
+  double max(const swept::Area& area, double window, double reach) const;
+
+ private:
+  std::vector<Posture<double>> reference_;  // q̄_t at the sampled times
+};
+
+}  // namespace ntrailer
