@@ -36,6 +36,13 @@ CONFIG = os.path.join(ROOT, "configs", "paper", "sim1.yaml")
 
 def timed(argv):
     """Runs argv (stdout, stderr discarded): (wall s, CPU s of the child)."""
+    wall, user, system, _ = measured(argv)
+    return wall, user + system
+
+
+def measured(argv):
+    """Runs argv (stdout, stderr discarded): (wall s, user s, system s, minor page faults) of the
+    child, from wait4."""
     with open(os.devnull, "wb") as null:
         t0 = time.perf_counter()
         pid = os.posix_spawn(argv[0], argv, os.environ, file_actions=[
@@ -44,7 +51,7 @@ def timed(argv):
         wall = time.perf_counter() - t0
     if os.waitstatus_to_exitcode(status) != 0:
         sys.exit(f"end_to_end: {' '.join(argv)} failed ({status})")
-    return wall, usage.ru_utime + usage.ru_stime
+    return wall, usage.ru_utime, usage.ru_stime, usage.ru_minflt
 
 
 def check(bare, ntrailer, out):

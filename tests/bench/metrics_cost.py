@@ -1,14 +1,16 @@
 #!/usr/bin/env python3
 """What the scenario metrics cost a run (docs/performance.md, "Scenario metrics"): several `ntrailer`
 binaries run interleaved, one process at a time, on the runs of that section; per binary and run the
-median CPU time (user + system of the child, from wait4) and wall time, each with its interquartile
-range over --runs repetitions. The metrics' cost of a binary is its median over the first binary's (give first a
+median CPU time (user + system of the child, from wait4), wall time, user and system time and minor
+page faults (the first touches of fresh memory, ≈ 9 µs each on this virtual machine), each with its
+interquartile range over --runs repetitions. The metrics' cost of a binary is its median over the first binary's (give first a
 build without the metrics: tests/bench/no_metrics.patch, which also leaves the writer thread's
 off-tracking and swept path out). A binary given as BINARY@LIBDIR runs with
 LD_LIBRARY_PATH=LIBDIR (ahead of its RUNPATH): another build's libntrailer_core.so, e.g. the one
 without the observers, under a binary of the same commit, when only that library was rebuilt.
 
-usage: tests/bench/metrics_cost.py [--runs 15] NONE_BINARY BINARY [BINARY ...]
+usage: tests/bench/metrics_cost.py [--runs 15] [--case K ...] NONE_BINARY BINARY [BINARY ...]
+  --case K: only the K-th run (0 … 3, in the order of runs()), repeatable
 """
 import argparse
 import os
@@ -17,7 +19,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(__file__))
-from end_to_end import quartiles, timed  # noqa: E402
+from end_to_end import measured, quartiles  # noqa: E402
 
 ROOT = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
 SIM1 = os.path.join(ROOT, "configs", "paper", "sim1.yaml")
@@ -45,13 +47,14 @@ def runs(tmp):
 
 
 def run_once(binary, args):
-    """(wall s, CPU s) of one run of BINARY or BINARY@LIBDIR (module docstring)."""
+    """(wall s, CPU s, user s, system s, minor faults) of one run of BINARY or BINARY@LIBDIR (module docstring)."""
     path, _, libdir = binary.partition("@")
     saved = os.environ.get("LD_LIBRARY_PATH")
     if libdir:
         os.environ["LD_LIBRARY_PATH"] = libdir
     try:
-        return timed([os.path.realpath(path)] + args)
+        wall, user, system, faults = measured([os.path.realpath(path)] + args)
+        return wall, user + system, user, system, faults
     finally:
         if libdir:
             if saved is None:
@@ -64,17 +67,18 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("binaries", nargs="+")
     ap.add_argument("--runs", type=int, default=15)
+    ap.add_argument("--case", type=int, action="append", help="only this run of runs() (repeatable)")
     a = ap.parse_args()
     bins = a.binaries
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "out")
-        cases = runs(tmp)
+        cases = [c for k, c in enumerate(runs(tmp)) if not a.case or k in a.case]
         times = {(c, b): [] for c in range(len(cases)) for b in bins}
         for _ in range(a.runs):
             for c, (_, config, sets) in enumerate(cases):
                 for b in bins:
                     times[(c, b)].append(run_once(b, ["run", config, "-o", out] + [x for s in sets for x in ("--set", s)]))
-    for kind, k in (("CPU", 1), ("wall", 0)):
+    for kind, k in (("CPU", 1), ("wall", 0), ("user", 2), ("system", 3), ("faults", 4)):
         for c, (label, _, _) in enumerate(cases):
             base = statistics.median(t[k] for t in times[(c, bins[0])])
             cells = []
@@ -82,7 +86,8 @@ def main():
                 xs = [t[k] for t in times[(c, b)]]
                 lo, hi = quartiles(xs)
                 m = statistics.median(xs)
-                cells.append(f"{m * 1e3:.1f} ms ({lo * 1e3:.1f}-{hi * 1e3:.1f}) {100 * (m / base - 1):+.1f} %")
+                scale, unit = (1, "") if kind == "faults" else (1e3, " ms")
+                cells.append(f"{m * scale:.1f}{unit} ({lo * scale:.1f}-{hi * scale:.1f}) {100 * (m / base - 1):+.1f} %")
             print(f"{kind}, {label}: " + " | ".join(cells))
     print("binaries: " + " | ".join(bins))
 
