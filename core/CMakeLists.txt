@@ -31,6 +31,7 @@ add_library(ntrailer_core SHARED
   src/sampled_loop.cpp
   src/sampled_segments.cpp
   src/off_tracking.cpp
+  src/input_metrics.cpp
   src/scenario_metrics.cpp
   src/simulator.cpp
   src/swept_hull.cpp

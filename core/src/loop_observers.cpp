@@ -6,7 +6,6 @@
 #include <sstream>
 
 #include "ntrailer/atan2c.hpp"
-#include "ntrailer/scenario_metrics.hpp"
 
 namespace ntrailer {
 namespace {

@@ -6,15 +6,6 @@
 
 namespace ntrailer {
 
-void InputMetrics::finish(RunSummary& out) const {
-  out.omega0_peak = out.max_abs_omega0;
-  out.v0_peak = out.max_abs_v0;
-  const double n = static_cast<double>(std::max(1L, samples_));
-  out.omega0_rms = std::sqrt(omega_sq_ / n);
-  out.v0_rms = std::sqrt(v_sq_ / n);
-  out.saturated_fraction = static_cast<double>(saturated_) / n;
-}
-
 PathMetrics::PathMetrics(const SampledSegments& segments, bool off_tracking) : segments_(segments) {
   if (off_tracking) off_.emplace(segments.plant());
 }

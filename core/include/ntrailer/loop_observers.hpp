@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ntrailer/compute_time.hpp"
+#include "ntrailer/input_metrics.hpp"
 #include "ntrailer/posture.hpp"
 #include "ntrailer/resting_chain.hpp"
 #include "ntrailer/run_summary.hpp"
@@ -69,12 +70,10 @@ double wrapped_error_norm(const Posture<double>& e);
 /// none when e_θ is not finite.
 std::optional<long> heading_turns(double e_theta);
 
-class InputMetrics;
-
 /// Peaks, integral, tail maximum and settling of ‖ē‖, peaks of β and u_0, written into `out`
 /// (finish() adds the settling time once the run has ended). `inputs` (if any) is fed u_0 at every
 /// control sample here: the input RMS and saturation of the scenario metrics, without a hook of
-/// their own (scenario_metrics.hpp).
+/// their own (input_metrics.hpp).
 class RunMetrics final : public LoopObserver {
  public:
   RunMetrics(RunSummary& out, int trailers, double h, double tail_from, InputMetrics* inputs = nullptr)
