@@ -24,8 +24,11 @@ void OffTracking::add(std::span<const Posture<double>> segments, double v0) {
   // case that the first gear makes it the leader (no restart then).
   if (gear_ >= 0) tractor_.append(tractor.x, tractor.y);
   if (gear_ <= 0) trailer_.append(trailer.x, trailer.y);
-  const std::optional<double> d = gear_ >= 0 ? tractor_.abreast_distance(trailer.x, trailer.y)
-                                             : trailer_.abreast_distance(tractor.x, tractor.y);
+  // Once there is a maximum, only a distance beyond it can change it: the others are not searched.
+  TracedPath& leader = gear_ >= 0 ? tractor_ : trailer_;
+  const Posture<double>& follower = gear_ >= 0 ? trailer : tractor;
+  const std::optional<double> d = max_ ? leader.abreast_distance_beyond(follower.x, follower.y, *max_)
+                                       : leader.abreast_distance(follower.x, follower.y);
   if (d) max_ = std::max(max_.value_or(0.0), *d);
 }
 

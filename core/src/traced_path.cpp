@@ -98,7 +98,30 @@ struct TracedPath::Index {
   std::optional<Point> last_query;
 
   std::pair<std::size_t, double> nearest(const Point& p);
+  bool within(const Point& p, double last_d2, double floor);
 };
+
+/// Whether p is certainly within `floor` of the polyline: some chord's comparable distance (or the
+/// last chord's, `last_d2`) has a √ ≤ floor. nearest() returns the least of the same values and
+/// abreast_distance the √ of it or of last_d2 (a correctly rounded √ is monotone), so its distance
+/// is ≤ floor then. Measures the hint and up to kWalk chords after it, as long as each is no farther
+/// than the one before (the follower moves on along the path), and leaves the hint at the last.
+bool TracedPath::Index::within(const Point& p, double last_d2, double floor) {
+  constexpr std::size_t kWalk = 4;
+  double best = last_d2;
+  if (!chords.empty()) {
+    std::size_t h = std::min(hint, chords.size() - 1);
+    double d = chord_distance2(p, chords[h]);
+    for (std::size_t end = std::min(chords.size(), h + 1 + kWalk); h + 1 < end;) {
+      const double next = chord_distance2(p, chords[h + 1]);
+      if (!(next <= d)) break;
+      d = next, ++h;
+    }
+    hint = h;
+    best = std::min(best, d);  // a NaN d: best stays last_d2
+  }
+  return std::sqrt(best) <= floor;  // NaN: false
+}
 
 /// The finished chord nearest to p by Boost.Geometry's comparable distance (what an R-tree's
 /// nearest query compares), the lowest index among equals, and that distance; chords.size() when
@@ -185,11 +208,25 @@ void TracedPath::append(double x, double y) {
   d.open.erase(d.open.begin(), d.open.end() - 2);
 }
 
+namespace {
+Segment last_chord(const std::vector<std::array<double, 2>>& open) {
+  return Segment(Point(open.front()[0], open.front()[1]), Point(open.back()[0], open.back()[1]));
+}
+}  // namespace
+
+std::optional<double> TracedPath::abreast_distance_beyond(double x, double y, double floor) {
+  Index& d = *index_;
+  if (d.open.size() < 2) return std::nullopt;
+  if (d.within(Point(x, y), chord_distance2(Point(x, y), last_chord(d.open)), floor)) return std::nullopt;
+  const std::optional<double> r = abreast_distance(x, y);
+  return r && *r > floor ? r : std::nullopt;
+}
+
 std::optional<double> TracedPath::abreast_distance(double x, double y) {
   Index& d = *index_;
   if (d.open.size() < 2) return std::nullopt;
   const Point p(x, y);
-  const Segment last(Point(d.open.front()[0], d.open.front()[1]), Point(d.open.back()[0], d.open.back()[1]));
+  const Segment last = last_chord(d.open);
   const auto [i, di] = d.nearest(p);
   const double dl = chord_distance2(p, last);
   const bool is_last = i == d.chords.size() || dl < di;

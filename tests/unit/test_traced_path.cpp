@@ -117,6 +117,45 @@ TEST(TracedPath, TiesGoToTheLowestIndexAsInTheBruteForce) {
   EXPECT_GT(abreast, 1000);
 }
 
+TEST(TracedPath, BeyondAFloorIsTheSameAnswerAboveIt) {
+  // abreast_distance_beyond (the off-tracking's query once it has a maximum) against
+  // abreast_distance on a twin path fed the same samples: the same bits above the floor, none at
+  // or below it, for the running maximum as the floor (most queries within it, answered without
+  // the search, which moves the twin's hint on differently) and for random floors around the
+  // distance; the leader winds back over its path, the follower's offset grows, shrinks, crosses
+  // the path and jumps now and then (the hint far behind), NaN queries between them.
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> around(-0.05, 0.05);
+  TracedPath plain(1e-4), beyond(1e-4);
+  std::optional<double> max;
+  int above = 0, within = 0;
+  for (int k = 0; k < 6000; ++k) {
+    const double s = 0.02 * k;
+    const double x = 3.0 * std::cos(0.4 * s) + 0.05 * s, y = 2.0 * std::sin(0.4 * s) + 0.3 * std::sin(0.05 * s);
+    plain.append(x, y);
+    beyond.append(x, y);
+    const double back = s - (k % 311 == 0 ? 3.0 : 0.6);
+    const double off = 0.5 * std::sin(0.011 * k) + 0.1 * std::sin(0.07 * k);
+    const double qx = 3.0 * std::cos(0.4 * back) + 0.05 * back + off * std::cos(0.4 * back);
+    const double qy = (k % 1000 == 500 ? std::nan("") : 2.0 * std::sin(0.4 * back) + 0.3 * std::sin(0.05 * back)) +
+                      off * std::sin(0.4 * back);
+    const std::optional<double> want = plain.abreast_distance(qx, qy);
+    const double floor = k % 3 == 0 && want ? *want + around(rng) : max.value_or(-HUGE_VAL);
+    const std::optional<double> got = beyond.abreast_distance_beyond(qx, qy, floor);
+    if (want && *want > floor) {
+      ASSERT_TRUE(got.has_value()) << "sample " << k;
+      ASSERT_EQ(*got, *want) << "sample " << k;
+      ++above;
+    } else {
+      ASSERT_FALSE(got.has_value()) << "sample " << k;
+      within += want.has_value();
+    }
+    if (want && !std::isnan(*want)) max = std::max(max.value_or(0.0), *want);
+  }
+  EXPECT_GT(above, 900);  // 985: both answers exercised
+  EXPECT_GT(within, 3000);
+}
+
 TEST(OffTracking, TracesOnlyTheLeadersPathOnceAGearIsEngaged) {
   // OffTracking appends to the follower's path only while no gear is engaged yet (v_0 = 0 so far):
   // its maximum after every sample is the one of both paths traced throughout (the paths restarted

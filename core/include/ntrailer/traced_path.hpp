@@ -32,6 +32,11 @@ class TracedPath {
   /// is neither the first nor the last point of the polyline; none otherwise (or before 2 points).
   /// Within the tolerance of the distance to the polyline through every sample.
   std::optional<double> abreast_distance(double x, double y);
+  /// abreast_distance(x, y) when it is beyond `floor`, none otherwise (a maximum's next candidate):
+  /// the same bits, but a query already within `floor` of the last query's nearest chord, one of
+  /// the few after it or the growing last chord (the polyline's distance is at most theirs) is
+  /// answered without the search; it moves the search's starting chord on to the nearest of them.
+  std::optional<double> abreast_distance_beyond(double x, double y, double floor);
 
  private:
   struct Index;
