@@ -5,6 +5,8 @@
 #include <limits>
 #include <polyclipping/clipper.hpp>
 #include <stdexcept>
+#include <type_traits>
+#include <vector>
 
 namespace ntrailer {
 namespace {
@@ -55,6 +57,65 @@ UnionGrid grid_of(std::span<const Ring> rings, int bits) {
   return g;
 }
 
+/// Swept_union's tree of Clipper calls (swept_union.hpp), evaluated depth first: level 0's items are
+/// the rings, each level's groups of kGroup consecutive items are united by one call, and the top
+/// level (≤ kGroup items) by the final call. A group is united as soon as it is complete and its
+/// union waits, as Clipper's Paths, among the next level's items; each item is freed once Clipper
+/// has it (its edges), and the edges once the call is done (Clear(): the next call's edges take
+/// the same memory). The calls are those of a level-by-level evaluation, with the same paths in the
+/// same order, and Clipper's result depends on nothing else: the same outline, to the bit. But at
+/// most one call's edges and one open group per level live at a time, not a whole level of results.
+class UnionTree {
+ public:
+  /// The tree over `rings` rings: the levels until one has ≤ kGroup items.
+  explicit UnionTree(std::size_t rings) : rings_(rings) {
+    for (std::size_t n = rings; n > kGroup; n = (n + kGroup - 1) / kGroup) above_.emplace_back();
+  }
+
+  /// The next ring (counter-clockwise), of its group of level 0.
+  void add(const ClipperLib::Path& ring) {
+    clipper_.AddPath(ring, ClipperLib::ptSubject, true);
+    if (!above_.empty() && (++added_ % kGroup == 0 || added_ == rings_)) execute(0);
+  }
+
+  /// The final call's outline into `tree`, once every ring is added.
+  void finish(ClipperLib::PolyTree& tree) {
+    for (std::size_t l = 0; l + 1 < above_.size(); ++l)
+      if (!above_[l].empty()) unite(l);
+    if (!above_.empty()) add_all(above_.back());
+    clipper_.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    clipper_.Clear();
+  }
+
+ private:
+  /// The open group of level l united: the next item of level l + 1.
+  void execute(std::size_t l) {
+    ClipperLib::Paths u;
+    clipper_.Execute(ClipperLib::ctUnion, u, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    clipper_.Clear();
+    above_[l].push_back(std::move(u));
+    if (above_[l].size() == kGroup && l + 1 < above_.size()) unite(l);
+  }
+
+  /// The group of level l + 1's waiting items united.
+  void unite(std::size_t l) {
+    add_all(above_[l]);
+    execute(l + 1);
+  }
+
+  void add_all(std::vector<ClipperLib::Paths>& items) {
+    for (ClipperLib::Paths& p : items) {
+      clipper_.AddPaths(p, ClipperLib::ptSubject, true);
+      ClipperLib::Paths().swap(p);
+    }
+    items.clear();
+  }
+
+  ClipperLib::Clipper clipper_;  // the open call
+  std::size_t rings_, added_ = 0;
+  std::vector<std::vector<ClipperLib::Paths>> above_;  // above_[l]: level l + 1's items waiting for their group
+};
+
 /// The contour as a closed ring of the geometry model.
 void ring_from(const ClipperLib::Path& path, const UnionGrid& g, swept::Polygon::ring_type& out) {
   out.reserve(path.size() + 1);
@@ -75,37 +136,40 @@ void add_outer(const ClipperLib::PolyNode& outer, const UnionGrid& g, swept::Are
     for (const ClipperLib::PolyNode* island : hole->Childs) add_outer(*island, g, out);
 }
 
-}  // namespace
+bool usable(const Ring& r) { return r.size() >= 3 && finite(r); }
 
-swept::Area swept_union(std::span<const Ring> rings, int bits) {
+/// Swept_union of `rings`; a non-const Ring is freed once it is on the grid (the rvalue overload).
+template <class R>
+swept::Area unite(std::span<R> rings, int bits) {
   if (bits < 1 || bits > 60) throw std::invalid_argument("swept_union: bits must be in [1, 60]");
   const UnionGrid g = grid_of(rings, bits);
-  std::vector<ClipperLib::Paths> level;
-  for (const Ring& r : rings) {
-    if (r.size() < 3 || !finite(r)) continue;
-    ClipperLib::Path path;
-    path.reserve(r.size());
-    for (const auto& p : r) path.push_back(g.to(p));
-    // every ring counter-clockwise, so the winding number is > 0 exactly inside one of them
-    if (!ClipperLib::Orientation(path)) std::reverse(path.begin(), path.end());
-    level.push_back({std::move(path)});
-  }
-  while (level.size() > kGroup) {
-    std::vector<ClipperLib::Paths> next;
-    for (std::size_t i = 0; i < level.size(); i += kGroup) {
-      ClipperLib::Clipper clipper;
-      for (std::size_t k = i; k < std::min(level.size(), i + kGroup); ++k) clipper.AddPaths(level[k], ClipperLib::ptSubject, true);
-      next.emplace_back();
-      clipper.Execute(ClipperLib::ctUnion, next.back(), ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-    }
-    level = std::move(next);
-  }
-  ClipperLib::Clipper clipper;
-  for (const ClipperLib::Paths& p : level) clipper.AddPaths(p, ClipperLib::ptSubject, true);
   ClipperLib::PolyTree tree;
-  clipper.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+  {
+    UnionTree u(static_cast<std::size_t>(std::count_if(rings.begin(), rings.end(), usable)));
+    ClipperLib::Path path;
+    for (R& r : rings) {
+      if (!usable(r)) continue;
+      path.clear();
+      for (const auto& p : r) path.push_back(g.to(p));
+      if constexpr (!std::is_const_v<R>) Ring().swap(r);
+      // every ring counter-clockwise, so the winding number is > 0 exactly inside one of them
+      if (!ClipperLib::Orientation(path)) std::reverse(path.begin(), path.end());
+      u.add(path);
+    }
+    u.finish(tree);
+  }
   swept::Area out;
   for (const ClipperLib::PolyNode* outer : tree.Childs) add_outer(*outer, g, out);
+  return out;
+}
+
+}  // namespace
+
+swept::Area swept_union(std::span<const Ring> rings, int bits) { return unite(rings, bits); }
+
+swept::Area swept_union(std::vector<Ring>&& rings, int bits) {
+  swept::Area out = unite(std::span<Ring>(rings), bits);
+  rings.clear();
   return out;
 }
 

@@ -4,6 +4,7 @@
 // inside holes, rings of either orientation, a ring with a non-finite vertex, no rings.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <boost/geometry.hpp>
 #include <cmath>
 #include <limits>
@@ -111,6 +112,38 @@ TEST(SweptUnion, EitherOrientationCountsAndANonFiniteRingIsLeftOut) {
   EXPECT_EQ(bg::area(swept_union(std::vector<Ring>{ccw, cw, bad})), both);
   EXPECT_TRUE(swept_union(std::vector<Ring>{}).empty());
   EXPECT_THROW(swept_union(std::vector<Ring>{ccw}, 61), std::invalid_argument);
+}
+
+TEST(SweptUnion, EveryGroupOfEveryLevelIsUnited) {
+  // n disjoint squares (side 1/2, 2 apart, on a dyadic grid: no rounding) through the tree of calls:
+  // one call (n ≤ 32), one level of groups (≤ 32²), two levels; each count at a group's edge
+  for (std::size_t n : {1u, 32u, 33u, 64u, 65u, 1024u, 1025u, 1057u}) {
+    std::vector<Ring> rings;
+    for (std::size_t k = 0; k < n; ++k) rings.push_back(box(2.0 * static_cast<double>(k % 40), 2.0 * static_cast<double>(k / 40), 0, 0.5, 0.5));
+    const swept::Area a = swept_union(rings);
+    EXPECT_EQ(a.size(), n) << n;
+    EXPECT_EQ(bg::area(a), 0.25 * static_cast<double>(n)) << n;
+  }
+}
+
+TEST(SweptUnion, ConsumingTheRingsGivesTheSameOutline) {
+  for (unsigned seed : {1u, 2u}) {
+    std::vector<Ring> rings = s_curve(seed);
+    rings.push_back(rings.front());
+    rings.back()[1][0] = std::numeric_limits<double>::infinity();  // left out either way
+    const swept::Area kept = swept_union(rings), consumed = swept_union(std::move(rings));
+    EXPECT_TRUE(rings.empty());  // NOLINT(bugprone-use-after-move): the overload's contract
+    ASSERT_EQ(kept.size(), consumed.size());
+    // every vertex, to the bit
+    const auto same = [](const swept::Polygon::ring_type& a, const swept::Polygon::ring_type& b) {
+      return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const auto& p, const auto& q) { return p.x() == q.x() && p.y() == q.y(); });
+    };
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+      EXPECT_TRUE(same(kept[i].outer(), consumed[i].outer())) << seed << " " << i;
+      ASSERT_EQ(kept[i].inners().size(), consumed[i].inners().size());
+      for (std::size_t h = 0; h < kept[i].inners().size(); ++h) EXPECT_TRUE(same(kept[i].inners()[h], consumed[i].inners()[h])) << seed << " " << i;
+    }
+  }
 }
 
 }  // namespace ntrailer

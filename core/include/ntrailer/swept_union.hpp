@@ -15,6 +15,7 @@
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
 #include <span>
+#include <vector>
 
 #include "ntrailer/swept_region.hpp"
 
@@ -35,5 +36,9 @@ inline constexpr int kSweptUnionBits = 29;
 /// The union of `rings` (each a simple polygon, either orientation), with the grid of `bits`
 /// (1 ≤ bits ≤ 60). A ring with a non-finite vertex is left out (it has no ground to sweep).
 swept::Area swept_union(std::span<const Ring> rings, int bits = kSweptUnionBits);
+
+/// The same union, the rings consumed: each freed once it is on Clipper's grid, so that its memory
+/// serves the union's own (`rings` is left empty). The same outline, to the bit.
+swept::Area swept_union(std::vector<Ring>&& rings, int bits = kSweptUnionBits);
 
 }  // namespace ntrailer
