@@ -14,15 +14,17 @@ namespace bg = boost::geometry;
 }  // namespace
 
 SweptPath::SweptPath(const Plant& plant, Footprint footprint)
-    : footprint_(std::move(footprint)), reach_(0.0), poses_(footprint_.segments()) {
+    : footprint_(std::move(footprint)), reach_(0.0) {
   for (double L : plant.lengths()) reach_ += L;
   for (int i = 0; i < footprint_.segments(); ++i)
     reach_ += footprint_.front[i] + footprint_.rear[i] + footprint_.width[i];
   tolerance_ = 5e-4 * *std::min_element(footprint_.width.begin(), footprint_.width.end());
+  regions_.reserve(footprint_.segments());
+  for (int i = 0; i < footprint_.segments(); ++i) regions_.emplace_back(footprint_, i, tolerance_);
 }
 
 void SweptPath::add(std::span<const Posture<double>> segments, const Posture<double>& reference) {
-  for (int i = 0; i < footprint_.segments(); ++i) poses_[i].push_back(segments[i]);
+  for (int i = 0; i < footprint_.segments(); ++i) regions_[i].add(segments[i]);
   width_.add(reference);
 }
 
@@ -31,10 +33,10 @@ std::optional<LoopStop> SweptSampler::on_sample(const LoopState& s) {
   return std::nullopt;
 }
 
-void SweptPath::finish(RunSummary& out) const {
+void SweptPath::finish(RunSummary& out) {
   std::vector<Ring> rings;
-  for (int i = 0; i < footprint_.segments(); ++i) {
-    std::vector<Ring> r = swept_region(footprint_, i, poses_[i], tolerance_);
+  for (SweptRegion& region : regions_) {
+    std::vector<Ring> r = region.finish();
     rings.insert(rings.end(), std::make_move_iterator(r.begin()), std::make_move_iterator(r.end()));
   }
   const swept::Area area = swept_union(rings);

@@ -5,6 +5,7 @@
 #include <boost/geometry.hpp>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "ntrailer/chord.hpp"
 #include "ntrailer/swept_hull.hpp"
@@ -18,23 +19,9 @@ using Point = bg::model::d2::point_xy<double>;
 using Line = bg::model::linestring<Point>;
 using Polygon = bg::model::polygon<Point, false>;  // counter-clockwise, closed
 
-/// The body: the front and rear reach from the axle and the half width.
-struct Body {
-  double f, r, hw;
-};
-
-/// The leading edges of one step between two samples (swept_region.hpp): lead = +1 the front edge,
-/// −1 the rear edge, 0 none (at rest); turn = +1 left-front and right-rear, −1 right-front and
-/// left-rear, 0 none; front_side/rear_side: that half's ribbon is wider than the limit (else left
-/// out); spin: the turning centre lies within the body's width (|R| ≤ w/2).
-struct Step {
-  int lead = 0, turn = 0;
-  bool front_side = false, rear_side = false, spin = false;
-  double turned = 0.0;  // |Δθ|
-  bool same_edges(const Step& o) const {
-    return lead == o.lead && turn == o.turn && front_side == o.front_side && rear_side == o.rear_side && spin == o.spin;
-  }
-};
+using swept_detail::Body;  // swept_region.hpp
+using swept_detail::Step;
+using swept_detail::NearHeading;
 
 /// b − a wrapped into [−π, π]: std::remainder(b − a, 2π), which returns b − a itself (exactly) when
 /// |b − a| ≤ π, so only a step across the wrap pays for the call.
@@ -100,13 +87,6 @@ bool edges_agree(double ds, double lo, double hi, double dth, const Body& b, dou
   return true;
 }
 
-/// A heading θ_n and its rough_cos_sin() (c, s): the steps' middle headings change little from step
-/// to step, so one θ_n serves the steps within 1/16 of it (on Sim1 with the robot's footprint a
-/// rough_cos_sin() per ≈ 20 steps instead of one per step).
-struct NearHeading {
-  double theta = HUGE_VAL, c = 0.0, s = 0.0;
-};
-
 /// The leading edges of the step from a to b: step_edges() of ds = Δx cos θ_m + Δy sin θ_m, θ_m the
 /// middle heading. The library's sincos of θ_m (24 000 calls on Sim1 with the robot's footprint) is
 /// only called where the rough estimate cannot decide. With δ = θ_m − θ_n (|δ| ≤ 1/16), p = Δx c + Δy s
@@ -115,7 +95,10 @@ struct NearHeading {
 /// (rough_cos_sin()'s error 2·10⁻⁹ in p and in q, the Taylor remainders |δ|³/6 + δ⁴/24, δ's rounding
 /// ≤ 10⁻¹² for |θ_m| ≤ 10⁴, the library's and the products' rounding); e = (1.5·10⁻⁸ + 0.5 |δ|³)(|Δx| +
 /// |Δy|) is about three times that (2.9 ×), and where |ds| > e and the edges agree on [|ds| − e, |ds| + e],
-/// the exact ds gives those edges, to the bit of every decision.
+/// the exact ds gives those edges, to the bit of every decision. `near` (NearHeading): a heading θ_n
+/// and its rough_cos_sin(); the steps' middle headings change little from step to step, so one θ_n
+/// serves the steps within 1/16 of it (on Sim1 with the robot's footprint a rough_cos_sin() per ≈ 20
+/// steps instead of one per step). It only saves time: the step's edges are those of the exact ds.
 Step classify(const Posture<double>& a, const Posture<double>& b, const Body& body, double limit, NearHeading& near) {
   const double dth = turn_between(a.theta, b.theta);
   const double mid = a.theta + 0.5 * dth;
@@ -171,21 +154,6 @@ bool holds(const Body& b, const Posture<double>& p, const Pt& c, double margin) 
   const double dx = c[0] - p.x, dy = c[1] - p.y, co = std::cos(p.theta), si = std::sin(p.theta);
   const double along = dx * co + dy * si, left = dy * co - dx * si;
   return along >= -b.r + margin && along <= b.f - margin && std::abs(left) <= b.hw - margin;
-}
-
-/// The region of a run of turning-on-the-spot steps from poses[j0] (swept_region.hpp): the hull of
-/// each step's two footprints, as one star-shaped ring while the centre of the first footprint stays
-/// inside every footprint (by a quarter of the body's smaller half size; a body of no length has no
-/// inside: a hull per step); j0 is moved to the run's end.
-Ring spin_run(const Footprint& f, int i, const Body& b, std::span<const Posture<double>> poses, double limit, NearHeading& near,
-              std::size_t& j0) {
-  const Point c = at(frame_of(poses[j0]), 0.5 * (b.f - b.r), 0.0);
-  const Pt centre{c.x(), c.y()};
-  const double margin = 0.25 * std::min(b.hw, 0.5 * (b.f + b.r));
-  std::vector<Ring> hulls{hull(f, i, poses[j0], poses[j0 + 1])};
-  for (++j0; margin > 0 && j0 + 1 < poses.size() && classify(poses[j0], poses[j0 + 1], b, limit, near).spin && holds(b, poses[j0], centre, margin); ++j0)
-    hulls.push_back(hull(f, i, poses[j0], poses[j0 + 1]));
-  return hulls.size() == 1 ? hulls.front() : star_union(hulls, centre);
 }
 
 class Stretch {
@@ -252,8 +220,9 @@ class Stretch {
 /// curvature a point at distance ρ from the turning centre leaves its chord by ρ(1 − cos(Δθ/2)) ≤ ρΔθ²/8,
 /// and ρ ≤ |R| + reach = Δs/Δθ + reach (reach: the body's farthest point from the axle midpoint), so
 /// the skipped run's Δs and Δθ (the sums of its steps' lengths and turns) keep (Δs + reach·Δθ)·Δθ/8 ≤ eps.
-std::vector<Frame> thinned(std::span<const Posture<double>> poses, double reach, double eps) {
-  std::vector<Frame> kept{frame_of(poses.front())};
+/// `kept` is overwritten (a reused buffer).
+void thinned(std::span<const Posture<double>> poses, double reach, double eps, std::vector<Frame>& kept) {
+  kept.assign(1, frame_of(poses.front()));
   double ds = 0.0, dth = 0.0;  // since the last kept sample
   for (std::size_t j = 1; j < poses.size(); ++j) {
     const double s = std::hypot(poses[j].x - poses[j - 1].x, poses[j].y - poses[j - 1].y);
@@ -262,7 +231,6 @@ std::vector<Frame> thinned(std::span<const Posture<double>> poses, double reach,
     ds += s, dth += th;
   }
   kept.push_back(frame_of(poses.back()));
-  return kept;
 }
 
 /// A stretch's samples as seen by the trailing side half's pieces: per sample its frame (the
@@ -341,36 +309,84 @@ bool ribbons(std::span<const Frame> poses, double tolerance, const Step& e, cons
 
 }  // namespace
 
-std::vector<Ring> swept_region(const Footprint& f, int i, std::span<const Posture<double>> poses, double tolerance) {
-  std::vector<Ring> out;
-  if (poses.empty()) return out;
-  const Body body{f.front[i], f.rear[i], 0.5 * f.width[i]};
-  const double limit = 4 * tolerance;
-  const double reach = std::hypot(std::max(body.f, body.r), body.hw);
-  out.push_back(rectangle(f, i, poses[0]));  // the later stretches start inside the region swept so far
-  NearHeading near;
-  for (std::size_t j0 = 0; j0 + 1 < poses.size();) {
-    const Step e = classify(poses[j0], poses[j0 + 1], body, limit, near);
-    if (e.spin) {
-      out.push_back(spin_run(f, i, body, poses, limit, near, j0));
-      continue;
-    }
-    std::size_t j1 = j0 + 1;
-    for (double turned = e.turned; j1 + 1 < poses.size(); ++j1) {
-      const Step next = classify(poses[j1], poses[j1 + 1], body, limit, near);
-      if (!next.same_edges(e) || turned + next.turned > 0.5 * std::numbers::pi) break;
-      turned += next.turned;
-    }
-    const std::span<const Posture<double>> part = poses.subspan(j0, j1 - j0 + 1);
-    const std::vector<Frame> kept = thinned(part, reach, 0.25 * tolerance);
-    const std::size_t before = out.size();
-    if (!ribbons(kept, kTraceChords * tolerance, e, body, out)) {  // not simple: the sampled footprints
-      out.resize(before);
-      for (const Posture<double>& p : part.subspan(1)) out.push_back(rectangle(f, i, p));
-    }
-    j0 = j1;
+SweptRegion::SweptRegion(Footprint f, int i, double tolerance)
+    : f_(std::move(f)), i_(i), tol_(tolerance), limit_(4 * tolerance), body_{f_.front[i], f_.rear[i], 0.5 * f_.width[i]} {
+  reach_ = std::hypot(std::max(body_.f, body_.r), body_.hw);
+  margin_ = 0.25 * std::min(body_.hw, 0.5 * (body_.f + body_.r));
+}
+
+/// Each step (last_, p) is classified once, in time order, so `near_` goes through the same headings
+/// as in a pass over all the samples. A stretch ends where the next step's edges differ or the turn
+/// would exceed π/2; a run of turning-on-the-spot steps (the hull of each step's two footprints, as
+/// one star-shaped ring while the centre of the first footprint stays inside every footprint by a
+/// quarter of the body's smaller half size; a body of no length has no inside: a hull per step) ends
+/// at a step that is no spin or at a footprint that no longer holds the centre. The step that ends a
+/// piece begins the next one.
+void SweptRegion::add(const Posture<double>& p) {
+  if (!started_) {
+    rings_.push_back(rectangle(f_, i_, p));  // the later pieces start inside the region swept so far
+    started_ = true, last_ = p;
+    return;
   }
-  return out;
+  const Step s = classify(last_, p, body_, limit_, near_);
+  if (open_ == Open::spin && margin_ > 0 && s.spin && holds(body_, last_, centre_, margin_)) {
+    hulls_.push_back(hull(f_, i_, last_, p));
+  } else if (open_ == Open::stretch && s.same_edges(edges_) && !(turned_ + s.turned > 0.5 * std::numbers::pi)) {
+    turned_ += s.turned;
+    stretch_.push_back(p);
+  } else {
+    close();
+    begin(s, p);
+  }
+  last_ = p;
+}
+
+void SweptRegion::begin(const Step& s, const Posture<double>& p) {
+  if (s.spin) {
+    const Point c = at(frame_of(last_), 0.5 * (body_.f - body_.r), 0.0);
+    centre_ = {c.x(), c.y()};
+    hulls_.push_back(hull(f_, i_, last_, p));
+    open_ = Open::spin;
+    return;
+  }
+  edges_ = s, turned_ = s.turned;
+  stretch_.push_back(last_);
+  stretch_.push_back(p);
+  open_ = Open::stretch;
+}
+
+void SweptRegion::close() {
+  if (open_ == Open::spin) {
+    rings_.push_back(hulls_.size() == 1 ? std::move(hulls_.front()) : star_union(hulls_, centre_));
+    hulls_.clear();
+  } else if (open_ == Open::stretch) {
+    close_stretch();
+  }
+  open_ = Open::nothing;
+}
+
+/// The open stretch's rectangle-free polygons: its ribbons from the thinned frames, or where one is
+/// not simple, the footprints at its samples after the first.
+void SweptRegion::close_stretch() {
+  thinned(stretch_, reach_, 0.25 * tol_, kept_);
+  const std::size_t before = rings_.size();
+  if (!ribbons(kept_, kTraceChords * tol_, edges_, body_, rings_)) {  // not simple: the sampled footprints
+    rings_.resize(before);
+    for (std::size_t j = 1; j < stretch_.size(); ++j) rings_.push_back(rectangle(f_, i_, stretch_[j]));
+  }
+  stretch_.clear();  // its capacity stays for the next stretch
+}
+
+std::vector<Ring> SweptRegion::finish() {
+  close();
+  started_ = false;
+  return std::exchange(rings_, {});
+}
+
+std::vector<Ring> swept_region(const Footprint& f, int i, std::span<const Posture<double>> poses, double tolerance) {
+  SweptRegion region(f, i, tolerance);
+  for (const Posture<double>& p : poses) region.add(p);
+  return region.finish();
 }
 
 }  // namespace ntrailer

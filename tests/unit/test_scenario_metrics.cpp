@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <bit>
 #include <boost/geometry.hpp>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -158,6 +161,37 @@ std::vector<Posture<double>> drive(double T, double dt, double (*v)(double), dou
   return out;
 }
 
+
+/// FNV-1a over the rings' sizes and their coordinates' bits.
+std::uint64_t bits_hash(const std::vector<Ring>& rings) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  const auto mix = [&](std::uint64_t x) {
+    for (int b = 0; b < 8; ++b) h = (h ^ ((x >> (8 * b)) & 0xff)) * 0x100000001b3ull;
+  };
+  for (const Ring& r : rings) {
+    mix(r.size());
+    for (const auto& c : r) mix(std::bit_cast<std::uint64_t>(c[0])), mix(std::bit_cast<std::uint64_t>(c[1]));
+  }
+  return h;
+}
+
+/// Every kind of piece, every 10 ms: 2 s straight ahead, 7 s of a left turn (2.8 rad: broken after
+/// π/2), 1 s of a right turn (other edges), 2 s turning on the spot (3 rad: the first footprint's
+/// centre leaves after ≈ 2.1 rad), 4 s of a backward turn, then 120 samples zigzagging sideways 0.3 m
+/// (not a kinematic motion) on a left turn of radius 2 m: the traces of the front edge's ribbon cross,
+/// it is not simple, and that stretch falls back to its footprints.
+std::vector<Posture<double>> every_kind() {
+  auto v = +[](double t) { return t < 10 ? 0.3 : t < 12 ? 0.0 : -0.2; };
+  auto w = +[](double t) { return t < 2 ? 0.0 : t < 9 ? 0.4 : t < 10 ? -0.4 : t < 12 ? 1.5 : -0.6; };
+  std::vector<Posture<double>> poses = drive(16, 0.01, v, w);
+  Posture<double> p = poses.back();
+  for (int k = 0; k < 120; ++k) {
+    const double side = (k / 6) % 2 ? -0.05 : 0.05, c = std::cos(p.theta), s = std::sin(p.theta);  // 0.3 m one way, then back
+    p.x += 0.01 * c - side * s, p.y += 0.01 * s + side * c, p.theta += 0.005;
+    poses.push_back(p);
+  }
+  return poses;
+}
 }  // namespace
 
 TEST(SweptRegion, MatchesTheUnionOfDenselySampledFootprints) {
@@ -202,6 +236,68 @@ TEST(SweptRegion, TrailingSideRibbonKeepsOnlyGroundNoEarlierFootprintHolds) {
   const std::size_t with = vertices({{0.15}, {0.2}, {0.05}}), without = vertices({{0.15}, {0.2}, {0.0}});
   EXPECT_GT(with, without);               // the first stretch's bulge beside the first footprint
   EXPECT_LT(with, without + without / 10) << with << " against " << without;
+}
+
+TEST(SweptRegion, FedOnePostureAtATimeItGivesTheRingsOfTheWholeBatchToTheBit) {
+  // The builder, fed the postures one at a time and holding only the open stretch's, against the
+  // batch of ec93511 (every posture kept to the end, the pieces found in one pass over them): the
+  // count, the vertices and the bits (bits_hash) of that build's swept_region on the same postures,
+  // on every kind of piece (every_kind), for the test body and for one of no length (no inside: a
+  // hull per turning-on-the-spot step).
+  struct Want {
+    Footprint f;
+    std::size_t rings, vertices;
+    std::uint64_t hash;
+    std::size_t longest;  // the longest stretch's postures
+  };
+  const std::vector<Posture<double>> poses = every_kind();
+  // The longest stretches: π/2 of the left turn at 0.4 rad/s (392 steps of 4 mrad: 393 postures);
+  // with no length the sides never lead, and the straight run's 200 steps go on into that turn's.
+  for (const Want& want : {Want{{{0.2}, {0.15}, {0.05}}, 134, 1667, 0x76fd75ec68266715ull, 393},
+                           Want{{{0.2}, {0.0}, {0.0}}, 207, 1175, 0x2f6be56b79df1722ull, 593}}) {
+    SweptRegion region(want.f, 0, 1e-4);
+    std::size_t held = 0;
+    for (const Posture<double>& p : poses) {
+      region.add(p);
+      held = std::max(held, region.held());
+    }
+    const std::vector<Ring> rings = region.finish();
+    std::size_t vertices = 0;
+    for (const Ring& r : rings) vertices += r.size();
+    EXPECT_EQ(rings.size(), want.rings);
+    EXPECT_EQ(vertices, want.vertices);
+    EXPECT_EQ(bits_hash(rings), want.hash);
+    EXPECT_EQ(held, want.longest);  // the postures held: the longest stretch's, not the 1 721 samples
+    EXPECT_EQ(region.held(), 0u);
+    EXPECT_TRUE(swept_region(want.f, 0, poses, 1e-4) == rings);  // the batch form: the same builder
+  }
+}
+
+TEST(SweptRegion, StretchesEndAtEachQuarterTurnAndOnlyTheOpenOneIsHeld) {
+  // A steady circle (R = 1 m, 0.2 rad/s every 10 ms: 2 mrad a step) of 1.9 turns: a stretch per π/2
+  // (785 steps), so the builder holds at most 786 of the 6 001 postures, and its rings are those of
+  // the stretches one at a time (each a batch of its own postures, less its first footprint).
+  auto v = +[](double) { return 0.2; };
+  auto w = +[](double) { return 0.2; };
+  const std::vector<Posture<double>> poses = drive(60, 0.01, v, w);
+  const Footprint f{{0.15}, {0.2}, {0.05}};
+  SweptRegion region(f, 0, 1e-4);
+  std::vector<std::size_t> starts{0};  // where each stretch began: held() back to its two postures
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    region.add(poses[k]);
+    ASSERT_LE(region.held(), 786u) << k;
+    if (k > 1 && region.held() == 2) starts.push_back(k - 1);
+  }
+  const std::vector<Ring> rings = region.finish();
+  ASSERT_EQ(starts.size(), 8u);  // 1.9 turns: 7 full quarters and the rest
+  std::vector<Ring> pieces{rings.front()};
+  for (std::size_t s = 0; s < starts.size(); ++s) {
+    const std::size_t end = s + 1 < starts.size() ? starts[s + 1] : poses.size() - 1;
+    EXPECT_LE(end - starts[s], 785u);
+    const std::vector<Ring> r = swept_region(f, 0, std::span(poses).subspan(starts[s], end - starts[s] + 1), 1e-4);
+    pieces.insert(pieces.end(), r.begin() + 1, r.end());
+  }
+  EXPECT_TRUE(pieces == rings);
 }
 
 TEST(TracedPath, ThinnedToChordsWithinTheTolerance) {

@@ -2,7 +2,8 @@
 // from the segments' postures every `every`-th sample (docs/scenarios.md).
 //   swept_area       the area of that union: per segment the few polygons of swept_region.hpp
 //                    (a footprint and the ribbons its leading edges sweep, per stretch of samples),
-//                    united by Clipper (swept_union.hpp) at the end of the run;
+//                    built as the samples come in (SweptRegion: only the open stretch's postures
+//                    are held) and united by Clipper (swept_union.hpp) at the end of the run;
 //   swept_width_max  the max over the same samples of the width of the union along the normal of
 //                    the reference at q̄_t(t_k) (swept_width.hpp).
 #pragma once
@@ -15,6 +16,7 @@
 #include "ntrailer/run_summary.hpp"
 #include "ntrailer/sampled_loop.hpp"
 #include "ntrailer/sampled_segments.hpp"
+#include "ntrailer/swept_region.hpp"
 #include "ntrailer/swept_width.hpp"
 
 namespace ntrailer {
@@ -30,15 +32,15 @@ class SweptPath {
   SweptPath(const Plant& plant, Footprint footprint);
   /// One sample: `segments` tractor first … last trailer (Plant::segments), `reference` q̄_t.
   void add(std::span<const Posture<double>> segments, const Posture<double>& reference);
-  /// Writes swept_area and swept_width_max (the union is computed here).
-  void finish(RunSummary& out) const;
+  /// Writes swept_area and swept_width_max (the union is computed here). Once, after every add().
+  void finish(RunSummary& out);
 
  private:
   Footprint footprint_;
   double reach_;      // half the length of the normal line: the vehicle's whole extent
   double tolerance_;  // of the swept region's outline (swept_region.hpp): 5e-4 × the narrowest width
-  std::vector<std::vector<Posture<double>>> poses_;  // per segment, at the sampled times
-  SweptWidth width_;                                 // q̄_t at the sampled times
+  std::vector<SweptRegion> regions_;  // per segment, fed its postures at the sampled times
+  SweptWidth width_;                  // q̄_t at the sampled times
 };
 
 /// The loop's feed of a SweptPath: the postures of `segments` (before this in the observer list)
@@ -49,7 +51,7 @@ class SweptSampler final : public LoopObserver {
       : segments_(segments), swept_(segments.plant(), std::move(footprint)) {}
   LoopHooks hooks() const override { return {.sample = segments_.cadence(), .control = Cadence::never()}; }
   std::optional<LoopStop> on_sample(const LoopState& s) override;
-  void finish(RunSummary& out) const { swept_.finish(out); }
+  void finish(RunSummary& out) { swept_.finish(out); }
 
  private:
   const SampledSegments& segments_;

@@ -23,6 +23,8 @@
 #pragma once
 
 #include <array>
+#include <cmath>
+#include <cstddef>
 #include <span>
 #include <vector>
 
@@ -34,7 +36,71 @@ namespace ntrailer {
 /// A simple polygon, counter-clockwise, not closed (the last point is not repeated).
 using Ring = std::vector<std::array<double, 2>>;
 
-/// The polygons whose union is the region swept by segment i of `f` through `poses` (time order).
+namespace swept_detail {  // SweptRegion's state (swept_region.cpp)
+/// The body: the front and rear reach from the axle and the half width.
+struct Body {
+  double f, r, hw;
+};
+
+/// The leading edges of one step between two samples (the header comment): lead = +1 the front edge,
+/// −1 the rear edge, 0 none (at rest); turn = +1 left-front and right-rear, −1 right-front and
+/// left-rear, 0 none; front_side/rear_side: that half's ribbon is wider than the limit (else left
+/// out); spin: the turning centre lies within the body's width (|R| ≤ w/2).
+struct Step {
+  int lead = 0, turn = 0;
+  bool front_side = false, rear_side = false, spin = false;
+  double turned = 0.0;  // |Δθ|
+  bool same_edges(const Step& o) const {
+    return lead == o.lead && turn == o.turn && front_side == o.front_side && rear_side == o.rear_side && spin == o.spin;
+  }
+};
+
+/// A heading θ_n and its rough cosine and sine (c, s), shared by the steps within 1/16 of it.
+struct NearHeading {
+  double theta = HUGE_VAL, c = 0.0, s = 0.0;
+};
+}  // namespace swept_detail
+
+/// The region swept by segment i of a footprint, built as its postures come in (time order): the
+/// first footprint, then per piece of the samples — a stretch of steps with the same leading edges
+/// (at most π/2 of heading), or a run of turning-on-the-spot steps — its polygons as soon as the
+/// step that ends the piece has been seen. Only the open stretch's postures are held (a buffer
+/// reused from stretch to stretch); a closed piece keeps only its polygons.
+class SweptRegion {
+ public:
+  /// `tolerance`: the outline's (the header comment, "Accuracy").
+  SweptRegion(Footprint f, int i, double tolerance);
+  /// The next sampled posture.
+  void add(const Posture<double>& p);
+  /// The polygons of every posture added so far (the open piece closed); the builder is empty after.
+  std::vector<Ring> finish();
+  /// The postures of the open stretch held now (at most the longest stretch's, never the samples').
+  std::size_t held() const { return stretch_.size(); }
+
+ private:
+  void begin(const swept_detail::Step& s, const Posture<double>& p);
+  void close();
+  void close_stretch();
+
+  Footprint f_;
+  int i_;
+  double tol_, limit_, reach_, margin_;
+  swept_detail::Body body_;
+  swept_detail::NearHeading near_;
+  enum class Open { nothing, spin, stretch } open_ = Open::nothing;  // the piece the last step is in
+  bool started_ = false;
+  Posture<double> last_;                      // the last posture added
+  swept_detail::Step edges_;                  // the open stretch's leading edges…
+  double turned_ = 0.0;                       // …and its turn so far
+  std::vector<Posture<double>> stretch_;      // the open stretch's postures (the not-simple fallback's too)
+  std::array<double, 2> centre_{};            // the open spin run's: the centre of its first footprint…
+  std::vector<Ring> hulls_;                   // …and the hulls of its steps
+  std::vector<std::array<double, 4>> kept_;   // a closing stretch's thinned frames (reused)
+  std::vector<Ring> rings_;                   // the polygons so far
+};
+
+/// The polygons whose union is the region swept by segment i of `f` through `poses` (time order):
+/// a SweptRegion fed every posture.
 std::vector<Ring> swept_region(const Footprint& f, int i, std::span<const Posture<double>> poses, double tolerance);
 
 }  // namespace ntrailer
