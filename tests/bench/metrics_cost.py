@@ -87,7 +87,8 @@ def main():
                 lo, hi = quartiles(xs)
                 m = statistics.median(xs)
                 scale, unit = (1, "") if kind == "faults" else (1e3, " ms")
-                cells.append(f"{m * scale:.1f}{unit} ({lo * scale:.1f}-{hi * scale:.1f}) {100 * (m / base - 1):+.1f} %")
+                ratio = f"{100 * (m / base - 1):+.1f} %" if base else "n/a"  # a system time of 0 ticks
+                cells.append(f"{m * scale:.1f}{unit} ({lo * scale:.1f}-{hi * scale:.1f}) {ratio}")
             print(f"{kind}, {label}: " + " | ".join(cells))
     print("binaries: " + " | ".join(bins))
 
