@@ -36,14 +36,16 @@ EdgeGrid::EdgeGrid(std::vector<Edge> edges) : edges_(std::move(edges)) {
   cell_ = std::max({std::sqrt(w * h / n), w / kMaxCells, h / kMaxCells});
   if (!(cell_ > 0.0)) cell_ = std::max({w, h, 1.0});
   nx_ = static_cast<int>(w / cell_) + 1, ny_ = static_cast<int>(h / cell_) + 1;
-  // Two passes over the edges' covers: the count per cell, then the edges in place (CSR).
+  // Two passes over the edges' covers (CSR, no other array): the count per cell into start_[c],
+  // summed to the end of each cell's range, then the edges filed last to first, each at its cells'
+  // ends, moved down by one: start_[c] ends at the cell's first, and every cell lists its edges in
+  // increasing order (an edge covers a cell at most once).
   start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
-  for (const Edge& e : edges_) cover(e[0], e[1], e[2], e[3], [&](std::size_t c) { ++start_[c + 1]; });
+  for (const Edge& e : edges_) cover(e[0], e[1], e[2], e[3], [&](std::size_t c) { ++start_[c]; });
   for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
   items_.resize(start_.back());
-  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-  for (std::uint32_t k = 0; k < edges_.size(); ++k)
-    cover(edges_[k][0], edges_[k][1], edges_[k][2], edges_[k][3], [&](std::size_t c) { items_[fill[c]++] = k; });
+  for (std::uint32_t k = static_cast<std::uint32_t>(edges_.size()); k-- > 0;)
+    cover(edges_[k][0], edges_[k][1], edges_[k][2], edges_[k][3], [&](std::size_t c) { items_[--start_[c]] = k; });
 }
 
 void EdgeGrid::candidates(double x0, double y0, double x1, double y1, Scratch& scratch,

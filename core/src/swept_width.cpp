@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <boost/geometry.hpp>
 #include <cmath>
+#include <memory>
+#include <span>
 #include <utility>
 
 #include "ntrailer/edge_grid.hpp"
@@ -14,16 +16,25 @@ using Point = swept::Point;
 using Polygon = swept::Polygon;  // counter-clockwise, closed
 using Area = swept::Area;
 
-/// Every edge of the area's rings (outer and holes), filed in a grid.
-EdgeGrid edges_of(const Area& area) {
-  std::vector<EdgeGrid::Edge> edges;
-  const auto add = [&](const auto& ring) {
-    for (std::size_t k = 0; k + 1 < ring.size(); ++k) edges.push_back({ring[k].x(), ring[k].y(), ring[k + 1].x(), ring[k + 1].y()});
-  };
+/// f(ring) for every ring of the area: each polygon's outer ring, then its holes.
+template <class F>
+void each_ring(const Area& area, F&& f) {
   for (const Polygon& p : area) {
-    add(p.outer());
-    for (const auto& hole : p.inners()) add(hole);
+    f(p.outer());
+    for (const auto& hole : p.inners()) f(hole);
   }
+}
+
+/// Every edge of the area's rings (outer and holes), filed in a grid; the list reserved at its
+/// size (a ring of n points, closed, has n − 1 edges), so it grows without copies.
+EdgeGrid edges_of(const Area& area) {
+  std::size_t n = 0;
+  each_ring(area, [&](const auto& ring) { n += ring.empty() ? 0 : ring.size() - 1; });
+  std::vector<EdgeGrid::Edge> edges;
+  edges.reserve(n);
+  each_ring(area, [&](const auto& ring) {
+    for (std::size_t k = 0; k + 1 < ring.size(); ++k) edges.push_back({ring[k].x(), ring[k].y(), ring[k + 1].x(), ring[k + 1].y()});
+  });
   return EdgeGrid(std::move(edges));
 }
 
@@ -161,51 +172,66 @@ struct Station {
   bool inside;
 };
 
-/// The stations of the reference samples: q̄_t(t_0) inside the area by bg::within, the later ones
-/// followed from sample to sample by the parity of the crossings between them.
-std::vector<Station> stations(Probe& probe, const Area& area, std::span<const Posture<double>> reference) {
-  std::vector<Station> out;
-  out.reserve(reference.size());
-  for (std::size_t j = 0; j < reference.size(); ++j) {
-    const Posture<double>& r = reference[j];
-    const Point p(r.x, r.y);
-    bool inside = j == 0 ? bg::within(p, area) : out.back().inside;
-    if (j > 0 && crossings_between(probe, out.back().p, p) % 2) inside = !inside;
-    out.push_back({p, -std::sin(r.theta), std::cos(r.theta), inside});
+Station station(const Posture<double>& r, bool inside) { return {Point(r.x, r.y), -std::sin(r.theta), std::cos(r.theta), inside}; }
+
+/// The reference samples in time order: sample j is blocks[j / kBlock][j % kBlock] (swept_width.hpp).
+struct Samples {
+  std::span<const std::unique_ptr<SweptWidth::Block>> blocks;
+  std::size_t size;
+
+  /// f(j, sample j) for j = 0 … size − 1.
+  template <class F>
+  void each(F&& f) const {
+    for (std::size_t b = 0, j = 0; j < size; ++b)
+      for (std::size_t i = 0; i < SweptWidth::kBlock && j < size; ++i, ++j) f(j, (*blocks[b])[i]);
   }
-  return out;
-}
+};
 
 /// The first pass's stride (seeds the max for the bound of the second, which skips a station whose
 /// bound is at most the max so far: those cannot raise it, so the max is the same value).
 constexpr std::size_t kSeedStride = 64;
 
 /// The max over the stations of their width (width_inside or width_outside). Exact: a station is
-/// skipped only where bound() shows it cannot exceed the max of stations measured before it.
-double width_max(const Area& area, std::span<const Posture<double>> reference, double window, double reach) {
+/// skipped only where bound() shows it cannot exceed the max of stations measured before it. Two
+/// passes over the samples, no station kept: the first follows whether each lies inside the area
+/// (q̄_t(t_0) by bg::within, the later ones from sample to sample by the parity of the crossings
+/// between them: one bit a sample) and measures every kSeedStride-th; the second measures the rest
+/// where their bound does not rule them out.
+double width_max(const Area& area, const Samples& reference, double window, double reach) {
   const EdgeGrid edges = edges_of(area);
   Probe probe{edges, {}, {}, {}};
-  const std::vector<Station> st = stations(probe, area, reference);
   const auto measure = [&](const Station& s, Track& track) {
     if (s.inside) return width_inside(probe, s.p, s.nx, s.ny, reach, track);
     track = {};
     return width_outside(probe, s.p, s.nx, s.ny, std::min(window, reach), reach);
   };
+  std::vector<bool> inside(reference.size);
   double width = 0.0;
   Track track;
-  for (std::size_t j = 0; j < st.size(); j += kSeedStride) width = std::max(width, measure(st[j], track));
+  Point last;
+  reference.each([&](std::size_t j, const Posture<double>& r) {
+    const Point p(r.x, r.y);
+    inside[j] = j == 0 ? bg::within(p, area) : inside[j - 1] != (crossings_between(probe, last, p) % 2 == 1);
+    last = p;
+    if (j % kSeedStride == 0) width = std::max(width, measure(station(r, inside[j]), track));
+  });
   track = {};
-  for (const Station& s : st)
+  reference.each([&](std::size_t j, const Posture<double>& r) {
+    const Station s = station(r, inside[j]);
     if (!s.inside || bound(edges, track, s.p, s.nx, s.ny, reach) > width) width = std::max(width, measure(s, track));
+  });
   return width;
 }
 
 }  // namespace
 
-void SweptWidth::add(const Posture<double>& reference) { reference_.push_back(reference); }
+void SweptWidth::add(const Posture<double>& reference) {
+  if (size_ % kBlock == 0) blocks_.push_back(std::make_unique<Block>());
+  (*blocks_.back())[size_++ % kBlock] = reference;
+}
 
 double SweptWidth::max(const swept::Area& area, double window, double reach) const {
-  return width_max(area, reference_, window, reach);
+  return width_max(area, Samples{blocks_, size_}, window, reach);
 }
 
 }  // namespace ntrailer

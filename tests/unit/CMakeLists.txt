@@ -28,6 +28,7 @@ add_executable(ntrailer_unit_tests
   test_governor.cpp
   test_traced_path.cpp
   test_edge_grid.cpp
+  test_swept_width.cpp
   test_swept_hull.cpp
   test_swept_star.cpp
   test_swept_monotone.cpp

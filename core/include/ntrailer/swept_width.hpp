@@ -4,6 +4,9 @@
 // it), from the line's crossings with the area's boundary (edge_grid.hpp finds them).
 #pragma once
 
+#include <array>
+#include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "ntrailer/posture.hpp"
@@ -14,6 +17,10 @@ namespace ntrailer {
 /// The reference samples of one run and, given the run's swept area, the max width over them.
 class SweptWidth {
  public:
+  /// Samples per block of the reference: 170 × 24 B = 4 080 B, a 4-kB heap chunk with malloc's header.
+  static constexpr std::size_t kBlock = 170;
+  using Block = std::array<Posture<double>, kBlock>;
+
   /// One sample: q̄_t at a sampled time (time order).
   void add(const Posture<double>& reference);
   /// The max width over the samples of `area` (the union of swept_union.hpp) within |s| ≤ `reach`
@@ -21,7 +28,11 @@ class SweptWidth {
   double max(const swept::Area& area, double window, double reach) const;
 
  private:
-  std::vector<Posture<double>> reference_;  // q̄_t at the sampled times
+  // q̄_t at the sampled times: sample j is blocks_[j / kBlock][j % kBlock]. Blocks of fixed size, so
+  // growing copies nothing and touches no page but the samples' own (a vector's doublings touch
+  // about twice the pages, the copies' too).
+  std::vector<std::unique_ptr<Block>> blocks_;
+  std::size_t size_ = 0;
 };
 
 }  // namespace ntrailer
