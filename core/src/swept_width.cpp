@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <boost/geometry.hpp>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <utility>
@@ -205,19 +206,21 @@ double width_max(const Area& area, const Samples& reference, double window, doub
     track = {};
     return width_outside(probe, s.p, s.nx, s.ny, std::min(window, reach), reach);
   };
-  std::vector<bool> inside(reference.size);
+  std::vector<std::uint64_t> inside((reference.size + 63) / 64);  // sample j's bit: j % 64 of word j / 64
   double width = 0.0;
   Track track;
   Point last;
+  bool in = false;
   reference.each([&](std::size_t j, const Posture<double>& r) {
     const Point p(r.x, r.y);
-    inside[j] = j == 0 ? bg::within(p, area) : inside[j - 1] != (crossings_between(probe, last, p) % 2 == 1);
+    in = j == 0 ? bg::within(p, area) : in != (crossings_between(probe, last, p) % 2 == 1);
     last = p;
-    if (j % kSeedStride == 0) width = std::max(width, measure(station(r, inside[j]), track));
+    inside[j / 64] |= std::uint64_t{in} << (j % 64);
+    if (j % kSeedStride == 0) width = std::max(width, measure(station(r, in), track));
   });
   track = {};
   reference.each([&](std::size_t j, const Posture<double>& r) {
-    const Station s = station(r, inside[j]);
+    const Station s = station(r, (inside[j / 64] >> (j % 64)) & 1);
     if (!s.inside || bound(edges, track, s.p, s.nx, s.ny, reach) > width) width = std::max(width, measure(s, track));
   });
   return width;
