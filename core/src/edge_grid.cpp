@@ -59,16 +59,20 @@ void EdgeGrid::candidates(double x0, double y0, double x1, double y1, Scratch& s
   });
 }
 
-bool EdgeGrid::in_one_cell(double x0, double y0, double x1, double y1, std::span<const std::uint32_t>& cell) const {
-  cell = {};
-  if (nx_ == 0) return true;
-  const double u0 = (std::min(x0, x1) - x0_) / cell_, u1 = (std::max(x0, x1) - x0_) / cell_;
-  const double v0 = (std::min(y0, y1) - y0_) / cell_, v1 = (std::max(y0, y1) - y0_) / cell_;
-  const int c = cell_index(u0 - 2 * kMargin, nx_), r = cell_index(v0 - 2 * kMargin, ny_);
-  if (c != cell_index(u1 + 2 * kMargin, nx_) || r != cell_index(v1 + 2 * kMargin, ny_)) return false;
-  const std::size_t k = static_cast<std::size_t>(r) * nx_ + c;
-  cell = std::span(items_).subspan(start_[k], start_[k + 1] - start_[k]);
+bool EdgeGrid::in_one_cell(double x0, double y0, double x1, double y1, std::span<const std::uint32_t>& cell_edges) const {
+  const std::ptrdiff_t k = solid_cell(x0, y0);
+  cell_edges = {};
+  if (k < 0 || k != solid_cell(x1, y1)) return false;
+  cell_edges = cell(k);
   return true;
+}
+
+std::ptrdiff_t EdgeGrid::solid_cell(double x, double y) const {
+  if (nx_ == 0) return 0;
+  const double u = (x - x0_) / cell_, v = (y - y0_) / cell_;
+  const int c = cell_index(u - 2 * kMargin, nx_), r = cell_index(v - 2 * kMargin, ny_);
+  if (c != cell_index(u + 2 * kMargin, nx_) || r != cell_index(v + 2 * kMargin, ny_)) return -1;
+  return static_cast<std::ptrdiff_t>(r) * nx_ + c;
 }
 
 void EdgeGrid::begin(Scratch& scratch) const {

@@ -48,11 +48,11 @@ struct Probe {
 };
 
 /// The number of times the segment (p, q) crosses the boundary (half-open at the vertices): over
-/// the grid's candidates, or the edges of the one cell they are when the step lies in one
-/// (EdgeGrid::in_one_cell: the same edges, so the same count).
-std::size_t crossings_between(Probe& probe, const Point& p, const Point& q) {
-  std::span<const std::uint32_t> cell;
-  const bool one = probe.grid.in_one_cell(p.x(), p.y(), q.x(), q.y(), cell);
+/// the grid's candidates, or the edges of the one cell they are when the step lies in one (p's and
+/// q's EdgeGrid::solid_cell, cp and cq, the same: EdgeGrid::in_one_cell, the same edges, so the
+/// same count).
+std::size_t crossings_between(Probe& probe, const Point& p, const Point& q, std::ptrdiff_t cp, std::ptrdiff_t cq) {
+  const bool one = cp >= 0 && cp == cq;
   if (!one) probe.grid.candidates(p.x(), p.y(), q.x(), q.y(), probe.scratch, probe.hits);
   const double nx = q.x() - p.x(), ny = q.y() - p.y();
   std::size_t n = 0;
@@ -67,7 +67,7 @@ std::size_t crossings_between(Probe& probe, const Point& p, const Point& q) {
     if (u >= 0 && u < 1) ++n;
   };
   if (one)
-    for (const std::uint32_t k : cell) count(probe.grid.edges()[k]);
+    for (const std::uint32_t k : probe.grid.cell(cp)) count(probe.grid.edges()[k]);
   else
     for (const EdgeGrid::Edge* e : probe.hits) count(*e);
   return n;
@@ -209,12 +209,14 @@ double width_max(const Area& area, const Samples& reference, double window, doub
   std::vector<std::uint64_t> inside((reference.size + 63) / 64);  // sample j's bit: j % 64 of word j / 64
   double width = 0.0;
   Track track;
-  Point last;
+  Point last(0.0, 0.0);
+  std::ptrdiff_t last_cell = -1;
   bool in = false;
   reference.each([&](std::size_t j, const Posture<double>& r) {
     const Point p(r.x, r.y);
-    in = j == 0 ? bg::within(p, area) : in != (crossings_between(probe, last, p) % 2 == 1);
-    last = p;
+    const std::ptrdiff_t cell = edges.solid_cell(r.x, r.y);
+    in = j == 0 ? bg::within(p, area) : in != (crossings_between(probe, last, p, last_cell, cell) % 2 == 1);
+    last = p, last_cell = cell;
     inside[j / 64] |= std::uint64_t{in} << (j % 64);
     if (j % kSeedStride == 0) width = std::max(width, measure(station(r, in), track));
   });

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -43,6 +44,17 @@ class EdgeGrid {
   /// rounding, and `cell` gets its edges (indices into edges(), each once): exactly the candidates.
   /// False says nothing. A few operations instead of the query.
   bool in_one_cell(double x0, double y0, double x1, double y1, std::span<const std::uint32_t>& cell) const;
+
+  /// The cell that holds the point's box widened by twice the margin, −1 when that box meets more
+  /// than one (0 when there are no edges). in_one_cell(p, q) is solid_cell(p) ≥ 0 and solid_cell(p)
+  /// = solid_cell(q): the cell coordinates are monotone in x and y, so the segment's box's low end
+  /// and high end share a cell exactly when both points' boxes lie in that cell. A caller that asks
+  /// about a chain of segments computes each point's once.
+  std::ptrdiff_t solid_cell(double x, double y) const;
+  /// The edges of cell k (a solid_cell), indices into edges(), each once.
+  std::span<const std::uint32_t> cell(std::ptrdiff_t k) const {
+    return nx_ == 0 ? std::span<const std::uint32_t>() : std::span(items_).subspan(start_[k], start_[k + 1] - start_[k]);
+  }
 
   /// Starts a query of one or more walks: each edge is visited at most once until the next `begin`.
   void begin(Scratch& scratch) const;
