@@ -67,14 +67,6 @@ bool EdgeGrid::in_one_cell(double x0, double y0, double x1, double y1, std::span
   return true;
 }
 
-std::ptrdiff_t EdgeGrid::solid_cell(double x, double y) const {
-  if (nx_ == 0) return 0;
-  const double u = (x - x0_) / cell_, v = (y - y0_) / cell_;
-  const int c = cell_index(u - 2 * kMargin, nx_), r = cell_index(v - 2 * kMargin, ny_);
-  if (c != cell_index(u + 2 * kMargin, nx_) || r != cell_index(v + 2 * kMargin, ny_)) return -1;
-  return static_cast<std::ptrdiff_t>(r) * nx_ + c;
-}
-
 void EdgeGrid::begin(Scratch& scratch) const {
   if (scratch.mark.size() != edges_.size()) scratch.mark.assign(edges_.size(), 0), scratch.query = 0;
   ++scratch.query;

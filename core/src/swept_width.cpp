@@ -231,12 +231,16 @@ double width_max(const Area& area, const Samples& reference, double window, doub
 }  // namespace
 
 void SweptWidth::add(const Posture<double>& reference) {
-  if (size_ % kBlock == 0) blocks_.push_back(std::make_unique<Block>());
-  (*blocks_.back())[size_++ % kBlock] = reference;
+  if (next_ == end_) {
+    blocks_.push_back(std::make_unique<Block>());
+    next_ = blocks_.back()->data(), end_ = next_ + kBlock;
+  }
+  *next_++ = reference;
 }
 
 double SweptWidth::max(const swept::Area& area, double window, double reach) const {
-  return width_max(area, Samples{blocks_, size_}, window, reach);
+  const std::size_t size = blocks_.empty() ? 0 : (blocks_.size() - 1) * kBlock + static_cast<std::size_t>(next_ - blocks_.back()->data());
+  return width_max(area, Samples{blocks_, size}, window, reach);
 }
 
 }  // namespace ntrailer

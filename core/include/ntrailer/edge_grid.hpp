@@ -50,7 +50,13 @@ class EdgeGrid {
   /// = solid_cell(q): the cell coordinates are monotone in x and y, so the segment's box's low end
   /// and high end share a cell exactly when both points' boxes lie in that cell. A caller that asks
   /// about a chain of segments computes each point's once.
-  std::ptrdiff_t solid_cell(double x, double y) const;
+  std::ptrdiff_t solid_cell(double x, double y) const {
+    if (nx_ == 0) return 0;
+    const double u = (x - x0_) / cell_, v = (y - y0_) / cell_;
+    const int c = cell_index(u - 2 * kMargin, nx_), r = cell_index(v - 2 * kMargin, ny_);
+    if (c != cell_index(u + 2 * kMargin, nx_) || r != cell_index(v + 2 * kMargin, ny_)) return -1;
+    return static_cast<std::ptrdiff_t>(r) * nx_ + c;
+  }
   /// The edges of cell k (a solid_cell), indices into edges(), each once.
   std::span<const std::uint32_t> cell(std::ptrdiff_t k) const {
     return nx_ == 0 ? std::span<const std::uint32_t>() : std::span(items_).subspan(start_[k], start_[k + 1] - start_[k]);

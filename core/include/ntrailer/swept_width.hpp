@@ -28,11 +28,12 @@ class SweptWidth {
   double max(const swept::Area& area, double window, double reach) const;
 
  private:
-  // q̄_t at the sampled times: sample j is blocks_[j / kBlock][j % kBlock]. Blocks of fixed size, so
+  // q̄_t at the sampled times: sample j is (*blocks_[j / kBlock])[j % kBlock]. Blocks of fixed size, so
   // growing copies nothing and touches no page but the samples' own (a vector's doublings touch
   // about twice the pages, the copies' too).
   std::vector<std::unique_ptr<Block>> blocks_;
-  std::size_t size_ = 0;
+  Posture<double>* next_ = nullptr;  // the next sample's place in the last block (its end: none)
+  Posture<double>* end_ = nullptr;
 };
 
 }  // namespace ntrailer
