@@ -6,17 +6,17 @@
 #include <gtest/gtest.h>
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "ntrailer/swept_width.hpp"
 
 namespace ntrailer {
 namespace {
-using Point = swept::Point;
 
 /// The strip [−1, n] × [−1, 1] with, if bar ≥ 0, the bar [bar − ½, bar + ½] × [−3, 3] (one polygon,
 /// counter-clockwise, closed).
-swept::Area strip(std::size_t n, double bar) {
+swept::Area strip_with_bar(std::size_t n, double bar) {
   swept::Polygon p;
   auto& r = p.outer();
   const double end = static_cast<double>(n);
@@ -35,7 +35,7 @@ swept::Area strip(std::size_t n, double bar) {
 }
 
 /// The samples (θ 0, x = 0 … n − 1, y).
-SweptWidth along(std::size_t n, double y) {
+SweptWidth samples_along(std::size_t n, double y) {
   SweptWidth w;
   for (std::size_t j = 0; j < n; ++j) w.add({.theta = 0.0, .x = static_cast<double>(j), .y = y});
   return w;
@@ -43,10 +43,10 @@ SweptWidth along(std::size_t n, double y) {
 
 TEST(SweptWidth, EverySampleOfEveryBlockIsMeasured) {
   constexpr std::size_t k = SweptWidth::kBlock, n = 3 * k + 7;
-  EXPECT_EQ(along(n, 0.0).max(strip(n, -1), 1.0, 10.0), 2.0);
+  EXPECT_EQ(samples_along(n, 0.0).max(strip_with_bar(n, -1), 1.0, 10.0), 2.0);
   for (const std::size_t bar : {std::size_t{0}, std::size_t{1}, std::size_t{64}, k - 1, k, k + 1, 2 * k, 3 * k - 1, n - 1}) {
     SCOPED_TRACE(bar);
-    EXPECT_EQ(along(n, 0.0).max(strip(n, static_cast<double>(bar)), 1.0, 10.0), 6.0);
+    EXPECT_EQ(samples_along(n, 0.0).max(strip_with_bar(n, static_cast<double>(bar)), 1.0, 10.0), 6.0);
   }
 }
 
@@ -54,9 +54,9 @@ TEST(SweptWidth, ExactBlockSizesAndNoSamples) {
   constexpr std::size_t k = SweptWidth::kBlock;
   for (const std::size_t n : {std::size_t{1}, k, 2 * k}) {
     SCOPED_TRACE(n);
-    EXPECT_EQ(along(n, 0.0).max(strip(n, static_cast<double>(n - 1)), 1.0, 10.0), 6.0);
+    EXPECT_EQ(samples_along(n, 0.0).max(strip_with_bar(n, static_cast<double>(n - 1)), 1.0, 10.0), 6.0);
   }
-  EXPECT_EQ(SweptWidth().max(strip(10, 5.0), 1.0, 10.0), 0.0);
+  EXPECT_EQ(SweptWidth().max(strip_with_bar(10, 5.0), 1.0, 10.0), 0.0);
 }
 
 TEST(SweptWidth, OutsideTheAreaTheNearestPiece) {
@@ -64,8 +64,8 @@ TEST(SweptWidth, OutsideTheAreaTheNearestPiece) {
   // window, 1, holds only its near side; the doubled ones close it), and the one sample inside the
   // bar (found by the parity of the crossings from the first sample, outside) measures the bar's 6
   constexpr std::size_t n = 2 * SweptWidth::kBlock + 3, bar = SweptWidth::kBlock + 2;
-  EXPECT_EQ(along(n, 1.5).max(strip(n, -1), 1.0, 10.0), 2.0);
-  EXPECT_EQ(along(n, 1.5).max(strip(n, static_cast<double>(bar)), 1.0, 10.0), 6.0);
+  EXPECT_EQ(samples_along(n, 1.5).max(strip_with_bar(n, -1), 1.0, 10.0), 2.0);
+  EXPECT_EQ(samples_along(n, 1.5).max(strip_with_bar(n, static_cast<double>(bar)), 1.0, 10.0), 6.0);
 }
 
 }  // namespace
