@@ -57,6 +57,7 @@ void RowThread::run() {
     }
     queue_.recycle(std::move(*block));
   }
+  if (off_) off_max_ = off_->max(), off_.reset();  // every row is in: its traced paths' memory serves the union
   if (!swept_ || abandoned_) return;
   try {
     swept_->finish(swept_result_);  // the queue closed: every row is in

@@ -47,7 +47,7 @@ class RowThread {
   /// Hands the last block over and waits until every row is written; throws the thread's error.
   void close();
   /// After close(): the off-tracking of the rows (OffTracking::max; none when not measured).
-  std::optional<double> off_tracking_max() const { return off_ ? off_->max() : std::nullopt; }
+  std::optional<double> off_tracking_max() const { return off_ ? off_->max() : off_max_; }
   /// After close(): swept_area and swept_width_max of the rows (none when not measured).
   std::optional<double> swept_area() const { return swept_result_.swept_area; }
   std::optional<double> swept_width_max() const { return swept_result_.swept_width_max; }
@@ -62,6 +62,7 @@ class RowThread {
   RestingChain beta_t_;  // the output thread's own
   const Plant* plant_;
   std::optional<OffTracking> off_;  // the output thread's own
+  std::optional<double> off_max_;   // off_'s max once the rows are in (off_ is then freed)
   std::optional<SweptPath> swept_;  // the output thread's own
   std::vector<Posture<double>> segments_;  // the sampled row's postures (Plant::segments), reused
   RunSummary swept_result_;         // its swept_area, swept_width_max: set by the thread at the end
