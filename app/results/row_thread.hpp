@@ -10,8 +10,9 @@
 // and with a footprint the swept path (SweptPath of the same segments and the rows' q̄_t; its union
 // at the end, after the last row, while the loop's thread writes the rest of the summary).
 //
-// Errors: the first failed write (a full disk) stops the thread; the simulation thread's next hand
-// over, or close(), throws that same error ("cannot write FILE: REASON"), so the run ends with it
+// Errors: the first failed write (a full disk) or failed measurement (the swept path closes its
+// pieces as the rows come, so an exception of its geometry, e.g. std::bad_alloc, is one) stops the
+// thread; the simulation thread's next hand over, or close(), throws that same error ("cannot write FILE: REASON"), so the run ends with it
 // as a synchronous run would, only a few blocks later; what was written stays in the file.
 #pragma once
 

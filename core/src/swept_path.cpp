@@ -34,15 +34,20 @@ std::optional<LoopStop> SweptSampler::on_sample(const LoopState& s) {
 }
 
 void SweptPath::finish(RunSummary& out) {
+  if (!result_) result_ = unite();
+  out.swept_area = (*result_)[0];
+  out.swept_width_max = (*result_)[1];
+}
+
+std::array<double, 2> SweptPath::unite() {
   std::vector<Ring> rings;
   for (SweptRegion& region : regions_) {
     std::vector<Ring> r = region.finish();
     rings.insert(rings.end(), std::make_move_iterator(r.begin()), std::make_move_iterator(r.end()));
   }
   const swept::Area area = swept_union(std::move(rings));  // each ring freed once on the grid
-  out.swept_area = bg::area(area);
   const double window = 2 * *std::max_element(footprint_.width.begin(), footprint_.width.end());
-  out.swept_width_max = width_.max(area, window, reach_);
+  return {bg::area(area), width_.max(area, window, reach_)};
 }
 
 }  // namespace ntrailer

@@ -11,7 +11,7 @@
 namespace ntrailer {
 namespace {
 
-/// Rings per Clipper call, level by level (neighbours in time together): one call over all of Sim1's
+/// Rings per Clipper call, in a tree of calls (neighbours in time together): one call over all of Sim1's
 /// 245 rings costs 76·10⁶ instructions (its active edge list is long: every scan line crosses many
 /// overlapping rings), groups of 2, 8, 32 cost 94, 46, 43·10⁶ (docs/performance.md).
 constexpr std::size_t kGroup = 32;

@@ -91,9 +91,9 @@ struct TracedPath::Index {
   std::vector<TraceNode> groups;                 // group g bounds boxes [g·kGroup, (g + 1)·kGroup)
   std::vector<TraceNode> quarters;               // quarter q bounds chords [q·kQuarter, (q + 1)·kQuarter)
   std::vector<std::array<double, 2>> open;  // the samples since the last vertex: the growing last chord
-  std::size_t hint = 0;                     // the last query's nearest chord: where the path was
+  std::size_t hint = 0;                     // where the path was: a recent query's nearest chord
   double scale = 0.0;  // the largest |coordinate| of a chord or a query: the bounds' rounding
-  double travel = 0.0;                      // the query point's path length so far, rounded up
+  double travel = 0.0;                      // the searched query points' path length so far, rounded up
   std::size_t queries = 0;                  // the sums in travel (its rounding grows with them)
   std::optional<Point> last_query;
 

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <boost/geometry.hpp>
 #include <cmath>
@@ -14,6 +15,7 @@
 #include <sstream>
 
 #include "config.hpp"
+#include "ntrailer/plant.hpp"
 #include "ntrailer/simulator.hpp"
 #include "ntrailer/swept_region.hpp"
 #include "ntrailer/traced_path.hpp"
@@ -298,6 +300,27 @@ TEST(SweptRegion, StretchesEndAtEachQuarterTurnAndOnlyTheOpenOneIsHeld) {
     pieces.insert(pieces.end(), r.begin() + 1, r.end());
   }
   EXPECT_TRUE(pieces == rings);
+}
+
+TEST(SweptPath, ASecondFinishWritesTheSameValues) {
+  // The builders give their rings to the union at the first finish(); a second one must not measure
+  // an emptied path (swept_area 0) but write the first one's values again.
+  auto v = +[](double) { return 0.2; };
+  auto w = +[](double t) { return 0.4 * std::sin(0.5 * t); };
+  const std::vector<Posture<double>> poses = drive(20, 0.01, v, w);
+  const StandardNTrailer plant({0.25});
+  SweptPath path(plant, Footprint{{0.15, 0.15}, {0.2, 0.2}, {0.05, 0.05}});
+  for (const Posture<double>& p : poses) {
+    const std::array<Posture<double>, 2> segments{p, p};
+    path.add(segments, p);
+  }
+  RunSummary first, second;
+  path.finish(first);
+  path.finish(second);
+  ASSERT_TRUE(first.swept_area && first.swept_width_max);
+  EXPECT_GT(*first.swept_area, 0.0);
+  EXPECT_EQ(second.swept_area, first.swept_area);
+  EXPECT_EQ(second.swept_width_max, first.swept_width_max);
 }
 
 TEST(TracedPath, ThinnedToChordsWithinTheTolerance) {

@@ -59,6 +59,23 @@ TEST(SweptWidth, ExactBlockSizesAndNoSamples) {
   EXPECT_EQ(SweptWidth().max(strip_with_bar(10, 5.0), 1.0, 10.0), 0.0);
 }
 
+TEST(SweptWidth, AMovedFromWidthIsEmptyAndKeepsOnlyWhatItIsGivenAfter) {
+  // The move hands the blocks over with the place of the next sample in the last one: the source
+  // must not write there (into the destination's block) nor count the destination's samples.
+  constexpr std::size_t n = SweptWidth::kBlock + 3;
+  SweptWidth a = samples_along(n, 0.0);
+  SweptWidth b = std::move(a);
+  EXPECT_EQ(a.max(strip_with_bar(n, 5.0), 1.0, 10.0), 0.0);  // NOLINT(bugprone-use-after-move): that is the test
+  for (std::size_t j = 0; j < 3; ++j) a.add({.theta = 0.0, .x = static_cast<double>(j), .y = 0.0});
+  EXPECT_EQ(a.max(strip_with_bar(n, 1.0), 1.0, 10.0), 6.0);  // its own three samples, the bar at x = 1
+  EXPECT_EQ(a.max(strip_with_bar(n, 5.0), 1.0, 10.0), 2.0);  // not b's sample at x = 5
+  EXPECT_EQ(b.max(strip_with_bar(n, static_cast<double>(n - 1)), 1.0, 10.0), 6.0);  // b's last one
+  SweptWidth c;
+  c = std::move(b);
+  EXPECT_EQ(b.max(strip_with_bar(n, 5.0), 1.0, 10.0), 0.0);  // NOLINT(bugprone-use-after-move)
+  EXPECT_EQ(c.max(strip_with_bar(n, 5.0), 1.0, 10.0), 6.0);
+}
+
 TEST(SweptWidth, OutsideTheAreaTheNearestPiece) {
   // the reference ½ above the strip: the strip's piece [−2.5, −0.5] of each normal line (the first
   // window, 1, holds only its near side; the doubled ones close it), and the one sample inside the

@@ -41,9 +41,10 @@ class EdgeGrid {
 
   /// True when the segment's bounding box, widened by twice the margin, lies in one cell (or there
   /// are no edges): then candidates(x0, y0, x1, y1) would visit that cell alone, whatever its
-  /// rounding, and `cell` gets its edges (indices into edges(), each once): exactly the candidates.
-  /// False says nothing. A few operations instead of the query.
-  bool in_one_cell(double x0, double y0, double x1, double y1, std::span<const std::uint32_t>& cell) const;
+  /// rounding, and `cell_edges` gets its edges (indices into edges(), each once): exactly the candidates.
+  /// False says nothing. A few operations instead of the query. (The width asks solid_cell() per
+  /// sample instead; this is the segment's form, kept as the tests' statement of that property.)
+  bool in_one_cell(double x0, double y0, double x1, double y1, std::span<const std::uint32_t>& cell_edges) const;
 
   /// The cell that holds the point's box widened by twice the margin, −1 when that box meets more
   /// than one (0 when there are no edges). in_one_cell(p, q) is solid_cell(p) ≥ 0 and solid_cell(p)
@@ -76,7 +77,8 @@ class EdgeGrid {
  private:
   static constexpr double kMargin = 1e-6;  // of a cell: far above the rounding of the grid coordinates
   /// floor(c) clamped to [0, n − 1]: a cast of c clamped first truncates it to the same integer (c ≥ 0).
-  static int cell_index(double c, int n) { return static_cast<int>(std::clamp(c, 0.0, n - 1.0)); }
+  /// c clamped to [0, n − 1], truncated; 0 for a NaN (which std::clamp would pass on to the cast).
+  static int cell_index(double c, int n) { return c >= 0 ? static_cast<int>(std::min(c, n - 1.0)) : 0; }
 
   /// The cells segment (x0, y0)–(x1, y1) passes through (with the margin), in grid units.
   template <class F>

@@ -8,6 +8,8 @@
 //                    the reference at q̄_t(t_k) (swept_width.hpp).
 #pragma once
 
+#include <array>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -21,7 +23,8 @@
 
 namespace ntrailer {
 
-/// The samples of one run and, at its end, the swept path: fed by the loop (SweptSampler) or, with
+/// The swept path of one run, built from its samples (per segment the region's builder, which keeps
+/// only the open stretch's postures, and the reference samples for the width), united at its end: fed by the loop (SweptSampler) or, with
 /// the rows of timeseries.csv on a writer thread (app/results/row_thread.hpp), by that thread from
 /// the logged rows (LogRecord::sampled: Plant::segments of their q and their q̄_t), which computes
 /// the segments' postures for the off-tracking anyway: the same values in the same order, so the
@@ -32,15 +35,19 @@ class SweptPath {
   SweptPath(const Plant& plant, Footprint footprint);
   /// One sample: `segments` tractor first … last trailer (Plant::segments), `reference` q̄_t.
   void add(std::span<const Posture<double>> segments, const Posture<double>& reference);
-  /// Writes swept_area and swept_width_max (the union is computed here). Once, after every add().
+  /// Writes swept_area and swept_width_max (the union is computed here, at the first call, after
+  /// every add(): the builders give their rings away; a later call writes the same values again).
   void finish(RunSummary& out);
 
  private:
+  std::array<double, 2> unite();  // swept_area, swept_width_max
+
   Footprint footprint_;
   double reach_;      // half the length of the normal line: the vehicle's whole extent
   double tolerance_;  // of the swept region's outline (swept_region.hpp): 5e-4 × the narrowest width
   std::vector<SweptRegion> regions_;  // per segment, fed its postures at the sampled times
   SweptWidth width_;                  // q̄_t at the sampled times
+  std::optional<std::array<double, 2>> result_;  // swept_area, swept_width_max once finished
 };
 
 /// The loop's feed of a SweptPath: the postures of `segments` (before this in the observer list)

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstddef>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "ntrailer/posture.hpp"
@@ -17,6 +18,17 @@ namespace ntrailer {
 /// The reference samples of one run and, given the run's swept area, the max width over them.
 class SweptWidth {
  public:
+  SweptWidth() = default;
+  /// The source is left empty (its place in the last block goes with the block).
+  SweptWidth(SweptWidth&& o) noexcept
+      : blocks_(std::move(o.blocks_)), next_(std::exchange(o.next_, nullptr)), end_(std::exchange(o.end_, nullptr)) {
+    o.blocks_.clear();
+  }
+  SweptWidth& operator=(SweptWidth&& o) noexcept {
+    blocks_ = std::move(o.blocks_), o.blocks_.clear();
+    next_ = std::exchange(o.next_, nullptr), end_ = std::exchange(o.end_, nullptr);
+    return *this;
+  }
   /// Samples per block of the reference: 170 × 24 B = 4 080 B, a 4-kB heap chunk with malloc's header.
   static constexpr std::size_t kBlock = 170;
   using Block = std::array<Posture<double>, kBlock>;
