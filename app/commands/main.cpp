@@ -9,6 +9,7 @@
 #include <boost/program_options.hpp>
 #include <cstdio>
 #include <iostream>
+#include <malloc.h>
 
 #include "analysis.hpp"
 #include "commands.hpp"
@@ -45,6 +46,10 @@ constexpr const char* kUsage =
 }  // namespace
 
 int main(int argc, char** argv) {
+  // One malloc arena for every thread: the writer thread's metrics (app/results/row_thread.hpp) then
+  // take memory the simulation thread has freed instead of first touches of an arena of their own,
+  // ≈ 9 µs a page on this machine (docs/performance.md, "Scenario metrics", thirteenth session).
+  mallopt(M_ARENA_MAX, 1);
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     std::cout << kUsage;

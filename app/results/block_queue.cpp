@@ -35,6 +35,11 @@ BlockQueue::Block BlockQueue::spare() {
   return b;
 }
 
+void BlockQueue::drop_spares() {
+  const std::lock_guard lock(m_);
+  std::vector<Block>().swap(spares_);
+}
+
 void BlockQueue::close() {
   const std::lock_guard lock(m_);
   closed_ = true;

@@ -28,6 +28,9 @@ class BlockQueue {
   /// An emptied used block (its storage kept), or a new one.
   Block spare();
   void close();  // the producer: no more blocks
+  /// The used blocks freed: once the queue is closed and drained nothing asks for a spare again, and
+  /// their memory serves what the consumer allocates next (with the process's one malloc arena).
+  void drop_spares();
   void stop();   // the consumer: takes no more
 
  private:

@@ -57,7 +57,8 @@ void RowThread::run() {
     }
     queue_.recycle(std::move(*block));
   }
-  if (off_) off_max_ = off_->max(), off_.reset();  // every row is in: its traced paths' memory serves the union
+  queue_.drop_spares();  // every row is in: the blocks' memory, and the traced paths' below, serve the union
+  if (off_) off_max_ = off_->max(), off_.reset();
   if (!swept_ || abandoned_) return;
   try {
     swept_->finish(swept_result_);  // the queue closed: every row is in

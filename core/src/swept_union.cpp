@@ -16,6 +16,12 @@ namespace {
 /// overlapping rings), groups of 2, 8, 32 cost 94, 46, 43·10⁶ (docs/performance.md).
 constexpr std::size_t kGroup = 32;
 
+/// Results per call above level 0: four, so that the final call holds four groups' outlines, not all
+/// of them (Clipper's edges, 136 B per vertex, are the union's peak memory): on Sim1 with the robot's
+/// footprint (8 groups) 617 → 563 minor faults and 744.3 → 743.2·10⁶ instructions; pairs give 549
+/// faults but 747.2·10⁶ (docs/performance.md, "Thirteenth session").
+constexpr std::size_t kAbove = 4;
+
 // the default grid keeps Clipper in its 64-bit range (swept_union.hpp): |X| ≤ 2^bits < loRange
 static_assert((ClipperLib::cInt{1} << kSweptUnionBits) <= ClipperLib::loRange);
 
@@ -58,8 +64,8 @@ UnionGrid grid_of(std::span<const Ring> rings, int bits) {
 }
 
 /// Swept_union's tree of Clipper calls (swept_union.hpp), evaluated depth first: level 0's items are
-/// the rings, each level's groups of kGroup consecutive items are united by one call, and the top
-/// level (≤ kGroup items) by the final call. A group is united as soon as it is complete and its
+/// the rings, its groups of kGroup consecutive rings and each higher level's groups of kAbove
+/// consecutive results are united by one call each, and the top level (≤ its group size) by the final call. A group is united as soon as it is complete and its
 /// union waits, as Clipper's Paths, among the next level's items; each item is freed once Clipper
 /// has it (its edges), and the edges once the call is done (Clear(): the next call's edges take
 /// the same memory). The calls are those of a level-by-level evaluation, with the same paths in the
@@ -67,15 +73,15 @@ UnionGrid grid_of(std::span<const Ring> rings, int bits) {
 /// most one call's edges and one open group per level live at a time, not a whole level of results.
 class UnionTree {
  public:
-  /// The tree over `rings` rings: the levels until one has ≤ kGroup items.
+  /// The tree over `rings` rings: the levels until one has ≤ its group size of items.
   explicit UnionTree(std::size_t rings) : rings_(rings) {
-    for (std::size_t n = rings; n > kGroup; n = (n + kGroup - 1) / kGroup) above_.emplace_back();
+    for (std::size_t n = rings, l = 0; n > group(l); n = (n + group(l) - 1) / group(l), ++l) above_.emplace_back();
   }
 
   /// The next ring (counter-clockwise), of its group of level 0.
   void add(const ClipperLib::Path& ring) {
     clipper_.AddPath(ring, ClipperLib::ptSubject, true);
-    if (!above_.empty() && (++added_ % kGroup == 0 || added_ == rings_)) execute(0);
+    if (!above_.empty() && (++added_ % group(0) == 0 || added_ == rings_)) execute(0);
   }
 
   /// The final call's outline into `tree`, once every ring is added.
@@ -94,7 +100,7 @@ class UnionTree {
     clipper_.Execute(ClipperLib::ctUnion, u, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
     clipper_.Clear();
     above_[l].push_back(std::move(u));
-    if (above_[l].size() == kGroup && l + 1 < above_.size()) unite(l);
+    if (above_[l].size() == group(l + 1) && l + 1 < above_.size()) unite(l);
   }
 
   /// The group of level l + 1's waiting items united.
@@ -102,6 +108,9 @@ class UnionTree {
     add_all(above_[l]);
     execute(l + 1);
   }
+
+  /// Items per group of level l: kGroup rings at level 0, kAbove results above it.
+  static std::size_t group(std::size_t l) { return l == 0 ? kGroup : kAbove; }
 
   void add_all(std::vector<ClipperLib::Paths>& items) {
     for (ClipperLib::Paths& p : items) {
