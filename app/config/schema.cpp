@@ -251,7 +251,8 @@ std::vector<K> governor_keys() {
   return v;
 }
 
-/// plant.footprint (core/include/ntrailer/footprint.hpp): three lists of N + 1 sizes, tractor first.
+/// plant.footprint (core/include/ntrailer/footprint.hpp): three lists of N + 1 sizes, tractor first,
+/// and the swept outline's tolerance.
 std::vector<K> footprint_keys() {
   std::vector<K> v;
   v.push_back(map("plant.footprint",
@@ -274,6 +275,11 @@ std::vector<K> footprint_keys() {
   v.push_back(sizes("width", &Footprint::width, "w_0 … w_N, the width of each segment (tractor first)").positive());
   v.push_back(sizes("front", &Footprint::front, "f_0 … f_N, how far each segment reaches ahead of its axle").nonnegative());
   v.push_back(sizes("rear", &Footprint::rear, "r_0 … r_N, how far each segment reaches behind its axle").nonnegative());
+  v.push_back(real("plant.footprint.tolerance", [](auto& c) -> auto& { return (*c.footprint).tolerance; },
+                   "the swept outline's tolerance ε as a fraction of the narrowest width (ε = tolerance · min_i w_i; "
+                   "docs/scenarios.md, \"Accuracy\"): larger is cheaper and coarser",
+                   shortest(Footprint{}.tolerance))
+                  .in(1e-6, 1e-2).when([](const Config& c) { return c.footprint.has_value(); }));
   return v;
 }
 

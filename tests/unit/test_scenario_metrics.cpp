@@ -113,6 +113,33 @@ TEST(SweptPath, SteadyCircleSweepsTheAnnulusOfTheOuterCornerAndTheInnerEdge) {
   EXPECT_LE(*r.swept_area, M_PI * (outer * outer - inner * inner));  // sampled footprints: never more
 }
 
+TEST(SweptPath, ACoarserToleranceMovesTheOutlineWithinItsBound) {
+  // The annulus above with plant.footprint.tolerance = 10⁻² (ε = 2 mm, the key's largest) against the
+  // default's 5·10⁻⁴: the coarse outline is within 4ε of the sampled motion's region (its traces within
+  // 2.25ε, a left-out side ribbon up to 4ε deep: docs/scenarios.md, "Accuracy"), so its area within
+  // 4ε × the perimeter of the annulus' and its width within 8ε; and it is not the default's.
+  const auto run = [](const char* tolerance) {
+    const std::filesystem::path file = std::filesystem::temp_directory_path() / ("swept_tolerance_" + std::to_string(::getpid()) + ".yaml");
+    std::ofstream(file) << "horizon: 23\nplant: {lengths: [0.25], initial: {near_reference: {theta: 0, x: 0, y: 0}},\n"
+                           "  footprint: {width: [0.2, 0.2], front: [0.1, 0.1], rear: [0.1, 0.1], tolerance: " << tolerance << "}}\n"
+                           "reference: {omega: 0.3, v: 0.3}\nsimulation: {log_period: 0.005}\n"
+                           "controller: {gains: [2], sample_period: 0.001, tracker: {plugin: vfo, params: {k_a: 0.5, "
+                           "k_p: 0.3}}, estimators: {plugin: filtered, params: {T_F: 0.5}}}\n";
+    const Config c = load_config(file, {}, {});
+    std::filesystem::remove(file);
+    EXPECT_EQ(c.footprint->tolerance, std::stod(tolerance));
+    return simulate(instantiate(c).loop());
+  };
+  const RunSummary fine = run("0.0005"), coarse = run("0.01");
+  ASSERT_TRUE(fine.ok() && coarse.ok()) << coarse.status;
+  ASSERT_TRUE(fine.swept_area && coarse.swept_area && coarse.swept_width_max);
+  const double R1 = 1.0, R0 = std::hypot(R1, 0.25), w = 0.2, f = 0.1, eps = 0.01 * w;
+  const double inner = std::min(R0, R1) - w / 2, outer = std::max(std::hypot(R0 + w / 2, f), std::hypot(R1 + w / 2, f));
+  EXPECT_NEAR(*coarse.swept_area, M_PI * (outer * outer - inner * inner), 4 * eps * 2 * M_PI * (outer + inner));
+  EXPECT_NEAR(*coarse.swept_width_max, outer - inner, 8 * eps);
+  EXPECT_NE(*coarse.swept_area, *fine.swept_area);
+}
+
 TEST(SweptPath, AbsentWithoutAFootprint) {
   const RunSummary r = circle(1, 0.15, 0.2, "{theta: 0, x: 0, y: 0}", 1.0);
   EXPECT_FALSE(r.swept_area);

@@ -12,6 +12,9 @@ namespace ntrailer {
 
 struct Footprint {
   std::vector<double> width, front, rear;  // w_i, f_i, r_i [m], N + 1 entries, tractor first
+  /// The swept path's outline tolerance ε relative to the narrowest width: ε = tolerance · min_i w_i
+  /// (swept_region.hpp, "Accuracy"; plant.footprint.tolerance). Not part of the outline's drawing.
+  double tolerance = 5e-4;
   int segments() const { return static_cast<int>(width.size()); }
 };
 

@@ -44,7 +44,7 @@ class SweptPath {
 
   Footprint footprint_;
   double reach_;      // half the length of the normal line: the vehicle's whole extent
-  double tolerance_;  // of the swept region's outline (swept_region.hpp): 5e-4 × the narrowest width
+  double tolerance_;  // of the swept region's outline (swept_region.hpp): Footprint::tolerance × the narrowest width
   std::vector<SweptRegion> regions_;  // per segment, fed its postures at the sampled times
   SweptWidth width_;                  // q̄_t at the sampled times
   std::optional<std::array<double, 2>> result_;  // swept_area, swept_width_max once finished
