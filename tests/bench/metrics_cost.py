@@ -7,9 +7,11 @@ interquartile range over --runs repetitions. The metrics' cost of a binary is it
 build without the metrics: tests/bench/no_metrics.patch, which also leaves the writer thread's
 off-tracking and swept path out). A binary given as BINARY@LIBDIR runs with
 LD_LIBRARY_PATH=LIBDIR (ahead of its RUNPATH): another build's libntrailer_core.so, e.g. the one
-without the observers, under a binary of the same commit, when only that library was rebuilt.
+without the observers, under a binary of the same commit, when only that library was rebuilt. A
+binary given as BINARY+KEY=VALUE (repeatable, after any @LIBDIR) runs the runs with a footprint with
+those --set overrides too, e.g. `build/bin/ntrailer+plant.footprint.tolerance=0.002`.
 
-usage: tests/bench/metrics_cost.py [--runs 15] [--case K ...] NONE_BINARY BINARY [BINARY ...]
+usage: tests/bench/metrics_cost.py [--runs 15] [--case K ...] NONE_BINARY BINARY[+KEY=VALUE...] [BINARY ...]
   --case K: only the K-th run (0 … 3, in the order of runs()), repeatable
 """
 import argparse
@@ -46,6 +48,14 @@ def runs(tmp):
             ("sim1 with the robot's plant.footprint", SIM1, ["plant.footprint=" + ROBOT])]
 
 
+def footprint_sets(binary, sets):
+    """(BINARY[@LIBDIR], the --set overrides of one run): the binary's own +KEY=VALUE overrides
+    (module docstring) added to a run with a footprint."""
+    spec, *extra = binary.split("+")
+    has_footprint = any(x.startswith("plant.footprint") for x in sets)
+    return spec, sets + (extra if has_footprint else [])
+
+
 def run_once(binary, args):
     """(wall s, CPU s, user s, system s, minor faults) of one run of BINARY or BINARY@LIBDIR (module docstring)."""
     path, _, libdir = binary.partition("@")
@@ -77,7 +87,8 @@ def main():
         for _ in range(a.runs):
             for c, (_, config, sets) in enumerate(cases):
                 for b in bins:
-                    times[(c, b)].append(run_once(b, ["run", config, "-o", out] + [x for s in sets for x in ("--set", s)]))
+                    spec, own = footprint_sets(b, sets)
+                    times[(c, b)].append(run_once(spec, ["run", config, "-o", out] + [x for s in own for x in ("--set", s)]))
     for kind, k in (("CPU", 1), ("wall", 0), ("user", 2), ("system", 3), ("faults", 4)):
         for c, (label, _, _) in enumerate(cases):
             base = statistics.median(t[k] for t in times[(c, bins[0])])
