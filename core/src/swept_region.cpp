@@ -333,7 +333,7 @@ void SweptRegion::add(const Posture<double>& p) {
     hulls_.push_back(hull(f_, i_, last_, p));
   } else if (open_ == Open::stretch && s.same_edges(edges_) && !(turned_ + s.turned > 0.5 * std::numbers::pi)) {
     turned_ += s.turned;
-    stretch_.push_back(p);
+    if (edges_.lead != 0) stretch_.push_back(p);  // at rest (no leading edge): no ribbon reads them
   } else {
     close();
     begin(s, p);

@@ -329,6 +329,23 @@ TEST(SweptRegion, StretchesEndAtEachQuarterTurnAndOnlyTheOpenOneIsHeld) {
   EXPECT_TRUE(pieces == rings);
 }
 
+TEST(SweptRegion, AStopHoldsTwoPosturesAndAddsNothing) {
+  // A 5-s turn, then 20 s at rest: the stop is one stretch with no leading edge, so it sweeps no
+  // ribbon; the builder keeps its first two postures, not 2 000, and the rings are the drive's.
+  auto v = +[](double) { return 0.2; };
+  auto w = +[](double) { return 0.2; };
+  const std::vector<Posture<double>> drive_only = drive(5, 0.01, v, w);
+  std::vector<Posture<double>> poses = drive_only;
+  poses.insert(poses.end(), 2000, poses.back());
+  const Footprint f{{0.15}, {0.2}, {0.05}};
+  SweptRegion region(f, 0, 1e-4);
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    region.add(poses[k]);
+    if (k > drive_only.size()) ASSERT_LE(region.held(), 2u) << k;
+  }
+  EXPECT_TRUE(region.finish() == swept_region(f, 0, drive_only, 1e-4));
+}
+
 TEST(SweptPath, ASecondFinishWritesTheSameValues) {
   // The builders give their rings to the union at the first finish(); a second one must not measure
   // an emptied path (swept_area 0) but write the first one's values again.

@@ -75,7 +75,8 @@ class SweptRegion {
   /// The polygons of every posture added so far (the open piece closed); the builder is empty after.
   std::vector<Ring> finish();
   /// The postures of the open stretch held now: bounded by a stretch (π/2 of turn with the same
-  /// leading edges), not by time; a run that is one stretch (a straight drive, a stop) holds them all.
+  /// leading edges), not by time; a run that is one stretch (a straight drive) holds them all, a
+  /// stop (no leading edge, no ribbon) only its first two.
   std::size_t held() const { return stretch_.size(); }
 
  private:
