@@ -72,7 +72,9 @@ std::array<double, 2> rough_cos_sin(double a) {
 
 /// step_edges(ds, dth) where it decides the same for every |ds| in [lo, hi] (0 < lo ≤ |ds| ≤ hi): it
 /// is monotone in |ds|, so where it decides the same at both ends; then true and those edges in s
-/// (the decisions at lo, the same as at ds).
+/// (the decisions at lo, the same as at ds). It is step_edges() at lo and at hi compared, written out
+/// with the shared work once: as two step_edges() calls and same_edges() it cost Sim1 with the
+/// robot's footprint 1.7·10⁶ instructions more (24 000 calls; thirteenth session).
 bool edges_agree(double ds, double lo, double hi, double dth, const Body& b, double limit, Step& s) {
   s = Step{};
   s.lead = (ds > 0) - (ds < 0);

@@ -64,8 +64,9 @@ UnionGrid grid_of(std::span<const Ring> rings, int bits) {
 }
 
 /// Swept_union's tree of Clipper calls (swept_union.hpp), evaluated depth first: level 0's items are
-/// the rings, its groups of kGroup consecutive rings and each higher level's groups of kAbove
-/// consecutive results are united by one call each, and the top level (≤ its group size) by the final call. A group is united as soon as it is complete and its
+/// the rings; its groups of kGroup consecutive rings, and each higher level's groups of kAbove
+/// consecutive results, are united by one call each, and the top level (≤ its group size) by the
+/// final call. A group is united as soon as it is complete and its
 /// union waits, as Clipper's Paths, among the next level's items; each item is freed once Clipper
 /// has it (its edges), and the edges once the call is done (Clear(): the next call's edges take
 /// the same memory). The calls are those of a level-by-level evaluation, with the same paths in the
