@@ -227,7 +227,8 @@ void thinned(std::span<const Posture<double>> poses, double reach, double eps, s
   kept.assign(1, frame_of(poses.front()));
   double ds = 0.0, dth = 0.0;  // since the last kept sample
   for (std::size_t j = 1; j < poses.size(); ++j) {
-    const double s = std::hypot(poses[j].x - poses[j - 1].x, poses[j].y - poses[j - 1].y);
+    const double dx = poses[j].x - poses[j - 1].x, dy = poses[j].y - poses[j - 1].y;
+    const double s = std::sqrt(dx * dx + dy * dy);  // a step's length: no overflow to guard, so not std::hypot (55 instructions a call)
     const double th = std::abs(turn_between(poses[j - 1].theta, poses[j].theta));
     if (ds > 0.0 && (ds + s + reach * (dth + th)) * (dth + th) > 8 * eps) kept.push_back(frame_of(poses[j - 1])), ds = dth = 0.0;
     ds += s, dth += th;
