@@ -8,6 +8,8 @@
 // Exit status (the usage text below, docs/configuration.md): 0 done, 2 invalid input, 1 internal error.
 #include <boost/program_options.hpp>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <malloc.h>
 
@@ -46,10 +48,13 @@ constexpr const char* kUsage =
 }  // namespace
 
 int main(int argc, char** argv) {
-  // One malloc arena for every thread: the writer thread's metrics (app/results/row_thread.hpp) then
-  // take memory the simulation thread has freed instead of first touches of an arena of their own,
-  // ≈ 9 µs a page on this machine (docs/performance.md, "Scenario metrics", thirteenth session).
-  mallopt(M_ARENA_MAX, 1);
+  // One malloc arena for every thread of `ntrailer` (the Python module and the tests keep glibc's
+  // default): the writer thread's metrics (app/results/row_thread.hpp) then take memory the
+  // simulation thread has freed instead of first touches of an arena of their own, ≈ 9 µs a page on
+  // this machine (docs/performance.md, "Scenario metrics": the ninth session's fault cost, the
+  // thirteenth session's arena). A user's own MALLOC_ARENA_MAX or GLIBC_TUNABLES setting is kept.
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  if (!std::getenv("MALLOC_ARENA_MAX") && !(tunables && std::strstr(tunables, "arena_max"))) mallopt(M_ARENA_MAX, 1);
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     std::cout << kUsage;

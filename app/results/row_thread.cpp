@@ -41,6 +41,7 @@ void RowThread::hand_over() {
 
 void RowThread::close() {
   if (!block_.empty()) hand_over();
+  std::vector<double>().swap(block_);  // hand_over() took a spare: freed with the others (drop_spares)
   queue_.close();
   thread_.join();
   if (error_) std::rethrow_exception(error_);

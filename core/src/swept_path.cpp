@@ -1,6 +1,8 @@
 #include "ntrailer/swept_path.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <cmath>
 #include <boost/geometry.hpp>
 #include <iterator>
 #include <utility>
@@ -15,6 +17,8 @@ namespace bg = boost::geometry;
 
 SweptPath::SweptPath(const Plant& plant, Footprint footprint)
     : footprint_(std::move(footprint)), reach_(0.0) {
+  if (!(footprint_.tolerance > 0 && std::isfinite(footprint_.tolerance)))
+    throw std::invalid_argument("SweptPath: the footprint's tolerance must be finite and > 0");
   for (double L : plant.lengths()) reach_ += L;
   for (int i = 0; i < footprint_.segments(); ++i)
     reach_ += footprint_.front[i] + footprint_.rear[i] + footprint_.width[i];

@@ -228,7 +228,9 @@ void thinned(std::span<const Posture<double>> poses, double reach, double eps, s
   double ds = 0.0, dth = 0.0;  // since the last kept sample
   for (std::size_t j = 1; j < poses.size(); ++j) {
     const double dx = poses[j].x - poses[j - 1].x, dy = poses[j].y - poses[j - 1].y;
-    const double s = std::sqrt(dx * dx + dy * dy);  // a step's length: no overflow to guard, so not std::hypot (55 instructions a call)
+    // a step's length: no overflow to guard, so not std::hypot (55 instructions a call); the two may
+    // differ by an ulp, so "the same bits" as with hypot is measured (tests/bench/swept_change.py)
+    const double s = std::sqrt(dx * dx + dy * dy);
     const double th = std::abs(turn_between(poses[j - 1].theta, poses[j].theta));
     if (ds > 0.0 && (ds + s + reach * (dth + th)) * (dth + th) > 8 * eps) kept.push_back(frame_of(poses[j - 1])), ds = dth = 0.0;
     ds += s, dth += th;
@@ -371,6 +373,10 @@ void SweptRegion::close() {
 /// The open stretch's rectangle-free polygons: its ribbons from the thinned frames, or where one is
 /// not simple, the footprints at its samples after the first.
 void SweptRegion::close_stretch() {
+  if (edges_.lead == 0) {  // at rest: no ribbon (ribbons() would return at once)
+    stretch_.clear();
+    return;
+  }
   thinned(stretch_, reach_, 0.25 * tol_, kept_);
   const std::size_t before = rings_.size();
   if (!ribbons(kept_, kTraceChords * tol_, edges_, body_, rings_)) {  // not simple: the sampled footprints

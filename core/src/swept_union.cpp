@@ -16,10 +16,11 @@ namespace {
 /// overlapping rings), groups of 2, 8, 32 cost 94, 46, 43·10⁶ (docs/performance.md).
 constexpr std::size_t kGroup = 32;
 
-/// Results per call above level 0: four, so that the final call holds four groups' outlines, not all
-/// of them (Clipper's edges, 136 B per vertex, are the union's peak memory): on Sim1 with the robot's
-/// footprint (8 groups) 617 → 563 minor faults and 744.3 → 743.2·10⁶ instructions; pairs give 549
-/// faults but 747.2·10⁶ (docs/performance.md, "Thirteenth session").
+/// Results per call above level 0: four, so that no call holds more than four results' outlines, not
+/// all the groups' (Clipper's edges, 136 B per vertex, are the union's peak memory). On Sim1 with the
+/// robot's footprint (8 groups: two calls of four, then the final call of two) 617 → 563 minor faults
+/// and 744.3 → 743.2·10⁶ instructions; pairs give 549 faults but 747.2·10⁶ (docs/performance.md,
+/// "Scenario metrics", thirteenth session).
 constexpr std::size_t kAbove = 4;
 
 // the default grid keeps Clipper in its 64-bit range (swept_union.hpp): |X| ≤ 2^bits < loRange

@@ -15,6 +15,7 @@ usage: tests/bench/metrics_cost.py [--runs 15] [--case K ...] NONE_BINARY BINARY
   --case K: only the K-th run (0 … 3, in the order of runs()), repeatable
 """
 import argparse
+import re
 import os
 import statistics
 import sys
@@ -51,7 +52,7 @@ def runs(tmp):
 def footprint_sets(binary, sets):
     """(BINARY[@LIBDIR], the --set overrides of one run): the binary's own +KEY=VALUE overrides
     (module docstring) added to a run with a footprint."""
-    spec, *extra = binary.split("+")
+    spec, *extra = re.split(r"\+(?=[\w.]+=)", binary)  # a + before KEY=: not one in a path or in 1e+3
     has_footprint = any(x.startswith("plant.footprint") for x in sets)
     return spec, sets + (extra if has_footprint else [])
 

@@ -71,6 +71,10 @@ out=$("$bin" validate "$tmp/fp.yaml" --set 'plant.footprint.width=[0.2]' 2>&1); 
 [ "$rc" -eq 2 ] && grep -q "plant.footprint.width: needs N + 1 = 2 entries (tractor first), got 1" <<<"$out" || fail "short width list: exit $rc: $out"
 out=$("$bin" validate "$tmp/fp.yaml" --set 'plant.footprint.width=[0.2, 0.2]' --set plant.footprint.tolerance=0.02 2>&1); rc=$?
 [ "$rc" -eq 2 ] && grep -q "plant.footprint.tolerance: must be in \[1e-06, 0.01\], got 0.02" <<<"$out" || fail "tolerance above its range: exit $rc: $out"
+out=$("$bin" validate "$tmp/fp.yaml" --set 'plant.footprint.width=[0.2, 0.2]' --set plant.footprint.tolerance=1e-7 2>&1); rc=$?
+[ "$rc" -eq 2 ] && grep -q "plant.footprint.tolerance: must be in \[1e-06, 0.01\], got 1e-7" <<<"$out" || fail "tolerance below its range: exit $rc: $out"
+out=$("$bin" validate "$tmp/fp.yaml" --set 'plant.footprint={tolerance: 0.001}' 2>&1); rc=$?
+[ "$rc" -eq 2 ] && grep -q "plant.footprint.*width" <<<"$out" || fail "a tolerance without the sizes: exit $rc: $out"
 
 # The NMPC plans within plant.actuator's bounds (the smaller of its own and the plant's): its commands
 # never exceed them, so the actuator never has to cut one (saturated_fraction 0; with the NMPC's own

@@ -91,22 +91,36 @@ TEST(TracedPath, DistanceOnlyWhereAbreast) {
   EXPECT_DOUBLE_EQ(*p.abreast_distance(3.5, 2.0), 0.5);
 }
 
-TEST(SweptPath, SteadyCircleSweepsTheAnnulusOfTheOuterCornerAndTheInnerEdge) {
-  // Tractor and one trailer (L = 0.25 m), both 0.2 m wide, 0.1 m ahead of and behind the axle, one full
-  // turn of radius R_1 = v/ω = 1 m (R_0 = sqrt(R_1² + L²)). A rectangle whose axle moves on radius R
-  // sweeps the annulus from R − w/2 (its inner edge) to sqrt((R + w/2)² + f²) (its outer corners).
+namespace {
+
+/// The annulus runs: tractor and one trailer (L = 0.25 m), both 0.2 m wide, 0.1 m ahead of and
+/// behind the axle, one full turn of radius R_1 = v/ω = 1 m (R_0 = sqrt(R_1² + L²)); `footprint`'s
+/// extra keys appended to plant.footprint (e.g. ", tolerance: 0.01").
+Config annulus_config(const std::string& footprint = "") {
   const std::filesystem::path file = std::filesystem::temp_directory_path() / ("swept_annulus_" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(file) << "horizon: 23\nplant: {lengths: [0.25], initial: {near_reference: {theta: 0, x: 0, y: 0}},\n"
-                         "  footprint: {width: [0.2, 0.2], front: [0.1, 0.1], rear: [0.1, 0.1]}}\n"
+                         "  footprint: {width: [0.2, 0.2], front: [0.1, 0.1], rear: [0.1, 0.1]" << footprint << "}}\n"
                          "reference: {omega: 0.3, v: 0.3}\nsimulation: {log_period: 0.005}\n"
                          "controller: {gains: [2], sample_period: 0.001, tracker: {plugin: vfo, params: {k_a: 0.5, "
                          "k_p: 0.3}}, estimators: {plugin: filtered, params: {T_F: 0.5}}}\n";
-  const Config c = load_config(file, {}, {});
+  Config c = load_config(file, {}, {});
   std::filesystem::remove(file);
-  const RunSummary r = simulate(instantiate(c).loop());
-  ASSERT_TRUE(r.ok()) << r.status;
+  return c;
+}
+
+/// The annulus those runs sweep: a rectangle whose axle moves on radius R sweeps from R − w/2 (its
+/// inner edge) to sqrt((R + w/2)² + f²) (its outer corners); {inner, outer} over both segments.
+std::array<double, 2> annulus_radii() {
   const double R1 = 1.0, R0 = std::hypot(R1, 0.25), w = 0.2, f = 0.1;
-  const double inner = std::min(R0, R1) - w / 2, outer = std::max(std::hypot(R0 + w / 2, f), std::hypot(R1 + w / 2, f));
+  return {std::min(R0, R1) - w / 2, std::max(std::hypot(R0 + w / 2, f), std::hypot(R1 + w / 2, f))};
+}
+
+}  // namespace
+
+TEST(SweptPath, SteadyCircleSweepsTheAnnulusOfTheOuterCornerAndTheInnerEdge) {
+  const RunSummary r = simulate(instantiate(annulus_config()).loop());
+  ASSERT_TRUE(r.ok()) << r.status;
+  const auto [inner, outer] = annulus_radii();
   ASSERT_TRUE(r.swept_area && r.swept_width_max);
   EXPECT_NEAR(*r.swept_area / (M_PI * (outer * outer - inner * inner)), 1.0, 1e-3);
   EXPECT_NEAR(*r.swept_width_max / (outer - inner), 1.0, 1e-3);
@@ -114,28 +128,21 @@ TEST(SweptPath, SteadyCircleSweepsTheAnnulusOfTheOuterCornerAndTheInnerEdge) {
 }
 
 TEST(SweptPath, ACoarserToleranceMovesTheOutlineWithinItsBound) {
-  // The annulus above with plant.footprint.tolerance = 10⁻² (ε = 2 mm, the key's largest) against the
-  // default's 5·10⁻⁴: the coarse outline is within 4ε of the sampled motion's region (its traces within
-  // 2.25ε, a left-out side ribbon up to 4ε deep: docs/scenarios.md, "Accuracy"), so its area within
-  // 4ε × the perimeter of the annulus' and its width within 8ε; and it is not the default's.
-  const auto run = [](const char* tolerance) {
-    const std::filesystem::path file = std::filesystem::temp_directory_path() / ("swept_tolerance_" + std::to_string(::getpid()) + ".yaml");
-    std::ofstream(file) << "horizon: 23\nplant: {lengths: [0.25], initial: {near_reference: {theta: 0, x: 0, y: 0}},\n"
-                           "  footprint: {width: [0.2, 0.2], front: [0.1, 0.1], rear: [0.1, 0.1], tolerance: " << tolerance << "}}\n"
-                           "reference: {omega: 0.3, v: 0.3}\nsimulation: {log_period: 0.005}\n"
-                           "controller: {gains: [2], sample_period: 0.001, tracker: {plugin: vfo, params: {k_a: 0.5, "
-                           "k_p: 0.3}}, estimators: {plugin: filtered, params: {T_F: 0.5}}}\n";
-    const Config c = load_config(file, {}, {});
-    std::filesystem::remove(file);
-    EXPECT_EQ(c.footprint->tolerance, std::stod(tolerance));
-    return simulate(instantiate(c).loop());
-  };
-  const RunSummary fine = run("0.0005"), coarse = run("0.01");
+  // The annulus with plant.footprint.tolerance = 10⁻² (ε = 2 mm, the key's largest) against the
+  // default's 5·10⁻⁴ (ε_f = 0.1 mm): each outline is within 4 times its ε of the sampled motion's
+  // region (its traces within 2.25ε, a left-out side ribbon up to 4ε deep: docs/scenarios.md,
+  // "Accuracy"), so the two areas within 4(ε + ε_f) × the perimeter of each other, the coarse one
+  // within 4ε × it of the annulus' and its width within 8ε; and the coarse area is not the default's.
+  const Config fine_config = annulus_config(), coarse_config = annulus_config(", tolerance: 0.01");
+  EXPECT_EQ(fine_config.footprint->tolerance, 5e-4);
+  EXPECT_EQ(coarse_config.footprint->tolerance, 0.01);
+  const RunSummary fine = simulate(instantiate(fine_config).loop()), coarse = simulate(instantiate(coarse_config).loop());
   ASSERT_TRUE(fine.ok() && coarse.ok()) << coarse.status;
   ASSERT_TRUE(fine.swept_area && coarse.swept_area && coarse.swept_width_max);
-  const double R1 = 1.0, R0 = std::hypot(R1, 0.25), w = 0.2, f = 0.1, eps = 0.01 * w;
-  const double inner = std::min(R0, R1) - w / 2, outer = std::max(std::hypot(R0 + w / 2, f), std::hypot(R1 + w / 2, f));
-  EXPECT_NEAR(*coarse.swept_area, M_PI * (outer * outer - inner * inner), 4 * eps * 2 * M_PI * (outer + inner));
+  const auto [inner, outer] = annulus_radii();
+  const double eps = 0.01 * 0.2, eps_fine = 5e-4 * 0.2, perimeter = 2 * M_PI * (outer + inner);
+  EXPECT_NEAR(*coarse.swept_area, *fine.swept_area, 4 * (eps + eps_fine) * perimeter);
+  EXPECT_NEAR(*coarse.swept_area, M_PI * (outer * outer - inner * inner), 4 * eps * perimeter);
   EXPECT_NEAR(*coarse.swept_width_max, outer - inner, 8 * eps);
   EXPECT_NE(*coarse.swept_area, *fine.swept_area);
 }
@@ -341,7 +348,7 @@ TEST(SweptRegion, AStopHoldsTwoPosturesAndAddsNothing) {
   SweptRegion region(f, 0, 1e-4);
   for (std::size_t k = 0; k < poses.size(); ++k) {
     region.add(poses[k]);
-    if (k > drive_only.size()) ASSERT_LE(region.held(), 2u) << k;
+    if (k >= drive_only.size()) ASSERT_LE(region.held(), 2u) << k;
   }
   EXPECT_TRUE(region.finish() == swept_region(f, 0, drive_only, 1e-4));
 }
