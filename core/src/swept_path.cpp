@@ -1,10 +1,10 @@
 #include "ntrailer/swept_path.hpp"
 
 #include <algorithm>
-#include <stdexcept>
-#include <cmath>
 #include <boost/geometry.hpp>
+#include <cmath>
 #include <iterator>
+#include <stdexcept>
 #include <utility>
 
 #include "ntrailer/swept_region.hpp"

@@ -373,10 +373,6 @@ void SweptRegion::close() {
 /// The open stretch's rectangle-free polygons: its ribbons from the thinned frames, or where one is
 /// not simple, the footprints at its samples after the first.
 void SweptRegion::close_stretch() {
-  if (edges_.lead == 0) {  // at rest: no ribbon (ribbons() would return at once)
-    stretch_.clear();
-    return;
-  }
   thinned(stretch_, reach_, 0.25 * tol_, kept_);
   const std::size_t before = rings_.size();
   if (!ribbons(kept_, kTraceChords * tol_, edges_, body_, rings_)) {  // not simple: the sampled footprints

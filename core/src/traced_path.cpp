@@ -99,6 +99,7 @@ struct TracedPath::Index {
 
   std::pair<std::size_t, double> nearest(const Point& p);
   bool within(const Point& p, double last_d2, double floor);
+  std::optional<double> abreast(const Point& p, const Segment& last, double last_d2);
 };
 
 /// Whether p is certainly within `floor` of the polyline: some chord's comparable distance (or the
@@ -217,8 +218,11 @@ Segment last_chord(const std::vector<std::array<double, 2>>& open) {
 std::optional<double> TracedPath::abreast_distance_beyond(double x, double y, double floor) {
   Index& d = *index_;
   if (d.open.size() < 2) return std::nullopt;
-  if (d.within(Point(x, y), chord_distance2(Point(x, y), last_chord(d.open)), floor)) return std::nullopt;
-  const std::optional<double> r = abreast_distance(x, y);
+  const Point p(x, y);
+  const Segment last = last_chord(d.open);
+  const double dl = chord_distance2(p, last);  // measured once, for the test and the search
+  if (d.within(p, dl, floor)) return std::nullopt;
+  const std::optional<double> r = d.abreast(p, last, dl);
   return r && *r > floor ? r : std::nullopt;
 }
 
@@ -227,12 +231,17 @@ std::optional<double> TracedPath::abreast_distance(double x, double y) {
   if (d.open.size() < 2) return std::nullopt;
   const Point p(x, y);
   const Segment last = last_chord(d.open);
-  const auto [i, di] = d.nearest(p);
-  const double dl = chord_distance2(p, last);
-  const bool is_last = i == d.chords.size() || dl < di;
-  const std::size_t index = is_last ? d.chords.size() : i;
+  return d.abreast(p, last, chord_distance2(p, last));
+}
+
+/// abreast_distance of p, given the growing last chord `last` and p's comparable distance to it.
+std::optional<double> TracedPath::Index::abreast(const Point& p, const Segment& last, double dl) {
+  const double x = p.x(), y = p.y();
+  const auto [i, di] = nearest(p);
+  const bool is_last = i == chords.size() || dl < di;
+  const std::size_t index = is_last ? chords.size() : i;
   if (index == 0 || is_last) {  // the first or the last chord: abreast only inside it
-    const Segment& s = is_last ? last : d.chords[i];
+    const Segment& s = is_last ? last : chords[i];
     const double ax = bg::get<0, 0>(s), ay = bg::get<0, 1>(s);
     const double dx = bg::get<1, 0>(s) - ax, dy = bg::get<1, 1>(s) - ay;
     const double len2 = dx * dx + dy * dy;
