@@ -135,19 +135,25 @@ Ring ring_of(const Polygon& p) {
   return r;
 }
 
-Ring rectangle(const Footprint& f, int i, const Posture<double>& p) {
-  const auto c = footprint_corners(f, i, p);
+/// The corners of the body at frame p, counter-clockwise from the rear right: footprint_corners()'
+/// expressions, from the frame's cosine and sine (the same std::cos and std::sin), so the same bits.
+std::array<Pt, 4> corners(const Body& b, const Frame& p) {
+  const auto c = [&](double along, double left) { return Pt{p[0] + along * p[2] - left * p[3], p[1] + along * p[3] + left * p[2]}; };
+  return {c(-b.r, -b.hw), c(b.f, -b.hw), c(b.f, b.hw), c(-b.r, b.hw)};
+}
+
+Ring rectangle(const Body& b, const Posture<double>& p) {
+  const auto c = corners(b, frame_of(p));
   return Ring(c.begin(), c.end());
 }
 
-/// The convex hull of the footprints at a and b (a step turning about a point inside the body):
-/// bg::convex_hull's ring (swept_hull.hpp).
-Ring hull(const Footprint& f, int i, const Posture<double>& a, const Posture<double>& b) {
-  std::array<std::array<double, 2>, 8> corners;
-  const auto ca = footprint_corners(f, i, a), cb = footprint_corners(f, i, b);
-  std::copy(ca.begin(), ca.end(), corners.begin());
-  std::copy(cb.begin(), cb.end(), corners.begin() + 4);
-  return convex_hull_of(corners);
+/// The convex hull of the footprints at frames a and b: bg::convex_hull's ring (swept_hull.hpp).
+Ring hull(const Body& body, const Frame& a, const Frame& b) {
+  std::array<Pt, 8> both;
+  const auto ca = corners(body, a), cb = corners(body, b);
+  std::copy(ca.begin(), ca.end(), both.begin());
+  std::copy(cb.begin(), cb.end(), both.begin() + 4);
+  return convex_hull_of(both);
 }
 
 /// Whether body point {along, left} = c of a footprint lies inside the footprint at p, at least
@@ -164,7 +170,7 @@ class Stretch {
 
   /// The polygon between the traces of body points u and w (each {along, left}) over the stretch,
   /// through body point c at both ends when given (the corner shared by two adjacent ribbons);
-  /// false when it is not a valid simple polygon (the caller falls back to the footprints).
+  /// false when it is not a valid simple polygon (the caller falls back to the hulls of consecutive frames).
   bool ribbon(Pt u, Pt w, const Pt* c, std::vector<Ring>& out) const {
     const Line a = trace(u), b = trace(w);
     Polygon p;
@@ -216,27 +222,6 @@ class Stretch {
   std::span<const Frame> poses_;
   double tol_;
 };
-
-/// The frames of a stretch's samples thinned for its traces (swept_region.hpp): a sample is skipped while every
-/// body point stays within `eps` of the chord across the skipped samples. On a step of constant
-/// curvature a point at distance ρ from the turning centre leaves its chord by ρ(1 − cos(Δθ/2)) ≤ ρΔθ²/8,
-/// and ρ ≤ |R| + reach = Δs/Δθ + reach (reach: the body's farthest point from the axle midpoint), so
-/// the skipped run's Δs and Δθ (the sums of its steps' lengths and turns) keep (Δs + reach·Δθ)·Δθ/8 ≤ eps.
-/// `kept` is overwritten (a reused buffer).
-void thinned(std::span<const Posture<double>> poses, double reach, double eps, std::vector<Frame>& kept) {
-  kept.assign(1, frame_of(poses.front()));
-  double ds = 0.0, dth = 0.0;  // since the last kept sample
-  for (std::size_t j = 1; j < poses.size(); ++j) {
-    const double dx = poses[j].x - poses[j - 1].x, dy = poses[j].y - poses[j - 1].y;
-    // a step's length: no overflow to guard, so not std::hypot (55 instructions a call); the two may
-    // differ by an ulp, so "the same bits" as with hypot is measured (tests/bench/swept_change.py)
-    const double s = std::sqrt(dx * dx + dy * dy);
-    const double th = std::abs(turn_between(poses[j - 1].theta, poses[j].theta));
-    if (ds > 0.0 && (ds + s + reach * (dth + th)) * (dth + th) > 8 * eps) kept.push_back(frame_of(poses[j - 1])), ds = dth = 0.0;
-    ds += s, dth += th;
-  }
-  kept.push_back(frame_of(poses.back()));
-}
 
 /// A stretch's samples as seen by the trailing side half's pieces: per sample its frame (the
 /// footprint), and the two body points' positions (the traces).
@@ -314,8 +299,8 @@ bool ribbons(std::span<const Frame> poses, double tolerance, const Step& e, cons
 
 }  // namespace
 
-SweptRegion::SweptRegion(Footprint f, int i, double tolerance)
-    : f_(std::move(f)), i_(i), tol_(tolerance), limit_(4 * tolerance), body_{f_.front[i], f_.rear[i], 0.5 * f_.width[i]} {
+SweptRegion::SweptRegion(const Footprint& f, int i, double tolerance)
+    : tol_(tolerance), limit_(4 * tolerance), thin_(8 * (0.25 * tolerance)), body_{f.front[i], f.rear[i], 0.5 * f.width[i]} {
   reach_ = std::hypot(std::max(body_.f, body_.r), body_.hw);
   margin_ = 0.25 * std::min(body_.hw, 0.5 * (body_.f + body_.r));
 }
@@ -329,16 +314,16 @@ SweptRegion::SweptRegion(Footprint f, int i, double tolerance)
 /// piece begins the next one.
 void SweptRegion::add(const Posture<double>& p) {
   if (!started_) {
-    rings_.push_back(rectangle(f_, i_, p));  // the later pieces start inside the region swept so far
+    rings_.push_back(rectangle(body_, p));  // the later pieces start inside the region swept so far
     started_ = true, last_ = p;
     return;
   }
   const Step s = classify(last_, p, body_, limit_, near_);
   if (open_ == Open::spin && margin_ > 0 && s.spin && holds(body_, last_, centre_, margin_)) {
-    hulls_.push_back(hull(f_, i_, last_, p));
+    hulls_.push_back(hull(body_, frame_of(last_), frame_of(p)));
   } else if (open_ == Open::stretch && s.same_edges(edges_) && !(turned_ + s.turned > 0.5 * std::numbers::pi)) {
     turned_ += s.turned;
-    if (edges_.lead != 0) stretch_.push_back(p);  // at rest (no leading edge): no ribbon reads them
+    if (edges_.lead != 0) thin(p, s.turned);  // at rest (no leading edge): no ribbon reads the frames
   } else {
     close();
     begin(s, p);
@@ -346,17 +331,36 @@ void SweptRegion::add(const Posture<double>& p) {
   last_ = p;
 }
 
+/// The stretch's samples thinned as they come (swept_region.hpp, "Accuracy"): the open stretch's
+/// last posture last_ is kept (its frame) only when skipping it too would let a body point leave the
+/// chord across the skipped samples by more than ε/4. On a step of constant curvature a point at
+/// distance ρ from the turning centre leaves its chord by ρ(1 − cos(Δθ/2)) ≤ ρΔθ²/8, and ρ ≤ |R| +
+/// reach = Δs/Δθ + reach (reach: the body's farthest point from the axle midpoint), so the skipped
+/// run's Δs and Δθ (the sums of its steps' lengths and turns, since the last kept frame) keep
+/// (Δs + reach·Δθ)·Δθ/8 ≤ ε/4. `turned`: the step's |Δθ| (classify()'s). The frames kept are those of
+/// a pass over the stretch's postures at its end (eleventh to thirteenth sessions), to the bit, but
+/// no posture is held.
+void SweptRegion::thin(const Posture<double>& p, double turned) {
+  const double dx = p.x - last_.x, dy = p.y - last_.y;
+  // a step's length: no overflow to guard, so not std::hypot (55 instructions a call)
+  const double step = std::sqrt(dx * dx + dy * dy), th = since_turn_ + turned;
+  if (since_length_ > 0.0 && (since_length_ + step + reach_ * th) * th > thin_)
+    kept_.push_back(frame_of(last_)), since_length_ = since_turn_ = 0.0;
+  since_length_ += step, since_turn_ += turned;
+}
+
 void SweptRegion::begin(const Step& s, const Posture<double>& p) {
   if (s.spin) {
     const Point c = at(frame_of(last_), 0.5 * (body_.f - body_.r), 0.0);
     centre_ = {c.x(), c.y()};
-    hulls_.push_back(hull(f_, i_, last_, p));
+    hulls_.push_back(hull(body_, frame_of(last_), frame_of(p)));
     open_ = Open::spin;
     return;
   }
   edges_ = s, turned_ = s.turned;
-  stretch_.push_back(last_);
-  stretch_.push_back(p);
+  kept_.assign(1, frame_of(last_));
+  since_length_ = since_turn_ = 0.0;
+  thin(p, s.turned);
   open_ = Open::stretch;
 }
 
@@ -370,16 +374,17 @@ void SweptRegion::close() {
   open_ = Open::nothing;
 }
 
-/// The open stretch's rectangle-free polygons: its ribbons from the thinned frames, or where one is
-/// not simple, the footprints at its samples after the first.
+/// The open stretch's rectangle-free polygons: its ribbons from the thinned frames (its last
+/// posture's frame added), or where one is not simple, the convex hull of each two consecutive
+/// frames' footprints (each within the thinning's ε/4 of the region the body swept between them).
 void SweptRegion::close_stretch() {
-  thinned(stretch_, reach_, 0.25 * tol_, kept_);
+  kept_.push_back(frame_of(last_));
   const std::size_t before = rings_.size();
-  if (!ribbons(kept_, kTraceChords * tol_, edges_, body_, rings_)) {  // not simple: the sampled footprints
+  if (!ribbons(kept_, kTraceChords * tol_, edges_, body_, rings_)) {  // not simple: the frames' hulls
     rings_.resize(before);
-    for (std::size_t j = 1; j < stretch_.size(); ++j) rings_.push_back(rectangle(f_, i_, stretch_[j]));
+    for (std::size_t j = 1; j < kept_.size(); ++j) rings_.push_back(hull(body_, kept_[j - 1], kept_[j]));
   }
-  stretch_.clear();  // its capacity stays for the next stretch
+  kept_.clear();  // its capacity stays for the next stretch
 }
 
 std::vector<Ring> SweptRegion::finish() {

@@ -17,6 +17,7 @@
 #include "config.hpp"
 #include "ntrailer/plant.hpp"
 #include "ntrailer/simulator.hpp"
+#include "ntrailer/swept_hull.hpp"
 #include "ntrailer/swept_region.hpp"
 #include "ntrailer/traced_path.hpp"
 
@@ -275,22 +276,26 @@ TEST(SweptRegion, TrailingSideRibbonKeepsOnlyGroundNoEarlierFootprintHolds) {
 }
 
 TEST(SweptRegion, FedOnePostureAtATimeItGivesTheRingsOfTheWholeBatchToTheBit) {
-  // The builder, fed the postures one at a time and holding only the open stretch's, against the
-  // batch of ec93511 (every posture kept to the end, the pieces found in one pass over them): the
-  // count, the vertices and the bits (bits_hash) of that build's swept_region on the same postures,
-  // on every kind of piece (every_kind), for the test body and for one of no length (no inside: a
-  // hull per turning-on-the-spot step).
+  // The builder, fed the postures one at a time and holding only the open stretch's thinned frames,
+  // against the batch of ec93511 (every posture kept to the end, the pieces found in one pass over
+  // them): the count, the vertices and the bits (bits_hash) of that build's swept_region on the same
+  // postures, on every kind of piece (every_kind), for the test body and for one of no length (no
+  // inside: a hull per turning-on-the-spot step). One change since: a stretch that is not simple
+  // (the zigzag's, the test body's last 120 rings) falls back to the hulls of its consecutive frames'
+  // footprints (fourteenth session; SweptRegion.ANotSimpleStretchFallsBackToTheHullsOfItsFrames), so
+  // for the test body ec93511's bits are those of its first 14 rings, the pieces before it.
   struct Want {
     Footprint f;
-    std::size_t rings, vertices;
+    std::size_t rings, same, vertices;  // all of them; the first `same` of them: ec93511's `vertices` and `hash`
     std::uint64_t hash;
-    std::size_t longest;  // the longest stretch's postures
+    std::size_t longest;  // the longest stretch's thinned frames
   };
   const std::vector<Posture<double>> poses = every_kind();
-  // The longest stretches: π/2 of the left turn at 0.4 rad/s (392 steps of 4 mrad: 393 postures);
-  // with no length the sides never lead, and the straight run's 200 steps go on into that turn's.
-  for (const Want& want : {Want{{{0.2}, {0.15}, {0.05}}, 134, 1667, 0x76fd75ec68266715ull, 393},
-                           Want{{{0.2}, {0.0}, {0.0}}, 207, 1175, 0x2f6be56b79df1722ull, 593}}) {
+  // The longest stretches: π/2 of the left turn at 0.4 rad/s (392 steps of 4 mrad, 1.2 mm), its
+  // frames every 3 steps (thinned to ε/4: (Δs + reach·Δθ)·Δθ ≤ 2ε); with no length the sides never
+  // lead, and the straight run's 200 steps (no turn: one frame) go on into that turn's.
+  for (const Want& want : {Want{{{0.2}, {0.15}, {0.05}}, 134, 14, 1187, 0xab3f28f160531f01ull, 131},
+                           Want{{{0.2}, {0.0}, {0.0}}, 207, 207, 1175, 0x2f6be56b79df1722ull, 132}}) {
     SweptRegion region(want.f, 0, 1e-4);
     std::size_t held = 0;
     for (const Posture<double>& p : poses) {
@@ -298,31 +303,66 @@ TEST(SweptRegion, FedOnePostureAtATimeItGivesTheRingsOfTheWholeBatchToTheBit) {
       held = std::max(held, region.held());
     }
     const std::vector<Ring> rings = region.finish();
+    ASSERT_EQ(rings.size(), want.rings);
+    const std::vector<Ring> same(rings.begin(), rings.begin() + static_cast<std::ptrdiff_t>(want.same));
     std::size_t vertices = 0;
-    for (const Ring& r : rings) vertices += r.size();
-    EXPECT_EQ(rings.size(), want.rings);
+    for (const Ring& r : same) vertices += r.size();
     EXPECT_EQ(vertices, want.vertices);
-    EXPECT_EQ(bits_hash(rings), want.hash);
-    EXPECT_EQ(held, want.longest);  // the postures held: the longest stretch's, not the 1 721 samples
+    EXPECT_EQ(bits_hash(same), want.hash);
+    EXPECT_EQ(held, want.longest);  // the frames held: the longest stretch's thinned ones, not the 1 721 samples
     EXPECT_EQ(region.held(), 0u);
     EXPECT_TRUE(swept_region(want.f, 0, poses, 1e-4) == rings);  // the batch form: the same builder
   }
 }
 
-TEST(SweptRegion, StretchesEndAtEachQuarterTurnAndOnlyTheOpenOneIsHeld) {
-  // A steady circle (R = 1 m, 0.2 rad/s every 10 ms: 2 mrad a step) of 1.9 turns: a stretch per π/2
-  // (785 steps), so the builder holds at most 786 of the 6 001 postures, and its rings are those of
-  // the stretches one at a time (each a batch of its own postures, less its first footprint).
+TEST(SweptRegion, ANotSimpleStretchFallsBackToTheHullsOfItsFrames) {
+  // every_kind()'s zigzag (120 sideways steps of 5 cm, not a kinematic motion): its front edge's
+  // traces cross, so its stretch falls back; every step is kept by the thinning (|Δ| ≈ 5 cm a step),
+  // so its polygons are exactly the convex hulls of each two consecutive footprints — they hold the
+  // ground between the samples, not only the sampled footprints (the fallback until the thirteenth
+  // session, which left out the triangles between two footprints 5 cm apart sideways).
+  const std::vector<Posture<double>> poses = every_kind();
+  const Footprint f{{0.2}, {0.15}, {0.05}};
+  const std::vector<Ring> rings = swept_region(f, 0, poses, 1e-4);
+  ASSERT_GE(rings.size(), 120u);
+  for (std::size_t k = 0; k < 120; ++k) {
+    const std::size_t j = poses.size() - 120 + k;  // the step (j − 1, j)
+    std::array<std::array<double, 2>, 8> corners;
+    const auto a = footprint_corners(f, 0, poses[j - 1]), b = footprint_corners(f, 0, poses[j]);
+    std::copy(a.begin(), a.end(), corners.begin());
+    std::copy(b.begin(), b.end(), corners.begin() + 4);
+    EXPECT_TRUE(rings[rings.size() - 120 + k] == convex_hull_of(corners)) << k;
+  }
+  // the hulls cover more than the footprints: the region between them, a few cm² here
+  std::vector<Ring> footprints;
+  for (std::size_t j = poses.size() - 121; j < poses.size(); ++j) {
+    const auto c = footprint_corners(f, 0, poses[j]);
+    footprints.emplace_back(c.begin(), c.end());
+  }
+  const std::vector<Ring> hulls(rings.end() - 120, rings.end());
+  EXPECT_GT(bg::area(union_of(hulls)), bg::area(union_of(footprints)) + 1e-4);
+}
+
+TEST(SweptRegion, StretchesEndAtEachQuarterTurnAndOnlyTheirThinnedFramesAreHeld) {
+  // A steady circle (R = 1 m, 0.2 rad/s every 10 ms: 2 mrad and 2 mm a step) of 1.9 turns: a
+  // stretch per π/2 (785 steps). The builder holds only the open stretch's thinned frames: one per
+  // n steps, n the most with (n·Δs + reach·n·Δθ)·n·Δθ ≤ 8·ε/4 (SweptRegion::thin), so at most
+  // 785/n + 2 of the 6 001 postures; its rings are those of the stretches one at a time (each a batch
+  // of its own postures, less its first footprint).
   auto v = +[](double) { return 0.2; };
   auto w = +[](double) { return 0.2; };
   const std::vector<Posture<double>> poses = drive(60, 0.01, v, w);
   const Footprint f{{0.15}, {0.2}, {0.05}};
-  SweptRegion region(f, 0, 1e-4);
-  std::vector<std::size_t> starts{0};  // where each stretch began: held() back to its two postures
+  const double eps = 1e-4, reach = std::hypot(0.2, 0.075);
+  const auto n = static_cast<std::size_t>(std::sqrt(8 * 0.25 * eps / ((1 + reach) * 0.002 * 0.002)));
+  ASSERT_EQ(n, 6u);
+  SweptRegion region(f, 0, eps);
+  std::vector<std::size_t> starts{0};  // where each stretch began: the step that closed the one before
   for (std::size_t k = 0; k < poses.size(); ++k) {
+    const std::size_t before = region.rings();
     region.add(poses[k]);
-    ASSERT_LE(region.held(), 786u) << k;
-    if (k > 1 && region.held() == 2) starts.push_back(k - 1);
+    ASSERT_LE(region.held(), 785 / n + 2) << k;
+    if (k > 1 && region.rings() > before) starts.push_back(k - 1);
   }
   const std::vector<Ring> rings = region.finish();
   ASSERT_EQ(starts.size(), 8u);  // 1.9 turns: 7 full quarters and the rest
@@ -336,9 +376,27 @@ TEST(SweptRegion, StretchesEndAtEachQuarterTurnAndOnlyTheOpenOneIsHeld) {
   EXPECT_TRUE(pieces == rings);
 }
 
-TEST(SweptRegion, AStopHoldsTwoPosturesAndAddsNothing) {
+TEST(SweptRegion, AStraightDriveHoldsOneFrameAndSweepsItsRectangle) {
+  // 60 s straight ahead at 0.2 m/s (6 001 postures, one stretch): no turn, so the thinning keeps no
+  // frame between its ends and the builder holds one frame all along (until the thirteenth session
+  // every posture of the stretch); the region is the rectangle w × (12 m + f + r).
+  auto v = +[](double) { return 0.2; };
+  auto w = +[](double) { return 0.0; };
+  const std::vector<Posture<double>> poses = drive(60, 0.01, v, w);
+  const Footprint f{{0.15}, {0.2}, {0.05}};
+  SweptRegion region(f, 0, 1e-4);
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    region.add(poses[k]);
+    ASSERT_LE(region.held(), 1u) << k;
+  }
+  const std::vector<Ring> rings = region.finish();
+  EXPECT_EQ(rings.size(), 2u);  // the first footprint and the front edge's ribbon
+  EXPECT_NEAR(bg::area(union_of(rings)), 0.15 * (poses.back().x + 0.25), 1e-12);
+}
+
+TEST(SweptRegion, AStopHoldsOneFrameAndAddsNothing) {
   // A 5-s turn, then 20 s at rest: the stop is one stretch with no leading edge, so it sweeps no
-  // ribbon; the builder keeps its first two postures, not 2 000, and the rings are the drive's.
+  // ribbon; the builder keeps its first frame, not 2 000 postures, and the rings are the drive's.
   auto v = +[](double) { return 0.2; };
   auto w = +[](double) { return 0.2; };
   const std::vector<Posture<double>> drive_only = drive(5, 0.01, v, w);
@@ -348,7 +406,9 @@ TEST(SweptRegion, AStopHoldsTwoPosturesAndAddsNothing) {
   SweptRegion region(f, 0, 1e-4);
   for (std::size_t k = 0; k < poses.size(); ++k) {
     region.add(poses[k]);
-    if (k >= drive_only.size()) ASSERT_LE(region.held(), 2u) << k;
+    if (k >= drive_only.size()) {
+      ASSERT_LE(region.held(), 1u) << k;
+    }
   }
   EXPECT_TRUE(region.finish() == swept_region(f, 0, drive_only, 1e-4));
 }

@@ -2,8 +2,8 @@
 // from the segments' postures every `every`-th sample (docs/scenarios.md).
 //   swept_area       the area of that union: per segment the few polygons of swept_region.hpp
 //                    (a footprint and the ribbons its leading edges sweep, per stretch of samples),
-//                    built as the samples come in (SweptRegion: only the open stretch's postures
-//                    are held) and united by Clipper (swept_union.hpp) at the end of the run;
+//                    built as the samples come in (SweptRegion: only the open stretch's thinned
+//                    frames are held) and united by Clipper (swept_union.hpp) at the end of the run;
 //   swept_width_max  the max over the same samples of the width of the union along the normal of
 //                    the reference at q̄_t(t_k) (swept_width.hpp).
 #pragma once
@@ -24,7 +24,7 @@
 namespace ntrailer {
 
 /// The swept path of one run, built from its samples (per segment the region's builder, which keeps
-/// only the open stretch's postures, and the reference samples for the width), united at its end: fed by the loop (SweptSampler) or, with
+/// only the open stretch's thinned frames, and the reference samples for the width), united at its end: fed by the loop (SweptSampler) or, with
 /// the rows of timeseries.csv on a writer thread (app/results/row_thread.hpp), by that thread from
 /// the logged rows (LogRecord::sampled: Plant::segments of their q and their q̄_t), which computes
 /// the segments' postures for the off-tracking anyway: the same values in the same order, so the

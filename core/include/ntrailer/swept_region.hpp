@@ -12,7 +12,8 @@
 // a simple polygon) or at a step with |R| ≤ w/2 (turning about a point inside the body), which is
 // covered by the convex hull of its two footprints instead. The trailing end's side half mostly
 // crosses ground the leading end's side half swept before: its ribbon keeps only the pieces (between
-// two samples) that no earlier footprint of the stretch holds.
+// two samples) that no earlier footprint of the stretch holds. A stretch whose ribbon is not a simple
+// polygon falls back to the convex hull of each two consecutive thinned frames' footprints.
 //
 // Accuracy: each trace is the polyline through the sampled positions (chord error ρ(ωΔt)²/8 for a
 // point at radius ρ from the turning centre), thinned to the longest chords within 2 × `tolerance`
@@ -64,29 +65,30 @@ struct NearHeading {
 /// The region swept by segment i of a footprint, built as its postures come in (time order): the
 /// first footprint, then per piece of the samples — a stretch of steps with the same leading edges
 /// (at most π/2 of heading), or a run of turning-on-the-spot steps — its polygons as soon as the
-/// step that ends the piece has been seen. Only the open stretch's postures are held (a buffer
-/// reused from stretch to stretch); a closed piece keeps only its polygons.
+/// step that ends the piece has been seen. Of the open stretch only its thinned frames are held (a
+/// buffer reused from stretch to stretch); a closed piece keeps only its polygons.
 class SweptRegion {
  public:
   /// `tolerance`: the outline's (the header comment, "Accuracy").
-  SweptRegion(Footprint f, int i, double tolerance);
+  SweptRegion(const Footprint& f, int i, double tolerance);
   /// The next sampled posture.
   void add(const Posture<double>& p);
   /// The polygons of every posture added so far (the open piece closed); the builder is empty after.
   std::vector<Ring> finish();
-  /// The postures of the open stretch held now: bounded by a stretch (π/2 of turn with the same
-  /// leading edges), not by time; a run that is one stretch (a straight drive) holds them all, a
-  /// stop (no leading edge, no ribbon) only its first two.
-  std::size_t held() const { return stretch_.size(); }
+  /// The frames of the open stretch held now: its samples thinned as they come (swept_region.cpp,
+  /// SweptRegion::thin), bounded by the stretch's geometry (π/2 of turn), not by its time; a
+  /// straight drive holds one, a stop (no leading edge, no ribbon) one.
+  std::size_t held() const { return kept_.size(); }
+  /// The polygons of the pieces closed so far.
+  std::size_t rings() const { return rings_.size(); }
 
  private:
   void begin(const swept_detail::Step& s, const Posture<double>& p);
   void close();
   void close_stretch();
+  void thin(const Posture<double>& p, double turned);
 
-  Footprint f_;
-  int i_;
-  double tol_, limit_, reach_, margin_;
+  double tol_, limit_, thin_, reach_, margin_;  // thin_: the thinning's bound, 8 · ε/4
   swept_detail::Body body_;
   swept_detail::NearHeading near_;
   enum class Open { nothing, spin, stretch } open_ = Open::nothing;  // the piece the last step is in
@@ -94,10 +96,10 @@ class SweptRegion {
   Posture<double> last_;                      // the last posture added
   swept_detail::Step edges_;                  // the open stretch's leading edges…
   double turned_ = 0.0;                       // …and its turn so far
-  std::vector<Posture<double>> stretch_;      // the open stretch's postures (the not-simple fallback's too)
   std::array<double, 2> centre_{};            // the open spin run's: the centre of its first footprint…
   std::vector<Ring> hulls_;                   // …and the hulls of its steps
-  std::vector<std::array<double, 4>> kept_;   // a closing stretch's thinned frames (reused)
+  std::vector<std::array<double, 4>> kept_;   // the open stretch's thinned frames {x, y, cos θ, sin θ} (reused)
+  double since_length_ = 0.0, since_turn_ = 0.0;  // the open stretch's Δs and Δθ since its last kept frame
   std::vector<Ring> rings_;                   // the polygons so far
 };
 
