@@ -297,6 +297,37 @@ bool ribbons(std::span<const Frame> poses, double tolerance, const Step& e, cons
                     : trailing_ribbon(poses, tolerance, b, front_half, front_corner, out);
 }
 
+/// The rotation that takes posture a to posture b as a rigid motion of the plane: by φ = θ_b − θ_a
+/// (wrapped) about its pole c, the one fixed point, (I − R(φ)) c = p_b − R(φ) p_a.
+struct Pole {
+  double cx, cy, phi;
+  /// The posture a fraction s of the way: a turned by s·φ about c (the arc of a constant-curvature
+  /// step from a to b, whose pole is its turning centre).
+  Posture<double> at(const Posture<double>& a, double s) const {
+    const double c = std::cos(s * phi), n = std::sin(s * phi), dx = a.x - cx, dy = a.y - cy;
+    return {.theta = a.theta + s * phi, .x = cx + c * dx - n * dy, .y = cy + n * dx + c * dy};
+  }
+};
+
+Pole pole_of(const Posture<double>& a, const Posture<double>& b) {
+  const double phi = turn_between(a.theta, b.theta), c = std::cos(phi), s = std::sin(phi);
+  const double rx = b.x - (c * a.x - s * a.y), ry = b.y - (s * a.x + c * a.y);  // p_b − R(φ) p_a
+  const double det = 2 * (1 - c);  // of I − R(φ) = [[1 − c, s], [−s, 1 − c]]
+  return {((1 - c) * rx - s * ry) / det, (s * rx + (1 - c) * ry) / det, phi};
+}
+
+/// The sub-steps a step from a to b is split into so that each keeps the thinning's chord bound
+/// (SweptRegion::thin): a step of length Δs and turn Δθ bounds its body points' chord error by
+/// (Δs + reach·Δθ)·Δθ/8, and m equal parts of it by that / m². 1 (no split) where the step keeps the
+/// bound already — every step of a slow motion (the paper's: (2 mm + 0.25·3 mrad)·3 mrad/8 ≈ 10⁻⁶ m
+/// against ε/4 = 1.9·10⁻⁵ m) — or is not finite; at most 4 096.
+long substeps(const Posture<double>& a, const Posture<double>& b, double reach, double eps) {
+  const double dth = std::abs(turn_between(a.theta, b.theta)), dx = b.x - a.x, dy = b.y - a.y;
+  const double bound = (std::sqrt(dx * dx + dy * dy) + reach * dth) * dth / 8;
+  if (!(bound > eps)) return 1;  // also NaN
+  return static_cast<long>(std::ceil(std::sqrt(std::min(bound / eps, 4096.0 * 4096.0))));
+}
+
 }  // namespace
 
 SweptRegion::SweptRegion(const Footprint& f, int i, double tolerance)
@@ -318,6 +349,16 @@ void SweptRegion::add(const Posture<double>& p) {
     started_ = true, last_ = p;
     return;
   }
+  const Posture<double> a = last_;
+  const long m = substeps(a, p, reach_, kTraceChords * tol_);
+  if (m > 1) {
+    const Pole pole = pole_of(a, p);
+    for (long k = 1; k < m; ++k) step(pole.at(a, static_cast<double>(k) / static_cast<double>(m)));
+  }
+  step(p);
+}
+
+void SweptRegion::step(const Posture<double>& p) {
   const Step s = classify(last_, p, body_, limit_, near_);
   if (open_ == Open::spin && margin_ > 0 && s.spin && holds(body_, last_, centre_, margin_)) {
     hulls_.push_back(hull(body_, frame_of(last_), frame_of(p)));

@@ -376,6 +376,31 @@ TEST(SweptRegion, StretchesEndAtEachQuarterTurnAndOnlyTheirThinnedFramesAreHeld)
   EXPECT_TRUE(pieces == rings);
 }
 
+TEST(SweptRegion, AFastStepIsSplitAlongTheRotationAboutItsPole) {
+  // Three steady motions sampled every 100 ms against every 1 ms: a forward circle (R = 0.2 m,
+  // 0.1 rad a sample), a backward one (R = 0.1 m, 0.3 rad) and a turn on the spot (R = 1 cm, inside
+  // the body's half width: 1 rad a sample). A sample's chords and hulls alone leave out the arcs
+  // between two samples (the spin: −9 % of the area until the thirteenth session); a step whose
+  // chord bound exceeds 2ε is now split into sub-steps along the rotation about its displacement's
+  // pole (the turning centre of a constant-curvature step), so the coarse region is the fine one
+  // within the outline's bound (2.25ε + 2ε) × perimeter. The fine samples need no split: their
+  // rings are those of the unsplit builder.
+  struct Motion {
+    double v, w, T;
+  };
+  const Footprint f{{0.15}, {0.2}, {0.05}};
+  const double eps = 7.5e-5;
+  for (const Motion m : {Motion{0.2, 1.0, 5.6}, Motion{-0.3, 3.0, 2.0}, Motion{0.1, 10.0, 0.6}}) {
+    static Motion now;  // drive() takes plain functions
+    now = m;
+    auto v = +[](double) { return now.v; };
+    auto w = +[](double) { return now.w; };
+    const BgArea coarse = union_of(swept_region(f, 0, drive(m.T, 0.1, v, w), eps));
+    const BgArea fine = union_of(swept_region(f, 0, drive(m.T, 0.001, v, w), eps));
+    EXPECT_NEAR(bg::area(coarse), bg::area(fine), 4.25 * eps * bg::perimeter(fine)) << m.v << " " << m.w;
+  }
+}
+
 TEST(SweptRegion, AStraightDriveHoldsOneFrameAndSweepsItsRectangle) {
   // 60 s straight ahead at 0.2 m/s (6 001 postures, one stretch): no turn, so the thinning keeps no
   // frame between its ends and the builder holds one frame all along (until the thirteenth session

@@ -18,9 +18,12 @@
 // Accuracy: each trace is the polyline through the sampled positions (chord error ρ(ωΔt)²/8 for a
 // point at radius ρ from the turning centre), thinned to the longest chords within 2 × `tolerance`
 // (the samples first within tolerance/4: 2.25 × tolerance in all); a side ribbon narrower than
-// 4 × `tolerance` (f²/(2|R|) on a near-straight step) is left out. So the boundary of the union lies
-// within 4 × tolerance + the chord error of the swept region of the sampled motion, and the area
-// within (4 × tolerance + chord error) × its perimeter (docs/scenarios.md, "Accuracy").
+// 4 × `tolerance` (f²/(2|R|) on a near-straight step) is left out. A step whose chords could leave
+// their arcs by more than 2 × `tolerance` ((Δs + reach·Δθ)·Δθ/8, a fast turn) is first split into
+// sub-steps along the rotation about its displacement's pole (exact for a constant-curvature step).
+// So the boundary of the union lies within 4 × tolerance + the chord error (≤ 2 × tolerance) of
+// the swept region of the sampled motion so interpolated, and the area within that × its perimeter
+// (docs/scenarios.md, "Accuracy", "The sampling").
 #pragma once
 
 #include <array>
@@ -83,6 +86,7 @@ class SweptRegion {
   std::size_t rings() const { return rings_.size(); }
 
  private:
+  void step(const Posture<double>& p);
   void begin(const swept_detail::Step& s, const Posture<double>& p);
   void close();
   void close_stretch();
