@@ -89,7 +89,7 @@ bool edges_agree(double ds, double lo, double hi, double dth, const Body& b, dou
   return true;
 }
 
-/// The leading edges of the step from a to b: step_edges() of ds = Δx cos θ_m + Δy sin θ_m, θ_m the
+/// The leading edges of the step from a to b (its turn dth = turn_between(a.θ, b.θ)): step_edges() of ds = Δx cos θ_m + Δy sin θ_m, θ_m the
 /// middle heading. The library's sincos of θ_m (24 000 calls on Sim1 with the robot's footprint) is
 /// only called where the rough estimate cannot decide. With δ = θ_m − θ_n (|δ| ≤ 1/16), p = Δx c + Δy s
 /// and q = Δy c − Δx s, ds = P cos δ + Q sin δ for the P, Q of the exact cos θ_n, sin θ_n, and the
@@ -101,8 +101,7 @@ bool edges_agree(double ds, double lo, double hi, double dth, const Body& b, dou
 /// and its rough_cos_sin(); the steps' middle headings change little from step to step, so one θ_n
 /// serves the steps within 1/16 of it (on Sim1 with the robot's footprint a rough_cos_sin() per ≈ 20
 /// steps instead of one per step). It only saves time: the step's edges are those of the exact ds.
-Step classify(const Posture<double>& a, const Posture<double>& b, const Body& body, double limit, NearHeading& near) {
-  const double dth = turn_between(a.theta, b.theta);
+Step classify(const Posture<double>& a, const Posture<double>& b, double dth, const Body& body, double limit, NearHeading& near) {
   const double mid = a.theta + 0.5 * dth;
   const double dx = b.x - a.x, dy = b.y - a.y;
   if (std::abs(mid) <= 1e4) {
@@ -138,7 +137,10 @@ Ring ring_of(const Polygon& p) {
 /// The corners of the body at frame p, counter-clockwise from the rear right: footprint_corners()'
 /// expressions, from the frame's cosine and sine (the same std::cos and std::sin), so the same bits.
 std::array<Pt, 4> corners(const Body& b, const Frame& p) {
-  const auto c = [&](double along, double left) { return Pt{p[0] + along * p[2] - left * p[3], p[1] + along * p[3] + left * p[2]}; };
+  const auto c = [&](double along, double left) {
+    const Point q = at(p, along, left);
+    return Pt{q.x(), q.y()};
+  };
   return {c(-b.r, -b.hw), c(b.f, -b.hw), c(b.f, b.hw), c(-b.r, b.hw)};
 }
 
@@ -297,34 +299,25 @@ bool ribbons(std::span<const Frame> poses, double tolerance, const Step& e, cons
                     : trailing_ribbon(poses, tolerance, b, front_half, front_corner, out);
 }
 
-/// The rotation that takes posture a to posture b as a rigid motion of the plane: by φ = θ_b − θ_a
-/// (wrapped) about its pole c, the one fixed point, (I − R(φ)) c = p_b − R(φ) p_a.
-struct Pole {
-  double cx, cy, phi;
-  /// The posture a fraction s of the way: a turned by s·φ about c (the arc of a constant-curvature
-  /// step from a to b, whose pole is its turning centre).
-  Posture<double> at(const Posture<double>& a, double s) const {
-    const double c = std::cos(s * phi), n = std::sin(s * phi), dx = a.x - cx, dy = a.y - cy;
-    return {.theta = a.theta + s * phi, .x = cx + c * dx - n * dy, .y = cy + n * dx + c * dy};
-  }
-};
-
-Pole pole_of(const Posture<double>& a, const Posture<double>& b) {
-  const double phi = turn_between(a.theta, b.theta), c = std::cos(phi), s = std::sin(phi);
-  const double rx = b.x - (c * a.x - s * a.y), ry = b.y - (s * a.x + c * a.y);  // p_b − R(φ) p_a
-  const double det = 2 * (1 - c);  // of I − R(φ) = [[1 − c, s], [−s, 1 − c]]
-  return {((1 - c) * rx - s * ry) / det, (s * rx + (1 - c) * ry) / det, phi};
+/// The posture a fraction s of the way along the rigid rotation that takes a to b (by φ, the
+/// wrapped turn, about the one point it fixes): the arc of a constant-curvature step, whose fixed
+/// point is its turning centre. From the chord d = p_b − p_a, without the fixed point (which goes to
+/// infinity as φ → 0): p(s) = p_a + sin(sφ/2)/sin(φ/2) · R((s − 1)φ/2) d, and p(s) = p_a + s·d at φ = 0.
+Posture<double> along_rotation(const Posture<double>& a, const Posture<double>& b, double phi, double s) {
+  const double h = 0.5 * phi, k = h == 0 ? s : std::sin(s * h) / std::sin(h);
+  const double c = std::cos((s - 1) * h), n = std::sin((s - 1) * h), dx = b.x - a.x, dy = b.y - a.y;
+  return {.theta = a.theta + s * phi, .x = a.x + k * (c * dx - n * dy), .y = a.y + k * (n * dx + c * dy)};
 }
 
-/// The sub-steps a step from a to b is split into so that each keeps the thinning's chord bound
-/// (SweptRegion::thin): a step of length Δs and turn Δθ bounds its body points' chord error by
-/// (Δs + reach·Δθ)·Δθ/8, and m equal parts of it by that / m². 1 (no split) where the step keeps the
-/// bound already — every step of a slow motion (the paper's: (2 mm + 0.25·3 mrad)·3 mrad/8 ≈ 10⁻⁶ m
-/// against ε/4 = 1.9·10⁻⁵ m) — or is not finite; at most 4 096.
-long substeps(const Posture<double>& a, const Posture<double>& b, double reach, double eps) {
-  const double dth = std::abs(turn_between(a.theta, b.theta)), dx = b.x - a.x, dy = b.y - a.y;
-  const double bound = (std::sqrt(dx * dx + dy * dy) + reach * dth) * dth / 8;
-  if (!(bound > eps)) return 1;  // also NaN
+/// The sub-steps a step (chord `chord`, turn |Δθ| = `turned` ≤ π) is split into so that its body
+/// points' chords stay within `eps` of their arcs: an arc of length Δs = chord·(Δθ/2)/sin(Δθ/2)
+/// bounds a point's chord error by (Δs + reach·Δθ)·Δθ/8, and m equal parts of it by that / m².
+/// 1 (no split) where the step keeps the bound already — every step of a slow motion (the paper's:
+/// (2 mm + 0.25·3 mrad)·3 mrad/8 ≈ 10⁻⁶ m against 2ε = 1.5·10⁻⁴ m) — or is not finite; at most 4 096.
+long substeps(double chord, double turned, double reach, double eps) {
+  const double h = 0.5 * turned, arc = h > 0 ? chord * (h / std::sin(h)) : chord;
+  const double bound = (arc + reach * turned) * turned / 8;
+  if (!(bound > eps) || !std::isfinite(bound)) return 1;
   return static_cast<long>(std::ceil(std::sqrt(std::min(bound / eps, 4096.0 * 4096.0))));
 }
 
@@ -350,24 +343,31 @@ void SweptRegion::add(const Posture<double>& p) {
     return;
   }
   const Posture<double> a = last_;
-  const long m = substeps(a, p, reach_, kTraceChords * tol_);
-  if (m > 1) {
-    const Pole pole = pole_of(a, p);
-    for (long k = 1; k < m; ++k) step(pole.at(a, static_cast<double>(k) / static_cast<double>(m)));
-  }
-  step(p);
+  const double dth = turn_between(a.theta, p.theta), dx = p.x - a.x, dy = p.y - a.y;
+  // a step's length: no overflow to guard, so not std::hypot (55 instructions a call)
+  const double chord = std::sqrt(dx * dx + dy * dy);
+  const long m = substeps(chord, std::abs(dth), reach_, kTraceChords * tol_);
+  for (long k = 1; k < m; ++k) step_to(along_rotation(a, p, dth, static_cast<double>(k) / static_cast<double>(m)));
+  if (m > 1) return step_to(p);
+  step(p, dth, chord);
 }
 
-void SweptRegion::step(const Posture<double>& p) {
-  const Step s = classify(last_, p, body_, limit_, near_);
+void SweptRegion::step_to(const Posture<double>& p) {
+  const double dx = p.x - last_.x, dy = p.y - last_.y;
+  step(p, turn_between(last_.theta, p.theta), std::sqrt(dx * dx + dy * dy));
+}
+
+/// The step from last_ to p, of turn `dth` (turn_between) and length `length`.
+void SweptRegion::step(const Posture<double>& p, double dth, double length) {
+  const Step s = classify(last_, p, dth, body_, limit_, near_);
   if (open_ == Open::spin && margin_ > 0 && s.spin && holds(body_, last_, centre_, margin_)) {
     hulls_.push_back(hull(body_, frame_of(last_), frame_of(p)));
   } else if (open_ == Open::stretch && s.same_edges(edges_) && !(turned_ + s.turned > 0.5 * std::numbers::pi)) {
     turned_ += s.turned;
-    if (edges_.lead != 0) thin(p, s.turned);  // at rest (no leading edge): no ribbon reads the frames
+    if (edges_.lead != 0) thin(length, s.turned);  // at rest (no leading edge): no ribbon reads the frames
   } else {
     close();
-    begin(s, p);
+    begin(s, p, length);
   }
   last_ = p;
 }
@@ -378,19 +378,17 @@ void SweptRegion::step(const Posture<double>& p) {
 /// distance ρ from the turning centre leaves its chord by ρ(1 − cos(Δθ/2)) ≤ ρΔθ²/8, and ρ ≤ |R| +
 /// reach = Δs/Δθ + reach (reach: the body's farthest point from the axle midpoint), so the skipped
 /// run's Δs and Δθ (the sums of its steps' lengths and turns, since the last kept frame) keep
-/// (Δs + reach·Δθ)·Δθ/8 ≤ ε/4. `turned`: the step's |Δθ| (classify()'s). The frames kept are those of
+/// (Δs + reach·Δθ)·Δθ/8 ≤ ε/4. `length`, `turned`: the step from last_'s |Δp| and |Δθ|. The frames kept are those of
 /// a pass over the stretch's postures at its end (eleventh to thirteenth sessions), to the bit, but
 /// no posture is held.
-void SweptRegion::thin(const Posture<double>& p, double turned) {
-  const double dx = p.x - last_.x, dy = p.y - last_.y;
-  // a step's length: no overflow to guard, so not std::hypot (55 instructions a call)
-  const double step = std::sqrt(dx * dx + dy * dy), th = since_turn_ + turned;
-  if (since_length_ > 0.0 && (since_length_ + step + reach_ * th) * th > thin_)
+void SweptRegion::thin(double length, double turned) {
+  const double th = since_turn_ + turned;
+  if (since_length_ > 0.0 && (since_length_ + length + reach_ * th) * th > thin_)
     kept_.push_back(frame_of(last_)), since_length_ = since_turn_ = 0.0;
-  since_length_ += step, since_turn_ += turned;
+  since_length_ += length, since_turn_ += turned;
 }
 
-void SweptRegion::begin(const Step& s, const Posture<double>& p) {
+void SweptRegion::begin(const Step& s, const Posture<double>& p, double length) {
   if (s.spin) {
     const Point c = at(frame_of(last_), 0.5 * (body_.f - body_.r), 0.0);
     centre_ = {c.x(), c.y()};
@@ -401,7 +399,7 @@ void SweptRegion::begin(const Step& s, const Posture<double>& p) {
   edges_ = s, turned_ = s.turned;
   kept_.assign(1, frame_of(last_));
   since_length_ = since_turn_ = 0.0;
-  thin(p, s.turned);
+  thin(length, s.turned);
   open_ = Open::stretch;
 }
 
@@ -417,7 +415,8 @@ void SweptRegion::close() {
 
 /// The open stretch's rectangle-free polygons: its ribbons from the thinned frames (its last
 /// posture's frame added), or where one is not simple, the convex hull of each two consecutive
-/// frames' footprints (each within the thinning's ε/4 of the region the body swept between them).
+/// frames' footprints (for a kinematic motion of one curvature between them, within the thinning's
+/// ε/4 of the region the body swept there; two frames one step apart: that step's chord error).
 void SweptRegion::close_stretch() {
   kept_.push_back(frame_of(last_));
   const std::size_t before = rings_.size();

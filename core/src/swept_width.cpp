@@ -197,7 +197,7 @@ constexpr std::size_t kSeedStride = 64;
 /// passes over the samples, no station kept: the first follows whether each lies inside the area
 /// (q̄_t(t_0) by bg::within, the later ones from sample to sample by the parity of the crossings
 /// between them: one bit a sample) and measures every kSeedStride-th; the second measures the rest
-/// where their bound does not rule them out.
+/// where their bound does not rule them out (each station at most once).
 double width_max(const Area& area, const Samples& reference, double window, double reach) {
   const EdgeGrid edges = edges_of(area);
   Probe probe{edges, {}, {}, {}};
@@ -222,6 +222,7 @@ double width_max(const Area& area, const Samples& reference, double window, doub
   });
   track = {};
   reference.each([&](std::size_t j, const Posture<double>& r) {
+    if (j % kSeedStride == 0) return;  // a seed: measured in the first pass
     const Station s = station(r, (inside[j / 64] >> (j % 64)) & 1);
     if (!s.inside || bound(edges, track, s.p, s.nx, s.ny, reach) > width) width = std::max(width, measure(s, track));
   });

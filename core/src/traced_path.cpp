@@ -135,6 +135,9 @@ bool TracedPath::Index::within(const Point& p, double last_d2, double floor) {
 std::pair<std::size_t, double> TracedPath::Index::nearest(const Point& p) {
   if (chords.empty()) return {chords.size(), HUGE_VAL};
   const double px = p.x(), py = p.y();
+  // a query that is not finite is NaN from every chord (the search below would find the same); it
+  // leaves the state alone, so the travel, the nodes' and the chords' bounds keep pruning after it
+  if (!(std::isfinite(px) && std::isfinite(py))) return {hint = std::min(hint, chords.size() - 1), std::nan("")};
   if (last_query) {
     const double dx = px - last_query->x(), dy = py - last_query->y();
     travel += std::sqrt(dx * dx + dy * dy) * (1.0 + 1e-12);
@@ -165,7 +168,7 @@ std::pair<std::size_t, double> TracedPath::Index::nearest(const Point& p) {
   const auto measure = [&](std::size_t i) {
     if (const double d = distance(i); d < best_d || (d == best_d && i < best)) take(i, d);
   };
-  take(first, distance(first));  // whatever it is (a NaN query: NaN, and no chord is nearer)
+  take(first, distance(first));  // whatever it is
   const auto near = [&](TraceNode& node) {  // whether the node may hold a chord as near as the best
     if (node.lb > node_reach) return false;
     const double d = node.distance2(px, py);

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "config.hpp"
@@ -125,7 +126,8 @@ TEST(SweptPath, SteadyCircleSweepsTheAnnulusOfTheOuterCornerAndTheInnerEdge) {
   ASSERT_TRUE(r.swept_area && r.swept_width_max);
   EXPECT_NEAR(*r.swept_area / (M_PI * (outer * outer - inner * inner)), 1.0, 1e-3);
   EXPECT_NEAR(*r.swept_width_max / (outer - inner), 1.0, 1e-3);
-  EXPECT_LE(*r.swept_area, M_PI * (outer * outer - inner * inner));  // sampled footprints: never more
+  // the traces are chords: the outer circle's lose more area (R_out²) than the inner one's add (R_in²)
+  EXPECT_LE(*r.swept_area, M_PI * (outer * outer - inner * inner));
 }
 
 TEST(SweptPath, ACoarserToleranceMovesTheOutlineWithinItsBound) {
@@ -182,7 +184,8 @@ BgArea union_of(const std::vector<Ring>& rings) {
 
 /// A kinematic segment (its axle midpoint moving along its heading) driven by v(t), ω(t), sampled
 /// every `dt` (exact for piecewise-constant inputs between fine Euler substeps).
-std::vector<Posture<double>> drive(double T, double dt, double (*v)(double), double (*w)(double)) {
+std::vector<Posture<double>> drive(double T, double dt, const std::function<double(double)>& v,
+                                   const std::function<double(double)>& w) {
   std::vector<Posture<double>> out{{0.0, 0.0, 0.0}};
   Posture<double> p{};
   const int sub = 50;
@@ -216,7 +219,7 @@ std::uint64_t bits_hash(const std::vector<Ring>& rings) {
 /// π/2), 1 s of a right turn (other edges), 2 s turning on the spot (3 rad: the first footprint's
 /// centre leaves after ≈ 2.1 rad), 4 s of a backward turn, then 120 samples zigzagging sideways 0.3 m
 /// (not a kinematic motion) on a left turn of radius 2 m: the traces of the front edge's ribbon cross,
-/// it is not simple, and that stretch falls back to its footprints.
+/// it is not simple, and that stretch falls back to the hulls of its thinned frames' footprints.
 std::vector<Posture<double>> every_kind() {
   auto v = +[](double t) { return t < 10 ? 0.3 : t < 12 ? 0.0 : -0.2; };
   auto w = +[](double t) { return t < 2 ? 0.0 : t < 9 ? 0.4 : t < 10 ? -0.4 : t < 12 ? 1.5 : -0.6; };
@@ -383,21 +386,43 @@ TEST(SweptRegion, AFastStepIsSplitAlongTheRotationAboutItsPole) {
   // between two samples (the spin: −9 % of the area until the thirteenth session); a step whose
   // chord bound exceeds 2ε is now split into sub-steps along the rotation about its displacement's
   // pole (the turning centre of a constant-curvature step), so the coarse region is the fine one
-  // within the outline's bound (2.25ε + 2ε) × perimeter. The fine samples need no split: their
-  // rings are those of the unsplit builder.
+  // within the outline's bound (2.25ε + 2ε) × perimeter.
   struct Motion {
     double v, w, T;
   };
   const Footprint f{{0.15}, {0.2}, {0.05}};
   const double eps = 7.5e-5;
   for (const Motion m : {Motion{0.2, 1.0, 5.6}, Motion{-0.3, 3.0, 2.0}, Motion{0.1, 10.0, 0.6}}) {
-    static Motion now;  // drive() takes plain functions
-    now = m;
-    auto v = +[](double) { return now.v; };
-    auto w = +[](double) { return now.w; };
+    const auto v = [&](double) { return m.v; };
+    const auto w = [&](double) { return m.w; };
     const BgArea coarse = union_of(swept_region(f, 0, drive(m.T, 0.1, v, w), eps));
     const BgArea fine = union_of(swept_region(f, 0, drive(m.T, 0.001, v, w), eps));
     EXPECT_NEAR(bg::area(coarse), bg::area(fine), 4.25 * eps * bg::perimeter(fine)) << m.v << " " << m.w;
+  }
+}
+
+TEST(SweptRegion, ASplitStepOfATinyTurnStaysOnItsArc) {
+  // A step of 10⁶ m and a turn of 10⁻⁷ rad (a run gone astray): its chord bound exceeds 2ε, so it is
+  // split, along the rotation's arc computed from the chord. The arc's radius is 10¹³ m, its
+  // sagitta 2·10¹³·sin²(2.5·10⁻⁸) = 1.25·10⁻² m, so the body's half width (0.075 m) plus that is the
+  // farthest any vertex may lie from the chord's line, up to ε; with the rotation's fixed point
+  // ((I − R(φ)) c = p_b − R(φ) p_a, 1 − cos φ with few digits left) the vertices were 1.2 mm farther.
+  // A turn of 0 (a straight step, not split) and of π (a half turn about the chord's midpoint,
+  // sideways: 4 096 sub-steps, the most) give finite vertices too.
+  const Footprint f{{0.15}, {0.2}, {0.05}};
+  for (const double phi : {1e-7, 0.0, 3.141592653589793}) {
+    const std::vector<Posture<double>> poses{{.theta = 0.0, .x = 0.0, .y = 0.0}, {.theta = phi, .x = 1e6, .y = 0.0}};
+    const std::vector<Ring> rings = swept_region(f, 0, poses, 7.5e-5);
+    ASSERT_FALSE(rings.empty());
+    double off = 0.0;
+    for (const Ring& r : rings)
+      for (const auto& c : r) {
+        ASSERT_TRUE(std::isfinite(c[0]) && std::isfinite(c[1])) << phi;
+        off = std::max(off, std::abs(c[1]));
+      }
+    if (phi > 1) continue;
+    const double sagitta = phi > 0 ? 2 * (0.5e6 / std::sin(0.5 * phi)) * std::pow(std::sin(0.25 * phi), 2) : 0.0;
+    EXPECT_LT(off, 0.075 + sagitta + 7.5e-5) << phi;
   }
 }
 

@@ -86,11 +86,12 @@ class SweptRegion {
   std::size_t rings() const { return rings_.size(); }
 
  private:
-  void step(const Posture<double>& p);
-  void begin(const swept_detail::Step& s, const Posture<double>& p);
+  void step_to(const Posture<double>& p);
+  void step(const Posture<double>& p, double dth, double length);
+  void begin(const swept_detail::Step& s, const Posture<double>& p, double length);
   void close();
   void close_stretch();
-  void thin(const Posture<double>& p, double turned);
+  void thin(double length, double turned);
 
   double tol_, limit_, thin_, reach_, margin_;  // thin_: the thinning's bound, 8 · ε/4
   swept_detail::Body body_;
