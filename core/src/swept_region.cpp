@@ -309,6 +309,13 @@ Posture<double> along_rotation(const Posture<double>& a, const Posture<double>& 
   return {.theta = a.theta + s * phi, .x = a.x + k * (c * dx - n * dy), .y = a.y + k * (n * dx + c * dy)};
 }
 
+/// The step from a to b: its turn (turn_between) and its length |p_b − p_a| (no overflow to guard,
+/// so not std::hypot: 55 instructions a call).
+std::array<double, 2> step_of(const Posture<double>& a, const Posture<double>& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  return {turn_between(a.theta, b.theta), std::sqrt(dx * dx + dy * dy)};
+}
+
 /// The sub-steps a step (chord `chord`, turn |Δθ| = `turned` ≤ π) is split into so that its body
 /// points' chords stay within `eps` of their arcs: an arc of length Δs = chord·(Δθ/2)/sin(Δθ/2)
 /// bounds a point's chord error by (Δs + reach·Δθ)·Δθ/8, and m equal parts of it by that / m².
@@ -343,9 +350,7 @@ void SweptRegion::add(const Posture<double>& p) {
     return;
   }
   const Posture<double> a = last_;
-  const double dth = turn_between(a.theta, p.theta), dx = p.x - a.x, dy = p.y - a.y;
-  // a step's length: no overflow to guard, so not std::hypot (55 instructions a call)
-  const double chord = std::sqrt(dx * dx + dy * dy);
+  const auto [dth, chord] = step_of(a, p);
   const long m = substeps(chord, std::abs(dth), reach_, kTraceChords * tol_);
   for (long k = 1; k < m; ++k) step_to(along_rotation(a, p, dth, static_cast<double>(k) / static_cast<double>(m)));
   if (m > 1) return step_to(p);
@@ -353,8 +358,8 @@ void SweptRegion::add(const Posture<double>& p) {
 }
 
 void SweptRegion::step_to(const Posture<double>& p) {
-  const double dx = p.x - last_.x, dy = p.y - last_.y;
-  step(p, turn_between(last_.theta, p.theta), std::sqrt(dx * dx + dy * dy));
+  const auto [dth, length] = step_of(last_, p);
+  step(p, dth, length);
 }
 
 /// The step from last_ to p, of turn `dth` (turn_between) and length `length`.
