@@ -118,7 +118,7 @@ const std::vector<SummaryField>& summary_fields() {
        true, nullptr, false, [](S s, N) { return real(s.time_lost); }},
       {"swept_area", T::Real, "m²", "area of the region every segment's footprint F_i (plant.footprint) sweeps "
        "through its postures at t_j = j·log_period: per segment a footprint and the ribbons its leading edges sweep, "
-       "outlines within 5e-4·min_i w_i, united by Clipper (exact integer arithmetic); null without plant.footprint", true, "%.3g", false,
+       "outlines within plant.footprint.tolerance·min_i w_i (2e-3 by default), united by Clipper (exact integer arithmetic); null without plant.footprint", true, "%.3g", false,
        [](S s, N) { return maybe(s.swept_area); }},
       {"swept_width_max", T::Real, "m", "max_j of the length of the piece of the reference's normal line at q̄_t(t_j) "
        "that lies in that region and holds (or is nearest to) the reference point; null without plant.footprint",

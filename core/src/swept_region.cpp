@@ -320,8 +320,11 @@ std::array<double, 2> step_of(const Posture<double>& a, const Posture<double>& b
 /// points' chords stay within `eps` of their arcs: an arc of length Δs = chord·(Δθ/2)/sin(Δθ/2)
 /// bounds a point's chord error by (Δs + reach·Δθ)·Δθ/8, and m equal parts of it by that / m².
 /// 1 (no split) where the step keeps the bound already — every step of a slow motion (the paper's:
-/// (2 mm + 0.25·3 mrad)·3 mrad/8 ≈ 10⁻⁶ m against 2ε = 1.5·10⁻⁴ m) — or is not finite; at most 4 096.
+/// (2 mm + 0.25·3 mrad)·3 mrad/8 ≈ 10⁻⁶ m against 2ε = 6·10⁻⁴ m) — or is not finite; at most 4 096.
+/// Such a step is told without the sine: (Δθ/2)/sin(Δθ/2) ≤ π/2 < 1.6 for Δθ ≤ π, and each rounded
+/// operation is monotone, so that bound with 1.6 for the ratio is at least the exact one's.
 long substeps(double chord, double turned, double reach, double eps) {
+  if ((chord * 1.6 + reach * turned) * turned / 8 <= eps) return 1;
   const double h = 0.5 * turned, arc = h > 0 ? chord * (h / std::sin(h)) : chord;
   const double bound = (arc + reach * turned) * turned / 8;
   if (!(bound > eps) || !std::isfinite(bound)) return 1;

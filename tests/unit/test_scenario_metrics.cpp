@@ -120,30 +120,39 @@ std::array<double, 2> annulus_radii() {
 }  // namespace
 
 TEST(SweptPath, SteadyCircleSweepsTheAnnulusOfTheOuterCornerAndTheInnerEdge) {
-  const RunSummary r = simulate(instantiate(annulus_config()).loop());
-  ASSERT_TRUE(r.ok()) << r.status;
+  // At tolerance 5·10⁻⁴ (ε = 0.1 mm) the closed form within 10⁻³; at the default 2·10⁻³ (ε = 0.4
+  // mm) within its bounds (4ε × the perimeter, the width 8ε: ACoarserToleranceMovesTheOutlineWithinItsBound),
+  // the width 2.9·10⁻³ wide: the inner circle's chords cut up to 2.25ε into the hole.
   const auto [inner, outer] = annulus_radii();
-  ASSERT_TRUE(r.swept_area && r.swept_width_max);
-  EXPECT_NEAR(*r.swept_area / (M_PI * (outer * outer - inner * inner)), 1.0, 1e-3);
+  const double exact = M_PI * (outer * outer - inner * inner), perimeter = 2 * M_PI * (outer + inner);
+  const RunSummary r = simulate(instantiate(annulus_config(", tolerance: 5e-4")).loop());
+  const RunSummary d = simulate(instantiate(annulus_config()).loop());
+  ASSERT_TRUE(r.ok() && d.ok()) << r.status << d.status;
+  ASSERT_TRUE(r.swept_area && r.swept_width_max && d.swept_area && d.swept_width_max);
+  EXPECT_NEAR(*r.swept_area / exact, 1.0, 1e-3);
   EXPECT_NEAR(*r.swept_width_max / (outer - inner), 1.0, 1e-3);
+  const double eps = Footprint{}.tolerance * 0.2;
+  EXPECT_NEAR(*d.swept_area, exact, 4 * eps * perimeter);
+  EXPECT_NEAR(*d.swept_width_max, outer - inner, 8 * eps);
   // the traces are chords: the outer circle's lose more area (R_out²) than the inner one's add (R_in²)
-  EXPECT_LE(*r.swept_area, M_PI * (outer * outer - inner * inner));
+  EXPECT_LE(*r.swept_area, exact);
+  EXPECT_LE(*d.swept_area, exact);
 }
 
 TEST(SweptPath, ACoarserToleranceMovesTheOutlineWithinItsBound) {
   // The annulus with plant.footprint.tolerance = 10⁻² (ε = 2 mm, the key's largest) against the
-  // default's 5·10⁻⁴ (ε_f = 0.1 mm): each outline is within 4 times its ε of the sampled motion's
+  // default's 2·10⁻³ (ε_f = 0.4 mm): each outline is within 4 times its ε of the sampled motion's
   // region (its traces within 2.25ε, a left-out side ribbon up to 4ε deep: docs/scenarios.md,
   // "Accuracy"), so the two areas within 4(ε + ε_f) × the perimeter of each other, the coarse one
   // within 4ε × it of the annulus' and its width within 8ε; and the coarse area is not the default's.
   const Config fine_config = annulus_config(), coarse_config = annulus_config(", tolerance: 0.01");
-  EXPECT_EQ(fine_config.footprint->tolerance, 5e-4);
+  EXPECT_EQ(fine_config.footprint->tolerance, 2e-3);
   EXPECT_EQ(coarse_config.footprint->tolerance, 0.01);
   const RunSummary fine = simulate(instantiate(fine_config).loop()), coarse = simulate(instantiate(coarse_config).loop());
   ASSERT_TRUE(fine.ok() && coarse.ok()) << coarse.status;
   ASSERT_TRUE(fine.swept_area && coarse.swept_area && coarse.swept_width_max);
   const auto [inner, outer] = annulus_radii();
-  const double eps = 0.01 * 0.2, eps_fine = 5e-4 * 0.2, perimeter = 2 * M_PI * (outer + inner);
+  const double eps = 0.01 * 0.2, eps_fine = 2e-3 * 0.2, perimeter = 2 * M_PI * (outer + inner);
   EXPECT_NEAR(*coarse.swept_area, *fine.swept_area, 4 * (eps + eps_fine) * perimeter);
   EXPECT_NEAR(*coarse.swept_area, M_PI * (outer * outer - inner * inner), 4 * eps * perimeter);
   EXPECT_NEAR(*coarse.swept_width_max, outer - inner, 8 * eps);
