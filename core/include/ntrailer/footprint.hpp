@@ -16,8 +16,8 @@ struct Footprint {
   /// (swept_region.hpp, "Accuracy"; plant.footprint.tolerance). Not part of the outline's drawing.
   /// 2·10⁻³ since the fifteenth session (5·10⁻⁴ before): on every scenario and bench run swept_area
   /// within 1.3·10⁻³ and swept_width_max within 2.8·10⁻³ of their values at 10⁻⁴, the size of the
-  /// default 10-ms sampling's own error on fast manoeuvres (1.9·10⁻³ and 4.5·10⁻³ against 1 ms), at
-  /// a third less of the metrics' cost (docs/scenarios.md, "The default tolerance").
+  /// default 10-ms sampling's own error on fast manoeuvres (1.9·10⁻³ and 4.5·10⁻³ against 1 ms), for
+  /// a quarter less of the metrics' instructions (docs/scenarios.md, "The default tolerance").
   double tolerance = 2e-3;
   int segments() const { return static_cast<int>(width.size()); }
 };
