@@ -423,8 +423,10 @@ void SweptRegion::close() {
 
 /// The open stretch's rectangle-free polygons: its ribbons from the thinned frames (its last
 /// posture's frame added), or where one is not simple, the convex hull of each two consecutive
-/// frames' footprints (for a kinematic motion of one curvature between them, within the thinning's
-/// ε/4 of the region the body swept there; two frames one step apart: that step's chord error).
+/// frames' footprints (for a kinematic motion of one curvature between them it holds the region the
+/// body swept there up to the thinning's ε/4, or that step's chord error for two frames one step
+/// apart; but it also covers ground not swept, ≈ f·r·Δθ/(f + r) deep beside the trailing side
+/// halves, first order in the turn Δθ between the frames: docs/scenarios.md, "The fallback's hulls").
 void SweptRegion::close_stretch() {
   kept_.push_back(frame_of(last_));
   const std::size_t before = rings_.size();

@@ -13,7 +13,8 @@
 // covered by the convex hull of its two footprints instead. The trailing end's side half mostly
 // crosses ground the leading end's side half swept before: its ribbon keeps only the pieces (between
 // two samples) that no earlier footprint of the stretch holds. A stretch whose ribbon is not a simple
-// polygon falls back to the convex hull of each two consecutive thinned frames' footprints.
+// polygon falls back to the convex hull of each two consecutive thinned frames' footprints (which
+// overstates the region to first order in the turn between them: docs/scenarios.md, "The fallback's hulls").
 //
 // Accuracy: each trace is the polyline through the sampled positions (chord error ρ(ωΔt)²/8 for a
 // point at radius ρ from the turning centre), thinned to the longest chords within 2 × `tolerance`
