@@ -11,10 +11,12 @@ without the observers, under a binary of the same commit, when only that library
 binary given as BINARY+KEY=VALUE (repeatable, after any @LIBDIR) runs the runs with a footprint with
 those --set overrides too, e.g. `build/bin/ntrailer+plant.footprint.tolerance=0.002`.
 
-usage: tests/bench/metrics_cost.py [--runs 15] [--case K ...] NONE_BINARY BINARY[+KEY=VALUE...] [BINARY ...]
+usage: tests/bench/metrics_cost.py [--runs 15] [--case K ...] [--suite] NONE_BINARY BINARY[+KEY=VALUE...] [BINARY ...]
   --case K: only the K-th run (0 … 3, in the order of runs()), repeatable
+  --suite: the scenario suite's configs (configs/scenarios/*.yaml, as shipped) instead of runs()
 """
 import argparse
+import glob
 import re
 import os
 import statistics
@@ -49,12 +51,20 @@ def runs(tmp):
             ("sim1 with the robot's plant.footprint", SIM1, ["plant.footprint=" + ROBOT])]
 
 
+def suite():
+    """(label, config, --set overrides) of every configs/scenarios/*.yaml as shipped: their own
+    footprints, so a binary's +KEY=VALUE overrides apply to each."""
+    configs = sorted(glob.glob(os.path.join(ROOT, "configs", "scenarios", "*.yaml")))
+    return [(os.path.basename(c)[:-5], c, ["plant.footprint"]) for c in configs]
+
+
 def footprint_sets(binary, sets):
     """(BINARY[@LIBDIR], the --set overrides of one run): the binary's own +KEY=VALUE overrides
     (module docstring) added to a run with a footprint."""
     spec, *extra = re.split(r"\+(?=[\w.]+=)", binary)  # a + before KEY=: not one in a path or in 1e+3
     has_footprint = any(x.startswith("plant.footprint") for x in sets)
-    return spec, sets + (extra if has_footprint else [])
+    own = [x for x in sets if "=" in x]  # suite()'s marker "plant.footprint" is no override
+    return spec, own + (extra if has_footprint else [])
 
 
 def run_once(binary, args):
@@ -79,11 +89,12 @@ def main():
     ap.add_argument("binaries", nargs="+")
     ap.add_argument("--runs", type=int, default=15)
     ap.add_argument("--case", type=int, action="append", help="only this run of runs() (repeatable)")
+    ap.add_argument("--suite", action="store_true", help="the scenario suite's configs instead of runs()")
     a = ap.parse_args()
     bins = a.binaries
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "out")
-        cases = [c for k, c in enumerate(runs(tmp)) if not a.case or k in a.case]
+        cases = [c for k, c in enumerate(suite() if a.suite else runs(tmp)) if not a.case or k in a.case]
         times = {(c, b): [] for c in range(len(cases)) for b in bins}
         for _ in range(a.runs):
             for c, (_, config, sets) in enumerate(cases):
