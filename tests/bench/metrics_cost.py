@@ -55,16 +55,16 @@ def suite():
     """(label, config, --set overrides) of every configs/scenarios/*.yaml as shipped: their own
     footprints, so a binary's +KEY=VALUE overrides apply to each."""
     configs = sorted(glob.glob(os.path.join(ROOT, "configs", "scenarios", "*.yaml")))
-    return [(os.path.basename(c)[:-5], c, ["plant.footprint"]) for c in configs]
+    return [(os.path.basename(c)[:-5], c, []) for c in configs]
 
 
-def footprint_sets(binary, sets):
+def footprint_sets(binary, sets, has_footprint=None):
     """(BINARY[@LIBDIR], the --set overrides of one run): the binary's own +KEY=VALUE overrides
-    (module docstring) added to a run with a footprint."""
+    (module docstring) added to a run with a footprint (one set in `sets`, unless told)."""
     spec, *extra = re.split(r"\+(?=[\w.]+=)", binary)  # a + before KEY=: not one in a path or in 1e+3
-    has_footprint = any(x.startswith("plant.footprint") for x in sets)
-    own = [x for x in sets if "=" in x]  # suite()'s marker "plant.footprint" is no override
-    return spec, own + (extra if has_footprint else [])
+    if has_footprint is None:
+        has_footprint = any(x.startswith("plant.footprint") for x in sets)
+    return spec, sets + (extra if has_footprint else [])
 
 
 def run_once(binary, args):
@@ -99,7 +99,7 @@ def main():
         for _ in range(a.runs):
             for c, (_, config, sets) in enumerate(cases):
                 for b in bins:
-                    spec, own = footprint_sets(b, sets)
+                    spec, own = footprint_sets(b, sets, True if a.suite else None)  # the suite's configs have their own
                     times[(c, b)].append(run_once(spec, ["run", config, "-o", out] + [x for s in own for x in ("--set", s)]))
     for kind, k in (("CPU", 1), ("wall", 0), ("user", 2), ("system", 3), ("faults", 4)):
         for c, (label, _, _) in enumerate(cases):
