@@ -251,52 +251,55 @@ bool covered(const Trail& t, const Body& b, std::size_t j, std::size_t& k0) {
 }
 
 /// The ribbon of the trailing end's side half (body points u on the axle, w at the trailing end):
-/// only its pieces that no earlier footprint of the stretch holds (covered()), one polygon per run
-/// of such pieces. On a steady turn that half crosses, past the first 2·atan(ℓ_t/(|R| + w/2)) of
-/// heading, ground the leading end's side half swept before, if the trailing end's reach ℓ_t is at
-/// most the leading end's ℓ (docs/scenarios.md); with ℓ_t > ℓ its end corner sweeps new ground all
-/// along, and the whole ribbon is kept without looking.
-bool trailing_ribbon(std::span<const Frame> poses, double tolerance, const Body& b, const Pt& u, const Pt& w, std::vector<Ring>& out) {
-  const double trailing = std::abs(w[0]), leading = w[0] < 0 ? b.f : b.r;
-  if (trailing > leading) return Stretch(poses, tolerance).ribbon(u, w, nullptr, out);
+/// only its pieces (between two consecutive frames j, j + 1) where that half is wide (`wide[j]`:
+/// wider than the limit on every step between them, swept_region.hpp) and that no earlier footprint
+/// of the stretch holds (covered()), one polygon per run of such pieces. On a steady turn that half
+/// crosses, past the first 2·atan(ℓ_t/(|R| + w/2)) of heading, ground the leading end's side half
+/// swept before, if the trailing end's reach ℓ_t is at most the leading end's ℓ (docs/scenarios.md);
+/// with ℓ_t > ℓ its end corner sweeps new ground all along, and every wide piece is kept without looking.
+bool trailing_ribbon(std::span<const Frame> poses, std::span<const char> wide, double tolerance, const Body& b, const Pt& u, const Pt& w,
+                     std::vector<Ring>& out) {
+  const bool look = std::abs(w[0]) <= (w[0] < 0 ? b.f : b.r);
   Trail t{poses, {}};
-  t.ends.reserve(poses.size());
-  for (const Frame& p : poses) {
-    const Point a = at(p, u[0], u[1]), c = at(p, w[0], w[1]);
-    t.ends.push_back({Pt{a.x(), a.y()}, Pt{c.x(), c.y()}});
+  if (look) {
+    t.ends.reserve(poses.size());
+    for (const Frame& p : poses) {
+      const Point a = at(p, u[0], u[1]), c = at(p, w[0], w[1]);
+      t.ends.push_back({Pt{a.x(), a.y()}, Pt{c.x(), c.y()}});
+    }
   }
   std::size_t k0 = 0;
+  const auto held = [&](std::size_t j) { return !wide[j] || (look && covered(t, b, j, k0)); };
   for (std::size_t j = 0; j + 1 < poses.size();) {
-    if (covered(t, b, j, k0)) {
+    if (held(j)) {
       ++j;
       continue;
     }
     std::size_t end = j + 1;  // the run of pieces not held: samples j … end
-    while (end + 1 < poses.size() && !covered(t, b, end, k0)) ++end;
+    while (end + 1 < poses.size() && !held(end)) ++end;
     if (!Stretch(poses.subspan(j, end - j + 1), tolerance).ribbon(u, w, nullptr, out)) return false;
     j = end + 1;  // the piece (end, end + 1) is held
   }
   return true;
 }
 
-/// The ribbons of the leading edges of a stretch (all of its samples `poses` alike: `e`). The end
-/// edge's ribbon and the side half that shares its leading corner are one polygon (they are
-/// adjacent strips: M–C and C–C'), the other side half's ribbon is trimmed to the pieces no earlier
-/// footprint holds (trailing_ribbon()).
-bool ribbons(std::span<const Frame> poses, double tolerance, const Step& e, const Body& b, std::vector<Ring>& out) {
+/// The ribbons of the leading edges of a stretch (all of its samples `poses` alike: `e`, but for the
+/// trailing side half, wide between frames j and j + 1 where `wide[j]`). The end edge's ribbon and
+/// the side half that shares its leading corner are one polygon (they are adjacent strips: M–C and
+/// C–C'), the other side half's ribbon is trimmed to its wide pieces that no earlier footprint holds
+/// (trailing_ribbon()).
+bool ribbons(std::span<const Frame> poses, std::span<const char> wide, double tolerance, const Step& e, const Body& b, std::vector<Ring>& out) {
   const double lead_side = e.turn > 0 ? b.hw : -b.hw;  // the side whose front half leads
   const Pt front_half{0.0, lead_side}, front_corner{b.f, lead_side}, rear_half{0.0, -lead_side}, rear_corner{-b.r, -lead_side};
   if (e.lead == 0) return true;
   const Stretch s(poses, tolerance);
   const double end = e.lead > 0 ? b.f : -b.r;
   const Pt near{end, e.lead > 0 ? lead_side : -lead_side}, far{end, e.lead > 0 ? -lead_side : lead_side};
-  const bool joined = e.lead > 0 ? e.front_side : e.rear_side;  // the half at the leading end
-  const bool other = e.lead > 0 ? e.rear_side : e.front_side;
-  if (!(joined ? s.ribbon(e.lead > 0 ? front_half : rear_half, far, &near, out) : s.ribbon(near, far, nullptr, out)))
+  if (!(e.joined() ? s.ribbon(e.lead > 0 ? front_half : rear_half, far, &near, out) : s.ribbon(near, far, nullptr, out)))
     return false;
-  if (!other) return true;
-  return e.lead > 0 ? trailing_ribbon(poses, tolerance, b, rear_half, rear_corner, out)
-                    : trailing_ribbon(poses, tolerance, b, front_half, front_corner, out);
+  if (std::find(wide.begin(), wide.end(), char{1}) == wide.end()) return true;
+  return e.lead > 0 ? trailing_ribbon(poses, wide, tolerance, b, rear_half, rear_corner, out)
+                    : trailing_ribbon(poses, wide, tolerance, b, front_half, front_corner, out);
 }
 
 /// The posture a fraction s of the way along the rigid rotation that takes a to b (by φ, the
@@ -370,9 +373,9 @@ void SweptRegion::step(const Posture<double>& p, double dth, double length) {
   const Step s = classify(last_, p, dth, body_, limit_, near_);
   if (open_ == Open::spin && margin_ > 0 && s.spin && holds(body_, last_, centre_, margin_)) {
     hulls_.push_back(hull(body_, frame_of(last_), frame_of(p)));
-  } else if (open_ == Open::stretch && s.same_edges(edges_) && !(turned_ + s.turned > 0.5 * std::numbers::pi)) {
+  } else if (open_ == Open::stretch && s.same_stretch(edges_) && !(turned_ + s.turned > 0.5 * std::numbers::pi)) {
     turned_ += s.turned;
-    if (edges_.lead != 0) thin(length, s.turned);  // at rest (no leading edge): no ribbon reads the frames
+    if (edges_.lead != 0) thin(length, s.turned, s.other());  // at rest (no leading edge): no ribbon reads the frames
   } else {
     close();
     begin(s, p, length);
@@ -388,11 +391,13 @@ void SweptRegion::step(const Posture<double>& p, double dth, double length) {
 /// run's Δs and Δθ (the sums of its steps' lengths and turns, since the last kept frame) keep
 /// (Δs + reach·Δθ)·Δθ/8 ≤ ε/4. `length`, `turned`: the step from last_'s |Δp| and |Δθ|. The frames kept are those of
 /// a pass over the stretch's postures at its end (eleventh to thirteenth sessions), to the bit, but
-/// no posture is held.
-void SweptRegion::thin(double length, double turned) {
+/// no posture is held. last_ is kept too where the trailing side half's width (`other`: Step::other())
+/// changes, so that it is the same between any two consecutive frames (wide_).
+void SweptRegion::thin(double length, double turned, bool other) {
   const double th = since_turn_ + turned;
-  if (since_length_ > 0.0 && (since_length_ + length + reach_ * th) * th > thin_)
-    kept_.push_back(frame_of(last_)), since_length_ = since_turn_ = 0.0;
+  if (since_length_ > 0.0 && (other != other_ || (since_length_ + length + reach_ * th) * th > thin_))
+    kept_.push_back(frame_of(last_)), wide_.push_back(other_), since_length_ = since_turn_ = 0.0;
+  other_ = other;
   since_length_ += length, since_turn_ += turned;
 }
 
@@ -406,8 +411,9 @@ void SweptRegion::begin(const Step& s, const Posture<double>& p, double length) 
   }
   edges_ = s, turned_ = s.turned;
   kept_.assign(1, frame_of(last_));
+  wide_.clear();
   since_length_ = since_turn_ = 0.0;
-  thin(length, s.turned);
+  thin(length, s.turned, s.other());
   open_ = Open::stretch;
 }
 
@@ -429,12 +435,13 @@ void SweptRegion::close() {
 /// halves, first order in the turn Δθ between the frames: docs/scenarios.md, "The fallback's hulls").
 void SweptRegion::close_stretch() {
   kept_.push_back(frame_of(last_));
+  wide_.push_back(other_);
   const std::size_t before = rings_.size();
-  if (!ribbons(kept_, kTraceChords * tol_, edges_, body_, rings_)) {  // not simple: the frames' hulls
+  if (!ribbons(kept_, wide_, kTraceChords * tol_, edges_, body_, rings_)) {  // not simple: the frames' hulls
     rings_.resize(before);
     for (std::size_t j = 1; j < kept_.size(); ++j) rings_.push_back(hull(body_, kept_[j - 1], kept_[j]));
   }
-  kept_.clear();  // its capacity stays for the next stretch
+  kept_.clear(), wide_.clear();  // their capacity stays for the next stretch
 }
 
 std::vector<Ring> SweptRegion::finish() {

@@ -287,6 +287,51 @@ TEST(SweptRegion, TrailingSideRibbonKeepsOnlyGroundNoEarlierFootprintHolds) {
   EXPECT_LT(with, without + without / 10) << with << " against " << without;
 }
 
+TEST(SweptRegion, ATrailingSideThatWidensAndNarrowsKeepsItsStretch) {
+  // Forward at 0.3 m/s on a left turn whose radius swings between 2 and 6 m (ω = 0.1 + 0.05 sin 2t):
+  // the rear half's ribbon r²/(2R) crosses its limit 4ε (at R = 3.125 m) 12 times, the front half's
+  // never (up to 28 m) and the turn keeps its sign. The trailing side's width is no part of a
+  // stretch's key (sixteenth session): the stretches end only at each π/2 of heading (two in 1.9 rad),
+  // not at each crossing — until then every crossing closed one, with its end edge's ribbon — and
+  // the rear half's ribbon is kept over its wide frames only. The region is still the union of the
+  // dense footprints within the outline's bound.
+  auto v = +[](double) { return 0.3; };
+  auto w = +[](double t) { return 0.1 + 0.05 * std::sin(2 * t); };
+  const Footprint f{{0.2}, {0.15}, {0.05}};
+  const double tol = 1e-4;
+  const std::vector<Posture<double>> poses = drive(19, 0.01, v, w);
+  int crossings = 0;
+  for (std::size_t k = 2; k < poses.size(); ++k) {
+    const auto wide = [&](std::size_t j) {  // the rear half's step (j − 1, j): R = |Δs|/|Δθ| below 3.125 m
+      const double ds = std::hypot(poses[j].x - poses[j - 1].x, poses[j].y - poses[j - 1].y);
+      return 0.05 * 0.05 > 2 * 4 * tol * ds / std::abs(poses[j].theta - poses[j - 1].theta);
+    };
+    crossings += wide(k) != wide(k - 1);
+  }
+  ASSERT_EQ(crossings, 12);
+  SweptRegion region(f, 0, tol);
+  int closed = 0;  // the pieces closed before the end: a step that began a new stretch
+  for (const Posture<double>& p : poses) {
+    const std::size_t before = region.rings();
+    region.add(p);
+    closed += region.rings() > before && before > 0;
+  }
+  EXPECT_EQ(closed, 1);  // at π/2 of heading; the rest is closed by finish()
+  const std::vector<Ring> rings = region.finish();
+  std::vector<Ring> dense;
+  for (const Posture<double>& p : drive(19, 0.002, v, w)) {
+    const auto c = footprint_corners(f, 0, p);
+    dense.emplace_back(c.begin(), c.end());
+  }
+  const BgArea a = union_of(rings), b = union_of(dense);
+  const double perimeter = bg::perimeter(b);
+  BgArea only_dense, only_ribbons;
+  bg::difference(b, a, only_dense);
+  bg::difference(a, b, only_ribbons);
+  EXPECT_LT(bg::area(only_dense), tol * perimeter);    // nothing the footprints covered is missed…
+  EXPECT_LT(bg::area(only_ribbons), tol * perimeter);  // …and nothing far from them is added
+}
+
 TEST(SweptRegion, FedOnePostureAtATimeItGivesTheRingsOfTheWholeBatchToTheBit) {
   // The builder, fed the postures one at a time and holding only the open stretch's thinned frames,
   // against the batch of ec93511 (every posture kept to the end, the pieces found in one pass over

@@ -12,7 +12,9 @@
 // a simple polygon) or at a step with |R| ≤ w/2 (turning about a point inside the body), which is
 // covered by the convex hull of its two footprints instead. The trailing end's side half mostly
 // crosses ground the leading end's side half swept before: its ribbon keeps only the pieces (between
-// two samples) that no earlier footprint of the stretch holds. A stretch whose ribbon is not a simple
+// two samples) where it is wider than its limit and that no earlier footprint of the stretch holds,
+// so its width is no part of what a stretch's steps share (the rear half of the robot crosses its
+// limit at R ≈ 1 m, where the headland turn's radii swing). A stretch whose ribbon is not a simple
 // polygon falls back to the convex hull of each two consecutive thinned frames' footprints (which
 // overstates the region to first order in the turn between them: docs/scenarios.md, "The fallback's hulls").
 //
@@ -55,8 +57,15 @@ struct Step {
   int lead = 0, turn = 0;
   bool front_side = false, rear_side = false, spin = false;
   double turned = 0.0;  // |Δθ|
-  bool same_edges(const Step& o) const {
-    return lead == o.lead && turn == o.turn && front_side == o.front_side && rear_side == o.rear_side && spin == o.spin;
+  /// The side half at the leading end, whose ribbon joins the end edge's (front: lead > 0)…
+  bool joined() const { return lead > 0 ? front_side : rear_side; }
+  /// …and the one at the trailing end, whose ribbon is kept in pieces (swept_region.cpp,
+  /// trailing_ribbon): only over the steps where it is wide, so it is no part of a stretch's key.
+  bool other() const { return lead > 0 ? rear_side : front_side; }
+  /// Whether a stretch of this step's edges goes on with step o: the same lead, turn, joined side
+  /// and spin (the trailing side's width may change from step to step: other()).
+  bool same_stretch(const Step& o) const {
+    return lead == o.lead && turn == o.turn && joined() == o.joined() && spin == o.spin;
   }
 };
 
@@ -68,7 +77,7 @@ struct NearHeading {
 
 /// The region swept by segment i of a footprint, built as its postures come in (time order): the
 /// first footprint, then per piece of the samples — a stretch of steps with the same leading edges
-/// (at most π/2 of heading), or a run of turning-on-the-spot steps — its polygons as soon as the
+/// but for the trailing side half (at most π/2 of heading), or a run of turning-on-the-spot steps — its polygons as soon as the
 /// step that ends the piece has been seen. Of the open stretch only its thinned frames are held (a
 /// buffer reused from stretch to stretch); a closed piece keeps only its polygons.
 class SweptRegion {
@@ -92,7 +101,7 @@ class SweptRegion {
   void begin(const swept_detail::Step& s, const Posture<double>& p, double length);
   void close();
   void close_stretch();
-  void thin(double length, double turned);
+  void thin(double length, double turned, bool other);
 
   double tol_, limit_, thin_, reach_, margin_;  // thin_: the thinning's bound, 8 · ε/4
   swept_detail::Body body_;
@@ -105,6 +114,8 @@ class SweptRegion {
   std::array<double, 2> centre_{};            // the open spin run's: the centre of its first footprint…
   std::vector<Ring> hulls_;                   // …and the hulls of its steps
   std::vector<std::array<double, 4>> kept_;   // the open stretch's thinned frames {x, y, cos θ, sin θ} (reused)
+  std::vector<char> wide_;                    // per two consecutive kept frames: the trailing side half wide there
+  bool other_ = false;                        // the trailing side half wide since the last kept frame
   double since_length_ = 0.0, since_turn_ = 0.0;  // the open stretch's Δs and Δθ since its last kept frame
   std::vector<Ring> rings_;                   // the polygons so far
 };
