@@ -11,10 +11,19 @@
 namespace ntrailer {
 namespace {
 
-/// Rings per Clipper call, in a tree of calls (neighbours in time together): one call over all of Sim1's
+/// Rings per Clipper call at most, in a tree of calls (neighbours in time together): one call over all of Sim1's
 /// 245 rings costs 76·10⁶ instructions (its active edge list is long: every scan line crosses many
 /// overlapping rings), groups of 2, 8, 32 cost 94, 46, 43·10⁶ (docs/performance.md).
 constexpr std::size_t kGroup = 32;
+
+/// A group of level 0 also ends at the ring that makes it this overlapped: the sum of its rings'
+/// bounding-box areas over the area of the group's bounding box. Where the vehicle wobbles on the
+/// spot, 32 small rings pile up on the same ground and every scan line crosses most of them. Cut at
+/// an overlap of 3, the runs cost (instructions, sixteenth session) headland-turn 11.8·10⁶ less (of
+/// its metrics' 154·10⁶), figure-eight 4.9 less (of 99), reverse-docking-csv 1.2 less, and Sim1 with
+/// the robot's footprint, whose long ribbons are cut only where the vehicle sets off, 0.5 more (of
+/// 45); 1.5, 2 and 4 saved 6.2, 16.0 and 12.6 over the four, 3 17.4 (docs/performance.md).
+constexpr double kOverlap = 3.0;
 
 /// Results per call above level 0: four, so that no call holds more than four results' outlines, not
 /// all the groups' (Clipper's edges, 136 B per vertex, are the union's peak memory). On Sim1 with the
@@ -64,66 +73,81 @@ UnionGrid grid_of(std::span<const Ring> rings, int bits) {
   return g;
 }
 
+/// The bounding box of a group of rings on the grid, and the sum of its rings' boxes' areas.
+struct GroupBox {
+  ClipperLib::cInt x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+  double boxes = 0.0;
+  std::size_t rings = 0;
+
+  /// Adds `ring`'s box; whether the group is now overlapped past kOverlap (two rings at least).
+  bool add(const ClipperLib::Path& ring) {
+    ClipperLib::cInt a0 = ring.front().X, a1 = a0, b0 = ring.front().Y, b1 = b0;
+    for (const ClipperLib::IntPoint& p : ring) a0 = std::min(a0, p.X), a1 = std::max(a1, p.X), b0 = std::min(b0, p.Y), b1 = std::max(b1, p.Y);
+    if (rings++ == 0) x0 = a0, x1 = a1, y0 = b0, y1 = b1;
+    x0 = std::min(x0, a0), x1 = std::max(x1, a1), y0 = std::min(y0, b0), y1 = std::max(y1, b1);
+    boxes += static_cast<double>(a1 - a0) * static_cast<double>(b1 - b0);
+    return rings > 1 && boxes > kOverlap * static_cast<double>(x1 - x0) * static_cast<double>(y1 - y0);
+  }
+};
+
 /// Swept_union's tree of Clipper calls (swept_union.hpp), evaluated depth first: level 0's items are
-/// the rings; its groups of kGroup consecutive rings, and each higher level's groups of kAbove
-/// consecutive results, are united by one call each, and the top level (≤ its group size) by the
-/// final call. A group is united as soon as it is complete and its
-/// union waits, as Clipper's Paths, among the next level's items; each item is freed once Clipper
-/// has it (its edges), and the edges once the call is done (Clear(): the next call's edges take
-/// the same memory). The calls are those of a level-by-level evaluation, with the same paths in the
-/// same order, and Clipper's result depends on nothing else: the same outline, to the bit. But at
-/// most one call's edges and one open group per level live at a time, not a whole level of results.
+/// the rings, in groups of consecutive rings (kGroup at most, fewer where they overlap: kOverlap);
+/// each higher level's items are the results of the level below, in groups of kAbove consecutive
+/// ones; each group is united by one call, and the top level (≤ kAbove items) by the final call. A
+/// level's group is united once a further item shows it is not the top; its union waits, as
+/// Clipper's Paths, among the next level's items; each item is freed once Clipper has it (its
+/// edges), and the edges once the call is done (Clear(): the next call's edges take the same
+/// memory). The calls are those of a level-by-level evaluation, with the same paths in the same
+/// order, and Clipper's result depends on nothing else. But at most one call's edges and kAbove + 1
+/// items per level live at a time, not a whole level of results.
 class UnionTree {
  public:
-  /// The tree over `rings` rings: the levels until one has ≤ its group size of items.
-  explicit UnionTree(std::size_t rings) : rings_(rings) {
-    for (std::size_t n = rings, l = 0; n > group(l); n = (n + group(l) - 1) / group(l), ++l) above_.emplace_back();
-  }
-
-  /// The next ring (counter-clockwise), of its group of level 0.
+  /// The next ring (counter-clockwise), of the open group of level 0.
   void add(const ClipperLib::Path& ring) {
     clipper_.AddPath(ring, ClipperLib::ptSubject, true);
-    if (!above_.empty() && (++added_ % group(0) == 0 || added_ == rings_)) execute(0);
+    if (box_.add(ring) || box_.rings == kGroup) execute(0);
   }
 
   /// The final call's outline into `tree`, once every ring is added.
   void finish(ClipperLib::PolyTree& tree) {
+    if (!above_.empty() && box_.rings > 0) execute(0);  // the open group (else the rings are all: one call)
     for (std::size_t l = 0; l + 1 < above_.size(); ++l)
-      if (!above_[l].empty()) unite(l);
-    if (!above_.empty()) add_all(above_.back());
+      if (!above_[l].empty()) unite(l, above_[l].size());
+    if (!above_.empty()) add_all(above_.back(), above_.back().size());
     clipper_.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
     clipper_.Clear();
   }
 
  private:
-  /// The open group of level l united: the next item of level l + 1.
+  /// The open group of level l united: the next item of level l + 1 (a group of kAbove there waits
+  /// for one more item, which shows that level is not the top).
   void execute(std::size_t l) {
     ClipperLib::Paths u;
     clipper_.Execute(ClipperLib::ctUnion, u, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
     clipper_.Clear();
+    if (l == 0) box_ = {};
+    if (above_.size() == l) above_.emplace_back();
     above_[l].push_back(std::move(u));
-    if (above_[l].size() == group(l + 1) && l + 1 < above_.size()) unite(l);
+    if (above_[l].size() == kAbove + 1) unite(l, kAbove);
   }
 
-  /// The group of level l + 1's waiting items united.
-  void unite(std::size_t l) {
-    add_all(above_[l]);
+  /// The first n waiting items of level l + 1 united.
+  void unite(std::size_t l, std::size_t n) {
+    add_all(above_[l], n);
     execute(l + 1);
   }
 
-  /// Items per group of level l: kGroup rings at level 0, kAbove results above it.
-  static std::size_t group(std::size_t l) { return l == 0 ? kGroup : kAbove; }
-
-  void add_all(std::vector<ClipperLib::Paths>& items) {
-    for (ClipperLib::Paths& p : items) {
-      clipper_.AddPaths(p, ClipperLib::ptSubject, true);
-      ClipperLib::Paths().swap(p);
+  /// The first n of `items` added to the open call and freed.
+  void add_all(std::vector<ClipperLib::Paths>& items, std::size_t n) {
+    for (std::size_t k = 0; k < n; ++k) {
+      clipper_.AddPaths(items[k], ClipperLib::ptSubject, true);
+      ClipperLib::Paths().swap(items[k]);
     }
-    items.clear();
+    items.erase(items.begin(), items.begin() + static_cast<std::ptrdiff_t>(n));
   }
 
   ClipperLib::Clipper clipper_;  // the open call
-  std::size_t rings_, added_ = 0;
+  GroupBox box_;                 // the open group of level 0
   std::vector<std::vector<ClipperLib::Paths>> above_;  // above_[l]: level l + 1's items waiting for their group
 };
 
@@ -156,7 +180,7 @@ swept::Area unite(std::span<R> rings, int bits) {
   const UnionGrid g = grid_of(rings, bits);
   ClipperLib::PolyTree tree;
   {
-    UnionTree u(static_cast<std::size_t>(std::count_if(rings.begin(), rings.end(), usable)));
+    UnionTree u;
     ClipperLib::Path path;
     for (R& r : rings) {
       if (!usable(r)) continue;

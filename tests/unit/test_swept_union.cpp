@@ -81,6 +81,27 @@ TEST(SweptUnion, AgreesWithAFinerGridAndTheOverlay) {
   }
 }
 
+TEST(SweptUnion, RingsPiledOnTheSameGroundAgreeWithTheOverlay) {
+  // A vehicle wobbling on the spot: 400 small rectangles turned at random about five nearby
+  // centres, each on ground its neighbours cover mostly; the groups of level 0 end where their
+  // rings' boxes overlap three times the group's box (kOverlap: after four to ten rings here, not 32),
+  // and the levels above take what comes. The same region as the overlay and the finer grid.
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> jitter(-0.05, 0.05), turn(-std::numbers::pi, std::numbers::pi);
+  std::vector<Ring> rings;
+  for (int k = 0; k < 400; ++k) {
+    const double cx = 0.2 * (k / 80), cy = 0.1 * std::sin(k / 80);
+    rings.push_back(box(cx + jitter(gen), cy + jitter(gen), turn(gen), 0.25, 0.15));
+  }
+  const swept::Area clip = swept_union(rings), fine = swept_union(rings, kSweptUnionBits + 4), boost = overlay(rings);
+  const double q = std::ldexp(1.0, 0 - kSweptUnionBits), perimeter = bg::perimeter(boost);  // the box's half side < 1
+  EXPECT_NEAR(bg::area(clip) / bg::area(boost), 1.0, 1e-7);
+  EXPECT_NEAR(bg::area(clip), bg::area(fine), std::sqrt(2.0) * q * perimeter);
+  EXPECT_EQ(clip.size(), boost.size());
+  std::string why;
+  EXPECT_TRUE(bg::is_valid(clip, why)) << why;
+}
+
 TEST(SweptUnion, KeepsHolesAndTheIslandsInsideThem) {
   // 64 rectangles around a circle of radius 1 (an annulus with a hole), a square on the centre.
   std::vector<Ring> rings;
