@@ -8,6 +8,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "swept_held.hpp"
+
 namespace ntrailer {
 namespace {
 
@@ -73,20 +75,20 @@ UnionGrid grid_of(std::span<const Ring> rings, int bits) {
   return g;
 }
 
+using swept_detail::GridBox;
+
 /// The bounding box of a group of rings on the grid, and the sum of its rings' boxes' areas.
 struct GroupBox {
-  ClipperLib::cInt x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+  GridBox box;
   double boxes = 0.0;
   std::size_t rings = 0;
 
-  /// Adds `ring`'s box; whether the group is now overlapped past kOverlap (two rings at least).
-  bool add(const ClipperLib::Path& ring) {
-    ClipperLib::cInt a0 = ring.front().X, a1 = a0, b0 = ring.front().Y, b1 = b0;
-    for (const ClipperLib::IntPoint& p : ring) a0 = std::min(a0, p.X), a1 = std::max(a1, p.X), b0 = std::min(b0, p.Y), b1 = std::max(b1, p.Y);
-    if (rings++ == 0) x0 = a0, x1 = a1, y0 = b0, y1 = b1;
-    x0 = std::min(x0, a0), x1 = std::max(x1, a1), y0 = std::min(y0, b0), y1 = std::max(y1, b1);
-    boxes += static_cast<double>(a1 - a0) * static_cast<double>(b1 - b0);
-    return rings > 1 && boxes > kOverlap * static_cast<double>(x1 - x0) * static_cast<double>(y1 - y0);
+  /// Adds a ring's box; whether the group is now overlapped past kOverlap (two rings at least).
+  bool add(const GridBox& r) {
+    if (rings++ == 0) box = r;
+    box = {std::min(box.x0, r.x0), std::max(box.x1, r.x1), std::min(box.y0, r.y0), std::max(box.y1, r.y1)};
+    boxes += static_cast<double>(r.x1 - r.x0) * static_cast<double>(r.y1 - r.y0);
+    return rings > 1 && boxes > kOverlap * static_cast<double>(box.x1 - box.x0) * static_cast<double>(box.y1 - box.y0);
   }
 };
 
@@ -102,10 +104,17 @@ struct GroupBox {
 /// items per level live at a time, not a whole level of results.
 class UnionTree {
  public:
-  /// The next ring (counter-clockwise), of the open group of level 0.
+  /// `held`: whether a ring that an earlier group's union holds is left out (HeldGround; its
+  /// arithmetic needs the grid within Clipper's loRange).
+  explicit UnionTree(bool held) : held_(held) {}
+
+  /// The next ring (counter-clockwise), of the open group of level 0, unless the union of an
+  /// earlier group holds it.
   void add(const ClipperLib::Path& ring) {
+    const GridBox box = GridBox::of(ring);
+    if (held_ && ground_.holds(ring, box)) return;
     clipper_.AddPath(ring, ClipperLib::ptSubject, true);
-    if (box_.add(ring) || box_.rings == kGroup) execute(0);
+    if (box_.add(box) || box_.rings == kGroup) execute(0);
   }
 
   /// The final call's outline into `tree`, once every ring is added.
@@ -125,7 +134,10 @@ class UnionTree {
     ClipperLib::Paths u;
     clipper_.Execute(ClipperLib::ctUnion, u, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
     clipper_.Clear();
-    if (l == 0) box_ = {};
+    if (l == 0) {
+      box_ = {};
+      if (held_) ground_.keep(u);
+    }
     if (above_.size() == l) above_.emplace_back();
     above_[l].push_back(std::move(u));
     if (above_[l].size() == kAbove + 1) unite(l, kAbove);
@@ -148,6 +160,8 @@ class UnionTree {
 
   ClipperLib::Clipper clipper_;  // the open call
   GroupBox box_;                 // the open group of level 0
+  bool held_;
+  swept_detail::HeldGround ground_;  // the latest groups' unions
   std::vector<std::vector<ClipperLib::Paths>> above_;  // above_[l]: level l + 1's items waiting for their group
 };
 
@@ -180,7 +194,7 @@ swept::Area unite(std::span<R> rings, int bits) {
   const UnionGrid g = grid_of(rings, bits);
   ClipperLib::PolyTree tree;
   {
-    UnionTree u;
+    UnionTree u(bits <= kSweptUnionBits);  // |X|, |Y| ≤ 2²⁹: HeldGround's products exact in 64 bits
     ClipperLib::Path path;
     for (R& r : rings) {
       if (!usable(r)) continue;

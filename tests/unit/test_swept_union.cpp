@@ -102,6 +102,29 @@ TEST(SweptUnion, RingsPiledOnTheSameGroundAgreeWithTheOverlay) {
   EXPECT_TRUE(bg::is_valid(clip, why)) << why;
 }
 
+TEST(SweptUnion, ARingAnEarlierGroupHoldsIsLeftOutButNotOneInOrAroundItsHole) {
+  // A first group of 32 rectangles around a circle of radius 1 (its union: a band with a hole),
+  // then rings that come after it (swept_held.hpp): a small square in the band (held: left out),
+  // a square in the hole and a 64-gon of radius 1 along the band's middle, which holds the hole
+  // and has every vertex in the band (neither is held; the 64-gon fills the hole). The same region
+  // as the overlay: no hole, the centre covered.
+  std::vector<Ring> rings;
+  for (int k = 0; k < 32; ++k) {
+    const double a = 2 * std::numbers::pi * k / 32;
+    rings.push_back(box(std::cos(a), std::sin(a), a + std::numbers::pi / 2, 0.3, 0.1));
+  }
+  rings.push_back(box(1.0, 0.0, 0.0, 0.02, 0.02));
+  rings.push_back(box(0.0, 0.0, 0.2, 0.2, 0.2));
+  Ring gon;
+  for (int k = 0; k < 64; ++k) gon.push_back({std::cos(2 * std::numbers::pi * k / 64), std::sin(2 * std::numbers::pi * k / 64)});
+  rings.push_back(gon);
+  const swept::Area a = swept_union(rings), b = overlay(rings);
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_TRUE(a.front().inners().empty());
+  EXPECT_TRUE(bg::within(swept::Point(0.5, 0.3), a));  // in the 64-gon, outside the square
+  EXPECT_NEAR(bg::area(a) / bg::area(b), 1.0, 1e-7);
+}
+
 TEST(SweptUnion, KeepsHolesAndTheIslandsInsideThem) {
   // 64 rectangles around a circle of radius 1 (an annulus with a hole), a square on the centre.
   std::vector<Ring> rings;

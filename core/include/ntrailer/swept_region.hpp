@@ -77,9 +77,10 @@ struct NearHeading {
 
 /// The region swept by segment i of a footprint, built as its postures come in (time order): the
 /// first footprint, then per piece of the samples — a stretch of steps with the same leading edges
-/// but for the trailing side half (at most π/2 of heading), or a run of turning-on-the-spot steps — its polygons as soon as the
-/// step that ends the piece has been seen. Of the open stretch only its thinned frames are held (a
-/// buffer reused from stretch to stretch); a closed piece keeps only its polygons.
+/// but for the trailing side half (at most π/2 of heading), or a run of turning-on-the-spot steps —
+/// its polygons as soon as the step that ends the piece has been seen. Of the open stretch only its
+/// thinned frames are held (a buffer reused from stretch to stretch); a closed piece keeps only its
+/// polygons.
 class SweptRegion {
  public:
   /// `tolerance`: the outline's (the header comment, "Accuracy").

@@ -1,7 +1,8 @@
 // The union of the swept path's rings (swept_region.hpp) as one Boost.Geometry multi-polygon, computed
 // by Clipper (Angus Johnson's polygon clipper, version 6, Debian's libpolyclipping): a scan-line sweep
 // in exact integer arithmetic over 32 rings at a time (neighbours in time; fewer where they pile up:
-// swept_union.cpp, kOverlap), then four results at a time, a tree of such calls evaluated depth first, instead of Boost.Geometry's pairwise overlay in doubles (docs/performance.md, "Scenario metrics": Sim1's 245
+// swept_union.cpp, kOverlap; a ring that one of the latest such unions holds strictly inside is left
+// out: swept_held.hpp), then four results at a time, a tree of such calls evaluated depth first, instead of Boost.Geometry's pairwise overlay in doubles (docs/performance.md, "Scenario metrics": Sim1's 245
 // rings with the robot's footprint cost the overlay 95·10⁶ instructions, Clipper 43·10⁶
 // instructions). The rings are snapped to a grid of spacing q = 2^(e − bits), with 2^e > half the
 // larger side of their bounding box (so |coordinate| < 2^bits about the box's centre): every vertex
