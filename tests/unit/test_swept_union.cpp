@@ -27,6 +27,16 @@ Ring box(double x, double y, double a, double w, double h) {
   return r;
 }
 
+/// n rectangles `length` × 0.1 around the circle of radius 1, each along it: a band with a hole.
+std::vector<Ring> band(int n, double length) {
+  std::vector<Ring> rings;
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * std::numbers::pi * k / n;
+    rings.push_back(box(std::cos(a), std::sin(a), a + std::numbers::pi / 2, length, 0.1));
+  }
+  return rings;
+}
+
 swept::Area overlay(const std::vector<Ring>& rings) {
   swept::Area a;
   for (const Ring& r : rings) {
@@ -108,11 +118,7 @@ TEST(SweptUnion, ARingAnEarlierGroupHoldsIsLeftOutButNotOneInOrAroundItsHole) {
   // a square in the hole and a 64-gon of radius 1 along the band's middle, which holds the hole
   // and has every vertex in the band (neither is held; the 64-gon fills the hole). The same region
   // as the overlay: no hole, the centre covered.
-  std::vector<Ring> rings;
-  for (int k = 0; k < 32; ++k) {
-    const double a = 2 * std::numbers::pi * k / 32;
-    rings.push_back(box(std::cos(a), std::sin(a), a + std::numbers::pi / 2, 0.3, 0.1));
-  }
+  std::vector<Ring> rings = band(32, 0.3);
   rings.push_back(box(1.0, 0.0, 0.0, 0.02, 0.02));
   rings.push_back(box(0.0, 0.0, 0.2, 0.2, 0.2));
   Ring gon;
@@ -127,11 +133,7 @@ TEST(SweptUnion, ARingAnEarlierGroupHoldsIsLeftOutButNotOneInOrAroundItsHole) {
 
 TEST(SweptUnion, KeepsHolesAndTheIslandsInsideThem) {
   // 64 rectangles around a circle of radius 1 (an annulus with a hole), a square on the centre.
-  std::vector<Ring> rings;
-  for (int k = 0; k < 64; ++k) {
-    const double a = 2 * std::numbers::pi * k / 64;
-    rings.push_back(box(std::cos(a), std::sin(a), a + std::numbers::pi / 2, 0.2, 0.1));
-  }
+  std::vector<Ring> rings = band(64, 0.2);
   rings.push_back(box(0.0, 0.0, 0.3, 0.4, 0.4));
   const swept::Area a = swept_union(rings), b = overlay(rings);
   ASSERT_EQ(a.size(), 2u);
