@@ -58,11 +58,11 @@ GridBox GridBox::of(const Path& p) {
 
 /// The outline's edges by band: band k of kBands holds every edge whose y-range meets
 /// [y0 + k·h, y0 + (k + 1)·h) (h: the outline's height over kBands, rounded up).
-HeldGround::Kept::Kept(const ClipperLib::Paths& o) : outline(o) {
+HeldGround::Kept::Kept(const ClipperLib::Paths& o) {
   box = GridBox::of(o.front());
   for (const Path& p : o) {
-    const GridBox& b = boxes.emplace_back(GridBox::of(p));
-    box = {std::min(box.x0, b.x0), std::max(box.x1, b.x1), std::min(box.y0, b.y0), std::max(box.y1, b.y1)};
+    box.cover(boxes.emplace_back(GridBox::of(p)));
+    firsts.push_back(p.front());
   }
   height = (box.y1 - box.y0) / static_cast<cInt>(kBands) + 1;
   start.assign(kBands + 1, 0);
@@ -99,8 +99,8 @@ bool HeldGround::inside(const Kept& k, const Path& ring, const GridBox& box) {
     for (std::size_t e = k.start[bp]; e < k.start[bp + 1]; ++e) in ^= crosses_right(k.edges[e][0], k.edges[e][1], p);
     if (!in) return false;
   }
-  for (std::size_t q = 0; q < k.outline.size(); ++q)
-    if (k.boxes[q].meets(box) && inside_path(k.outline[q].front(), ring)) return false;
+  for (std::size_t q = 0; q < k.firsts.size(); ++q)
+    if (k.boxes[q].meets(box) && inside_path(k.firsts[q], ring)) return false;
   std::vector<GridBox>& sides = scratch_boxes();  // the ring's edges' boxes
   sides.clear();
   for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) sides.push_back(edge_box(ring[j], ring[i]));

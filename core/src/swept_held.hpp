@@ -22,6 +22,8 @@ struct GridBox {
   static GridBox of(const ClipperLib::Path& p);
   bool inside(const GridBox& o) const { return x0 > o.x0 && x1 < o.x1 && y0 > o.y0 && y1 < o.y1; }
   bool meets(const GridBox& o) const { return x0 <= o.x1 && o.x0 <= x1 && y0 <= o.y1 && o.y0 <= y1; }
+  /// This box grown to cover `o` too.
+  void cover(const GridBox& o) { x0 = std::min(x0, o.x0), x1 = std::max(x1, o.x1), y0 = std::min(y0, o.y0), y1 = std::max(y1, o.y1); }
 };
 
 /// The latest outlines of level 0, for HeldGround::holds. Its products of two coordinate differences
@@ -31,7 +33,8 @@ class HeldGround {
  public:
   /// The most outlines kept (the oldest is dropped for a new one).
   static constexpr std::size_t kLatest = 16;
-  /// Keeps a copy of an outline (Clipper's union: outer rings and holes, none crossing another).
+  /// Keeps an outline (Clipper's union: outer rings and holes, none crossing another): its edges
+  /// and per path its box and first vertex.
   void keep(const ClipperLib::Paths& outline);
   /// Whether a kept outline holds `ring` (of box `box`) strictly inside: its box inside the
   /// outline's, each of its vertices inside the outline by the even-odd rule, no path of the
@@ -41,16 +44,17 @@ class HeldGround {
 
  private:
   static constexpr std::size_t kBands = 32;
-  /// A kept outline: its box, per path its box, and its edges by horizontal band (each edge in
-  /// every band its y-range meets: start[k] … start[k + 1] − 1 are band k's).
+  /// A kept outline: its box, per path its box and first vertex (whether the path lies inside a
+  /// ring that crosses none of its edges), and its edges by horizontal band (each edge in every
+  /// band its y-range meets: start[k] … start[k + 1] − 1 are band k's).
   struct Kept {
     explicit Kept(const ClipperLib::Paths& o);
     std::size_t band(ClipperLib::cInt y) const {
       return static_cast<std::size_t>(std::clamp<ClipperLib::cInt>((y - box.y0) / height, 0, kBands - 1));
     }
     GridBox box;
-    ClipperLib::Paths outline;
     std::vector<GridBox> boxes;
+    std::vector<ClipperLib::IntPoint> firsts;
     ClipperLib::cInt height = 1;
     std::vector<std::size_t> start;
     std::vector<std::array<ClipperLib::IntPoint, 2>> edges;

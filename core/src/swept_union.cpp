@@ -86,7 +86,7 @@ struct GroupBox {
   /// Adds a ring's box; whether the group is now overlapped past kOverlap (two rings at least).
   bool add(const GridBox& r) {
     if (rings++ == 0) box = r;
-    box = {std::min(box.x0, r.x0), std::max(box.x1, r.x1), std::min(box.y0, r.y0), std::max(box.y1, r.y1)};
+    box.cover(r);
     boxes += static_cast<double>(r.x1 - r.x0) * static_cast<double>(r.y1 - r.y0);
     return rings > 1 && boxes > kOverlap * static_cast<double>(box.x1 - box.x0) * static_cast<double>(box.y1 - box.y0);
   }
@@ -105,7 +105,7 @@ struct GroupBox {
 class UnionTree {
  public:
   /// `held`: whether a ring that an earlier group's union holds is left out (HeldGround; its
-  /// arithmetic needs the grid within Clipper's loRange).
+  /// arithmetic needs the default grid, kSweptUnionBits).
   explicit UnionTree(bool held) : held_(held) {}
 
   /// The next ring (counter-clockwise), of the open group of level 0, unless the union of an
