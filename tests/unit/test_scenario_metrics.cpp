@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <set>
 #include <sstream>
 
 #include "config.hpp"
@@ -515,6 +516,27 @@ TEST(SweptRegion, AStopHoldsOneFrameAndAddsNothing) {
     }
   }
   EXPECT_TRUE(region.finish() == swept_region(f, 0, drive_only, 1e-4));
+}
+
+TEST(SweptRegion, EachRingCarriesThePostureCountThatClosedIt) {
+  // A drive with stops, a turn on the spot and a reversal: pieces of every kind. A piece closes at
+  // the posture whose step ends it (its polygons appear then); the rest at finish(). SweptPath
+  // merges the segments' rings by these counts (swept_path.cpp, in_time_order).
+  auto v = +[](double t) { return t < 3 ? 0.3 : t < 4 ? 0.0 : t < 6 ? -0.2 : 0.3; };
+  auto w = +[](double t) { return t < 3 ? 0.4 : t < 4 ? 2.0 : t < 6 ? -0.3 : 0.0; };
+  const std::vector<Posture<double>> poses = drive(8, 0.01, v, w);
+  SweptRegion region({{0.15}, {0.2}, {0.05}}, 0, 1e-4);
+  std::vector<std::size_t> expected;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    region.add(poses[k]);
+    expected.resize(region.rings(), k + 1);
+  }
+  const SweptRegion::Timed t = region.finish_timed();
+  ASSERT_GT(t.rings.size(), expected.size());  // finish() closed the open piece
+  expected.resize(t.rings.size(), poses.size());
+  EXPECT_GT(std::set<std::size_t>(expected.begin(), expected.end()).size(), 3u);  // several closes
+  EXPECT_EQ(t.closed_at, expected);
+  EXPECT_TRUE(t.rings == swept_region({{0.15}, {0.2}, {0.05}}, 0, poses, 1e-4));
 }
 
 TEST(SweptPath, ASecondFinishWritesTheSameValues) {
