@@ -34,6 +34,7 @@ add_library(ntrailer_core SHARED
   src/input_metrics.cpp
   src/scenario_metrics.cpp
   src/simulator.cpp
+  src/swept_grid.cpp
   src/swept_held.cpp
   src/swept_hull.cpp
   src/swept_monotone.cpp

@@ -35,6 +35,12 @@ std::vector<GridBox>& scratch_boxes() {
   return boxes;
 }
 
+/// The ring on a kept outline's grid (a buffer reused from test to test, as scratch_boxes).
+Path& scratch_path() {
+  thread_local Path path;
+  return path;
+}
+
 /// Whether edge ab crosses p's line to the right of p (p on no edge): a ray to +x, even-odd.
 bool crosses_right(const IntPoint& a, const IntPoint& b, const IntPoint& p) {
   if ((a.Y > p.Y) == (b.Y > p.Y)) return false;
@@ -50,20 +56,16 @@ bool inside_path(const IntPoint& p, const Path& path) {
 }
 }  // namespace
 
-GridBox GridBox::of(const Path& p) {
-  GridBox g{p.front().X, p.front().X, p.front().Y, p.front().Y};
-  for (const IntPoint& q : p) g.x0 = std::min(g.x0, q.X), g.x1 = std::max(g.x1, q.X), g.y0 = std::min(g.y0, q.Y), g.y1 = std::max(g.y1, q.Y);
-  return g;
-}
-
 /// The outline's edges by band: band k of kBands holds every edge whose y-range meets
 /// [y0 + k·h, y0 + (k + 1)·h) (h: the outline's height over kBands, rounded up).
-HeldGround::Kept::Kept(const ClipperLib::Paths& o) {
+HeldGround::Kept::Kept(const ClipperLib::Paths& o, const UnionGrid& g) : grid(g) {
   box = GridBox::of(o.front());
   for (const Path& p : o) {
     box.cover(boxes.emplace_back(GridBox::of(p)));
     firsts.push_back(p.front());
   }
+  const auto lo = g.from({box.x0, box.y0}), hi = g.from({box.x1, box.y1});
+  extent = {lo[0], hi[0], lo[1], hi[1]};
   height = (box.y1 - box.y0) / static_cast<cInt>(kBands) + 1;
   start.assign(kBands + 1, 0);
   const auto each_edge = [&](auto&& f) {
@@ -81,10 +83,10 @@ HeldGround::Kept::Kept(const ClipperLib::Paths& o) {
   });
 }
 
-void HeldGround::keep(const ClipperLib::Paths& outline) {
+void HeldGround::keep(const ClipperLib::Paths& outline, const UnionGrid& g) {
   if (outline.empty()) return;
   if (kept_.size() == kLatest) kept_.erase(kept_.begin());
-  kept_.emplace_back(outline);
+  kept_.emplace_back(outline, g);
 }
 
 /// Whether `k` holds `ring` (of box `box`, inside k's) strictly inside: every vertex of the ring
@@ -114,9 +116,14 @@ bool HeldGround::inside(const Kept& k, const Path& ring, const GridBox& box) {
   return true;
 }
 
-bool HeldGround::holds(const Path& ring, const GridBox& box) const {
-  for (auto k = kept_.rbegin(); k != kept_.rend(); ++k)
-    if (box.inside(k->box) && inside(*k, ring, box)) return true;
+bool HeldGround::holds(const Ring& ring, const RingBox& box) const {
+  for (auto k = kept_.rbegin(); k != kept_.rend(); ++k) {
+    if (!box.inside(k->extent)) continue;  // then every vertex is in the grid's range
+    Path& path = scratch_path();
+    k->grid.to(ring, path);
+    const GridBox b = GridBox::of(path);
+    if (b.inside(k->box) && inside(*k, path, b)) return true;
+  }
   return false;
 }
 

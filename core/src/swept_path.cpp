@@ -13,27 +13,6 @@ namespace ntrailer {
 namespace {
 namespace bg = boost::geometry;
 
-/// The segments' polygons merged in the order their pieces were closed (ties: the tractor's
-/// first), so that a trailer's ring comes soon after the tractor's rings of the same time: the
-/// ground it crosses again (the union's groups are runs of consecutive rings, and a ring the
-/// latest groups hold is left out: swept_union.cpp). By segment, its rings came after every ring of
-/// the segment ahead, far from the ground that held them: on headland-turn 8.6·10⁶ instructions
-/// more, of the metrics' 136 (docs/performance.md, "Scenario metrics", seventeenth session).
-std::vector<Ring> in_time_order(std::vector<SweptRegion::Timed> parts) {
-  std::size_t total = 0;
-  for (const SweptRegion::Timed& p : parts) total += p.rings.size();
-  std::vector<Ring> rings;
-  rings.reserve(total);
-  std::vector<std::size_t> at(parts.size(), 0);
-  while (rings.size() < total) {
-    std::size_t next = parts.size();
-    for (std::size_t i = 0; i < parts.size(); ++i)
-      if (at[i] < parts[i].rings.size() && (next == parts.size() || parts[i].closed_at[at[i]] < parts[next].closed_at[at[next]]))
-        next = i;
-    rings.push_back(std::move(parts[next].rings[at[next]++]));
-  }
-  return rings;
-}
 }  // namespace
 
 SweptPath::SweptPath(const Plant& plant, Footprint footprint)
@@ -49,7 +28,12 @@ SweptPath::SweptPath(const Plant& plant, Footprint footprint)
 }
 
 void SweptPath::add(std::span<const Posture<double>> segments, const Posture<double>& reference) {
-  for (int i = 0; i < footprint_.segments(); ++i) regions_[i].add(segments[i]);
+  for (int i = 0; i < footprint_.segments(); ++i) {
+    regions_[i].add(segments[i]);
+    if (regions_[i].rings() == 0) continue;
+    regions_[i].take(closed_);
+    for (Ring& r : closed_) union_.add(std::move(r));
+  }
   width_.add(reference);
 }
 
@@ -65,9 +49,9 @@ void SweptPath::finish(RunSummary& out) {
 }
 
 std::array<double, 2> SweptPath::unite() {
-  std::vector<SweptRegion::Timed> parts;
-  for (SweptRegion& region : regions_) parts.push_back(region.finish_timed());
-  const swept::Area area = swept_union(in_time_order(std::move(parts)));  // each ring freed once on the grid
+  for (SweptRegion& region : regions_)
+    for (Ring& r : region.finish()) union_.add(std::move(r));
+  const swept::Area area = union_.finish();
   const double window = 2 * *std::max_element(footprint_.width.begin(), footprint_.width.end());
   return {bg::area(area), width_.max(area, window, reach_)};
 }

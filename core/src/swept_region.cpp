@@ -350,10 +350,8 @@ SweptRegion::SweptRegion(const Footprint& f, int i, double tolerance)
 /// at a step that is no spin or at a footprint that no longer holds the centre. The step that ends a
 /// piece begins the next one.
 void SweptRegion::add(const Posture<double>& p) {
-  ++added_;
   if (!started_) {
     rings_.push_back(rectangle(body_, p));  // the later pieces start inside the region swept so far
-    closed_at_.push_back(added_);
     started_ = true, last_ = p;
     return;
   }
@@ -426,7 +424,6 @@ void SweptRegion::close() {
   } else if (open_ == Open::stretch) {
     close_stretch();
   }
-  closed_at_.resize(rings_.size(), added_);
   open_ = Open::nothing;
 }
 
@@ -447,10 +444,15 @@ void SweptRegion::close_stretch() {
   kept_.clear(), wide_.clear();  // their capacity stays for the next stretch
 }
 
-SweptRegion::Timed SweptRegion::finish_timed() {
+std::vector<Ring> SweptRegion::finish() {
   close();
-  started_ = false, added_ = 0;
-  return {std::exchange(rings_, {}), std::exchange(closed_at_, {})};
+  started_ = false;
+  return std::exchange(rings_, {});
+}
+
+void SweptRegion::take(std::vector<Ring>& into) {
+  into.clear();
+  std::swap(into, rings_);
 }
 
 std::vector<Ring> swept_region(const Footprint& f, int i, std::span<const Posture<double>> poses, double tolerance) {

@@ -1,19 +1,23 @@
 #include "ntrailer/swept_union.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
 #include <polyclipping/clipper.hpp>
+
+#include <algorithm>
 #include <stdexcept>
-#include <type_traits>
+#include <utility>
 #include <vector>
 
+#include "swept_grid.hpp"
 #include "swept_held.hpp"
 
 namespace ntrailer {
 namespace {
 
-/// Rings per Clipper call at most, in a tree of calls (neighbours in time together): one call over all of Sim1's
+using swept_detail::GridBox;
+using swept_detail::RingBox;
+using swept_detail::UnionGrid;
+
+/// Rings per Clipper call of the first level at most, in a tree of calls (neighbours in time together): one call over all of Sim1's
 /// 245 rings costs 76·10⁶ instructions (its active edge list is long: every scan line crosses many
 /// overlapping rings), groups of 2, 8, 32 cost 94, 46, 43·10⁶ (docs/performance.md).
 constexpr std::size_t kGroup = 32;
@@ -37,89 +41,36 @@ constexpr std::size_t kAbove = 4;
 // the default grid keeps Clipper in its 64-bit range (swept_union.hpp): |X| ≤ 2^bits < loRange
 static_assert((ClipperLib::cInt{1} << kSweptUnionBits) <= ClipperLib::loRange);
 
-/// The integer grid of one union: X = round((x − ox)·scale), scale = 2^k.
-struct UnionGrid {
-  double ox = 0.0, oy = 0.0, scale = 1.0;
-
-  ClipperLib::IntPoint to(const std::array<double, 2>& p) const { return {nearest((p[0] - ox) * scale), nearest((p[1] - oy) * scale)}; }
-  /// std::llround(x) for |x| < 2⁶³ without the library call: truncated, then the fraction x − i (exact:
-  /// a multiple of x's ulp below 1) rounds half away from zero.
-  static ClipperLib::cInt nearest(double x) {
-    const auto i = static_cast<ClipperLib::cInt>(x);
-    const double f = x - static_cast<double>(i);
-    return i + (f >= 0.5) - (f <= -0.5);
-  }
-  swept::Point from(const ClipperLib::IntPoint& p) const {
-    return {static_cast<double>(p.X) / scale + ox, static_cast<double>(p.Y) / scale + oy};
-  }
-};
-
-bool finite(const Ring& r) {
-  return std::all_of(r.begin(), r.end(), [](const auto& p) { return std::isfinite(p[0]) && std::isfinite(p[1]); });
-}
-
-/// The grid of the rings' bounding box (swept_union.hpp): centred on it, |X|, |Y| < 2^bits.
-UnionGrid grid_of(std::span<const Ring> rings, int bits) {
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  double x0 = inf, x1 = -inf, y0 = inf, y1 = -inf;
-  for (const Ring& r : rings)
-    if (finite(r))
-      for (const auto& p : r) x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]), y1 = std::max(y1, p[1]);
-  UnionGrid g;
-  if (!(x0 <= x1)) return g;  // no finite vertex
-  g.ox = 0.5 * (x0 + x1), g.oy = 0.5 * (y0 + y1);
-  const double half = 0.5 * std::max(x1 - x0, y1 - y0);  // every |x − ox|, |y − oy| ≤ half (up to rounding)
-  int e = 0;
-  std::frexp(half, &e);  // half < 2^e
-  g.scale = half > 0 ? std::ldexp(1.0, bits - e) : 1.0;  // q = 2^(e − bits)
-  return g;
-}
-
-using swept_detail::GridBox;
-
-/// The bounding box of a group of rings on the grid, and the sum of its rings' boxes' areas.
+/// The bounding box of the open group of the first level, and the sum of its rings' boxes' areas.
 struct GroupBox {
-  GridBox box;
+  RingBox box;
   double boxes = 0.0;
   std::size_t rings = 0;
 
   /// Adds a ring's box; whether the group is now overlapped past kOverlap (two rings at least).
-  bool add(const GridBox& r) {
+  bool add(const RingBox& r) {
     if (rings++ == 0) box = r;
     box.cover(r);
-    boxes += static_cast<double>(r.x1 - r.x0) * static_cast<double>(r.y1 - r.y0);
-    return rings > 1 && boxes > kOverlap * static_cast<double>(box.x1 - box.x0) * static_cast<double>(box.y1 - box.y0);
+    boxes += r.area();
+    return rings > 1 && boxes > kOverlap * box.area();
   }
 };
 
-/// Swept_union's tree of Clipper calls (swept_union.hpp), evaluated depth first: level 0's items are
-/// the rings, in groups of consecutive rings (kGroup at most, fewer where they overlap: kOverlap);
-/// each higher level's items are the results of the level below, in groups of kAbove consecutive
-/// ones; each group is united by one call, and the top level (≤ kAbove items) by the final call. A
-/// level's group is united once a further item shows it is not the top; its union waits, as
-/// Clipper's Paths, among the next level's items; each item is freed once Clipper has it (its
-/// edges), and the edges once the call is done (Clear(): the next call's edges take the same
-/// memory). The calls are those of a level-by-level evaluation, with the same paths in the same
-/// order, and Clipper's result depends on nothing else. But at most one call's edges and kAbove + 1
-/// items per level live at a time, not a whole level of results.
-class UnionTree {
+/// The calls above the first level (swept_union.hpp): level 1's items are the first level's results
+/// on one grid, each higher level's items the results of the level below, in groups of kAbove
+/// consecutive ones; each group is united by one call, and the top level (≤ kAbove items) by the
+/// final call. A level's group is united once a further item shows it is not the top; its union
+/// waits, as Clipper's Paths, among the next level's items; each item is freed once Clipper has it
+/// (its edges), and the edges once the call is done. The calls are those of a level-by-level
+/// evaluation, with the same paths in the same order, and Clipper's result depends on nothing else;
+/// but at most one call's edges and kAbove + 1 items per level live at a time.
+class UpperTree {
  public:
-  /// `held`: whether a ring that an earlier group's union holds is left out (HeldGround; its
-  /// arithmetic needs the default grid, kSweptUnionBits).
-  explicit UnionTree(bool held) : held_(held) {}
+  /// The next item of level 1.
+  void add(ClipperLib::Paths&& item) { push(0, std::move(item)); }
 
-  /// The next ring (counter-clockwise), of the open group of level 0, unless the union of an
-  /// earlier group holds it.
-  void add(const ClipperLib::Path& ring) {
-    const GridBox box = GridBox::of(ring);
-    if (held_ && ground_.holds(ring, box)) return;
-    clipper_.AddPath(ring, ClipperLib::ptSubject, true);
-    if (box_.add(box) || box_.rings == kGroup) execute(0);
-  }
-
-  /// The final call's outline into `tree`, once every ring is added.
+  /// The final call's outline into `tree`, once every item is added.
   void finish(ClipperLib::PolyTree& tree) {
-    if (!above_.empty() && box_.rings > 0) execute(0);  // the open group (else the rings are all: one call)
     for (std::size_t l = 0; l + 1 < above_.size(); ++l)
       if (!above_[l].empty()) unite(l, above_[l].size());
     if (!above_.empty()) add_all(above_.back(), above_.back().size());
@@ -128,25 +79,20 @@ class UnionTree {
   }
 
  private:
-  /// The open group of level l united: the next item of level l + 1 (a group of kAbove there waits
-  /// for one more item, which shows that level is not the top).
-  void execute(std::size_t l) {
-    ClipperLib::Paths u;
-    clipper_.Execute(ClipperLib::ctUnion, u, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-    clipper_.Clear();
-    if (l == 0) {
-      box_ = {};
-      if (held_) ground_.keep(u);
-    }
+  /// An item of level l + 1 (above_[l]); a group of kAbove there waits for one more item.
+  void push(std::size_t l, ClipperLib::Paths&& u) {
     if (above_.size() == l) above_.emplace_back();
     above_[l].push_back(std::move(u));
     if (above_[l].size() == kAbove + 1) unite(l, kAbove);
   }
 
-  /// The first n waiting items of level l + 1 united.
+  /// The first n waiting items of level l + 1 united: an item of level l + 2.
   void unite(std::size_t l, std::size_t n) {
     add_all(above_[l], n);
-    execute(l + 1);
+    ClipperLib::Paths u;
+    clipper_.Execute(ClipperLib::ctUnion, u, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    clipper_.Clear();
+    push(l + 1, std::move(u));
   }
 
   /// The first n of `items` added to the open call and freed.
@@ -158,17 +104,17 @@ class UnionTree {
     items.erase(items.begin(), items.begin() + static_cast<std::ptrdiff_t>(n));
   }
 
-  ClipperLib::Clipper clipper_;  // the open call
-  GroupBox box_;                 // the open group of level 0
-  bool held_;
-  swept_detail::HeldGround ground_;  // the latest groups' unions
+  ClipperLib::Clipper clipper_;                         // the open call
   std::vector<std::vector<ClipperLib::Paths>> above_;  // above_[l]: level l + 1's items waiting for their group
 };
 
 /// The contour as a closed ring of the geometry model.
 void ring_from(const ClipperLib::Path& path, const UnionGrid& g, swept::Polygon::ring_type& out) {
   out.reserve(path.size() + 1);
-  for (const ClipperLib::IntPoint& p : path) out.push_back(g.from(p));
+  for (const ClipperLib::IntPoint& p : path) {
+    const auto q = g.from(p);
+    out.emplace_back(q[0], q[1]);
+  }
   out.push_back(out.front());
 }
 
@@ -185,41 +131,105 @@ void add_outer(const ClipperLib::PolyNode& outer, const UnionGrid& g, swept::Are
     for (const ClipperLib::PolyNode* island : hole->Childs) add_outer(*island, g, out);
 }
 
-bool usable(const Ring& r) { return r.size() >= 3 && finite(r); }
 
-/// Swept_union of `rings`; a non-const Ring is freed once it is on the grid (the rvalue overload).
-template <class R>
-swept::Area unite(std::span<R> rings, int bits) {
-  if (bits < 1 || bits > 60) throw std::invalid_argument("swept_union: bits must be in [1, 60]");
-  const UnionGrid g = grid_of(rings, bits);
-  ClipperLib::PolyTree tree;
-  {
-    UnionTree u(bits <= kSweptUnionBits);  // |X|, |Y| ≤ 2²⁹: HeldGround's products exact in 64 bits
-    ClipperLib::Path path;
-    for (R& r : rings) {
-      if (!usable(r)) continue;
-      path.clear();
-      for (const auto& p : r) path.push_back(g.to(p));
-      if constexpr (!std::is_const_v<R>) Ring().swap(r);
-      // every ring counter-clockwise, so the winding number is > 0 exactly inside one of them
-      if (!ClipperLib::Orientation(path)) std::reverse(path.begin(), path.end());
-      u.add(path);
-    }
-    u.finish(tree);
-  }
-  swept::Area out;
-  for (const ClipperLib::PolyNode* outer : tree.Childs) add_outer(*outer, g, out);
-  return out;
-}
+bool usable(const Ring& r) { return r.size() >= 3 && swept_detail::finite(r); }
 
 }  // namespace
 
-swept::Area swept_union(std::span<const Ring> rings, int bits) { return unite(rings, bits); }
+/// The open group of the first level (its rings in doubles, held until its call), the ground the
+/// latest calls hold, and the first level's results in doubles (each a union's outer rings and
+/// holes, their orientations kept), with their bounding box.
+struct SweptUnion::Impl {
+  explicit Impl(int b) : bits(b), held(b <= kSweptUnionBits) {}  // |X|, |Y| ≤ 2²⁹: HeldGround's products exact in 64 bits
+
+  /// The open group united on the grid of its rings: a result of the first level.
+  void close_group() {
+    const UnionGrid g = swept_detail::grid_of(box.box, bits);
+    for (const Ring& r : group) {
+      g.to(r, path);
+      // every ring counter-clockwise, so the winding number is > 0 exactly inside one of them
+      if (!ClipperLib::Orientation(path)) std::reverse(path.begin(), path.end());
+      clipper.AddPath(path, ClipperLib::ptSubject, true);
+    }
+    group.clear(), box = {};
+    ClipperLib::Paths u;
+    clipper.Execute(ClipperLib::ctUnion, u, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    clipper.Clear();
+    if (u.empty()) return;
+    if (held) ground.keep(u, g);
+    std::vector<Ring>& out = results.emplace_back();
+    for (const ClipperLib::Path& p : u) {
+      Ring& r = out.emplace_back();
+      r.reserve(p.size());
+      for (const ClipperLib::IntPoint& q : p) r.push_back(g.from(q));
+      const RingBox b = RingBox::of(r);
+      if (results.size() == 1 && out.size() == 1) extent = b;  // the first
+      else extent.cover(b);
+    }
+  }
+
+  int bits;
+  bool held;
+  std::vector<Ring> group;  // the open group's rings
+  GroupBox box;
+  ClipperLib::Path path;  // a ring on its group's grid (reused)
+  ClipperLib::Clipper clipper;
+  swept_detail::HeldGround ground;  // the latest groups' unions
+  std::vector<std::vector<Ring>> results;
+  RingBox extent;  // the results' bounding box
+};
+
+SweptUnion::SweptUnion(int bits) {
+  if (bits < 1 || bits > 60) throw std::invalid_argument("swept_union: bits must be in [1, 60]");
+  impl_ = std::make_unique<Impl>(bits);
+}
+SweptUnion::~SweptUnion() = default;
+SweptUnion::SweptUnion(SweptUnion&&) noexcept = default;
+SweptUnion& SweptUnion::operator=(SweptUnion&&) noexcept = default;
+
+void SweptUnion::add(Ring&& ring) {
+  Impl& d = *impl_;
+  if (!usable(ring)) return;
+  const RingBox b = RingBox::of(ring);
+  if (d.held && d.ground.holds(ring, b)) return;
+  d.group.push_back(std::move(ring));
+  if (d.box.add(b) || d.group.size() == kGroup) d.close_group();
+}
+
+swept::Area SweptUnion::finish() {
+  Impl& d = *impl_;
+  if (!d.group.empty()) d.close_group();
+  swept::Area out;
+  if (!d.results.empty()) {
+    const UnionGrid g = swept_detail::grid_of(d.extent, d.bits);
+    ClipperLib::PolyTree tree;
+    {
+      UpperTree upper;
+      for (std::vector<Ring>& result : d.results) {
+        ClipperLib::Paths item(result.size());
+        for (std::size_t k = 0; k < result.size(); ++k) g.to(result[k], item[k]);
+        std::vector<Ring>().swap(result);
+        upper.add(std::move(item));
+      }
+      upper.finish(tree);
+    }
+    for (const ClipperLib::PolyNode* outer : tree.Childs) add_outer(*outer, g, out);
+  }
+  impl_ = std::make_unique<Impl>(d.bits);  // d is gone
+  return out;
+}
+
+swept::Area swept_union(std::span<const Ring> rings, int bits) {
+  SweptUnion u(bits);
+  for (const Ring& r : rings) u.add(Ring(r));
+  return u.finish();
+}
 
 swept::Area swept_union(std::vector<Ring>&& rings, int bits) {
-  swept::Area out = unite(std::span<Ring>(rings), bits);
+  SweptUnion u(bits);
+  for (Ring& r : rings) u.add(std::move(r));
   rings.clear();
-  return out;
+  return u.finish();
 }
 
 }  // namespace ntrailer

@@ -518,25 +518,30 @@ TEST(SweptRegion, AStopHoldsOneFrameAndAddsNothing) {
   EXPECT_TRUE(region.finish() == swept_region(f, 0, drive_only, 1e-4));
 }
 
-TEST(SweptRegion, EachRingCarriesThePostureCountThatClosedIt) {
-  // A drive with stops, a turn on the spot and a reversal: pieces of every kind. A piece closes at
-  // the posture whose step ends it (its polygons appear then); the rest at finish(). SweptPath
-  // merges the segments' rings by these counts (swept_path.cpp, in_time_order).
+TEST(SweptRegion, TakesThePolygonsOfEachPieceAsItCloses) {
+  // A drive with a turn on the spot and a reversal: pieces of every kind. A piece closes at the
+  // posture whose step ends it (its polygons appear then); the rest at finish(). SweptPath feeds
+  // each to the union as it comes (the union's first level runs while the run goes).
   auto v = +[](double t) { return t < 3 ? 0.3 : t < 4 ? 0.0 : t < 6 ? -0.2 : 0.3; };
   auto w = +[](double t) { return t < 3 ? 0.4 : t < 4 ? 2.0 : t < 6 ? -0.3 : 0.0; };
   const std::vector<Posture<double>> poses = drive(8, 0.01, v, w);
-  SweptRegion region({{0.15}, {0.2}, {0.05}}, 0, 1e-4);
-  std::vector<std::size_t> expected;
+  const Footprint f{{0.15}, {0.2}, {0.05}};
+  SweptRegion region(f, 0, 1e-4);
+  std::vector<Ring> taken, closed;
+  std::set<std::size_t> at;  // the postures that closed a piece
   for (std::size_t k = 0; k < poses.size(); ++k) {
     region.add(poses[k]);
-    expected.resize(region.rings(), k + 1);
+    if (region.rings() == 0) continue;
+    region.take(closed);
+    EXPECT_EQ(region.rings(), 0u);
+    at.insert(k);
+    taken.insert(taken.end(), closed.begin(), closed.end());
   }
-  const SweptRegion::Timed t = region.finish_timed();
-  ASSERT_GT(t.rings.size(), expected.size());  // finish() closed the open piece
-  expected.resize(t.rings.size(), poses.size());
-  EXPECT_GT(std::set<std::size_t>(expected.begin(), expected.end()).size(), 3u);  // several closes
-  EXPECT_EQ(t.closed_at, expected);
-  EXPECT_TRUE(t.rings == swept_region({{0.15}, {0.2}, {0.05}}, 0, poses, 1e-4));
+  EXPECT_GT(at.size(), 3u);  // several closes before the end
+  const std::vector<Ring> rest = region.finish();
+  EXPECT_FALSE(rest.empty());  // the open piece
+  taken.insert(taken.end(), rest.begin(), rest.end());
+  EXPECT_TRUE(taken == swept_region(f, 0, poses, 1e-4));
 }
 
 TEST(SweptPath, ASecondFinishWritesTheSameValues) {

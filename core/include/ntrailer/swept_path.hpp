@@ -3,7 +3,8 @@
 //   swept_area       the area of that union: per segment the few polygons of swept_region.hpp
 //                    (a footprint and the ribbons its leading edges sweep, per stretch of samples),
 //                    built as the samples come in (SweptRegion: only the open stretch's thinned
-//                    frames are held) and united by Clipper (swept_union.hpp) at the end of the run;
+//                    frames are held) and united by Clipper (swept_union.hpp): the first level's
+//                    calls as the polygons come, the levels above at the end of the run;
 //   swept_width_max  the max over the same samples of the width of the union along the normal of
 //                    the reference at q̄_t(t_k) (swept_width.hpp).
 #pragma once
@@ -19,12 +20,14 @@
 #include "ntrailer/sampled_loop.hpp"
 #include "ntrailer/sampled_segments.hpp"
 #include "ntrailer/swept_region.hpp"
+#include "ntrailer/swept_union.hpp"
 #include "ntrailer/swept_width.hpp"
 
 namespace ntrailer {
 
 /// The swept path of one run, built from its samples (per segment the region's builder, which keeps
-/// only the open stretch's thinned frames, and the reference samples for the width), united at its end: fed by the loop (SweptSampler) or, with
+/// only the open stretch's thinned frames, and the reference samples for the width), united as its
+/// polygons come and at its end: fed by the loop (SweptSampler) or, with
 /// the rows of timeseries.csv on a writer thread (app/results/row_thread.hpp), by that thread from
 /// the logged rows (LogRecord::sampled: Plant::segments of their q and their q̄_t), which computes
 /// the segments' postures for the off-tracking anyway: the same values in the same order, so the
@@ -46,6 +49,13 @@ class SweptPath {
   double reach_;      // half the length of the normal line: the vehicle's whole extent
   double tolerance_;  // of the swept region's outline (swept_region.hpp): Footprint::tolerance × the narrowest width
   std::vector<SweptRegion> regions_;  // per segment, fed its postures at the sampled times
+  // The union of the segments' polygons, fed each as its piece closes: in time order, the tractor's
+  // first at a sample, so that a trailer's ring comes soon after the tractor's rings of the same
+  // time (the union's groups are runs of consecutive rings, and a ring that the latest groups hold
+  // is left out: swept_union.cpp); segment after segment (before the seventeenth session) cost
+  // headland-turn 8.6·10⁶ instructions more, of the metrics' 136 (docs/performance.md).
+  SweptUnion union_;
+  std::vector<Ring> closed_;  // a region's closed polygons on their way to the union (reused)
   SweptWidth width_;                  // q̄_t at the sampled times
   std::optional<std::array<double, 2>> result_;  // swept_area, swept_width_max once finished
 };

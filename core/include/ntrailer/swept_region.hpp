@@ -88,20 +88,15 @@ class SweptRegion {
   /// The next sampled posture.
   void add(const Posture<double>& p);
   /// The polygons of every posture added so far (the open piece closed); the builder is empty after.
-  std::vector<Ring> finish() { return finish_timed().rings; }
-  /// The same polygons, each with the number of postures added when its piece was closed (its
-  /// time: the first footprint's is 1), so that the regions of several segments can be merged in
-  /// time order (SweptPath).
-  struct Timed {
-    std::vector<Ring> rings;
-    std::vector<std::size_t> closed_at;
-  };
-  Timed finish_timed();
+  std::vector<Ring> finish();
+  /// The polygons of the pieces closed so far, in the order they were closed, moved into `into`
+  /// (which is cleared first; its capacity serves the next ones); the open piece stays.
+  void take(std::vector<Ring>& into);
   /// The frames of the open stretch held now: its samples thinned as they come (swept_region.cpp,
   /// SweptRegion::thin), bounded by the stretch's geometry (π/2 of turn), not by its time; a
   /// straight drive holds one, a stop (no leading edge, no ribbon) one.
   std::size_t held() const { return kept_.size(); }
-  /// The polygons of the pieces closed so far.
+  /// The polygons of the pieces closed so far (since the last take()).
   std::size_t rings() const { return rings_.size(); }
 
  private:
@@ -126,9 +121,7 @@ class SweptRegion {
   std::vector<char> wide_;                    // per two consecutive kept frames: the trailing side half wide there
   bool other_ = false;                        // the trailing side half wide since the last kept frame
   double since_length_ = 0.0, since_turn_ = 0.0;  // the open stretch's Δs and Δθ since its last kept frame
-  std::vector<Ring> rings_;                   // the polygons so far…
-  std::vector<std::size_t> closed_at_;        // …and the postures added when each was closed
-  std::size_t added_ = 0;                     // the postures added so far
+  std::vector<Ring> rings_;                   // the polygons so far (since the last take())
 };
 
 /// The polygons whose union is the region swept by segment i of `f` through `poses` (time order):
