@@ -41,8 +41,9 @@ void append(Outline& o, Vertex v) {
   o.push_back(v);
 }
 
-Outline outline_of(const Ring& r, const Pt& centre) {
-  Outline o;
+/// The outline of convex ring r about the centre, into o (cleared first).
+void outline_of(const Ring& r, const Pt& centre, Outline& o) {
+  o.clear();
   for (const auto& q : r) {
     const Pt p = minus(q, centre);
     const double a = std::atan2(p[1], p[0]);
@@ -50,7 +51,6 @@ Outline outline_of(const Ring& r, const Pt& centre) {
   }
   // counter-clockwise about an interior point: the angles increase cyclically from the smallest
   std::rotate(o.begin(), std::min_element(o.begin(), o.end(), [](const Vertex& a, const Vertex& b) { return a.angle < b.angle; }), o.end());
-  return o;
 }
 
 /// One vertex of either outline, in the merged angle order.
@@ -66,19 +66,17 @@ bool in_angle_order(const Event& x, const Event& y) { return x.angle < y.angle |
 /// rotates a convex ring to its smallest angle, merge appends only rising ones), so one merge pass
 /// gives the sorted order, and as no two events are then equivalent it is std::sort's order; where the
 /// pass does not rise strictly (a tie within one outline), std::sort of the events decides, as before.
-std::vector<Event> star_events(const Outline* const (&o)[2]) {
-  std::vector<Event> ev;
-  ev.reserve(o[0]->size() + o[1]->size());
+void star_events(const Outline* const (&o)[2], std::vector<Event>& ev) {
+  ev.clear();
   for (std::size_t i = 0, j = 0; i < o[0]->size() || j < o[1]->size();) {
     if (j == o[1]->size() || (i < o[0]->size() && !((*o[1])[j].angle < (*o[0])[i].angle))) ev.push_back({(*o[0])[i].angle, 0, i}), ++i;
     else ev.push_back({(*o[1])[j].angle, 1, j}), ++j;
   }
-  if (std::adjacent_find(ev.begin(), ev.end(), [](const Event& x, const Event& y) { return !in_angle_order(x, y); }) == ev.end()) return ev;
+  if (std::adjacent_find(ev.begin(), ev.end(), [](const Event& x, const Event& y) { return !in_angle_order(x, y); }) == ev.end()) return;
   ev.clear();
   for (int k = 0; k < 2; ++k)
     for (std::size_t i = 0; i < o[k]->size(); ++i) ev.push_back({(*o[k])[i].angle, k, i});
   std::sort(ev.begin(), ev.end(), in_angle_order);
-  return ev;
 }
 
 /// The line of an outline's edge, from vertex a to the next, b: its direction d = b − a and
@@ -92,18 +90,18 @@ struct EdgeLine {
 
 EdgeLine edge_line(const Outline& o, std::size_t i) {
   const Pt& a = o[i].p;
-  const Pt d = minus(o[(i + 1) % o.size()].p, a);
+  const Pt d = minus(o[i + 1 == o.size() ? 0 : i + 1].p, a);
   return {a, d, cross(a, d)};
 }
 
-/// The upper envelope of a and b in polar angle (the outline of their union).
-Outline merge(const Outline& a, const Outline& b) {
+/// The upper envelope of a and b in polar angle (the outline of their union), into `out` (cleared
+/// first); `ev`: a buffer for the events.
+void merge(const Outline& a, const Outline& b, Outline& out, std::vector<Event>& ev) {
   const Outline* const o[2] = {&a, &b};
-  const std::vector<Event> ev = star_events(o);
+  star_events(o, ev);
   const auto at = [&](const Event& e) -> const Vertex& { return (*o[e.owner])[e.i]; };
   EdgeLine line[2] = {edge_line(a, a.size() - 1), edge_line(b, b.size() - 1)};  // each outline's edge at the current angle
-  Outline out;
-  out.reserve(ev.size());
+  out.clear();
   double r1[2] = {0.0, 0.0};  // each outline's edge along the last event's u1: this event's u0
   for (std::size_t n = 0; n < ev.size(); ++n) {
     const Event& e = ev[n];
@@ -118,7 +116,7 @@ Outline merge(const Outline& a, const Outline& b) {
     // kept unless inside the other's edge; a vertex on it (a shared corner) is kept despite rounding
     if (v.norm >= (1 - 1e-12) * r0[other]) append(out, v);
     // up to the next vertex both outlines are single edges: lines, crossing at most once
-    const Pt& u1 = at(ev[(n + 1) % ev.size()]).u;
+    const Pt& u1 = at(ev[n + 1 == ev.size() ? 0 : n + 1]).u;
     r1[0] = line[0].along(u1), r1[1] = line[1].along(u1);
     const double d0 = r0[0] - r0[1];
     const double d1 = r1[0] - r1[1];
@@ -132,14 +130,19 @@ Outline merge(const Outline& a, const Outline& b) {
   const auto wrapped = std::find_if(out.begin(), out.end(), [](const Vertex& v) { return v.angle > std::numbers::pi; });
   for (auto v = wrapped; v != out.end(); ++v) v->angle -= 2 * std::numbers::pi;
   std::rotate(out.begin(), wrapped, out.end());
-  return out;
 }
 
 }  // namespace
 
 Ring star_union(std::span<const Ring> convex, std::array<double, 2> centre) {
-  Outline env = outline_of(convex.front(), centre);
-  for (const Ring& r : convex.subspan(1)) env = merge(env, outline_of(r, centre));
+  Outline env, next, hull;  // buffers for the whole run of merges
+  std::vector<Event> ev;
+  outline_of(convex.front(), centre, env);
+  for (const Ring& r : convex.subspan(1)) {
+    outline_of(r, centre, hull);
+    merge(env, hull, next, ev);
+    std::swap(env, next);
+  }
   Ring out;
   for (const Vertex& v : env) out.push_back({v.p[0] + centre[0], v.p[1] + centre[1]});
   return out;
