@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <numbers>
 #include <vector>
 
 namespace ntrailer {
@@ -12,16 +11,28 @@ namespace {
 using Pt = std::array<double, 2>;  // relative to the centre
 
 struct Vertex {
-  double angle;  // atan2, in (−π, π]
+  double angle;  // pseudo_angle, in (−2, 2]
   Pt p;
-  double raw;  // atan2(p) as computed: angle before the unwrapping (append) and wrapping back (merge)
+  double raw;  // pseudo_angle(p) as computed: angle before the unwrapping (append) and wrapping back (merge)
   double norm;  // |p|: computed once, when the vertex is made, for every merge it takes part in
   Pt u;         // p / |p|
 };
 
-/// A vertex of p at angle `raw` (atan2(p)), with its norm and direction.
+/// The angle of p ≠ 0 measured along the unit diamond |x| + |y| = 1, from −2 to 2: a strictly
+/// increasing function of atan2(p[1], p[0]) on (−π, π] (the signs of zero as atan2's: (−1, −0) is
+/// at −2, (−1, +0) at 2), so it orders the vertices as their polar angles do. It needs one division,
+/// atan2 a series (the stars' merges on headland-turn made 35 000 calls, 5·10⁶ instructions).
+double pseudo_angle(const Pt& p) {
+  const double t = p[1] / (std::abs(p[0]) + std::abs(p[1]));  // in [−1, 1]: the quadrants right of the y axis
+  return p[0] >= 0 ? t : std::signbit(p[1]) ? -2 - t : 2 - t;
+}
+
+/// The pseudo-angle's half turn and whole turn (π and 2π of the polar angle).
+constexpr double kHalfTurn = 2.0, kTurn = 4.0;
+
+/// A vertex of p at angle `raw` (pseudo_angle(p)), with its norm and direction.
 Vertex star_vertex(const Pt& p, double raw) {
-  const double norm = std::hypot(p[0], p[1]);
+  const double norm = std::sqrt(p[0] * p[0] + p[1] * p[1]);  // |p| ≪ 10^±150: no overflow or underflow
   return {raw, p, raw, norm, {p[0] / norm, p[1] / norm}};
 }
 using Outline = std::vector<Vertex>;  // by increasing angle: a polygon star-shaped about the centre
@@ -31,12 +42,12 @@ Pt minus(const Pt& a, const Pt& b) { return {a[0] - b[0], a[1] - b[1]}; }
 
 
 /// Appends v (of angle v.raw), unless it does not advance the angle (a crossing rounded onto or past
-/// a neighbour, or back to the first vertex). The angles are unwrapped: past π after the last vertex
+/// a neighbour, or back to the first vertex). The angles are unwrapped: past a half turn after the last vertex
 /// of a turn.
 void append(Outline& o, Vertex v) {
   double a = v.raw;
-  if (!o.empty() && a < o.back().angle - std::numbers::pi) a += 2 * std::numbers::pi;
-  if (!o.empty() && (a <= o.back().angle || a >= o.front().angle + 2 * std::numbers::pi)) return;
+  if (!o.empty() && a < o.back().angle - kHalfTurn) a += kTurn;
+  if (!o.empty() && (a <= o.back().angle || a >= o.front().angle + kTurn)) return;
   v.angle = a;
   o.push_back(v);
 }
@@ -46,7 +57,7 @@ void outline_of(const Ring& r, const Pt& centre, Outline& o) {
   o.clear();
   for (const auto& q : r) {
     const Pt p = minus(q, centre);
-    const double a = std::atan2(p[1], p[0]);
+    const double a = pseudo_angle(p);
     o.push_back(star_vertex(p, a));
   }
   // counter-clockwise about an interior point: the angles increase cyclically from the smallest
@@ -124,11 +135,11 @@ void merge(const Outline& a, const Outline& b, Outline& out, std::vector<Event>&
     const Pt &da = line[0].d, &db = line[1].d;
     const double t = cross(minus(line[1].a, line[0].a), db) / cross(da, db);
     const Pt x{line[0].a[0] + t * da[0], line[0].a[1] + t * da[1]};
-    append(out, star_vertex(x, std::atan2(x[1], x[0])));
+    append(out, star_vertex(x, pseudo_angle(x)));
   }
-  // the crossings between the last vertex and the first (unwrapped past π) lead the outline
-  const auto wrapped = std::find_if(out.begin(), out.end(), [](const Vertex& v) { return v.angle > std::numbers::pi; });
-  for (auto v = wrapped; v != out.end(); ++v) v->angle -= 2 * std::numbers::pi;
+  // the crossings between the last vertex and the first (unwrapped past a half turn) lead the outline
+  const auto wrapped = std::find_if(out.begin(), out.end(), [](const Vertex& v) { return v.angle > kHalfTurn; });
+  for (auto v = wrapped; v != out.end(); ++v) v->angle -= kTurn;
   std::rotate(out.begin(), wrapped, out.end());
 }
 

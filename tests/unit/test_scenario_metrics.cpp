@@ -341,7 +341,11 @@ TEST(SweptRegion, FedOnePostureAtATimeItGivesTheRingsOfTheWholeBatchToTheBit) {
   // inside: a hull per turning-on-the-spot step). One change since: a stretch that is not simple
   // (the zigzag's, the test body's last 120 rings) falls back to the hulls of its consecutive frames'
   // footprints (fourteenth session; SweptRegion.ANotSimpleStretchFallsBackToTheHullsOfItsFrames), so
-  // for the test body ec93511's bits are those of its first 14 rings, the pieces before it.
+  // for the test body ec93511's bits are those of its first 14 rings, the pieces before it. And one
+  // since that (seventeenth session): star_union orders its vertices by a pseudo-angle, not atan2
+  // (swept_star.cpp), which drops 5 vertices of the two stars among those 14 rings (546 → 543 and
+  // 252 → 250) that lay a rounding error from a neighbour: the stars' areas move by 6·10⁻¹⁷ m² and
+  // 0, the 13 runs of tests/bench/swept_change.py not at all. The hash is that build's now.
   struct Want {
     Footprint f;
     std::size_t rings, same, vertices;  // all of them; the first `same` of them: ec93511's `vertices` and `hash`
@@ -352,7 +356,7 @@ TEST(SweptRegion, FedOnePostureAtATimeItGivesTheRingsOfTheWholeBatchToTheBit) {
   // The longest stretches: π/2 of the left turn at 0.4 rad/s (392 steps of 4 mrad, 1.2 mm), its
   // frames every 3 steps (thinned to ε/4: (Δs + reach·Δθ)·Δθ ≤ 2ε); with no length the sides never
   // lead, and the straight run's 200 steps (no turn: one frame) go on into that turn's.
-  for (const Want& want : {Want{{{0.2}, {0.15}, {0.05}}, 134, 14, 1187, 0xab3f28f160531f01ull, 131},
+  for (const Want& want : {Want{{{0.2}, {0.15}, {0.05}}, 134, 14, 1182, 0xf35942c959fdbea4ull, 131},
                            Want{{{0.2}, {0.0}, {0.0}}, 207, 207, 1175, 0x2f6be56b79df1722ull, 132}}) {
     SweptRegion region(want.f, 0, 1e-4);
     std::size_t held = 0;
