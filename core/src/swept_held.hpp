@@ -1,6 +1,6 @@
 // Ground the swept path's union holds already (swept_union.cpp): the latest results of its calls of
-// level 0, each with its bounding box, and an exact test on the union's integer grid of whether one
-// of them holds a ring strictly inside (no vertex of the ring on its outline, no edge crossing it),
+// level 0, each with its bounding box and its call's grid (swept_grid.hpp), and an exact test on
+// that integer grid of whether one of them holds a ring strictly inside (no vertex of the ring on its outline, no edge crossing it),
 // so that the ring adds no ground and is left out of the calls. Where a vehicle wobbles, or its
 // trailers follow the tractor over its ground, a quarter to a third of the union's input lies in one
 // earlier result (docs/performance.md, "Scenario metrics", sixteenth session).

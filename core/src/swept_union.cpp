@@ -13,7 +13,6 @@
 namespace ntrailer {
 namespace {
 
-using swept_detail::GridBox;
 using swept_detail::RingBox;
 using swept_detail::UnionGrid;
 
