@@ -7,8 +7,9 @@
 // until close(). The loop waits only while the queue is full. Given the plant, the thread also
 // measures the run's off-tracking (OffTracking of the rows with LogRecord::sampled: Plant::segments
 // of their q and their v_0, the values and order of the loop's PathMetrics), off the loop's thread,
-// and with a footprint the swept path (SweptPath of the same segments and the rows' q̄_t; its union
-// at the end, after the last row, while the loop's thread writes the rest of the summary).
+// and with a footprint the swept path (SweptPath of the same segments and the rows' q̄_t; the
+// union's first level as its polygons come, the levels above and the width at the end, after the
+// last row, while the loop's thread writes the rest of the summary).
 //
 // Errors: the first failed write (a full disk) or failed measurement (the swept path closes its
 // pieces as the rows come, so an exception of its geometry, e.g. std::bad_alloc, is one) stops the

@@ -40,6 +40,9 @@ constexpr std::size_t kAbove = 4;
 // the default grid keeps Clipper in its 64-bit range (swept_union.hpp): |X| ≤ 2^bits < loRange
 static_assert((ClipperLib::cInt{1} << kSweptUnionBits) <= ClipperLib::loRange);
 
+}  // namespace
+
+namespace swept_detail {  // a member of SweptUnion::Impl: not in the anonymous namespace
 /// The bounding box of the open group of the first level, and the sum of its rings' boxes' areas.
 struct GroupBox {
   RingBox box;
@@ -54,6 +57,9 @@ struct GroupBox {
     return rings > 1 && boxes > kOverlap * box.area();
   }
 };
+}  // namespace swept_detail
+
+namespace {
 
 /// The calls above the first level (swept_union.hpp): level 1's items are the first level's results
 /// on one grid, each higher level's items the results of the level below, in groups of kAbove
@@ -170,7 +176,7 @@ struct SweptUnion::Impl {
   int bits;
   bool held;
   std::vector<Ring> group;  // the open group's rings
-  GroupBox box;
+  swept_detail::GroupBox box;
   ClipperLib::Path path;  // a ring on its group's grid (reused)
   ClipperLib::Clipper clipper;
   swept_detail::HeldGround ground;  // the latest groups' unions
