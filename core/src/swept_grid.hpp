@@ -31,6 +31,7 @@ struct RingBox {
   /// The box of a ring with a point at least.
   static RingBox of(const Ring& r);
   bool inside(const RingBox& o) const { return x0 > o.x0 && x1 < o.x1 && y0 > o.y0 && y1 < o.y1; }
+  bool meets(const RingBox& o) const { return x0 <= o.x1 && o.x0 <= x1 && y0 <= o.y1 && o.y0 <= y1; }
   void cover(const RingBox& o) { x0 = std::min(x0, o.x0), x1 = std::max(x1, o.x1), y0 = std::min(y0, o.y0), y1 = std::max(y1, o.y1); }
   double area() const { return (x1 - x0) * (y1 - y0); }
 };

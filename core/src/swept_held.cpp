@@ -29,18 +29,6 @@ bool meet(const IntPoint& a, const IntPoint& b, const IntPoint& c, const IntPoin
 
 GridBox edge_box(const IntPoint& a, const IntPoint& b) { return {std::min(a.X, b.X), std::max(a.X, b.X), std::min(a.Y, b.Y), std::max(a.Y, b.Y)}; }
 
-/// A buffer for the ring's edges' boxes, reused from test to test (the union runs on one thread).
-std::vector<GridBox>& scratch_boxes() {
-  thread_local std::vector<GridBox> boxes;
-  return boxes;
-}
-
-/// The ring on a kept outline's grid (a buffer reused from test to test, as scratch_boxes).
-Path& scratch_path() {
-  thread_local Path path;
-  return path;
-}
-
 /// Whether edge ab crosses p's line to the right of p (p on no edge): a ray to +x, even-odd.
 bool crosses_right(const IntPoint& a, const IntPoint& b, const IntPoint& p) {
   if ((a.Y > p.Y) == (b.Y > p.Y)) return false;
@@ -48,11 +36,23 @@ bool crosses_right(const IntPoint& a, const IntPoint& b, const IntPoint& p) {
   return (side > 0) == (b.Y > a.Y);
 }
 
-/// Whether p, on no edge of `path`, lies inside it by the even-odd rule.
-bool inside_path(const IntPoint& p, const Path& path) {
-  bool in = false;
-  for (std::size_t i = 0, j = path.size() - 1; i < path.size(); j = i++) in ^= crosses_right(path[j], path[i], p);
-  return in;
+/// The number of times closed path `path` winds about p, on none of its edges (a simple path: ±1
+/// inside, 0 outside).
+int winding(const IntPoint& p, const Path& path) {
+  int w = 0;
+  for (std::size_t i = 0, j = path.size() - 1; i < path.size(); j = i++) {
+    const IntPoint &a = path[j], &b = path[i];
+    if (a.Y <= p.Y) w += b.Y > p.Y && orientation(a, b, p) > 0;
+    else w -= b.Y <= p.Y && orientation(a, b, p) < 0;
+  }
+  return w;
+}
+
+/// Twice the signed area of ring r (> 0: counter-clockwise).
+double twice_area(const Ring& r) {
+  double a = 0.0;
+  for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) a += r[j][0] * r[i][1] - r[i][0] * r[j][1];
+  return a;
 }
 }  // namespace
 
@@ -89,21 +89,21 @@ void HeldGround::keep(const ClipperLib::Paths& outline, const UnionGrid& g) {
   kept_.emplace_back(outline, g);
 }
 
-/// Whether `k` holds `ring` (of box `box`, inside k's) strictly inside: every vertex of the ring
-/// inside the outline by the even-odd rule over its band's edges (most rings that are not held
-/// have one outside: the cheap test first); no path of the outline near the ring inside it (a hole
-/// there would be ground the ring adds); and no edge in the bands of the ring's y-range meeting one
-/// of the ring's (which also rules out a vertex on the outline, where the first test may err).
-bool HeldGround::inside(const Kept& k, const Path& ring, const GridBox& box) {
-  for (const IntPoint& p : ring) {
-    const std::size_t bp = k.band(p.Y);
-    bool in = false;
-    for (std::size_t e = k.start[bp]; e < k.start[bp + 1]; ++e) in ^= crosses_right(k.edges[e][0], k.edges[e][1], p);
-    if (!in) return false;
-  }
+bool HeldGround::point_inside(const Kept& k, const IntPoint& p) {
+  const std::size_t bp = k.band(p.Y);
+  bool in = false;
+  for (std::size_t e = k.start[bp]; e < k.start[bp + 1]; ++e) in ^= crosses_right(k.edges[e][0], k.edges[e][1], p);
+  return in;
+}
+
+bool HeldGround::holds_a_path(const Kept& k, const Path& ring, const GridBox& box) {
   for (std::size_t q = 0; q < k.firsts.size(); ++q)
-    if (k.boxes[q].meets(box) && inside_path(k.firsts[q], ring)) return false;
-  std::vector<GridBox>& sides = scratch_boxes();  // the ring's edges' boxes
+    if (k.boxes[q].meets(box) && winding(k.firsts[q], ring) != 0) return true;
+  return false;
+}
+
+bool HeldGround::meets_outline(const Kept& k, const Path& ring, const GridBox& box) const {
+  std::vector<GridBox>& sides = scratch_.sides;
   sides.clear();
   for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) sides.push_back(edge_box(ring[j], ring[i]));
   for (std::size_t e = k.start[k.band(box.y0)]; e < k.start[k.band(box.y1) + 1]; ++e) {
@@ -111,20 +111,99 @@ bool HeldGround::inside(const Kept& k, const Path& ring, const GridBox& box) {
     const GridBox eb = edge_box(a, b);
     if (!eb.meets(box)) continue;
     for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++)
-      if (sides[i].meets(eb) && meet(a, b, ring[j], ring[i])) return false;
+      if (sides[i].meets(eb) && meet(a, b, ring[j], ring[i])) return true;
   }
-  return true;
+  return false;
+}
+
+/// Whether `k` holds `ring` (of box `box`, inside k's) strictly inside: every vertex of the ring
+/// inside the outline by the even-odd rule over its band's edges (most rings that are not held
+/// have one outside: the cheap test first); no path of the outline near the ring inside it (a hole
+/// there would be ground the ring adds); and no edge in the bands of the ring's y-range meeting one
+/// of the ring's (which also rules out a vertex on the outline, where the first test may err).
+bool HeldGround::inside(const Kept& k, const Path& ring, const GridBox& box) const {
+  for (const IntPoint& p : ring)
+    if (!point_inside(k, p)) return false;
+  return !holds_a_path(k, ring, box) && !meets_outline(k, ring, box);
 }
 
 bool HeldGround::holds(const Ring& ring, const RingBox& box) const {
   for (auto k = kept_.rbegin(); k != kept_.rend(); ++k) {
     if (!box.inside(k->extent)) continue;  // then every vertex is in the grid's range
-    Path& path = scratch_path();
+    Path& path = scratch_.path;
     k->grid.to(ring, path);
     const GridBox b = GridBox::of(path);
     if (b.inside(k->box) && inside(*k, path, b)) return true;
   }
   return false;
+}
+
+// Trimming. A ring R that no kept outline holds may still have runs of consecutive vertices inside
+// one, O. Such a run v_a … v_b, closed by the chord v_b v_a, is a polygon C. Where C lies strictly
+// inside O (its vertices inside, none of its edges meeting O's, no path of O starting where C
+// winds), the ring R′ that goes along the chord instead of the run differs from R only where C
+// winds, inside O: R′ ∪ O = R ∪ O, and the swept path's union, which holds O, is the same set. The
+// vertices are dropped, not moved. R′ may cross itself and wind about ground inside O any number
+// of times; under the nonzero rule the union's call then counts that ground or not, and O holds it
+// either way. So the union orients R′ as R was, not by R′'s own area (HeldGround::trim's result).
+
+bool HeldGround::drop_run(const Kept& k, std::size_t a, std::size_t len) const {
+  if (len < 3) return false;
+  const Path& path = scratch_.path;
+  const std::size_t n = path.size();
+  Path& run = scratch_.run;
+  run.clear();
+  for (std::size_t j = 0; j < len; ++j) run.push_back(path[(a + j) % n]);
+  const GridBox b = GridBox::of(run);
+  if (!holds_a_path(k, run, b) && !meets_outline(k, run, b)) {
+    for (std::size_t j = 1; j + 1 < len; ++j) scratch_.drop[(a + j) % n] = 1;
+    return true;
+  }
+  if (len == 3) return false;
+  const std::size_t m = len / 2;  // the halves share the vertex a + m
+  const bool first = drop_run(k, a, m + 1);
+  return drop_run(k, (a + m) % n, len - m) || first;
+}
+
+bool HeldGround::trim_in(const Kept& k, Ring& ring) const {
+  const std::size_t n = ring.size();
+  Path& path = scratch_.path;
+  std::vector<char>& in = scratch_.in;
+  path.assign(n, IntPoint{});
+  in.assign(n, 0);
+  std::size_t inside_count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& q = ring[i];
+    const RingBox& e = k.extent;  // a vertex inside it is within the grid's range
+    if (!(q[0] > e.x0 && q[0] < e.x1 && q[1] > e.y0 && q[1] < e.y1)) continue;
+    path[i] = k.grid.to(q);
+    inside_count += in[i] = point_inside(k, path[i]);
+  }
+  if (inside_count < 3 || inside_count == n) return false;  // every vertex inside: for holds() to decide
+  std::size_t s = 0;
+  while (in[s]) ++s;  // a vertex outside: no run goes past it
+  scratch_.drop.assign(n, 0);
+  bool any = false;
+  for (std::size_t i = 1; i < n;) {
+    std::size_t len = 0;
+    while (i + len < n && in[(s + i + len) % n]) ++len;
+    if (len > 0) any = drop_run(k, (s + i) % n, len) || any;
+    i += len + 1;
+  }
+  if (!any) return false;
+  std::size_t w = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!scratch_.drop[i]) ring[w++] = ring[i];
+  ring.resize(w);
+  return true;
+}
+
+int HeldGround::trim(Ring& ring, const RingBox& box) const {
+  const int turn = twice_area(ring) >= 0 ? 1 : -1;
+  bool any = false;
+  for (auto k = kept_.rbegin(); k != kept_.rend(); ++k)
+    if (box.meets(k->extent)) any = trim_in(*k, ring) || any;
+  return any ? turn : 0;
 }
 
 }  // namespace ntrailer::swept_detail

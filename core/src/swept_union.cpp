@@ -150,13 +150,14 @@ struct SweptUnion::Impl {
   /// The open group united on the grid of its rings: a result of the first level.
   void close_group() {
     const UnionGrid g = swept_detail::grid_of(box.box, bits);
-    for (const Ring& r : group) {
-      g.to(r, path);
-      // every ring counter-clockwise, so the winding number is > 0 exactly inside one of them
-      if (!ClipperLib::Orientation(path)) std::reverse(path.begin(), path.end());
+    for (std::size_t k = 0; k < group.size(); ++k) {
+      g.to(group[k], path);
+      // every ring counter-clockwise, so the winding number is > 0 exactly inside one of them; a
+      // trimmed ring as the ring was before (swept_held.hpp, HeldGround::trim)
+      if (turns[k] == 0 ? !ClipperLib::Orientation(path) : turns[k] < 0) std::reverse(path.begin(), path.end());
       clipper.AddPath(path, ClipperLib::ptSubject, true);
     }
-    group.clear(), box = {};
+    group.clear(), turns.clear(), box = {};
     ClipperLib::Paths u;
     clipper.Execute(ClipperLib::ctUnion, u, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
     clipper.Clear();
@@ -175,13 +176,15 @@ struct SweptUnion::Impl {
 
   int bits;
   bool held;
-  std::vector<Ring> group;  // the open group's rings
+  std::vector<Ring> group;  // the open group's rings…
+  std::vector<signed char> turns;  // …and per ring HeldGround::trim's result (0: not trimmed)
   swept_detail::GroupBox box;
   ClipperLib::Path path;  // a ring on its group's grid (reused)
   ClipperLib::Clipper clipper;
   swept_detail::HeldGround ground;  // the latest groups' unions
   std::vector<std::vector<Ring>> results;
   RingBox extent;  // the results' bounding box
+  Counts counts;
 };
 
 SweptUnion::SweptUnion(int bits) {
@@ -195,9 +198,15 @@ SweptUnion& SweptUnion::operator=(SweptUnion&&) noexcept = default;
 void SweptUnion::add(Ring&& ring) {
   Impl& d = *impl_;
   if (!usable(ring)) return;
-  const RingBox b = RingBox::of(ring);
-  if (d.held && d.ground.holds(ring, b)) return;
+  ++d.counts.rings;
+  RingBox b = RingBox::of(ring);
+  if (d.held && d.ground.holds(ring, b)) return void(++d.counts.held);
+  const std::size_t n = ring.size();
+  const int turn = d.held ? d.ground.trim(ring, b) : 0;  // the vertices on held ground dropped
+  if (turn != 0) b = RingBox::of(ring);
+  d.counts.trimmed += n - ring.size(), d.counts.vertices += ring.size();
   d.group.push_back(std::move(ring));
+  d.turns.push_back(static_cast<signed char>(turn));
   if (d.box.add(b) || d.group.size() == kGroup) d.close_group();
 }
 
@@ -223,6 +232,8 @@ swept::Area SweptUnion::finish() {
   impl_ = std::make_unique<Impl>(d.bits);  // d is gone
   return out;
 }
+
+const SweptUnion::Counts& SweptUnion::counts() const { return impl_->counts; }
 
 swept::Area swept_union(std::span<const Ring> rings, int bits) {
   SweptUnion u(bits);

@@ -131,6 +131,39 @@ TEST(SweptUnion, ARingAnEarlierGroupHoldsIsLeftOutButNotOneInOrAroundItsHole) {
   EXPECT_NEAR(bg::area(a) / bg::area(b), 1.0, 1e-7);
 }
 
+TEST(SweptUnion, ARingThatRunsOverHeldGroundIsTrimmedToTheSameRegion) {
+  // The band of the test above (a first group, its union kept as held ground), then a 64-gon of
+  // radius 1 along the band's middle with one vertex pulled out to radius 1.3, either way round:
+  // not held, but its other 63 vertices lie in the band (swept_held.hpp, HeldGround::trim). Their
+  // run's polygon holds the band's hole, a half circle's chord and a quarter's cross it, arcs of
+  // 360/64 · 4 degrees stay in it: those runs lose their inner vertices, and the region is the
+  // overlay's, its hole filled by the 64-gon.
+  for (const bool reversed : {false, true}) {
+    std::vector<Ring> rings = band(32, 0.3);
+    Ring gon;
+    for (int k = 0; k < 64; ++k) {
+      const double a = 2 * std::numbers::pi * k / 64, r = k == 0 ? 1.3 : 1.0;
+      gon.push_back({r * std::cos(a), r * std::sin(a)});
+    }
+    if (reversed) std::reverse(gon.begin(), gon.end());
+    rings.push_back(gon);
+    SweptUnion u;
+    for (const Ring& r : rings) u.add(Ring(r));
+    const SweptUnion::Counts c = u.counts();
+    const swept::Area a = u.finish(), b = overlay(rings);
+    EXPECT_EQ(c.rings, 33u);
+    EXPECT_EQ(c.held, 0u);
+    EXPECT_GT(c.trimmed, 20u) << reversed;       // the short arcs' inner vertices
+    EXPECT_LT(c.trimmed, 63u - 16u) << reversed;  // not the long runs'
+    EXPECT_EQ(c.vertices, 32 * 4 + 64 - c.trimmed);
+    ASSERT_EQ(a.size(), 1u);
+    EXPECT_TRUE(a.front().inners().empty()) << reversed;
+    EXPECT_TRUE(bg::within(swept::Point(0.0, 0.0), a));
+    EXPECT_TRUE(bg::within(swept::Point(1.2, 0.0), a));  // the pulled-out vertex's ground
+    EXPECT_NEAR(bg::area(a) / bg::area(b), 1.0, 1e-7) << reversed;
+  }
+}
+
 TEST(SweptUnion, KeepsHolesAndTheIslandsInsideThem) {
   // 64 rectangles around a circle of radius 1 (an annulus with a hole), a square on the centre.
   std::vector<Ring> rings = band(64, 0.2);

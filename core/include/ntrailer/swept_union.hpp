@@ -2,7 +2,8 @@
 // by Clipper (Angus Johnson's polygon clipper, version 6, Debian's libpolyclipping): a scan-line sweep
 // in exact integer arithmetic over 32 rings at a time (neighbours in time; fewer where they pile up:
 // swept_union.cpp, kOverlap; a ring that one of the latest such unions holds strictly inside is left
-// out: swept_held.hpp), then four results at a time, a tree of such calls, instead of Boost.Geometry's
+// out, and a ring's runs of vertices along ground one of them holds are cut to a chord:
+// swept_held.hpp), then four results at a time, a tree of such calls, instead of Boost.Geometry's
 // pairwise overlay in doubles (docs/performance.md, "Scenario metrics": Sim1's 245 rings with the
 // robot's footprint cost the overlay 95·10⁶ instructions, Clipper 43·10⁶ instructions). The first
 // level's calls are made as the rings come (SweptUnion::add: while the run goes, on the thread that
@@ -53,6 +54,14 @@ class SweptUnion {
   void add(Ring&& ring);
   /// The union of every ring added; the object is empty after (as newly made).
   swept::Area finish();
+
+  /// What the union was given since it was made or last finished: the rings added (finite, three
+  /// vertices at least), those left out as held, the vertices the calls of the first level were
+  /// given, and those dropped from rings that run over held ground (swept_held.hpp, trim).
+  struct Counts {
+    std::size_t rings = 0, held = 0, vertices = 0, trimmed = 0;
+  };
+  const Counts& counts() const;
 
  private:
   struct Impl;
