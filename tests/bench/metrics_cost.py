@@ -11,13 +11,19 @@ without the observers, under a binary of the same commit, when only that library
 binary given as BINARY+KEY=VALUE (repeatable, after any @LIBDIR) runs the runs with a footprint with
 those --set overrides too, e.g. `build/bin/ntrailer+plant.footprint.tolerance=0.002`.
 
-usage: tests/bench/metrics_cost.py [--runs 15] [--case K ...] [--suite] NONE_BINARY BINARY[+KEY=VALUE...] [BINARY ...]
+usage: tests/bench/metrics_cost.py [--runs 15] [--case K ...] [--suite] [--sweep N] NONE_BINARY BINARY[+KEY=VALUE...] [BINARY ...]
   --case K: only the K-th run (0 … 3, in the order of runs()), repeatable
   --suite: the scenario suite's configs (configs/scenarios/*.yaml, as shipped) instead of runs()
+  --sweep N: each measurement is one `ntrailer sweep` of N runs of the config (`samples: N`, one
+    job, no run kept) instead of one `ntrailer run`: how a study runs them, on one thread and
+    without timeseries.csv (output.writer_thread is off in sweeps; app/batch/worker.cpp), so the
+    metrics' share of the CPU time is larger than in `ntrailer run`, whose rows are part of the run
 """
 import argparse
 import glob
+import json
 import re
+import shutil
 import os
 import statistics
 import sys
@@ -84,12 +90,24 @@ def run_once(binary, args):
                 os.environ["LD_LIBRARY_PATH"] = saved
 
 
+def sweep_args(tmp, config, sets, samples):
+    """`ntrailer sweep` arguments for `samples` runs of `config` with the --set overrides `sets`
+    (a sweep file in tmp; its output directory emptied first: a sweep keeps the runs it finds)."""
+    spec = os.path.join(tmp, "sweep.yaml")
+    with open(spec, "w") as f:  # JSON strings are YAML strings
+        f.write(f"base: {json.dumps(os.path.realpath(config))}\nname: cost\nsamples: {samples}\nset: {json.dumps(sets)}\n")
+    out = os.path.join(tmp, "sweep-out")
+    shutil.rmtree(out, ignore_errors=True)
+    return ["sweep", spec, "--out", out, "--jobs", "1", "--quiet"]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("binaries", nargs="+")
     ap.add_argument("--runs", type=int, default=15)
     ap.add_argument("--case", type=int, action="append", help="only this run of runs() (repeatable)")
     ap.add_argument("--suite", action="store_true", help="the scenario suite's configs instead of runs()")
+    ap.add_argument("--sweep", type=int, default=0, help="one `ntrailer sweep` of N runs per measurement")
     a = ap.parse_args()
     bins = a.binaries
     with tempfile.TemporaryDirectory() as tmp:
@@ -100,7 +118,8 @@ def main():
             for c, (_, config, sets) in enumerate(cases):
                 for b in bins:
                     spec, own = footprint_sets(b, sets, True if a.suite else None)  # the suite's configs have their own
-                    times[(c, b)].append(run_once(spec, ["run", config, "-o", out] + [x for s in own for x in ("--set", s)]))
+                    args = sweep_args(tmp, config, own, a.sweep) if a.sweep else ["run", config, "-o", out] + [x for s in own for x in ("--set", s)]
+                    times[(c, b)].append(run_once(spec, args))
     for kind, k in (("CPU", 1), ("wall", 0), ("user", 2), ("system", 3), ("faults", 4)):
         for c, (label, _, _) in enumerate(cases):
             base = statistics.median(t[k] for t in times[(c, bins[0])])
