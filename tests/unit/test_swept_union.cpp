@@ -164,6 +164,36 @@ TEST(SweptUnion, ARingThatRunsOverHeldGroundIsTrimmedToTheSameRegion) {
   }
 }
 
+TEST(SweptUnion, TrimmedConcaveRingsPiledOnEachOtherAgreeWithTheOverlay) {
+  // 300 concave rings (24-gons of random radii about a centre that creeps along a line, each a
+  // little turned), most of each on ground the earlier ones cover, their runs of vertices inside
+  // a kept union cut to chords that must not leave it (HeldGround::trim): the same region as the
+  // overlay, for several draws.
+  for (unsigned seed : {3u, 4u, 5u}) {
+    std::mt19937 gen(seed);
+    std::uniform_real_distribution<double> radius(0.05, 0.15), turn(0.0, 2 * std::numbers::pi);
+    std::vector<Ring> rings;
+    for (int k = 0; k < 300; ++k) {
+      const double cx = 0.002 * k, cy = 0.05 * std::sin(0.05 * k), a0 = turn(gen);
+      Ring r;
+      for (int j = 0; j < 24; ++j) {
+        const double a = a0 + 2 * std::numbers::pi * j / 24, rho = radius(gen);
+        r.push_back({cx + rho * std::cos(a), cy + rho * std::sin(a)});
+      }
+      rings.push_back(r);
+    }
+    SweptUnion u;
+    for (const Ring& r : rings) u.add(Ring(r));
+    const SweptUnion::Counts c = u.counts();
+    const swept::Area a = u.finish(), b = overlay(rings);
+    EXPECT_GT(c.trimmed, c.vertices / 10) << seed;  // the trim is at work
+    EXPECT_NEAR(bg::area(a) / bg::area(b), 1.0, 1e-7) << seed;
+    EXPECT_EQ(a.size(), b.size()) << seed;
+    std::string why;
+    EXPECT_TRUE(bg::is_valid(a, why)) << why;
+  }
+}
+
 TEST(SweptUnion, KeepsHolesAndTheIslandsInsideThem) {
   // 64 rectangles around a circle of radius 1 (an annulus with a hole), a square on the centre.
   std::vector<Ring> rings = band(64, 0.2);
