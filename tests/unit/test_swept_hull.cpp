@@ -62,5 +62,28 @@ TEST(SweptHull, IsBoostGeometrysConvexHullToTheBit) {
   EXPECT_TRUE(convex_hull_of({}).empty());
 }
 
+TEST(SweptHull, NearlyCollinearAndNearlyEqualPointsAsBoostDecidesThem) {
+  // where the side test's plain determinant is too close to 0 to decide (swept_hull.cpp, side()):
+  // points on a line nudged by a few ulps, points a few ulps apart, at coordinates from 1 to 10⁶
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> ulps(-4, 4), count(3, 7);  // and one off the line: ≤ 8
+  for (int k = 0; k < 4000; ++k) {
+    const double scale = std::pow(10.0, k % 7), ox = scale * unit(rng), oy = scale * unit(rng);
+    const double dx = unit(rng), dy = unit(rng);
+    std::vector<std::array<double, 2>> pts;
+    for (int n = count(rng), j = 0; j < n; ++j) {
+      const double t = k % 2 ? unit(rng) : 0.25 * (j % 3);  // on a line, or three points repeated
+      double x = ox + t * dx, y = oy + t * dy;
+      for (int m = ulps(rng); m != 0; m += m > 0 ? -1 : 1) x = std::nextafter(x, m > 0 ? HUGE_VAL : -HUGE_VAL);
+      for (int m = ulps(rng); m != 0; m += m > 0 ? -1 : 1) y = std::nextafter(y, m > 0 ? HUGE_VAL : -HUGE_VAL);
+      pts.push_back({x, y});
+    }
+    pts.push_back({ox + dy, oy - dx});  // one point off the line, so that some hulls have an area
+    if (k % 3 == 0) pts.pop_back();
+    expect_boost_hull(pts);
+  }
+}
+
 }  // namespace
 }  // namespace ntrailer

@@ -2,7 +2,9 @@
 // body, swept_region.hpp) exactly as Boost.Geometry's convex_hull gives it: its Andrew monotone chain
 // (strategy graham_andrew) step by step, with its own point order (geometry::less, greater) and side
 // test (side_by_triangle), so the same vertices in the same order, to the bit — without the five
-// growing vectors that strategy allocates per call (11 000 instructions a hull on Sim1).
+// growing vectors that strategy allocates per call (11 000 instructions a hull on Sim1), and with
+// the side test decided from the plain determinant wherever a bound shows it gives Boost's answer
+// (swept_hull.cpp, side(): every case but near-collinear or near-equal points).
 #pragma once
 
 #include <array>
