@@ -180,7 +180,9 @@ TEST(Nmpc, BothQpFormsReadTheOcpsConstraintRows) {
     const QpStage& st = qp.stagewise.stages[k];
     EXPECT_EQ(st.lbu, Vector(r.input_lo.col(k) - z.u.col(k)));
     EXPECT_EQ(st.ubx.head(3), Vector(r.joint_hi.col(k) - z.s.col(k + 1).head(3)));
-    if (k > 0) EXPECT_EQ(st.ug, Vector(r.rate_hi.col(k - 1) - (z.u.col(k) - z.u.col(k - 1))));
+    if (k > 0) {
+      EXPECT_EQ(st.ug, Vector(r.rate_hi.col(k - 1) - (z.u.col(k) - z.u.col(k - 1))));
+    }
   }
   EXPECT_EQ(Ocp(FullModel(L), OcpParameters{}).constraint_rows(before, 0.1).rate_lo.cols(), 0);  // no rate bounds
 }
