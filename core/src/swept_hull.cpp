@@ -22,8 +22,8 @@ using Side = bg::strategy::side::side_by_triangle<>;  // graham_andrew's side st
 /// Side::apply's tolerance is at most 2εM; two points equal within εC in each coordinate give |S|
 /// ≤ 4εCM. So where |d| exceeds the sum of those bounds (8εCM for the last), S, s and d have the
 /// same sign, s is beyond the tolerance and no two points are equal: Side::apply gives sign(d).
-/// Elsewhere it is called. For two footprints, ≥ 10¹⁰ times the bound off every line but for
-/// collinear corners: the same decisions, at a fifth of the cost.
+/// Elsewhere it is called: the same decisions (headland-turn: convex_hull_of 11.2 → 8.5·10⁶
+/// instructions, its rings to the bit).
 /// `C`: max(1, |coordinate|) over all the hull's points.
 int side(const HullPoint& a, const HullPoint& b, const HullPoint& c, double C) {
   const double dx = b.x() - a.x(), dy = b.y() - a.y(), px = c.x() - a.x(), py = c.y() - a.y();
