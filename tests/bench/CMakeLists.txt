@@ -10,10 +10,12 @@ add_executable(ntrailer_bench
   estimator_bench.cpp
   plugins_bench.cpp
   baselines_bench.cpp
+  swept_bench.cpp
 )
 target_link_libraries(ntrailer_bench PRIVATE ntrailer_results ntrailer_baselines_ipopt benchmark::benchmark_main Threads::Threads)
 target_compile_definitions(ntrailer_bench PRIVATE
-  NTRAILER_SIM1_CONFIG="${PROJECT_SOURCE_DIR}/configs/paper/sim1.yaml")
+  NTRAILER_SIM1_CONFIG="${PROJECT_SOURCE_DIR}/configs/paper/sim1.yaml"
+  NTRAILER_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
 set_target_properties(ntrailer_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 # One compile per file (unity builds, CMakeLists.txt): its files share file-local names (sim1_reference(), registry()).
 set_target_properties(ntrailer_bench PROPERTIES UNITY_BUILD OFF)
