@@ -334,6 +334,20 @@ long substeps(double chord, double turned, double reach, double eps) {
   return static_cast<long>(std::ceil(std::sqrt(std::min(bound / eps, 4096.0 * 4096.0))));
 }
 
+/// The centre of a spin run that begins at posture a (swept_region.hpp, "Accuracy"; SweptRegion::add):
+/// the axle midpoint where the footprint holds it by `margin`, else the footprint's middle. A spin
+/// step turns the body about a point at most w/2 from its axle midpoint, so on a turn on the spot
+/// that point stays in every footprint of any turn, while the middle, (f − r)/2 ahead of the axle,
+/// leaves the turned footprint past a turn of about 50° (the robot's body). With the middle, the
+/// tractor's fast spins on headland-turn were cut into 338 runs whose stars piled on the same
+/// ground; with the axle midpoint 199 (the same hulls: their union is the same set, up to rounding;
+/// docs/performance.md, "Scenario metrics", nineteenth session).
+std::array<double, 2> spin_centre(const Body& b, const Posture<double>& a, double margin) {
+  if (margin > 0 && holds(b, a, {a.x, a.y}, margin)) return {a.x, a.y};
+  const Point c = at(frame_of(a), 0.5 * (b.f - b.r), 0.0);
+  return {c.x(), c.y()};
+}
+
 }  // namespace
 
 SweptRegion::SweptRegion(const Footprint& f, int i, double tolerance)
@@ -345,8 +359,8 @@ SweptRegion::SweptRegion(const Footprint& f, int i, double tolerance)
 /// Each step (last_, p) is classified once, in time order, so `near_` goes through the same headings
 /// as in a pass over all the samples. A stretch ends where the next step's edges differ or the turn
 /// would exceed π/2; a run of turning-on-the-spot steps (the hull of each step's two footprints, as
-/// one star-shaped ring while the centre of the first footprint stays inside every footprint by a
-/// quarter of the body's smaller half size; a body of no length has no inside: a hull per step) ends
+/// one star-shaped ring while its centre, spin_centre() of the first footprint, stays inside every
+/// footprint by a quarter of the body's smaller half size; a body of no length has no inside: a hull per step) ends
 /// at a step that is no spin or at a footprint that no longer holds the centre. The step that ends a
 /// piece begins the next one.
 void SweptRegion::add(const Posture<double>& p) {
@@ -403,8 +417,7 @@ void SweptRegion::thin(double length, double turned, bool other) {
 
 void SweptRegion::begin(const Step& s, const Posture<double>& p, double length) {
   if (s.spin) {
-    const Point c = at(frame_of(last_), 0.5 * (body_.f - body_.r), 0.0);
-    centre_ = {c.x(), c.y()};
+    centre_ = spin_centre(body_, last_, margin_);
     hulls_.push_back(hull(body_, frame_of(last_), frame_of(p)));
     open_ = Open::spin;
     return;

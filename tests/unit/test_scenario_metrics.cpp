@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <numbers>
 #include <set>
 #include <sstream>
 
@@ -345,7 +346,12 @@ TEST(SweptRegion, FedOnePostureAtATimeItGivesTheRingsOfTheWholeBatchToTheBit) {
   // since that (seventeenth session): star_union orders its vertices by a pseudo-angle, not atan2
   // (swept_star.cpp), which drops 5 vertices of the two stars among those 14 rings (546 → 543 and
   // 252 → 250) that lay a rounding error from a neighbour: the stars' areas move by 6·10⁻¹⁷ m² and
-  // 0, the 13 runs of tests/bench/swept_change.py not at all. The hash is that build's now.
+  // 0, the 13 runs of tests/bench/swept_change.py not at all. And one since that (nineteenth
+  // session): a spin run's centre is the axle midpoint where the footprint holds it (spin_centre;
+  // SweptRegion.ATurnOnTheSpotIsOneStarAboutTheAxleMidpoint), which joins two of the test body's
+  // spin runs into one: 134 → 133 rings, the first 14 rings' vertices 1 182 → 1 283; their union's
+  // area 1.3874622284313876 → 1.3874622281333571 m² (−2.1·10⁻¹⁰, the union grid's rounding: the
+  // same hulls). The hash is that build's now.
   struct Want {
     Footprint f;
     std::size_t rings, same, vertices;  // all of them; the first `same` of them: ec93511's `vertices` and `hash`
@@ -356,7 +362,7 @@ TEST(SweptRegion, FedOnePostureAtATimeItGivesTheRingsOfTheWholeBatchToTheBit) {
   // The longest stretches: π/2 of the left turn at 0.4 rad/s (392 steps of 4 mrad, 1.2 mm), its
   // frames every 3 steps (thinned to ε/4: (Δs + reach·Δθ)·Δθ ≤ 2ε); with no length the sides never
   // lead, and the straight run's 200 steps (no turn: one frame) go on into that turn's.
-  for (const Want& want : {Want{{{0.2}, {0.15}, {0.05}}, 134, 14, 1182, 0xf35942c959fdbea4ull, 131},
+  for (const Want& want : {Want{{{0.2}, {0.15}, {0.05}}, 133, 14, 1283, 0xb7c85f666b8be791ull, 131},
                            Want{{{0.2}, {0.0}, {0.0}}, 207, 207, 1175, 0x2f6be56b79df1722ull, 132}}) {
     SweptRegion region(want.f, 0, 1e-4);
     std::size_t held = 0;
@@ -458,6 +464,24 @@ TEST(SweptRegion, AFastStepIsSplitAlongTheRotationAboutItsPole) {
     const BgArea fine = union_of(swept_region(f, 0, drive(m.T, 0.001, v, w), eps));
     EXPECT_NEAR(bg::area(coarse), bg::area(fine), 4.25 * eps * bg::perimeter(fine)) << m.v << " " << m.w;
   }
+}
+
+TEST(SweptRegion, ATurnOnTheSpotIsOneStarAboutTheAxleMidpoint) {
+  // A turn and a quarter on the spot (v = 0, ω = 2 rad/s, 0.02 rad a 10-ms sample) turns the body
+  // about its axle midpoint, so it sweeps the disc of its farthest corner, ρ = hypot(f, w/2). The
+  // spin run's centre is that midpoint (spin_centre), which every footprint holds: one star, not a
+  // new one each time the footprint's middle, (f − r)/2 ahead, left the turned footprint (every
+  // ≈ 50° until the nineteenth session: 10 stars here). The star is the union of the steps' hulls,
+  // inside the disc, short of it by at most the corners' chords' sagitta ρ(1 − cos(Δθ/2)) along
+  // its circumference.
+  const Footprint f{{0.15}, {0.2}, {0.05}};
+  const double omega = 2.0, dt = 0.01, rho = std::hypot(0.2, 0.075), disc = std::numbers::pi * rho * rho;
+  const std::vector<Posture<double>> poses = drive(1.25 * 2 * std::numbers::pi / omega, dt, [](double) { return 0.0; }, [&](double) { return omega; });
+  const std::vector<Ring> rings = swept_region(f, 0, poses, 7.5e-5);
+  EXPECT_EQ(rings.size(), 2u);  // the first footprint and the star
+  const double area = bg::area(union_of(rings));
+  EXPECT_LE(area, disc * (1 + 1e-12));
+  EXPECT_GE(area, disc - 2 * std::numbers::pi * rho * rho * (1 - std::cos(0.5 * omega * dt)));
 }
 
 TEST(SweptRegion, ASplitStepOfATinyTurnStaysOnItsArc) {
