@@ -334,7 +334,7 @@ long substeps(double chord, double turned, double reach, double eps) {
   return static_cast<long>(std::ceil(std::sqrt(std::min(bound / eps, 4096.0 * 4096.0))));
 }
 
-/// The centre of a spin run that begins at posture a (swept_region.hpp, "Accuracy"; SweptRegion::add):
+/// The centre of a spin run that begins at posture a (docs/scenarios.md, "How the swept region is built"):
 /// the axle midpoint where the footprint holds it by `margin`, else the footprint's middle. A spin
 /// step turns the body about a point at most w/2 from its axle midpoint, so on a turn on the spot
 /// that point stays in every footprint of any turn, while the middle, (f − r)/2 ahead of the axle,
