@@ -22,7 +22,7 @@ SweptPath::SweptPath(const Plant& plant, Footprint footprint)
   for (double L : plant.lengths()) reach_ += L;
   for (int i = 0; i < footprint_.segments(); ++i)
     reach_ += footprint_.front[i] + footprint_.rear[i] + footprint_.width[i];
-  tolerance_ = footprint_.tolerance * *std::min_element(footprint_.width.begin(), footprint_.width.end());
+  tolerance_ = footprint_.outline_tolerance();
   regions_.reserve(footprint_.segments());
   for (int i = 0; i < footprint_.segments(); ++i) regions_.emplace_back(footprint_, i, tolerance_);
 }

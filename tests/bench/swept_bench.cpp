@@ -67,9 +67,8 @@ const std::vector<std::tuple<std::string, std::string, std::vector<std::string>>
 /// then of each trailer; at the end each region's last pieces.
 std::vector<Ring> rings_of(const Recorded& run) {
   const Footprint& f = *run.setup.footprint;
-  const double tolerance = f.tolerance * *std::min_element(f.width.begin(), f.width.end());
   std::vector<SweptRegion> regions;
-  for (int i = 0; i < f.segments(); ++i) regions.emplace_back(f, i, tolerance);
+  for (int i = 0; i < f.segments(); ++i) regions.emplace_back(f, i, f.outline_tolerance());
   std::vector<Ring> out, closed;
   for (const auto& sample : run.segments)
     for (int i = 0; i < f.segments(); ++i) {

@@ -3,6 +3,7 @@
 // along the segment's heading θ_i.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -20,6 +21,8 @@ struct Footprint {
   /// a quarter less of the metrics' instructions (docs/scenarios.md, "The default tolerance").
   double tolerance = 2e-3;
   int segments() const { return static_cast<int>(width.size()); }
+  /// ε = tolerance · min_i w_i [m], the outline tolerance SweptPath builds its regions with.
+  double outline_tolerance() const { return tolerance * *std::min_element(width.begin(), width.end()); }
 };
 
 /// The corners of segment i's rectangle at posture p, counter-clockwise from the rear right.
